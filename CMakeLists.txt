@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(concur VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(concur_top_level OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(concur_top_level ON)
+endif()
+option(CONCUR_BUILD_TESTS "Build the GoogleTest suite" ${concur_top_level})
+option(CONCUR_BUILD_TOOLS "Build the concur command-line program" ${concur_top_level})
+option(CONCUR_BUILD_EXAMPLES "Build the examples" ${concur_top_level})
+
+find_package(CGAL REQUIRED COMPONENTS Core)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_library(concur
+  src/grasp.cpp
+  src/sector.cpp
+  src/criterion.cpp
+  src/judge.cpp
+  src/io.cpp
+  src/exact/prepared.cpp
+  src/exact/field.cpp)
+add_library(concur::concur ALIAS concur)
+target_include_directories(concur
+  PUBLIC  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(concur
+  PUBLIC  PkgConfig::GMPXX
+  PRIVATE CGAL::CGAL CGAL::CGAL_Core PkgConfig::MPFR nlohmann_json::nlohmann_json)
+# Interval arithmetic changes the rounding mode: keep GCC from folding across it.
+target_compile_options(concur PRIVATE $<$<CXX_COMPILER_ID:GNU>:-frounding-math> -Wall -Wextra)
+
+if(CONCUR_BUILD_TOOLS)
+  find_package(CLI11 REQUIRED)
+  add_executable(concur_cli tools/concur.cpp)
+  set_target_properties(concur_cli PROPERTIES OUTPUT_NAME concur)
+  target_link_libraries(concur_cli PRIVATE concur CLI11::CLI11)
+endif()
+
+if(CONCUR_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(CONCUR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

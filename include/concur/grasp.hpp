@@ -1,0 +1,81 @@
+#pragma once
+/// @file grasp.hpp
+/// The input model: three frictional point contacts held as exact rationals.
+
+#include <gmpxx.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace concur {
+
+/// An exact rational number (GMP).
+using rational = mpq_class;
+
+/// A 3D vector (or point) with exact rational coordinates, in the object frame.
+using vector_3 = std::array<rational, 3>;
+
+/// One hard-finger contact.
+struct contact {
+  vector_3 position;       ///< contact point r_i, object frame
+  vector_3 inward_normal;  ///< surface normal pointing into the object; any length > 0
+  /// Per-contact friction coefficient; overrides the grasp's when set.
+  std::optional<rational> friction_coefficient;
+};
+
+/// A validated three-finger grasp.
+///
+/// Sign conventions: the contact plane normal is K = (r2 - r1) x (r3 - r2)
+/// (not normalised), and in-plane orientation is cross(a, b) := (a x b) . K,
+/// so the contact triangle r1 r2 r3 is counter-clockwise seen from K.
+///
+/// @throws std::invalid_argument (from the constructor) naming the field and
+///         its value when a normal is zero, a friction coefficient is
+///         negative, or the contacts are coincident or collinear (K = 0).
+/// Exactness: exact (all data are rationals).
+class grasp {
+ public:
+  grasp(std::array<contact, 3> contacts, rational friction_coefficient);
+
+  const contact& operator[](int i) const { return contacts_[static_cast<std::size_t>(i)]; }
+  const std::array<contact, 3>& contacts() const { return contacts_; }
+  /// The grasp-wide friction coefficient mu.
+  const rational& friction_coefficient() const { return mu_; }
+  /// The friction coefficient in force at contact i (0-based): its own, else mu.
+  const rational& friction_coefficient(int i) const;
+
+ private:
+  std::array<contact, 3> contacts_;
+  rational mu_;
+};
+
+/// A grasp from doubles, each taken as its exact binary value.
+/// `positions[i]`, `inward_normals[i]` are contact i's (0-based); `per_contact_mu`
+/// may be null.
+/// @throws std::invalid_argument for a non-finite value (naming it) and for
+///         everything grasp's constructor rejects.
+/// Exactness: exact (no rounding: a double is a dyadic rational).
+grasp make_grasp(const double (&positions)[3][3], const double (&inward_normals)[3][3],
+                 double friction_coefficient, const double* per_contact_mu = nullptr);
+
+/// The exact value of a finite double.
+/// @throws std::invalid_argument naming `field` when `value` is NaN or infinite.
+rational exact_value(double value, std::string_view field);
+
+/// Parses an integer ("-12"), a decimal ("0.1", "-1.5e-3", taken exactly:
+/// 0.1 is 1/10) or a fraction ("p/q", q != 0) into an exact rational.
+/// Exponents are limited to |e| <= 100000.
+/// @throws std::invalid_argument naming `field` and quoting `text`.
+rational parse_rational(std::string_view text, std::string_view field);
+
+/// The binary64 nearest to `value` (ties to even, subnormals honoured).
+/// @throws std::invalid_argument naming `field` when it overflows to infinity.
+/// Exactness: correctly rounded.
+double nearest_double(const rational& value, std::string_view field);
+
+/// Renders an exact rational as "p/q" or "p".
+std::string to_string(const rational& value);
+
+}  // namespace concur

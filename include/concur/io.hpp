@@ -1,0 +1,38 @@
+#pragma once
+/// @file io.hpp
+/// The JSON Lines contract of `concur judge` (DESIGN.md section 3, docs/cli.md).
+
+#include "concur/grasp.hpp"
+#include "concur/judge.hpp"
+
+#include <iosfwd>
+#include <string>
+#include <string_view>
+
+namespace concur {
+
+/// How input numbers are read.
+struct read_options {
+  /// Round every number to the nearest binary64 first (to certify exactly
+  /// what a float program sees).  Otherwise a JSON number is the exact decimal
+  /// it spells (0.1 is 1/10).
+  bool as_double = false;
+};
+
+/// Parses one grasp record: {"id": any, "mu": NUM, "contacts": [{"position":
+/// [x,y,z], "normal": [x,y,z], "mu": NUM?} x3]}; NUM is a JSON number or a
+/// string holding an integer, a decimal or p/q.
+/// @throws std::invalid_argument naming the field (e.g. "contacts[1].normal[2]")
+///         and the offending value, for malformed JSON too.
+grasp parse_grasp(std::string_view line, const read_options& options = {});
+
+/// Judges one input line and returns one output line (no newline): the
+/// contract's object, or {"id": ..., "error": "..."} when the line cannot be
+/// judged.  `failed` is set to whether it could not.
+std::string judge_line(std::string_view line, const read_options& options, bool& failed);
+
+/// Judges a JSON Lines stream: one output line per input line, in order.
+/// Returns the number of lines that could not be judged.
+std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options);
+
+}  // namespace concur

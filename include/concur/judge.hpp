@@ -1,0 +1,26 @@
+#pragma once
+/// @file judge.hpp
+/// Everything concur decides about one grasp, computed in one pass.
+
+#include "concur/criterion.hpp"
+#include "concur/grasp.hpp"
+#include "concur/sector.hpp"
+
+#include <array>
+
+namespace concur {
+
+/// The judgment of a grasp (DESIGN.md section 3 without the JSON).
+struct judge_result {
+  std::array<sector_info, 3> sectors;
+  criterion_result criterion;
+  /// How many predicate signs needed the exact fallback (the double interval
+  /// could not settle them): 0 on generic input.
+  int exact_fallbacks = 0;
+};
+
+/// Judges a grasp.  Exactness: every bool is exact (filtered); angles are
+/// labelled approximations.
+judge_result judge(const grasp& g);
+
+}  // namespace concur

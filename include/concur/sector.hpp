@@ -1,0 +1,33 @@
+#pragma once
+/// @file sector.hpp
+/// Planar frictional sectors: friction cone of contact i intersected with the
+/// contact plane.
+
+#include "concur/grasp.hpp"
+
+#include <array>
+#include <optional>
+
+namespace concur {
+
+/// What is known about one frictional sector.
+///
+/// The sector exists iff s_i != 0 and D_i > 0 (the paper's delta_i < alpha);
+/// `tangent` is the exact case D_i = 0, where the plane touches the cone along
+/// one ray and the sector does not exist.  See docs/math.md.
+struct sector_info {
+  bool exists = false;   ///< Exactness: exact.
+  bool tangent = false;  ///< Exactness: exact.
+  /// delta_i, the angle between the inward normal and the contact plane, in
+  /// degrees.  Exactness: double approximation (from the exact tan^2).
+  double delta_deg = 0;
+  /// psi_i, the sector's half-angle in degrees (cos psi = cos alpha / cos delta),
+  /// empty when the sector does not exist.  Exactness: double approximation.
+  std::optional<double> half_angle_deg;
+};
+
+/// The three sectors of a grasp, contact order.
+/// Exactness: `exists` and `tangent` exact; angles are approximations.
+std::array<sector_info, 3> frictional_sectors(const grasp& g);
+
+}  // namespace concur

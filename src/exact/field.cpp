@@ -1,0 +1,155 @@
+#include "exact/field.hpp"
+
+#include <CGAL/FPU.h>
+#include <CGAL/gmpxx.h>
+#include <mpfr.h>
+
+#include <cassert>
+
+namespace concur::detail {
+
+sign_stats& stats() {
+  thread_local sign_stats s;
+  return s;
+}
+
+radicands::radicands(const std::array<mpz_class, 3>& d) {
+  for (int m = 0; m < 8; ++m) {
+    mpz_class p = 1;
+    for (int k = 0; k < 3; ++k)
+      if (m & (1 << k)) p *= d[static_cast<std::size_t>(k)];
+    product[static_cast<std::size_t>(m)] = exact_int(p);
+  }
+  std::array<std::pair<double, double>, 3> e;
+  for (int k = 0; k < 3; ++k) {
+    assert(sgn(d[static_cast<std::size_t>(k)]) >= 0);
+    e[static_cast<std::size_t>(k)] = enclose(d[static_cast<std::size_t>(k)], 0);
+  }
+  CGAL::Protect_FPU_rounding<true> guard;
+  for (int k = 0; k < 3; ++k) {
+    auto [lo, hi] = e[static_cast<std::size_t>(k)];
+    root[static_cast<std::size_t>(k)] = CGAL::sqrt(interval(lo < 0 ? 0 : lo, hi));
+  }
+}
+
+namespace {
+const radicands* common(const element& a, const element& b) { return a.r ? a.r : b.r; }
+}  // namespace
+
+element operator+(const element& a, const element& b) {
+  element r;
+  r.r = common(a, b);
+  for (int m = 0; m < 8; ++m) {
+    const bool ia = a.used & (1u << m), ib = b.used & (1u << m);
+    if (ia && ib) r.set(m, a.c[m] + b.c[m]);
+    else if (ia) r.set(m, a.c[m]);
+    else if (ib) r.set(m, b.c[m]);
+  }
+  return r;
+}
+
+element operator-(const element& a) {
+  element r;
+  r.r = a.r;
+  for (int m = 0; m < 8; ++m)
+    if (a.used & (1u << m)) r.set(m, -a.c[m]);
+  return r;
+}
+
+element operator-(const element& a, const element& b) { return a + (-b); }
+
+element operator*(const element& a, const element& b) {
+  element r;
+  r.r = common(a, b);
+  assert(r.r);
+  std::array<exact_int, 8> acc{};
+  std::uint8_t touched = 0;
+  for (int ma = 0; ma < 8; ++ma) {
+    if (!(a.used & (1u << ma))) continue;
+    for (int mb = 0; mb < 8; ++mb) {
+      if (!(b.used & (1u << mb))) continue;
+      const int common_mask = ma & mb;
+      exact_int t = a.c[ma] * b.c[mb];
+      if (common_mask) t = t * r.r->product[common_mask];
+      const int m = ma ^ mb;
+      if (touched & (1u << m)) acc[m] = acc[m] + t;
+      else acc[m] = t;
+      touched |= static_cast<std::uint8_t>(1u << m);
+    }
+  }
+  for (int m = 0; m < 8; ++m)
+    if (touched & (1u << m)) r.set(m, acc[m]);
+  return r;
+}
+
+std::pair<double, double> enclose(const mpz_class& z, long shift) {
+  mpfr_t x;
+  mpfr_init2(x, 53);
+  mpfr_set_z_2exp(x, z.get_mpz_t(), shift, MPFR_RNDD);
+  const double lo = mpfr_get_d(x, MPFR_RNDD);
+  mpfr_set_z_2exp(x, z.get_mpz_t(), shift, MPFR_RNDU);
+  const double hi = mpfr_get_d(x, MPFR_RNDU);
+  mpfr_clear(x);
+  return {lo, hi};
+}
+
+CGAL::Interval_nt<false> enclose(const element& x) {
+  std::array<std::pair<double, double>, 8> ci;
+  for (int m = 0; m < 8; ++m)
+    if (x.used & (1u << m)) ci[m] = CGAL::to_interval(x.c[m]);
+  CGAL::Protect_FPU_rounding<true> guard;
+  interval sum(0);
+  for (int m = 0; m < 8; ++m) {
+    if (!(x.used & (1u << m))) continue;
+    interval t(ci[m].first, ci[m].second);
+    for (int k = 0; k < 3; ++k)
+      if (m & (1 << k)) t *= x.r->root[k];
+    sum += t;
+  }
+  return CGAL::Interval_nt<false>(sum.inf(), sum.sup());
+}
+
+namespace {
+
+// Sign of x, whose masks use only the variables below `level`.
+int sign_below(const element& x, int level) {
+  if (x.used == 0) return 0;
+  if (x.used == 1) return CGAL::sign(x.c[0]);
+  {
+    const CGAL::Interval_nt<false> v = enclose(x);
+    const int s = interval_sign(interval(v.inf(), v.sup()));
+    if (s != 2) return s;
+  }
+  assert(level > 0);
+  const int v = level - 1, bit = 1 << v;
+  element a, b;
+  a.r = b.r = x.r;
+  for (int m = 0; m < 8; ++m) {
+    if (!(x.used & (1u << m))) continue;
+    if (m & bit) b.set(m ^ bit, x.c[m]);
+    else a.set(m, x.c[m]);
+  }
+  if (b.used == 0) return sign_below(a, v);
+  const int sa = sign_below(a, v);
+  if (CGAL::is_zero(x.r->product[bit])) return sa;  // sqrt(D) = 0
+  const int sb = sign_below(b, v);
+  if (sb == 0) return sa;
+  if (sa == 0 || sa == sb) return sb;
+  // sign(a + b sqrt D) = sign(a) * sign(a^2 - b^2 D) when sign(a) = -sign(b).
+  element d(x.r, x.r->product[bit]);
+  return sa * sign_below(a * a - b * b * d, v);
+}
+
+}  // namespace
+
+int sign(const element& x) {
+  ++stats().exact;
+  int level = 0;
+  for (int m = 0; m < 8; ++m)
+    if (x.used & (1u << m))
+      for (int k = 0; k < 3; ++k)
+        if (m & (1 << k)) level = std::max(level, k + 1);
+  return sign_below(x, level);
+}
+
+}  // namespace concur::detail

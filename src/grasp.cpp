@@ -1,0 +1,155 @@
+#include "concur/grasp.hpp"
+
+#include <mpfr.h>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace concur {
+namespace {
+
+std::string show(const vector_3& v) {
+  return "(" + to_string(v[0]) + ", " + to_string(v[1]) + ", " + to_string(v[2]) + ")";
+}
+
+[[noreturn]] void fail(std::string_view field, const std::string& what) {
+  throw std::invalid_argument(std::string(field) + ": " + what);
+}
+
+vector_3 sub(const vector_3& a, const vector_3& b) {
+  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+
+bool is_zero(const vector_3& v) { return sgn(v[0]) == 0 && sgn(v[1]) == 0 && sgn(v[2]) == 0; }
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+}  // namespace
+
+std::string to_string(const rational& value) { return value.get_str(); }
+
+grasp::grasp(std::array<contact, 3> contacts, rational friction_coefficient)
+    : contacts_(std::move(contacts)), mu_(std::move(friction_coefficient)) {
+  mu_.canonicalize();
+  if (sgn(mu_) < 0) fail("mu", "friction coefficient must be >= 0, got " + to_string(mu_));
+  for (int i = 0; i < 3; ++i) {
+    contact& c = contacts_[static_cast<std::size_t>(i)];
+    const std::string at = "contacts[" + std::to_string(i) + "]";
+    for (auto& x : c.position) x.canonicalize();
+    for (auto& x : c.inward_normal) x.canonicalize();
+    if (is_zero(c.inward_normal))
+      fail(at + ".normal", "inward normal must be non-zero, got " + show(c.inward_normal));
+    if (c.friction_coefficient) {
+      c.friction_coefficient->canonicalize();
+      if (sgn(*c.friction_coefficient) < 0)
+        fail(at + ".mu", "friction coefficient must be >= 0, got " + to_string(*c.friction_coefficient));
+    }
+  }
+  const vector_3 a = sub(contacts_[1].position, contacts_[0].position);
+  const vector_3 b = sub(contacts_[2].position, contacts_[1].position);
+  const vector_3 k = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  if (is_zero(k))
+    fail("contacts", "positions " + show(contacts_[0].position) + ", " + show(contacts_[1].position) +
+                         ", " + show(contacts_[2].position) +
+                         " are coincident or collinear: no contact plane (K = 0)");
+}
+
+const rational& grasp::friction_coefficient(int i) const {
+  const auto& own = contacts_[static_cast<std::size_t>(i)].friction_coefficient;
+  return own ? *own : mu_;
+}
+
+rational exact_value(double value, std::string_view field) {
+  if (!std::isfinite(value)) {
+    std::ostringstream os;
+    os << value;
+    fail(field, "value must be finite, got " + os.str());
+  }
+  return rational(value);  // exact: every finite double is a dyadic rational
+}
+
+grasp make_grasp(const double (&positions)[3][3], const double (&inward_normals)[3][3],
+                 double friction_coefficient, const double* per_contact_mu) {
+  std::array<contact, 3> cs;
+  for (int i = 0; i < 3; ++i) {
+    const std::string at = "contacts[" + std::to_string(i) + "]";
+    for (int d = 0; d < 3; ++d) {
+      cs[i].position[d] = exact_value(positions[i][d], at + ".position[" + std::to_string(d) + "]");
+      cs[i].inward_normal[d] = exact_value(inward_normals[i][d], at + ".normal[" + std::to_string(d) + "]");
+    }
+    if (per_contact_mu) cs[i].friction_coefficient = exact_value(per_contact_mu[i], at + ".mu");
+  }
+  return grasp(std::move(cs), exact_value(friction_coefficient, "mu"));
+}
+
+rational parse_rational(std::string_view text, std::string_view field) {
+  auto bad = [&](const std::string& why) -> rational {
+    fail(field, "not a number: \"" + std::string(text.substr(0, 64)) + (text.size() > 64 ? "...\"" : "\"") +
+                    " (" + why + ")");
+  };
+  std::size_t p = 0;
+  const std::size_t n = text.size();
+  bool negative = false;
+  if (p < n && (text[p] == '+' || text[p] == '-')) negative = text[p++] == '-';
+  const std::size_t int_begin = p;
+  while (p < n && is_digit(text[p])) ++p;
+  std::string digits(text.substr(int_begin, p - int_begin));
+  if (p < n && text[p] == '/') {  // p/q
+    if (digits.empty()) return bad("expected digits before '/'");
+    const std::size_t den_begin = ++p;
+    while (p < n && is_digit(text[p])) ++p;
+    if (p != n || p == den_begin) return bad("expected digits after '/'");
+    mpz_class num(digits, 10), den(std::string(text.substr(den_begin)), 10);
+    if (sgn(den) == 0) return bad("zero denominator");
+    rational q(num, den);
+    q.canonicalize();
+    return negative ? rational(-q) : q;
+  }
+  long scale = 0;  // value = digits * 10^scale
+  if (p < n && text[p] == '.') {
+    const std::size_t frac_begin = ++p;
+    while (p < n && is_digit(text[p])) ++p;
+    digits += text.substr(frac_begin, p - frac_begin);
+    scale = -static_cast<long>(p - frac_begin);
+  }
+  if (digits.empty()) return bad("expected digits");
+  if (p < n && (text[p] == 'e' || text[p] == 'E')) {
+    ++p;
+    bool exp_negative = false;
+    if (p < n && (text[p] == '+' || text[p] == '-')) exp_negative = text[p++] == '-';
+    const std::size_t exp_begin = p;
+    long e = 0;
+    while (p < n && is_digit(text[p])) {
+      if (e > 100000) return bad("exponent beyond +-100000");
+      e = e * 10 + (text[p++] - '0');
+    }
+    if (p == exp_begin) return bad("expected exponent digits");
+    if (e > 100000) return bad("exponent beyond +-100000");
+    scale += exp_negative ? -e : e;
+  }
+  if (p != n) return bad("unexpected character '" + std::string(1, text[p]) + "'");
+  mpz_class m(digits, 10), ten_pow;
+  mpz_ui_pow_ui(ten_pow.get_mpz_t(), 10, static_cast<unsigned long>(scale < 0 ? -scale : scale));
+  rational q = scale >= 0 ? rational(m * ten_pow) : rational(m, ten_pow);
+  q.canonicalize();
+  return negative ? rational(-q) : q;
+}
+
+double nearest_double(const rational& value, std::string_view field) {
+  const mpfr_exp_t old_emin = mpfr_get_emin(), old_emax = mpfr_get_emax();
+  mpfr_set_emin(-1073);  // binary64: subnormals down to 2^-1074
+  mpfr_set_emax(1024);
+  mpfr_t x;
+  mpfr_init2(x, 53);
+  int t = mpfr_set_q(x, value.get_mpq_t(), MPFR_RNDN);
+  t = mpfr_subnormalize(x, t, MPFR_RNDN);
+  const double d = mpfr_get_d(x, MPFR_RNDN);
+  mpfr_clear(x);
+  mpfr_set_emin(old_emin);
+  mpfr_set_emax(old_emax);
+  if (!std::isfinite(d)) fail(field, "value " + to_string(value).substr(0, 64) + " overflows binary64");
+  return d;
+}
+
+}  // namespace concur

@@ -1,0 +1,279 @@
+#include "concur/io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+
+namespace concur {
+namespace {
+
+using json = nlohmann::json;
+using ojson = nlohmann::ordered_json;
+
+/// A DOM builder that rejects duplicate keys.
+class strict_dom : public nlohmann::detail::json_sax_dom_parser<json> {
+  using base = nlohmann::detail::json_sax_dom_parser<json>;
+  std::vector<std::vector<std::string>> keys_;
+
+ public:
+  explicit strict_dom(json& root) : base(root, true) {}
+  bool start_object(std::size_t n) {
+    keys_.emplace_back();
+    return base::start_object(n);
+  }
+  bool end_object() {
+    keys_.pop_back();
+    return base::end_object();
+  }
+  bool key(std::string& k) {
+    auto& seen = keys_.back();
+    if (std::find(seen.begin(), seen.end(), k) != seen.end())
+      throw std::invalid_argument("invalid JSON: duplicate key \"" + k + "\"");
+    seen.push_back(k);
+    return base::key(k);
+  }
+};
+
+bool digit(char c) { return c >= '0' && c <= '9'; }
+
+/// Length of the JSON number (RFC 8259 grammar) starting at s[p], or 0.
+std::size_t json_number_length(std::string_view s, std::size_t p) {
+  const std::size_t b = p, n = s.size();
+  if (p < n && s[p] == '-') ++p;
+  if (p < n && s[p] == '0') ++p;
+  else if (p < n && digit(s[p])) while (p < n && digit(s[p])) ++p;
+  else return 0;
+  if (p < n && s[p] == '.') {
+    if (++p >= n || !digit(s[p])) return 0;
+    while (p < n && digit(s[p])) ++p;
+  }
+  if (p < n && (s[p] == 'e' || s[p] == 'E')) {
+    if (++p < n && (s[p] == '+' || s[p] == '-')) ++p;
+    if (p >= n || !digit(s[p])) return 0;
+    while (p < n && digit(s[p])) ++p;
+  }
+  return p - b;
+}
+
+/// A parsed record whose numbers are kept as their text: every JSON number
+/// in `dom` is an index into `numbers`, so that 0.1 can be read as 1/10 and
+/// 1e400 is not lost to double overflow.
+struct document {
+  json dom;
+  std::vector<std::string> numbers;
+};
+
+document parse_json(std::string_view line) {
+  document doc;
+  std::string text;
+  text.reserve(line.size());
+  for (std::size_t p = 0; p < line.size();) {
+    const char c = line[p];
+    if (c == '"') {  // copy a string verbatim, escapes included
+      const std::size_t b = p++;
+      while (p < line.size() && line[p] != '"') p += line[p] == '\\' ? 2 : 1;
+      p = std::min(p + 1, line.size());
+      text.append(line.substr(b, p - b));
+    } else if (c == '-' || digit(c)) {
+      const std::size_t len = json_number_length(line, p);
+      if (len == 0) {
+        std::size_t e = p + 1;
+        while (e < line.size() && (digit(line[e]) || std::string_view(".eE+-").find(line[e]) != std::string_view::npos)) ++e;
+        throw std::invalid_argument("invalid JSON: malformed number '" + std::string(line.substr(p, std::min<std::size_t>(e - p, 64))) + "'");
+      }
+      text += std::to_string(doc.numbers.size());
+      doc.numbers.emplace_back(line.substr(p, len));
+      p += len;
+    } else {
+      text += c;
+      ++p;
+    }
+  }
+  if (text.find_first_not_of(" \t") == std::string::npos)
+    throw std::invalid_argument("invalid JSON: empty line, expected a grasp object");
+  strict_dom dom(doc.dom);
+  try {
+    json::sax_parse(text, &dom);
+  } catch (const json::exception& e) {
+    std::string what = e.what();
+    const auto q = what.find("] ");  // drop nlohmann's "[json.exception.parse_error.101] "
+    throw std::invalid_argument("invalid JSON: " + (q == std::string::npos ? what : what.substr(q + 2)));
+  }
+  return doc;
+}
+
+/// Reads the values of a document.
+struct reader {
+  const document& doc;
+  const read_options& opt;
+
+  const std::string& text_of(const json& number) const { return doc.numbers.at(number.get<std::size_t>()); }
+
+  /// The value as it was written (numbers by their text), shortened.
+  std::string render(const json& v) const {
+    std::string s;
+    if (v.is_number()) s = text_of(v);
+    else if (v.is_array() || v.is_object()) {
+      s = v.is_array() ? "[" : "{";
+      bool first = true;
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        if (!first) s += ",";
+        first = false;
+        if (v.is_object()) s += json(it.key()).dump() + ":";
+        s += render(it.value());
+        if (s.size() > 80) break;
+      }
+      s += v.is_array() ? "]" : "}";
+    } else s = v.dump();
+    return s.size() > 64 ? s.substr(0, 64) + "..." : s;
+  }
+
+  /// The value for echoing (the id): numbers parsed as JSON numbers.
+  ojson echo(const json& v) const {
+    if (v.is_number()) {
+      try {
+        return ojson::parse(text_of(v));
+      } catch (const ojson::exception&) {
+        return ojson(std::strtod(text_of(v).c_str(), nullptr));  // beyond binary64: null
+      }
+    }
+    if (v.is_array()) {
+      ojson a = ojson::array();
+      for (const auto& x : v) a.push_back(echo(x));
+      return a;
+    }
+    if (v.is_object()) {
+      ojson o = ojson::object();
+      for (auto it = v.begin(); it != v.end(); ++it) o[it.key()] = echo(it.value());
+      return o;
+    }
+    return ojson::parse(v.dump());
+  }
+
+  rational number(const json& v, const std::string& field) const {
+    rational q;
+    if (v.is_number()) q = parse_rational(text_of(v), field);
+    else if (v.is_string()) q = parse_rational(v.get_ref<const std::string&>(), field);
+    else fail(field, "expected a number or a string holding one, got " + render(v));
+    if (opt.as_double) q = rational(nearest_double(q, field));
+    return q;
+  }
+
+  vector_3 vector(const json& v, const std::string& field) const {
+    if (!v.is_array() || v.size() != 3) fail(field, "expected an array of 3 numbers, got " + render(v));
+    vector_3 r;
+    for (std::size_t d = 0; d < 3; ++d) r[d] = number(v[d], field + "[" + std::to_string(d) + "]");
+    return r;
+  }
+
+  grasp record() const {
+    const json& root = doc.dom;
+    if (!root.is_object()) fail("record", "expected a JSON object, got " + render(root));
+    member(root, "id", "");
+    const rational mu = number(member(root, "mu", ""), "mu");
+    const json& cs = member(root, "contacts", "");
+    if (!cs.is_array() || cs.size() != 3)
+      fail("contacts", "expected an array of 3 contacts, got " +
+                           (cs.is_array() ? std::to_string(cs.size()) + " elements" : render(cs)));
+    std::array<contact, 3> contacts;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::string at = "contacts[" + std::to_string(i) + "]";
+      const json& c = cs[i];
+      if (!c.is_object()) fail(at, "expected an object, got " + render(c));
+      contacts[i].position = vector(member(c, "position", at), at + ".position");
+      contacts[i].inward_normal = vector(member(c, "normal", at), at + ".normal");
+      if (auto it = c.find("mu"); it != c.end()) contacts[i].friction_coefficient = number(*it, at + ".mu");
+    }
+    return grasp(std::move(contacts), mu);
+  }
+
+  [[noreturn]] static void fail(const std::string& field, const std::string& what) {
+    throw std::invalid_argument(field + ": " + what);
+  }
+  static const json& member(const json& obj, const char* name, const std::string& field) {
+    auto it = obj.find(name);
+    if (it == obj.end()) fail(field.empty() ? std::string(name) : field + "." + name, "missing");
+    return *it;
+  }
+};
+
+void fill(ojson& out, const judge_result& r) {
+  ojson sectors = ojson::array();
+  for (const sector_info& s : r.sectors) {
+    ojson o = ojson::object();
+    o["exists"] = s.exists;
+    o["tangent"] = s.tangent;
+    o["delta_deg"] = s.delta_deg;
+    o["half_angle_deg"] = s.half_angle_deg ? ojson(*s.half_angle_deg) : ojson(nullptr);
+    sectors.push_back(std::move(o));
+  }
+  out["sectors"] = std::move(sectors);
+  ojson crit = ojson::object();
+  crit["verdict"] = r.criterion.verdict;
+  crit["failed_step"] = r.criterion.failed_step ? ojson(*r.criterion.failed_step) : ojson(nullptr);
+  ojson perms = ojson::array();
+  for (const permutation_result& p : r.criterion.permutations) {
+    ojson o = ojson::object();
+    o["i"] = p.i;
+    o["j"] = p.j;
+    o["k"] = p.k;
+    o["inside"] = p.inside;
+    o["boundary"] = p.boundary;
+    o["outside"] = p.outside;
+    o["satisfied"] = p.satisfied;
+    perms.push_back(std::move(o));
+  }
+  crit["permutations"] = std::move(perms);
+  out["criterion"] = std::move(crit);
+}
+
+}  // namespace
+
+grasp parse_grasp(std::string_view line, const read_options& options) {
+  const document doc = parse_json(line);
+  return reader{doc, options}.record();
+}
+
+std::string judge_line(std::string_view line, const read_options& options, bool& failed) {
+  ojson id = nullptr;
+  try {
+    const document doc = parse_json(line);
+    const reader rd{doc, options};
+    if (doc.dom.is_object())
+      if (auto it = doc.dom.find("id"); it != doc.dom.end()) id = rd.echo(*it);
+    const grasp g = rd.record();
+    ojson out = ojson::object();
+    out["id"] = id;
+    fill(out, judge(g));
+    failed = false;
+    return out.dump();
+  } catch (const std::exception& e) {
+    // Bad input is std::invalid_argument; anything else (e.g. bad_alloc on a
+    // huge exact number) still yields an error line: nothing is dropped.
+    ojson out = ojson::object();
+    out["id"] = id;
+    out["error"] = dynamic_cast<const std::invalid_argument*>(&e) ? std::string(e.what())
+                                                                  : std::string("internal error: ") + e.what();
+    failed = true;
+    return out.dump(-1, ' ', false, ojson::error_handler_t::replace);
+  }
+}
+
+std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options) {
+  std::size_t failures = 0;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    bool failed = false;
+    out << judge_line(line, options, failed) << '\n';
+    failures += failed;
+  }
+  out.flush();
+  return failures;
+}
+
+}  // namespace concur

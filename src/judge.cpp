@@ -1,0 +1,16 @@
+#include "concur/judge.hpp"
+
+#include "internal.hpp"
+
+namespace concur {
+
+judge_result judge(const grasp& g) {
+  const detail::prepared p(g);
+  judge_result r;
+  r.sectors = detail::sectors_of(p);
+  r.criterion = detail::criterion_of(p);
+  r.exact_fallbacks = p.fallbacks();
+  return r;
+}
+
+}  // namespace concur

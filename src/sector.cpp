@@ -1,0 +1,31 @@
+#include "concur/sector.hpp"
+
+#include <cmath>
+
+#include "internal.hpp"
+
+namespace concur {
+namespace detail {
+
+std::array<sector_info, 3> sectors_of(const prepared& p) {
+  constexpr double deg = 180.0 / 3.14159265358979323846;
+  std::array<sector_info, 3> out;
+  for (int i = 0; i < 3; ++i) {
+    const sector_exact& se = p.sector(i);
+    sector_info& s = out[static_cast<std::size_t>(i)];
+    s.exists = se.exists;
+    s.tangent = se.tangent;
+    // Approximations only: the decisions above were made exactly.
+    s.delta_deg = std::isinf(se.tan2_delta) ? 90.0 : std::atan(std::sqrt(se.tan2_delta)) * deg;
+    if (se.exists) s.half_angle_deg = std::atan(std::sqrt(se.tan2_half_angle)) * deg;
+  }
+  return out;
+}
+
+}  // namespace detail
+
+std::array<sector_info, 3> frictional_sectors(const grasp& g) {
+  return detail::sectors_of(detail::prepared(g));
+}
+
+}  // namespace concur
