@@ -1,1 +1,5 @@
+add_executable(paper_table paper_table.cpp)
+target_link_libraries(paper_table PRIVATE nlohmann_json::nlohmann_json)
 
+add_executable(degenerate_certificate degenerate_certificate.cpp)
+target_link_libraries(degenerate_certificate PRIVATE concur::concur)

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs the Debian packages concur needs, if any is missing.
+set -euo pipefail
+packages=(cmake g++ make pkg-config python3 libcgal-dev libgmp-dev libmpfr-dev libboost-dev
+          nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "concur: installing ${missing[*]}" >&2
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
