@@ -85,7 +85,8 @@ document parse_json(std::string_view line) {
         while (e < line.size() && (digit(line[e]) || std::string_view(".eE+-").find(line[e]) != std::string_view::npos)) ++e;
         throw std::invalid_argument("invalid JSON: malformed number '" + std::string(line.substr(p, std::min<std::size_t>(e - p, 64))) + "'");
       }
-      text += std::to_string(doc.numbers.size());
+      // Spaces keep adjacent tokens apart ("01" must stay two tokens, an error).
+      text += ' ' + std::to_string(doc.numbers.size()) + ' ';
       doc.numbers.emplace_back(line.substr(p, len));
       p += len;
     } else {

@@ -1,1 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(concur_unit_tests grasp exact sector criterion io judge)
+foreach(t IN LISTS concur_unit_tests)
+  add_executable(test_${t} test_${t}.cpp)
+  target_include_directories(test_${t} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${t} PRIVATE concur::concur CGAL::CGAL PkgConfig::MPFR GTest::gtest_main)
+  target_compile_options(test_${t} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-frounding-math>)
+  target_compile_definitions(test_${t} PRIVATE CONCUR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  target_link_libraries(test_${t} PRIVATE nlohmann_json::nlohmann_json)
+  gtest_discover_tests(test_${t} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+if(CONCUR_BUILD_TOOLS)
+  add_test(NAME cli_contract
+           COMMAND ${CMAKE_COMMAND} -DCONCUR=$<TARGET_FILE:concur_cli> -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.cmake)
+endif()
+if(CONCUR_BUILD_EXAMPLES AND CONCUR_BUILD_TOOLS)
+  add_test(NAME example_paper_table
+           COMMAND sh -c "$<TARGET_FILE:concur_cli> judge ${PROJECT_SOURCE_DIR}/examples/data/paper_ellipsoid.jsonl | $<TARGET_FILE:paper_table> > paper_table.txt && grep -q 'concur verdict: FALSE at Step 4' paper_table.txt")
+  add_test(NAME example_degenerate_certificate COMMAND degenerate_certificate)
+endif()

@@ -18,7 +18,7 @@ radicands::radicands(const std::array<mpz_class, 3>& d) {
     mpz_class p = 1;
     for (int k = 0; k < 3; ++k)
       if (m & (1 << k)) p *= d[static_cast<std::size_t>(k)];
-    product[static_cast<std::size_t>(m)] = exact_int(p);
+    product[static_cast<std::size_t>(m)] = to_exact(p);
   }
   std::array<std::pair<double, double>, 3> e;
   for (int k = 0; k < 3; ++k) {

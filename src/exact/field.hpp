@@ -24,6 +24,15 @@ namespace concur::detail {
 
 /// The fallback's integer type (CGAL::Mpzf: measured ~5x faster than mpq).
 using exact_int = CGAL::Mpzf;
+/// The exact integer of a GMP integer.  CGAL 5.5's Mpzf(mpz_class) drops the
+/// sign and mishandles zero, so go through the magnitude.
+inline exact_int to_exact(const mpz_class& z) {
+  const int s = sgn(z);
+  if (s == 0) return exact_int(0);
+  const exact_int m{mpz_class(abs(z))};
+  return s > 0 ? m : -m;
+}
+
 /// Interval type used with the rounding mode set upward (inside a Protector).
 using interval = CGAL::Interval_nt_advanced;
 

@@ -145,16 +145,16 @@ const frame<element>& prepared::exact_frame() const {
     const radicands* r = &exact_->rad;
     frame<element>& fr = exact_->fr;
     for (int i = 0; i < 3; ++i) {
-      fr.apex[i] = {element(r, exact_int(apex_[i][0])), element(r, exact_int(apex_[i][1]))};
+      fr.apex[i] = {element(r, to_exact(apex_[i][0])), element(r, to_exact(apex_[i][1]))};
       for (int sd = 0; sd < 2; ++sd) {
         vec2<element>& dir = fr.dir[i][sd];
-        dir.x = element(r, exact_int(sectors_[i].s[0]));
-        dir.y = element(r, exact_int(sectors_[i].s[1]));
+        dir.x = element(r, to_exact(sectors_[i].s[0]));
+        dir.y = element(r, to_exact(sectors_[i].s[1]));
         if (!sectors_[i].exists) continue;
         const mpz_class wx = sd == plus ? sectors_[i].w[0] : mpz_class(-sectors_[i].w[0]);
         const mpz_class wy = sd == plus ? sectors_[i].w[1] : mpz_class(-sectors_[i].w[1]);
-        dir.x.set(1 << i, exact_int(wx));
-        dir.y.set(1 << i, exact_int(wy));
+        dir.x.set(1 << i, to_exact(wx));
+        dir.y.set(1 << i, to_exact(wy));
       }
     }
   }

@@ -1,0 +1,128 @@
+#include <concur/io.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+#include "support.hpp"
+
+using concur::rational;
+using concur::test::q;
+
+namespace {
+
+const char* good =
+    R"({"id": 7, "mu": 1, "contacts": [{"position": [0,0,0], "normal": [1,1,0]}, {"position": [4,0,0], "normal": [-1,1,0]}, {"position": [2,4,0], "normal": [0,-1,0]}]})";
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = good;
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  return s.replace(p, from.size(), to);
+}
+
+std::string error_of(const std::string& line, concur::read_options opt = {}) {
+  bool failed = false;
+  const auto out = nlohmann::json::parse(concur::judge_line(line, opt, failed));
+  EXPECT_TRUE(failed) << line;
+  EXPECT_TRUE(out.contains("error")) << line;
+  return out.value("error", "");
+}
+
+}  // namespace
+
+TEST(io, numbers_are_the_exact_decimals_they_spell) {
+  const auto g = concur::parse_grasp(with(R"("mu": 1)", R"("mu": 0.1)"));
+  EXPECT_EQ(g.friction_coefficient(), q(1, 10));
+  const auto d = concur::parse_grasp(with(R"("mu": 1)", R"("mu": 0.1)"), {true});
+  EXPECT_EQ(d.friction_coefficient(), rational(0.1));
+  EXPECT_NE(d.friction_coefficient(), q(1, 10));
+  const auto s = concur::parse_grasp(with(R"("position": [4,0,0])", R"("position": ["8/2", "-0.0", "0e5"])"));
+  EXPECT_EQ(s[1].position[0], q(4));
+  // Integers beyond 64 bits and decimals beyond binary64 range stay exact.
+  const auto big = concur::parse_grasp(with(R"("mu": 1)", R"("mu": 123456789012345678901234567890)"));
+  EXPECT_EQ(big.friction_coefficient(), rational(mpz_class("123456789012345678901234567890")));
+  const auto huge = concur::parse_grasp(with(R"("mu": 1)", R"("mu": 1e400)"));
+  EXPECT_GT(huge.friction_coefficient(), rational(mpz_class(1) << 1300));
+  const auto per = concur::parse_grasp(with(R"("normal": [1,1,0]})", R"("normal": [1,1,0], "mu": "3/4"})"));
+  EXPECT_EQ(per.friction_coefficient(0), q(3, 4));
+}
+
+TEST(io, bad_records_name_the_field) {
+  struct row {
+    std::string line;
+    std::string field;
+  };
+  const std::vector<row> rows = {
+      {"not json", "invalid JSON"},
+      {good + std::string(" x"), "invalid JSON"},
+      {std::string(good).substr(0, 60), "invalid JSON"},
+      {"", "empty line"},
+      {"[1,2,3]", "record: expected a JSON object"},
+      {with(R"("id": 7, )", ""), "id: missing"},
+      {with(R"("mu": 1, )", ""), "mu: missing"},
+      {with(R"("mu": 1)", R"("mu": true)"), "mu: expected a number"},
+      {with(R"("mu": 1)", R"("mu": "abc")"), "mu: not a number"},
+      {with(R"("mu": 1)", R"("mu": "1/0")"), "mu: not a number: \"1/0\" (zero denominator)"},
+      {with(R"("mu": 1)", R"("mu": -1)"), "mu: friction coefficient must be >= 0, got -1"},
+      {with(R"("mu": 1)", R"("mu": 01)"), "invalid JSON"},
+      {with(R"("mu": 1)", R"("mu": NaN)"), "invalid JSON"},
+      {with(R"("mu": 1)", R"("mu": "1", "mu": 2)"), "duplicate key \"mu\""},
+      {with(R"("position": [4,0,0])", R"("position": [4,0])"), "contacts[1].position: expected an array of 3"},
+      {with(R"("position": [4,0,0])", R"("position": [4,0,"x"])"), "contacts[1].position[2]: not a number"},
+      {with(R"("normal": [-1,1,0])", R"("normal": [0,0,0])"), "contacts[1].normal: inward normal must be non-zero"},
+      {with(R"("normal": [-1,1,0])", R"("nromal": [0,0,0])"), "contacts[1].normal: missing"},
+      {with(R"("position": [4,0,0])", R"("position": [0,0,0])"), "contacts: positions"},
+      {with(R"("position": [2,4,0])", R"("position": [8,0,0])"), "collinear"},
+      {R"({"id": 1, "mu": 1, "contacts": [1, 2]})", "contacts: expected an array of 3 contacts, got 2 elements"},
+      {R"({"id": 1, "mu": 1, "contacts": [1, 2, 3]})", "contacts[0]: expected an object, got 1"},
+  };
+  for (const row& r : rows) {
+    const std::string e = error_of(r.line);
+    EXPECT_NE(e.find(r.field), std::string::npos) << r.line << "\n  -> " << e;
+  }
+  const std::string overflow = error_of(with(R"("mu": 1)", R"("mu": 1e400)"), {true});
+  EXPECT_NE(overflow.find("mu: value"), std::string::npos) << overflow;
+  EXPECT_NE(overflow.find("overflows binary64"), std::string::npos) << overflow;
+}
+
+TEST(io, stream_keeps_every_line_in_order_with_its_id) {
+  std::stringstream in;
+  in << with(R"("id": 7)", R"("id": "first")") << "\n"
+     << "garbage\n"
+     << with(R"("id": 7)", R"("id": {"run": [1, 2.5]})") << "\r\n"
+     << "\n"
+     << with(R"("mu": 1)", R"("mu": -3)") << "\n"
+     << good;  // no trailing newline: still a line
+  std::stringstream out;
+  EXPECT_EQ(concur::judge_stream(in, out, {}), 3u);
+  std::vector<nlohmann::json> lines;
+  std::string l;
+  while (std::getline(out, l)) lines.push_back(nlohmann::json::parse(l));
+  ASSERT_EQ(lines.size(), 6u);
+  EXPECT_EQ(lines[0]["id"], "first");
+  EXPECT_TRUE(lines[0]["criterion"]["verdict"].get<bool>());
+  EXPECT_TRUE(lines[1]["id"].is_null());
+  EXPECT_TRUE(lines[1].contains("error"));
+  EXPECT_EQ(lines[2]["id"]["run"][1], 2.5);
+  EXPECT_FALSE(lines[2].contains("error"));
+  EXPECT_TRUE(lines[3].contains("error"));
+  EXPECT_EQ(lines[4]["id"], 7);
+  EXPECT_TRUE(lines[4].contains("error"));
+  EXPECT_EQ(lines[5]["id"], 7);
+  EXPECT_FALSE(lines[5].contains("error"));
+}
+
+TEST(io, output_has_the_contract_fields) {
+  bool failed = true;
+  const auto out = nlohmann::json::parse(concur::judge_line(good, {}, failed));
+  EXPECT_FALSE(failed);
+  ASSERT_EQ(out["sectors"].size(), 3u);
+  for (const auto& s : out["sectors"])
+    for (const char* k : {"exists", "tangent", "delta_deg", "half_angle_deg"}) EXPECT_TRUE(s.contains(k)) << k;
+  for (const char* k : {"verdict", "failed_step", "permutations"}) EXPECT_TRUE(out["criterion"].contains(k)) << k;
+  ASSERT_EQ(out["criterion"]["permutations"].size(), 3u);
+  for (const char* k : {"i", "j", "k", "inside", "boundary", "outside", "satisfied"})
+    EXPECT_TRUE(out["criterion"]["permutations"][0].contains(k)) << k;
+  EXPECT_TRUE(out["criterion"]["failed_step"].is_null());
+}

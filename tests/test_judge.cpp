@@ -1,0 +1,48 @@
+// The paper's application example, judged through the JSON reader.  Expected
+// values come from the errata (DESIGN.md), derived independently of concur:
+// (a) all normals lie in the plane z = 0, so delta_i = 0 and psi_i = alpha = 20
+// deg, and the criterion fails at Step 4; (b) all delta_i exceed 20 deg; (c)
+// all delta_i are about 52.4 deg.
+#include <concur/io.hpp>
+#include <concur/judge.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace {
+
+std::vector<concur::judge_result> paper() {
+  std::ifstream in(CONCUR_EXAMPLES_DIR "/data/paper_ellipsoid.jsonl");
+  std::vector<concur::judge_result> out;
+  std::string line;
+  while (std::getline(in, line)) out.push_back(concur::judge(concur::parse_grasp(line)));
+  return out;
+}
+
+}  // namespace
+
+TEST(paper_example, configurations_a_b_c) {
+  const auto r = paper();
+  ASSERT_EQ(r.size(), 3u);
+  for (const auto& s : r[0].sectors) {
+    EXPECT_TRUE(s.exists);
+    EXPECT_NEAR(s.delta_deg, 0.0, 1e-12);
+    EXPECT_NEAR(*s.half_angle_deg, 20.0, 1e-12);
+  }
+  EXPECT_FALSE(r[0].criterion.verdict);
+  EXPECT_EQ(r[0].criterion.failed_step, 4);
+  for (const auto& s : r[1].sectors) {
+    EXPECT_FALSE(s.exists);
+    EXPECT_GT(s.delta_deg, 20.0);
+  }
+  EXPECT_EQ(r[1].criterion.failed_step, 1);
+  // (c): the three points share y = 2 sqrt3, so K is along y and
+  // tan delta_i = |n_y| / |(n_x, n_z)|; with n = 144 * -(x/9, y/16, z/9) that is
+  // 18 sqrt3 / 24 for all three contacts (|(n_x, n_z)| = 24 for each).
+  for (const auto& s : r[2].sectors) {
+    EXPECT_FALSE(s.exists);
+    EXPECT_NEAR(s.delta_deg, std::atan(18 * std::sqrt(3.0) / 24) * 180 / 3.14159265358979323846, 1e-9);
+  }
+  EXPECT_EQ(r[2].criterion.failed_step, 1);
+}
