@@ -27,6 +27,7 @@ add_library(concur
   src/sector.cpp
   src/criterion.cpp
   src/judge.cpp
+  src/forces.cpp
   src/io.cpp
   src/exact/prepared.cpp
   src/exact/field.cpp)

@@ -230,6 +230,17 @@ void fill(ojson& out, const judge_result& r) {
   }
   crit["permutations"] = std::move(perms);
   out["criterion"] = std::move(crit);
+  out["force_closure"] = r.forces.force_closure;
+  if (const auto& w = r.forces.witness) {
+    ojson wj = ojson::object();
+    wj["forces"] = w->forces;
+    wj["lines_meet"] = w->meet == lines_meet::point ? "point" : "parallel";
+    wj["point"] = w->point ? ojson(*w->point) : ojson(nullptr);
+    wj["point_in_triangle"] = w->point_in_triangle ? ojson(*w->point_in_triangle) : ojson(nullptr);
+    out["internal_force"] = std::move(wj);
+  } else {
+    out["internal_force"] = nullptr;
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ judge_result judge(const grasp& g) {
   judge_result r;
   r.sectors = detail::sectors_of(p);
   r.criterion = detail::criterion_of(p);
+  r.forces = detail::force_closure_of(p, g);
   r.exact_fallbacks = p.fallbacks();
   return r;
 }

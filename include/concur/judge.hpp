@@ -3,6 +3,7 @@
 /// Everything concur decides about one grasp, computed in one pass.
 
 #include "concur/criterion.hpp"
+#include "concur/forces.hpp"
 #include "concur/grasp.hpp"
 #include "concur/sector.hpp"
 
@@ -14,6 +15,7 @@ namespace concur {
 struct judge_result {
   std::array<sector_info, 3> sectors;
   criterion_result criterion;
+  force_closure_result forces;
   /// How many predicate signs needed the exact fallback (the double interval
   /// could not settle them): 0 on generic input.
   int exact_fallbacks = 0;

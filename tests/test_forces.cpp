@@ -1,0 +1,283 @@
+// Force closure: hand-built cases, numerical verification of every witness,
+// and an independent second method (Fourier-Motzkin elimination of the six
+// strict inequalities, exact over Q when the directions are rational, in long
+// double on generic random grasps).
+#include <concur/criterion.hpp>
+#include <concur/forces.hpp>
+#include <concur/judge.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "support.hpp"
+
+using concur::rational;
+using concur::test::planar;
+using concur::test::q;
+
+namespace {
+
+/// Is {a : rows a > 0} non-empty?  Strict homogeneous Fourier-Motzkin.
+/// For floating T, `unsure` is set when a coefficient is too small to classify.
+template <class T>
+bool fm_feasible(std::vector<std::vector<T>> rows, bool& unsure) {
+  auto zero = [&](const T& c, const std::vector<T>& r) {
+    if constexpr (std::is_floating_point_v<T>) {
+      T m = 0;
+      for (const T& x : r) m = std::max(m, std::abs(x));
+      if (std::abs(c) <= 1e-11L * m && c != 0) unsure = true;
+      return std::abs(c) <= 1e-11L * m;
+    } else {
+      return sgn(c) == 0;
+    }
+  };
+  const std::size_t nv = rows.empty() ? 0 : rows[0].size();
+  for (std::size_t v = nv; v-- > 0;) {
+    std::vector<std::vector<T>> pos, neg, next;
+    for (auto& r : rows) {
+      if (zero(r[v], r)) next.push_back(r);
+      else if (r[v] > 0) pos.push_back(r);
+      else neg.push_back(r);
+    }
+    for (const auto& p : pos)
+      for (const auto& n : neg) {
+        std::vector<T> c(nv);
+        for (std::size_t t = 0; t < nv; ++t) c[t] = p[t] * (-n[v]) + n[t] * p[v];
+        c[v] = 0;
+        if constexpr (std::is_floating_point_v<T>) {  // keep magnitudes tame
+          T m = 0;
+          for (const T& x : c) m = std::max(m, std::abs(x));
+          if (m > 0)
+            for (T& x : c) x /= m;
+        }
+        next.push_back(c);
+      }
+    for (auto& r : next) {
+      bool all_zero = true;
+      for (std::size_t t = 0; t < v; ++t) all_zero = all_zero && zero(r[t], r);
+      if (all_zero) return false;  // 0 > 0
+    }
+    rows = std::move(next);
+  }
+  return rows.empty();
+}
+
+/// Rows of the six inequalities from 2D contact data (plane z = 0).
+template <class T>
+std::vector<std::vector<T>> planar_rows(const std::array<std::array<T, 2>, 3>& r,
+                                        const std::array<std::array<std::array<T, 2>, 2>, 3>& d) {
+  auto cr = [](const std::array<T, 2>& a, const std::array<T, 2>& b) -> T { return a[0] * b[1] - a[1] * b[0]; };
+  auto sub = [](const std::array<T, 2>& a, const std::array<T, 2>& b) { return std::array<T, 2>{a[0] - b[0], a[1] - b[1]}; };
+  const auto e12 = sub(r[1], r[0]), e13 = sub(r[2], r[0]), e23 = sub(r[2], r[1]);
+  // f_i = sum_t a_t E_it with E as below.
+  using v = std::array<T, 2>;
+  const v zero = {T(0), T(0)}, m12 = {-e12[0], -e12[1]}, m13 = {-e13[0], -e13[1]}, m23 = {-e23[0], -e23[1]};
+  const std::array<std::array<v, 3>, 3> basis = {
+      std::array<v, 3>{e12, e13, zero}, std::array<v, 3>{m12, zero, e23}, std::array<v, 3>{zero, m13, m23}};
+  std::vector<std::vector<T>> rows;
+  for (int i = 0; i < 3; ++i) {
+    std::vector<T> lo(3), hi(3);
+    for (int t = 0; t < 3; ++t) {
+      lo[t] = cr(d[i][0], basis[i][t]);  // cross(d-, f) > 0
+      hi[t] = cr(basis[i][t], d[i][1]);  // cross(f, d+) > 0
+    }
+    rows.push_back(lo);
+    rows.push_back(hi);
+  }
+  return rows;
+}
+
+/// Checks a witness numerically: each force strictly inside its 3D friction
+/// cone and in the contact plane, the three balancing in force and moment.
+void verify_witness(const concur::grasp& g, const concur::internal_force_witness& w) {
+  std::array<std::array<double, 3>, 3> r, n;
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) {
+      r[i][d] = g[i].position[d].get_d();
+      n[i][d] = g[i].inward_normal[d].get_d();
+    }
+  auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  };
+  auto crs = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::array<double, 3>{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  std::array<double, 3> sum{}, moment{};
+  for (int i = 0; i < 3; ++i) {
+    const auto& f = w.forces[i];
+    const double mu = g.friction_coefficient(i).get_d();
+    const double fn = dot(f, n[i]);
+    EXPECT_GT(fn, 0) << "force " << i << " not compressive";
+    EXPECT_GT(fn * fn * (1 + mu * mu), dot(f, f) * dot(n[i], n[i])) << "force " << i << " outside its cone";
+    const auto m = crs(r[i], f);
+    for (int d = 0; d < 3; ++d) {
+      sum[d] += f[d];
+      moment[d] += m[d];
+    }
+  }
+  double scale = 1;
+  for (const auto& p : r) scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_NEAR(sum[d], 0, 1e-12);
+    EXPECT_NEAR(moment[d], 0, 1e-12 * scale);
+  }
+}
+
+}  // namespace
+
+TEST(forces, three_point_bending_is_force_closure_with_an_empty_polygon) {
+  // A beam: two fingers on top at (+-2, 1) pushing down, one underneath at
+  // (0, -1) pushing up; mu = 1/2.  S2, S3 (downward, slope 2) only meet below
+  // y = -3, where the upward S1 is absent: the concurrent polygon is empty and
+  // the criterion fails.  Yet the forces (0, 2), (0, -1), (0, -1) balance.
+  const concur::grasp g({planar(0, -1, 0, 1), planar(2, 1, 0, -1), planar(-2, 1, 0, -1)}, q(1, 2));
+  const auto j = concur::judge(g);
+  EXPECT_FALSE(j.criterion.verdict);
+  ASSERT_TRUE(j.forces.force_closure);
+  ASSERT_TRUE(j.forces.witness.has_value());
+  verify_witness(g, *j.forces.witness);
+  // The witness is well inside: its lines meet far below, outside the triangle.
+  ASSERT_TRUE(j.forces.witness->point_in_triangle.has_value());
+  EXPECT_FALSE(*j.forces.witness->point_in_triangle);
+}
+
+TEST(forces, polygon_outside_the_triangle_is_not_force_closure) {
+  // All normals (0, 1), mu = 1 at (0,0), (4,0), (2,1): the sectors meet in
+  // y >= max(|x|, |x - 4|, 1 + |x - 2|) >= 2, above the triangle; every
+  // admissible force has a positive y component, so none balance.
+  const concur::grasp g({planar(0, 0, 0, 1), planar(4, 0, 0, 1), planar(2, 1, 0, 1)}, q(1));
+  EXPECT_FALSE(concur::decide_force_closure(g).force_closure);
+  EXPECT_FALSE(concur::decide_force_closure(g).witness.has_value());
+}
+
+TEST(forces, tangent_or_missing_sector_is_never_force_closure) {
+  const concur::grasp g({concur::contact{{0, 0, 0}, {4, 0, 3}, std::nullopt}, planar(4, 0, -1, 1), planar(2, 4, 0, -1)},
+                        q(3, 4));
+  EXPECT_FALSE(concur::decide_force_closure(g).force_closure);
+  // The same grasp with the first contact's mu a hair larger has a sector.
+  const concur::grasp h({concur::contact{{0, 0, 0}, {4, 0, 3}, q(3, 4) + q(1, 1000000)}, planar(4, 0, -1, 1),
+                         planar(2, 4, 0, -1)},
+                        q(3, 4));
+  EXPECT_TRUE(concur::frictional_sectors(h)[0].exists);
+}
+
+TEST(forces, the_meeting_point_lies_on_all_three_lines_of_action) {
+  // The square grasp: S1 = first quadrant at (0,0), S2 = {x <= 4, y >= 0} at
+  // (4,0), S3 downward at (2,4).  By the mirror symmetry x -> 4 - x the witness
+  // (a sum over a symmetric set of extreme rays) is symmetric, so its lines meet
+  // on x = 2, inside the triangle.
+  const concur::grasp g({planar(0, 0, 1, 1), planar(4, 0, -1, 1), planar(2, 4, 0, -1)}, q(1));
+  const auto w = *concur::decide_force_closure(g).witness;
+  verify_witness(g, w);
+  ASSERT_EQ(w.meet, concur::lines_meet::point);
+  ASSERT_TRUE(w.point.has_value());
+  EXPECT_NEAR((*w.point)[0], 2.0, 1e-12);
+  EXPECT_TRUE(*w.point_in_triangle);
+  const double r[3][2] = {{0, 0}, {4, 0}, {2, 4}};
+  for (int i = 0; i < 3; ++i) {  // distance from the point to line i
+    const double px = (*w.point)[0] - r[i][0], py = (*w.point)[1] - r[i][1];
+    const double fx = w.forces[i][0], fy = w.forces[i][1];
+    EXPECT_NEAR((px * fy - py * fx) / std::hypot(fx, fy), 0, 1e-12) << i;
+  }
+}
+
+TEST(forces_property, exact_fourier_motzkin_agrees_on_rational_direction_grasps) {
+  // Plane z = 0, in-plane normals, rational mu: d+- = n +- mu perp(n) exactly.
+  concur::test::random_grasps gen(99);
+  int fc = 0, not_fc = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    std::array<concur::contact, 3> cs;
+    std::array<std::array<rational, 2>, 3> r;
+    std::array<std::array<std::array<rational, 2>, 2>, 3> d;
+    std::array<rational, 2> centroid{0, 0};
+    for (int i = 0; i < 3; ++i) {
+      r[i] = {gen.small(3, 2), gen.small(3, 2)};
+      centroid[0] += r[i][0] / 3;
+      centroid[1] += r[i][1] / 3;
+    }
+    const rational orient = (r[1][0] - r[0][0]) * (r[2][1] - r[0][1]) - (r[1][1] - r[0][1]) * (r[2][0] - r[0][0]);
+    if (sgn(orient) <= 0) continue;  // keep K = +z so perp(n) is the in-plane quarter turn
+    const rational mu = q(1 + static_cast<long>(gen.rng()() % 12), 8);
+    for (int i = 0; i < 3; ++i) {
+      std::array<rational, 2> n = {centroid[0] - r[i][0] + gen.small(1, 2), centroid[1] - r[i][1] + gen.small(1, 2)};
+      if (sgn(n[0]) == 0 && sgn(n[1]) == 0) n[0] = 1;
+      cs[i] = planar(r[i][0], r[i][1], n[0], n[1]);
+      const std::array<rational, 2> perp = {-n[1], n[0]};
+      d[i][0] = {n[0] - mu * perp[0], n[1] - mu * perp[1]};
+      d[i][1] = {n[0] + mu * perp[0], n[1] + mu * perp[1]};
+    }
+    const concur::grasp g(cs, mu);
+    bool unsure = false;
+    const bool expected = fm_feasible(planar_rows(r, d), unsure);
+    const auto got = concur::decide_force_closure(g);
+    ASSERT_EQ(got.force_closure, expected) << "trial " << trial;
+    if (got.force_closure) {
+      ++fc;
+      verify_witness(g, *got.witness);
+    } else {
+      ++not_fc;
+    }
+  }
+  EXPECT_GT(fc, 50);
+  EXPECT_GT(not_fc, 50);
+}
+
+TEST(forces_property, long_double_fourier_motzkin_agrees_on_generic_3d_grasps) {
+  // Sector directions recomputed here from the spec with long double square
+  // roots, projected to 2D with an orthonormal in-plane frame.
+  concur::test::random_grasps gen(2024);
+  int compared = 0, fc = 0;
+  for (int trial = 0; trial < 2500; ++trial) {
+    const concur::grasp g = gen.next();
+    using L = long double;
+    using v3 = std::array<L, 3>;
+    auto get = [](const concur::vector_3& v) { return v3{v[0].get_d(), v[1].get_d(), v[2].get_d()}; };
+    auto sub = [](v3 a, v3 b) { return v3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
+    auto crs = [](v3 a, v3 b) { return v3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; };
+    auto dot = [](v3 a, v3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+    const v3 r1 = get(g[0].position), r2 = get(g[1].position), r3 = get(g[2].position);
+    const v3 k = crs(sub(r2, r1), sub(r3, r2));
+    const L kn = std::sqrt(dot(k, k));
+    const v3 u = sub(r2, r1);
+    const L un = std::sqrt(dot(u, u));
+    const v3 e1 = {u[0] / un, u[1] / un, u[2] / un};
+    const v3 kh = {k[0] / kn, k[1] / kn, k[2] / kn};
+    const v3 e2 = crs(kh, e1);
+    auto to2 = [&](v3 x) { return std::array<L, 2>{dot(x, e1), dot(x, e2)}; };
+    std::array<std::array<L, 2>, 3> r = {to2(sub(r1, r1)), to2(sub(r2, r1)), to2(sub(r3, r1))};
+    std::array<std::array<std::array<L, 2>, 2>, 3> d;
+    bool all = true;
+    for (int i = 0; i < 3 && all; ++i) {
+      const v3 n = get(g[i].inward_normal);
+      const L mu = g.friction_coefficient(i).get_d();
+      const v3 np = sub(n, v3{dot(n, kh) * kh[0], dot(n, kh) * kh[1], dot(n, kh) * kh[2]});
+      const L npn = std::sqrt(dot(np, np));
+      const L tan_delta = std::abs(dot(n, kh)) / npn;
+      if (!(tan_delta < mu)) all = false;
+      // cos psi = cos alpha / cos delta
+      const L cos_psi = (1 / std::sqrt(1 + mu * mu)) / (1 / std::sqrt(1 + tan_delta * tan_delta));
+      const L sin_psi = std::sqrt(std::max<L>(0, 1 - cos_psi * cos_psi));
+      const auto s2 = to2(np);
+      const std::array<L, 2> w2 = {-s2[1], s2[0]};
+      d[i][0] = {cos_psi * s2[0] - sin_psi * w2[0], cos_psi * s2[1] - sin_psi * w2[1]};
+      d[i][1] = {cos_psi * s2[0] + sin_psi * w2[0], cos_psi * s2[1] + sin_psi * w2[1]};
+    }
+    const auto got = concur::decide_force_closure(g);
+    if (!all) {
+      EXPECT_FALSE(got.force_closure);
+      continue;
+    }
+    bool unsure = false;
+    const bool expected = fm_feasible(planar_rows(r, d), unsure);
+    if (unsure) continue;
+    ++compared;
+    EXPECT_EQ(got.force_closure, expected) << "trial " << trial;
+    if (got.force_closure) {
+      ++fc;
+      verify_witness(g, *got.witness);
+    }
+  }
+  EXPECT_GT(compared, 200);
+  EXPECT_GT(fc, 30);
+}
