@@ -28,6 +28,8 @@ add_library(concur
   src/criterion.cpp
   src/judge.cpp
   src/forces.cpp
+  src/polygon.cpp
+  src/polygon_cgal.cpp
   src/io.cpp
   src/exact/prepared.cpp
   src/exact/field.cpp)

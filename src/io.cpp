@@ -202,7 +202,17 @@ struct reader {
   }
 };
 
+ojson polygon_json(const polygon_result& p) {
+  ojson o = ojson::object();
+  o["kind"] = to_string(p.kind);
+  o["bounded"] = p.bounded;
+  o["area"] = p.area ? ojson(*p.area) : ojson(nullptr);
+  o["vertices"] = p.vertices;
+  return o;
+}
+
 void fill(ojson& out, const judge_result& r) {
+  out["exists"] = r.exists();
   ojson sectors = ojson::array();
   for (const sector_info& s : r.sectors) {
     ojson o = ojson::object();
@@ -230,6 +240,9 @@ void fill(ojson& out, const judge_result& r) {
   }
   crit["permutations"] = std::move(perms);
   out["criterion"] = std::move(crit);
+  out["polygon"] = polygon_json(r.polygons.concurrent);
+  out["cross_check"] = {{"agree", r.polygons.cross_check.agree}, {"reason", r.polygons.cross_check.reason}};
+  out["equilibrium_polygon"] = polygon_json(r.polygons.equilibrium);
   out["force_closure"] = r.forces.force_closure;
   if (const auto& w = r.forces.witness) {
     ojson wj = ojson::object();

@@ -1,6 +1,7 @@
 #include "concur/judge.hpp"
 
 #include "internal.hpp"
+#include "polygon_detail.hpp"
 
 namespace concur {
 
@@ -9,6 +10,7 @@ judge_result judge(const grasp& g) {
   judge_result r;
   r.sectors = detail::sectors_of(p);
   r.criterion = detail::criterion_of(p);
+  r.polygons = detail::polygons_of(p, r.criterion);
   r.forces = detail::force_closure_of(p, g);
   r.exact_fallbacks = p.fallbacks();
   return r;

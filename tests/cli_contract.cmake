@@ -13,7 +13,7 @@ list(LENGTH newlines n)
 if(NOT n EQUAL 4)
   message(FATAL_ERROR "expected 4 output lines, got ${n}:\n${out}")
 endif()
-foreach(pattern "^{\"id\":1,\"sectors\"" "\n{\"id\":null,\"error\":\"invalid JSON" "\n{\"id\":3,\"sectors\".*\"tangent\":true"
+foreach(pattern "^{\"id\":1,\"exists\":true,\"sectors\"" "\n{\"id\":null,\"error\":\"invalid JSON" "\n{\"id\":3,\"exists\":false,\"sectors\".*\"tangent\":true"
                 "\n{\"id\":4,\"error\":\"contacts: positions")
   if(NOT out MATCHES "${pattern}")
     message(FATAL_ERROR "output does not match ${pattern}:\n${out}")

@@ -5,6 +5,7 @@
 #include "concur/criterion.hpp"
 #include "concur/forces.hpp"
 #include "concur/grasp.hpp"
+#include "concur/polygon.hpp"
 #include "concur/sector.hpp"
 
 #include <array>
@@ -15,7 +16,10 @@ namespace concur {
 struct judge_result {
   std::array<sector_info, 3> sectors;
   criterion_result criterion;
+  polygon_analysis polygons;  ///< concurrent and equilibrium polygons, cross-check
   force_closure_result forces;
+  /// The paper's "the polygon exists": T is 2-dimensional.  Exactness: exact.
+  bool exists() const { return polygons.concurrent.kind == polygon_kind::polygon; }
   /// How many predicate signs needed the exact fallback (the double interval
   /// could not settle them): 0 on generic input.
   int exact_fallbacks = 0;

@@ -71,6 +71,13 @@ prepared::prepared(const grasp& g) {
   }
   const auto api = to_integers(ap, &apex_scale_);
   for (int i = 0; i < 3; ++i) apex_[i] = {api[2 * i], api[2 * i + 1]};
+  for (int d = 0; d < 3; ++d) {
+    origin_d_[d] = approx(r1[d]);
+    u_d_[d] = approx(u_[d] / (apex_scale_ * uu_));
+    v_d_[d] = approx(v_[d] / (apex_scale_ * vv_));
+  }
+  // frame area = scale^2 |u|^2 |v|^2 * (object area) / (|u| |v|), and |v| = |K| |u|.
+  area_factor_ = 1.0 / (approx(apex_scale_ * apex_scale_ * uu_) * std::sqrt(approx(kk)));
 
   std::array<mpz_class, 3> radicand;
   for (int i = 0; i < 3; ++i) {
@@ -113,6 +120,7 @@ prepared::prepared(const grasp& g) {
   // that the enclosures stay in range (a positive scale changes no sign).
   long ab = 0;
   for (const auto& a : apex_) ab = std::max({ab, bits(a[0]), bits(a[1])});
+  apex_exponent_ = ab;
   for (int i = 0; i < 3; ++i)
     interval_frame_.apex[i] = {make_interval(enclose(apex_[i][0], -ab)), make_interval(enclose(apex_[i][1], -ab))};
   std::array<std::array<std::pair<double, double>, 5>, 3> e{};  // S, W, D enclosures
@@ -121,6 +129,7 @@ prepared::prepared(const grasp& g) {
     if (!se.exists) continue;
     const long h = bits(se.d) / 2;  // D 2^-2h ~ 1, W 2^h
     const long gb = std::max({bits(se.s[0]), bits(se.s[1]), bits(se.w[0]) + h, bits(se.w[1]) + h});
+    direction_exponent_[i] = gb;
     e[i] = {enclose(se.s[0], -gb), enclose(se.s[1], -gb), enclose(se.w[0], h - gb), enclose(se.w[1], h - gb),
             enclose(se.d, -2 * h)};
   }
@@ -159,6 +168,11 @@ const frame<element>& prepared::exact_frame() const {
     }
   }
   return exact_->fr;
+}
+
+std::array<double, 3> prepared::approx_3d(double x, double y) const {
+  return {origin_d_[0] + x * u_d_[0] + y * v_d_[0], origin_d_[1] + x * u_d_[1] + y * v_d_[1],
+          origin_d_[2] + x * u_d_[2] + y * v_d_[2]};
 }
 
 vector_3 prepared::to_3d(const rational& x, const rational& y) const {

@@ -35,6 +35,10 @@ vec2<F> operator+(const vec2<F>& a, const vec2<F>& b) {
   return {a.x + b.x, a.y + b.y};
 }
 template <class F>
+vec2<F> operator-(const vec2<F>& a) {
+  return {-a.x, -a.y};
+}
+template <class F>
 F cross(const vec2<F>& a, const vec2<F>& b) {
   return a.x * b.y - a.y * b.x;
 }
@@ -93,18 +97,28 @@ class prepared {
   }
 
   const frame<element>& exact_frame() const;
+  /// The interval frame is the exact one scaled by powers of two: apexes by
+  /// 2^-apex_exponent(), contact i's directions by 2^-direction_exponent(i).
   const frame<interval>& interval_frame() const { return interval_frame_; }
+  long apex_exponent() const { return apex_exponent_; }
+  long direction_exponent(int i) const { return direction_exponent_[static_cast<std::size_t>(i)]; }
   /// How many signs this grasp has needed the exact fallback for.
   int fallbacks() const { return fallbacks_; }
 
   /// Maps 2D frame coordinates (x, y), in the apex scale, back to the 3D point.
   /// Exactness: exact.
   vector_3 to_3d(const rational& x, const rational& y) const;
+  /// The same for approximate frame coordinates.  Exactness: approximation.
+  std::array<double, 3> approx_3d(double x, double y) const;
+  /// Converts an area in frame units to the object frame.  Exactness: approximation.
+  double approx_area(double area_frame) const { return area_frame * area_factor_; }
 
  private:
   std::array<sector_exact, 3> sectors_;
   std::array<std::array<mpz_class, 2>, 3> apex_;
   frame<interval> interval_frame_;
+  long apex_exponent_ = 0;
+  std::array<long, 3> direction_exponent_{};
   struct exact_state {
     radicands rad;
     frame<element> fr;
@@ -115,6 +129,8 @@ class prepared {
   // 3D back-map: p = r1 + (x*scale) * ... see to_3d.
   vector_3 origin_, u_, v_;
   rational uu_, vv_, apex_scale_;
+  std::array<double, 3> origin_d_, u_d_, v_d_;  // u / (scale |u|^2), v / (scale |v|^2)
+  double area_factor_ = 0;
 };
 
 }  // namespace concur::detail

@@ -1,0 +1,53 @@
+#pragma once
+/// @file polygon.hpp
+/// The internal force concurrent polygon T = S1 ∩ S2 ∩ S3 (closed sectors),
+/// the equilibrium polygon T ∩ (closed contact triangle), and the cross-check
+/// of T against the paper's criterion (DESIGN.md 1.2; docs/polygon.md).
+
+#include "concur/grasp.hpp"
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace concur {
+
+/// Dimension class of a closed convex set in the contact plane.
+/// `segment` covers bounded segments and rays (1-dimensional sets).
+enum class polygon_kind { empty, point, segment, polygon };
+
+/// A closed convex region of the contact plane.
+struct polygon_result {
+  polygon_kind kind = polygon_kind::empty;  ///< Exactness: exact.
+  bool bounded = true;                      ///< Exactness: exact (the empty set is bounded).
+  /// Area in the object frame's units, for bounded polygons only.
+  /// Exactness: double approximation.
+  std::optional<double> area;
+  /// The finite vertices, object frame.  Bounded polygon: counter-clockwise
+  /// about K.  Point: the point.  Segment: its endpoints (one for a ray).
+  /// Unbounded polygon: the finite vertices along the boundary.
+  /// Exactness: double approximations of exact vertices.
+  std::vector<std::array<double, 3>> vertices;
+};
+
+/// Does the paper's criterion say what the polygon is?
+struct cross_check_result {
+  bool agree = true;  ///< criterion.verdict == (kind == polygon)
+  std::string reason;  ///< a concrete sentence on why they agree or differ
+};
+
+struct polygon_analysis {
+  polygon_result concurrent;   ///< T = S1 ∩ S2 ∩ S3; empty when a sector is missing
+  polygon_result equilibrium;  ///< T ∩ closed contact triangle
+  cross_check_result cross_check;
+};
+
+/// Builds both polygons and the cross-check (the criterion is run too).
+/// Exactness: kinds, boundedness and the cross-check are exact; areas and
+/// vertices are approximations of exact values.
+polygon_analysis analyse_polygons(const grasp& g);
+
+const char* to_string(polygon_kind k);
+
+}  // namespace concur

@@ -1,0 +1,340 @@
+#include "concur/polygon.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "internal.hpp"
+#include "polygon_detail.hpp"
+
+namespace concur {
+
+const char* to_string(polygon_kind k) {
+  switch (k) {
+    case polygon_kind::empty: return "empty";
+    case polygon_kind::point: return "point";
+    case polygon_kind::segment: return "segment";
+    case polygon_kind::polygon: return "polygon";
+  }
+  return "?";
+}
+
+namespace detail {
+namespace {
+
+double mid(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
+
+/// Approximate frame coordinates of the crossing of a and b.
+std::array<double, 2> approximate(const prepared& pr, const hp_line& a, const hp_line& b) {
+  std::array<double, 2> r;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const auto p = crossing(pr.interval_frame(), a, b);
+    r = {mid(p.x / p.w), mid(p.y / p.w)};
+  }
+  // Back from the interval frame's apex scale to the exact frame's.
+  r = {std::ldexp(r[0], static_cast<int>(pr.apex_exponent())), std::ldexp(r[1], static_cast<int>(pr.apex_exponent()))};
+  if (std::isfinite(r[0]) && std::isfinite(r[1])) return r;
+  const auto p = crossing(pr.exact_frame(), a, b);
+  const auto x = enclose(p.x), y = enclose(p.y), w = enclose(p.w);
+  const double wm = 0.5 * w.inf() + 0.5 * w.sup();
+  return {(0.5 * x.inf() + 0.5 * x.sup()) / wm, (0.5 * y.inf() + 0.5 * y.sup()) / wm};
+}
+
+}  // namespace
+
+std::vector<hp_line> sector_lines() {
+  std::vector<hp_line> l;
+  for (int i = 0; i < 3; ++i) {
+    l.push_back({hp_line::sector_minus, i});
+    l.push_back({hp_line::sector_plus, i});
+  }
+  return l;
+}
+
+std::vector<hp_line> sector_and_edge_lines() {
+  auto l = sector_lines();
+  for (int i = 0; i < 3; ++i) l.push_back({hp_line::edge, i});
+  return l;
+}
+
+region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may_be_unbounded) {
+  region out;
+  const std::size_t n = lines.size();
+  // Every vertex of the (line-free) intersection is the crossing of two
+  // non-parallel boundary lines lying in every half-plane; conversely such a
+  // crossing is a vertex.  A non-empty line-free convex set has a vertex.
+  for (std::size_t ia = 0; ia < n; ++ia)
+    for (std::size_t ib = ia + 1; ib < n; ++ib) {
+      const hp_line &a = lines[ia], &b = lines[ib];
+      const int sw = pr.sign([&](const auto& f) { return cross(direction(f, a), direction(f, b)); });
+      if (sw == 0) continue;
+      bool feasible = true;
+      for (std::size_t ih = 0; ih < n && feasible; ++ih) {
+        if (ih == ia || ih == ib) continue;
+        const hp_line& h = lines[ih];
+        // w * cross(d_h, p - r_h) = w cross(d_h, r_a - r_h) + nn cross(d_h, d_a)
+        const int s = pr.sign([&](const auto& f) {
+          const auto da = direction(f, a), db = direction(f, b), dh = direction(f, h);
+          const auto w = cross(da, db);
+          const auto nn = cross(f.apex[b.apex] - f.apex[a.apex], db);
+          return w * cross(dh, f.apex[a.apex] - f.apex[h.apex]) + nn * cross(dh, da);
+        });
+        feasible = s * sw >= 0;
+      }
+      if (!feasible) continue;
+      bool seen = false;
+      for (const vertex& v : out.vertices) {
+        auto same_coordinate = [&](bool y) {
+          return pr.sign([&](const auto& f) {
+                   const auto p = crossing(f, a, b), q = crossing(f, v.a, v.b);
+                   return y ? p.y * q.w - q.y * p.w : p.x * q.w - q.x * p.w;
+                 }) == 0;
+        };
+        if (same_coordinate(false) && same_coordinate(true)) {
+          seen = true;
+          break;
+        }
+      }
+      if (!seen) out.vertices.push_back({a, b, approximate(pr, a, b)});
+    }
+  if (out.vertices.empty()) return out;
+
+  // Recession cone: the sector directions lying in all three direction cones.
+  int recession_dim = 0;
+  std::optional<std::pair<int, int>> ray;  // (contact, side) of one recession direction
+  if (may_be_unbounded) {
+    std::vector<std::pair<int, int>> members;
+    for (int i = 0; i < 3; ++i)
+      for (int sd = 0; sd < 2; ++sd) {
+        bool in_all = true;
+        for (int k = 0; k < 3 && in_all; ++k) {
+          in_all = pr.sign([&](const auto& f) { return cross(f.dir[k][minus], f.dir[i][sd]); }) >= 0 &&
+                   pr.sign([&](const auto& f) { return cross(f.dir[i][sd], f.dir[k][plus]); }) >= 0;
+        }
+        if (in_all) members.push_back({i, sd});
+      }
+    if (!members.empty()) {
+      recession_dim = 1;
+      ray = members.front();
+      for (const auto& m : members)
+        if (pr.sign([&](const auto& f) { return cross(f.dir[ray->first][ray->second], f.dir[m.first][m.second]); }) != 0)
+          recession_dim = 2;
+    }
+  }
+
+  // Affine dimension of the vertices.
+  const vertex& v0 = out.vertices[0];
+  int affine_dim = out.vertices.size() > 1 ? 1 : 0;
+  if (out.vertices.size() > 2) {
+    const vertex& v1 = out.vertices[1];
+    for (std::size_t t = 2; t < out.vertices.size() && affine_dim < 2; ++t) {
+      const vertex& v2 = out.vertices[t];
+      const int s = pr.sign([&](const auto& f) {
+        const auto p = crossing(f, v0.a, v0.b), q = crossing(f, v1.a, v1.b), r = crossing(f, v2.a, v2.b);
+        return p.x * (q.y * r.w - q.w * r.y) - p.y * (q.x * r.w - q.w * r.x) + p.w * (q.x * r.y - q.y * r.x);
+      });
+      if (s != 0) affine_dim = 2;
+    }
+  }
+
+  out.bounded = recession_dim == 0;
+  if (recession_dim == 2 || affine_dim == 2) {
+    out.kind = polygon_kind::polygon;
+  } else if (recession_dim == 0) {
+    out.kind = affine_dim == 0 ? polygon_kind::point : polygon_kind::segment;
+  } else if (affine_dim == 0) {
+    out.kind = polygon_kind::segment;  // a ray
+  } else {
+    // Collinear vertices plus a ray: a ray iff the ray runs along their line.
+    const vertex& v1 = out.vertices[1];
+    const int s = pr.sign([&](const auto& f) {
+      const auto p = crossing(f, v0.a, v0.b), q = crossing(f, v1.a, v1.b);
+      const vec2<std::decay_t<decltype(p.w)>> along{q.x * p.w - p.x * q.w, q.y * p.w - p.y * q.w};
+      return cross(along, f.dir[ray->first][ray->second]);
+    });
+    out.kind = s == 0 ? polygon_kind::segment : polygon_kind::polygon;
+  }
+  return out;
+}
+
+namespace {
+
+std::string line_name(const hp_line& l) {
+  const std::string c = "C" + std::to_string(l.apex + 1);
+  switch (l.kind) {
+    case hp_line::sector_minus: return "L" + std::to_string(l.apex + 1) + "-";
+    case hp_line::sector_plus: return "L" + std::to_string(l.apex + 1) + "+";
+    case hp_line::edge: return "edge C" + std::to_string(l.apex + 1) + "C" + std::to_string((l.apex + 1) % 3 + 1);
+  }
+  return c;
+}
+
+std::string vertex_name(const vertex& v) {
+  if (v.a.kind != hp_line::edge && v.b.kind != hp_line::edge && v.a.apex == v.b.apex)
+    return "apex C" + std::to_string(v.a.apex + 1);
+  return line_name(v.a) + " x " + line_name(v.b);
+}
+
+/// Upper bound of alpha + beta for p - r_i = alpha d_i- + beta d_i+ over the vertices.
+double reach(const prepared& pr, int i, const std::vector<vertex>& vs) {
+  double ub = 0;
+  for (const vertex& v : vs) {
+    auto value = [&](const auto& f) {
+      const auto p = crossing(f, v.a, v.b);
+      const vec2<std::decay_t<decltype(p.w)>> rel{p.x - p.w * f.apex[i].x, p.y - p.w * f.apex[i].y};
+      const auto num = cross(rel, f.dir[i][plus]) + cross(f.dir[i][minus], rel);
+      return num / (p.w * cross(f.dir[i][minus], f.dir[i][plus]));
+    };
+    double hi;
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      hi = value(pr.interval_frame()).sup();
+    }
+    // In the exact frame's units (the CGAL cones'): p - r_i scales with the
+    // apexes, d_i with its own exponent.
+    hi = std::ldexp(hi, static_cast<int>(pr.apex_exponent() - pr.direction_exponent(i)));
+    if (!std::isfinite(hi)) return HUGE_VAL;
+    ub = std::max(ub, hi);
+  }
+  return ub;
+}
+
+polygon_result to_result(const prepared& pr, const region& r, const cgal_region* geometry) {
+  polygon_result out;
+  out.kind = r.kind;
+  out.bounded = r.bounded;
+  if (geometry && geometry->nonempty) {
+    for (const auto& v : geometry->vertices) out.vertices.push_back(pr.approx_3d(v[0], v[1]));
+    if (r.bounded) out.area = pr.approx_area(geometry->area_frame);
+    return out;
+  }
+  // Lower-dimensional sets (or no CGAL geometry): the exact vertices,
+  // approximated, in angular order about their centroid.
+  std::vector<std::array<double, 2>> pts;
+  for (const vertex& v : r.vertices) pts.push_back(v.approx);
+  double cx = 0, cy = 0;
+  for (const auto& p : pts) {
+    cx += p[0] / static_cast<double>(pts.size());
+    cy += p[1] / static_cast<double>(pts.size());
+  }
+  std::sort(pts.begin(), pts.end(), [&](const auto& a, const auto& b) {
+    return std::atan2(a[1] - cy, a[0] - cx) < std::atan2(b[1] - cy, b[0] - cx);
+  });
+  for (const auto& p : pts) out.vertices.push_back(pr.approx_3d(p[0], p[1]));
+  if (r.kind == polygon_kind::polygon && r.bounded) {
+    double a = 0;
+    for (std::size_t t = 0; t < pts.size(); ++t) {
+      const auto& p = pts[t];
+      const auto& q = pts[(t + 1) % pts.size()];
+      a += p[0] * q[1] - p[1] * q[0];
+    }
+    out.area = pr.approx_area(std::abs(a) / 2);
+  }
+  return out;
+}
+
+cross_check_result explain(const criterion_result& crit, const region& t, const prepared& pr) {
+  cross_check_result cc;
+  const bool exists = t.kind == polygon_kind::polygon;
+  cc.agree = crit.verdict == exists;
+  std::ostringstream os;
+  if (crit.failed_step == 1) {
+    os << "a sector is missing (";
+    bool first = true;
+    for (int i = 0; i < 3; ++i)
+      if (!pr.sector(i).exists) {
+        os << (first ? "" : ", ") << "S" << i + 1 << (pr.sector(i).tangent ? " tangent" : " absent");
+        first = false;
+      }
+    os << "): the criterion fails at Step 1 and the polygon is empty";
+    cc.reason = os.str();
+    return cc;
+  }
+  std::string vertices;
+  for (const vertex& v : t.vertices) vertices += (vertices.empty() ? "" : ", ") + vertex_name(v);
+  if (crit.verdict) {
+    if (exists)
+      os << "criterion TRUE and the polygon is 2-dimensional (" << (t.bounded ? "bounded" : "unbounded")
+         << ", vertices " << vertices << ")";
+    else
+      os << "criterion TRUE but the polygon is " << to_string(t.kind)
+         << ": the criterion's soundness is violated (please report this grasp)";
+    cc.reason = os.str();
+    return cc;
+  }
+  const permutation_result* failed = nullptr;
+  for (const auto& p : crit.permutations)
+    if (!p.satisfied) {
+      failed = &p;
+      break;
+    }
+  os << "criterion FALSE at (" << failed->i << "," << failed->j << "," << failed->k << "): no point of P_" << failed->i
+     << failed->j << " strictly inside S" << failed->k << " and " << failed->boundary << " on its boundary";
+  if (!exists) {
+    os << "; the polygon is " << to_string(t.kind);
+    if (!t.vertices.empty()) os << " (vertices " << vertices << ")";
+    cc.reason = os.str();
+    return cc;
+  }
+  // Disagreement: the polygon exists.  Say which vertices the permutation saw.
+  const int i = failed->i - 1, j = failed->j - 1;
+  int from_pair = 0, apexes = 0;
+  for (const vertex& v : t.vertices) {
+    const int sa = v.a.apex, sb = v.b.apex;
+    if (sa == sb) ++apexes;
+    else if ((sa == i && sb == j) || (sa == j && sb == i)) ++from_pair;
+  }
+  os << ", yet the polygon is 2-dimensional (" << (t.bounded ? "bounded" : "unbounded") << ", vertices " << vertices
+     << "): ";
+  if (from_pair == 0)
+    os << "none of its vertices is a crossing of the boundaries of S" << i + 1 << " and S" << j + 1
+       << ", so the points P_" << i + 1 << j + 1 << " the criterion inspects are not vertices of it";
+  else
+    os << from_pair << " of its vertices are crossings of S" << i + 1 << " and S" << j + 1 << " lying on the boundary of S"
+       << failed->k << ", which the criterion counts as boundary points, not inside";
+  if (apexes > 0) os << "; " << apexes << " vertex" << (apexes > 1 ? "es are apexes" : " is an apex");
+  cc.reason = os.str();
+  return cc;
+}
+
+}  // namespace
+
+polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit) {
+  polygon_analysis out;
+  if (!pr.all_sectors_exist()) {
+    out.cross_check = explain(crit, region{}, pr);
+    return out;
+  }
+  const region t = intersect(pr, sector_lines(), true);
+  const region e = t.kind == polygon_kind::empty ? region{} : intersect(pr, sector_and_edge_lines(), false);
+  cgal_region gt, ge;
+  if (t.kind == polygon_kind::polygon) {
+    // Clip each sector to the triangle (r_i, r_i + lambda d-, r_i + lambda d+),
+    // lambda beyond every vertex of T and of T ∩ triangle (docs/polygon.md).
+    std::array<double, 3> lambda;
+    bool finite = true;
+    for (int i = 0; i < 3; ++i) {
+      const double reach_i = std::max(reach(pr, i, t.vertices), reach(pr, i, e.vertices));
+      lambda[i] = std::exp2(std::ceil(std::log2(2 * reach_i + 1)));
+      finite = finite && std::isfinite(lambda[i]);
+    }
+    if (finite) {
+      gt = cgal_intersection(pr, lambda, false);
+      if (e.kind == polygon_kind::polygon) ge = cgal_intersection(pr, lambda, true);
+    }
+  }
+  out.concurrent = to_result(pr, t, t.kind == polygon_kind::polygon ? &gt : nullptr);
+  out.equilibrium = to_result(pr, e, e.kind == polygon_kind::polygon ? &ge : nullptr);
+  out.cross_check = explain(crit, t, pr);
+  return out;
+}
+
+}  // namespace detail
+
+polygon_analysis analyse_polygons(const grasp& g) {
+  const detail::prepared p(g);
+  return detail::polygons_of(p, detail::criterion_of(p));
+}
+
+}  // namespace concur

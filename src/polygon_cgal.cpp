@@ -1,0 +1,124 @@
+// The one translation unit with CGAL's Boolean set operations (slow to
+// compile): the concurrent polygon by Boolean intersection over the sqrt
+// kernel, and the criterion recomputed with CGAL predicates for the tests.
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel_with_sqrt.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <iterator>
+#include <vector>
+
+#include "polygon_detail.hpp"
+
+namespace concur::detail {
+namespace {
+
+using kernel = CGAL::Exact_predicates_exact_constructions_kernel_with_sqrt;
+using ft = kernel::FT;  // CORE::Expr
+using point = kernel::Point_2;
+using vec = kernel::Vector_2;
+using polygon = CGAL::Polygon_2<kernel>;
+using polygon_with_holes = CGAL::Polygon_with_holes_2<kernel>;
+
+ft expr(const mpz_class& z) { return ft(CORE::BigInt(z.get_mpz_t())); }
+
+/// The sectors as CGAL cones: apex and the two boundary directions.
+struct cone {
+  point apex;
+  vec minus, plus;
+};
+
+std::array<cone, 3> cones(const prepared& pr) {
+  std::array<cone, 3> c;
+  for (int i = 0; i < 3; ++i) {
+    const sector_exact& s = pr.sector(i);
+    const ft root = CGAL::sqrt(expr(s.d));
+    const vec sv(expr(s.s[0]), expr(s.s[1])), wv(expr(s.w[0]), expr(s.w[1]));
+    c[i] = {point(expr(pr.apex(i)[0]), expr(pr.apex(i)[1])), sv - root * wv, sv + root * wv};
+  }
+  return c;
+}
+
+polygon clip_triangle(const cone& c, const ft& lambda) {
+  polygon p;
+  p.push_back(c.apex);
+  p.push_back(c.apex + lambda * c.minus);
+  p.push_back(c.apex + lambda * c.plus);  // counter-clockwise: cross(d-, d+) > 0
+  return p;
+}
+
+bool intersect_into(std::vector<polygon_with_holes>& acc, const polygon& q) {
+  std::vector<polygon_with_holes> next;
+  for (const auto& p : acc) CGAL::intersection(p, q, std::back_inserter(next));
+  acc = std::move(next);
+  return !acc.empty();
+}
+
+location locate(const cone& c, const point& p) {
+  const CGAL::Orientation a = CGAL::orientation(c.apex, c.apex + c.minus, p);  // cross(d-, p - r) sign
+  const CGAL::Orientation b = CGAL::orientation(c.apex, p, c.apex + c.plus);   // cross(p - r, d+) sign
+  if (a == CGAL::LEFT_TURN && b == CGAL::LEFT_TURN) return location::inside;
+  if (a != CGAL::RIGHT_TURN && b != CGAL::RIGHT_TURN) return location::boundary;
+  return location::outside;
+}
+
+}  // namespace
+
+cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& lambda, bool with_triangle) {
+  const auto c = cones(pr);
+  std::array<polygon, 3> tri;
+  for (int i = 0; i < 3; ++i) tri[i] = clip_triangle(c[i], ft(lambda[i]));
+  std::vector<polygon_with_holes> acc{polygon_with_holes(tri[0])};
+  bool nonempty = intersect_into(acc, tri[1]) && intersect_into(acc, tri[2]);
+  if (nonempty && with_triangle) {
+    polygon contact;
+    for (int i = 0; i < 3; ++i) contact.push_back(c[i].apex);  // counter-clockwise by the choice of K
+    nonempty = intersect_into(acc, contact);
+  }
+  cgal_region out;
+  if (!nonempty) return out;
+  // The intersection of convex sets is convex: one polygon without holes.
+  const polygon& boundary = acc.front().outer_boundary();
+  out.nonempty = true;
+  out.area_frame = CGAL::to_double(boundary.area());
+  for (auto v = boundary.vertices_begin(); v != boundary.vertices_end(); ++v) {
+    bool clipped = false;  // on a far edge: an artefact of the clipping
+    for (int i = 0; i < 3 && !clipped; ++i)
+      clipped = CGAL::collinear(tri[i][1], tri[i][2], *v);
+    if (!clipped) out.vertices.push_back({CGAL::to_double(v->x()), CGAL::to_double(v->y())});
+  }
+  return out;
+}
+
+std::array<std::array<int, 3>, 3> cgal_criterion_counts(const prepared& pr) {
+  const auto c = cones(pr);
+  std::array<std::array<int, 3>, 3> counts{};
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    std::vector<point> pts;
+    auto add = [&](const point& p) {
+      for (const point& q : pts)
+        if (q == p) return;
+      pts.push_back(p);
+    };
+    for (const vec& a : {c[i].minus, c[i].plus})
+      for (const vec& b : {c[j].minus, c[j].plus}) {
+        const kernel::Ray_2 ra(c[i].apex, a), rb(c[j].apex, b);
+        const auto x = CGAL::intersection(ra, rb);
+        if (!x) continue;
+        if (const point* p = boost::get<point>(&*x)) {
+          add(*p);
+        } else if (const auto* s = boost::get<kernel::Segment_2>(&*x)) {
+          add(s->source());
+          add(s->target());
+        } else if (const auto* r = boost::get<kernel::Ray_2>(&*x)) {
+          add(r->source());
+        }
+      }
+    for (const point& p : pts) ++counts[i][static_cast<int>(locate(c[k], p))];
+  }
+  return counts;
+}
+
+}  // namespace concur::detail

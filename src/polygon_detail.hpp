@@ -1,0 +1,85 @@
+#pragma once
+// The fast exact layer's half-plane intersection, and the CGAL construction
+// behind a small interface (src/polygon_cgal.cpp is the one translation unit
+// that includes CGAL's Boolean set operations).
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "concur/criterion.hpp"
+#include "concur/polygon.hpp"
+#include "exact/prepared.hpp"
+
+namespace concur::detail {
+
+/// A boundary line of a closed half-plane {x : cross(dir, x - r_apex) >= 0}.
+struct hp_line {
+  enum kind_t { sector_minus, sector_plus, edge } kind;  ///< dir = d_apex-, -d_apex+, r_{apex+1} - r_apex
+  int apex;
+};
+
+template <class F>
+vec2<F> direction(const frame<F>& f, const hp_line& l) {
+  switch (l.kind) {
+    case hp_line::sector_minus: return f.dir[l.apex][minus];
+    case hp_line::sector_plus: return -f.dir[l.apex][plus];
+    case hp_line::edge: break;
+  }
+  return f.apex[(l.apex + 1) % 3] - f.apex[l.apex];
+}
+
+/// The crossing of two boundary lines in homogeneous form: P / W.
+template <class F>
+struct homogeneous_point {
+  F x, y, w;
+};
+
+template <class F>
+homogeneous_point<F> crossing(const frame<F>& f, const hp_line& a, const hp_line& b) {
+  const vec2<F> da = direction(f, a), db = direction(f, b);
+  const F w = cross(da, db);
+  const F n = cross(f.apex[b.apex] - f.apex[a.apex], db);  // p = r_a + (n / w) d_a
+  return {w * f.apex[a.apex].x + n * da.x, w * f.apex[a.apex].y + n * da.y, w};
+}
+
+/// A vertex of a half-plane intersection: the crossing of two boundary lines.
+struct vertex {
+  hp_line a, b;
+  std::array<double, 2> approx;  ///< frame coordinates, approximate
+};
+
+/// The exact result of intersecting closed half-planes.
+struct region {
+  polygon_kind kind = polygon_kind::empty;
+  bool bounded = true;
+  std::vector<vertex> vertices;  ///< distinct vertices (unordered)
+};
+
+/// Intersects the closed half-planes of `lines`; `recession` lists the
+/// candidate recession directions (sector boundary directions) or is empty
+/// for a set known to be bounded.  Requires all sectors to exist.
+region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may_be_unbounded);
+
+/// The half-planes of T, and of T ∩ triangle.
+std::vector<hp_line> sector_lines();
+std::vector<hp_line> sector_and_edge_lines();
+
+/// 2D geometry from CGAL Boolean intersection (sqrt kernel).
+struct cgal_region {
+  bool nonempty = false;
+  double area_frame = 0;                          ///< area in frame units, approximate
+  std::vector<std::array<double, 2>> vertices;  ///< CCW, clipping vertices removed
+};
+
+/// T (and T ∩ triangle when `with_triangle`) by Boolean intersection of the
+/// sectors clipped to triangles (r_i, r_i + lambda_i d_i-, r_i + lambda_i d_i+).
+cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& lambda, bool with_triangle);
+
+/// The criterion's per-permutation (inside, boundary, outside) counts
+/// recomputed independently with CGAL rays and predicates (tests).
+std::array<std::array<int, 3>, 3> cgal_criterion_counts(const prepared& pr);
+
+polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit);
+
+}  // namespace concur::detail
