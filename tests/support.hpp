@@ -57,6 +57,54 @@ class random_grasps {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
   }
 
+  /// A grasp in the plane z = 0 with in-plane normals and mu in {1/2, 3/4, 1,
+  /// 4/3}: every boundary direction is rational, and small integer data make
+  /// exact degeneracies (rays through apexes, collinear rays, points on
+  /// boundaries) frequent.
+  grasp planar_degenerate() {
+    static const long mus[4][2] = {{1, 2}, {3, 4}, {1, 1}, {4, 3}};
+    std::uniform_int_distribution<long> c(-3, 3), m(0, 3);
+    for (;;) {
+      std::array<contact, 3> cs;
+      for (auto& x : cs) x.position = {rational(c(rng_)), rational(c(rng_)), 0};
+      const vector_3 k = cross(sub(cs[1].position, cs[0].position), sub(cs[2].position, cs[1].position));
+      if (sgn(k[2]) <= 0) continue;  // keep K = +z
+      bool ok = true;
+      for (auto& x : cs) {
+        x.inward_normal = {rational(c(rng_)), rational(c(rng_)), 0};
+        ok = ok && (sgn(x.inward_normal[0]) != 0 || sgn(x.inward_normal[1]) != 0);
+      }
+      if (!ok) continue;
+      const long* mu = mus[m(rng_)];
+      const rational mq = q(mu[0], mu[1]);
+      if (m(rng_) < 2 && !place_on_boundary(cs, mq)) continue;
+      return grasp(cs, mq);
+    }
+  }
+
+  /// Moves C3 so that a crossing of the boundary rays of S1 and S2 lies exactly
+  /// on a boundary ray of S3 (the paper's "on the boundary" case).
+  bool place_on_boundary(std::array<contact, 3>& cs, const rational& mu) {
+    auto dir = [&](const vector_3& n, int side) {
+      const rational sd = side ? mu : rational(-mu);
+      return std::array<rational, 2>{n[0] - sd * n[1], n[1] + sd * n[0]};
+    };
+    std::uniform_int_distribution<int> pick(0, 3);
+    const int x = pick(rng_) % 2, y = pick(rng_) % 2;
+    const auto a = dir(cs[0].inward_normal, x), b = dir(cs[1].inward_normal, y);
+    const rational den = a[0] * b[1] - a[1] * b[0];
+    if (sgn(den) == 0) return false;
+    const rational ex = cs[1].position[0] - cs[0].position[0], ey = cs[1].position[1] - cs[0].position[1];
+    const rational t = (ex * b[1] - ey * b[0]) / den, u = (ex * a[1] - ey * a[0]) / den;
+    if (sgn(t) <= 0 || sgn(u) <= 0) return false;
+    const rational px = cs[0].position[0] + t * a[0], py = cs[0].position[1] + t * a[1];
+    const auto d3 = dir(cs[2].inward_normal, pick(rng_) % 2);
+    const rational back = q(1 + pick(rng_), 2);
+    cs[2].position = {px - back * d3[0], py - back * d3[1], 0};
+    const vector_3 k = cross(sub(cs[1].position, cs[0].position), sub(cs[2].position, cs[1].position));
+    return sgn(k[2]) > 0;
+  }
+
   std::mt19937& rng() { return rng_; }
 
  private:

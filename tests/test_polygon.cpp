@@ -1,0 +1,248 @@
+// The concurrent polygon: hand-built exact cases of every kind, the paper's
+// configuration (a) against an independent long-double construction, CGAL's
+// Boolean polygon against the exact vertex enumeration, and the criterion's
+// soundness on random grasps.
+#include <concur/io.hpp>
+#include <concur/judge.hpp>
+#include <concur/polygon.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "exact/prepared.hpp"
+#include "internal.hpp"
+#include "polygon_detail.hpp"
+#include "support.hpp"
+
+using concur::polygon_kind;
+using concur::rational;
+using concur::test::planar;
+using concur::test::q;
+
+namespace {
+
+using pt = std::array<double, 3>;
+
+/// Every expected point matches one vertex and vice versa.
+void expect_vertices(const std::vector<pt>& got, const std::vector<std::array<double, 2>>& want, double tol = 1e-12) {
+  ASSERT_EQ(got.size(), want.size());
+  for (const auto& w : want) {
+    bool found = false;
+    for (const auto& g : got) found = found || (std::abs(g[0] - w[0]) <= tol && std::abs(g[1] - w[1]) <= tol);
+    EXPECT_TRUE(found) << "missing vertex (" << w[0] << ", " << w[1] << ")";
+  }
+}
+
+concur::polygon_analysis analyse(std::array<concur::contact, 3> cs, rational mu) {
+  return concur::analyse_polygons(concur::grasp(cs, mu));
+}
+
+}  // namespace
+
+// Plane z = 0, mu = 1: each sector is the right angle n +- perp(n),
+// perp(n) = (-n_y, n_x).  C1 (0,0) n (1,1): S1 = {x >= 0, y >= 0}; C2 (0,-2)
+// n (-1,1): S2 = {x <= 0, y >= -2}; S1 ∩ S2 is the ray {x = 0, y >= 0}.
+
+TEST(polygon, single_point) {
+  // C3 (1,0) n (-1,-1): S3 = {x <= 1, y <= 0} meets the ray only at (0,0).
+  const auto a = analyse({planar(0, 0, 1, 1), planar(0, -2, -1, 1), planar(1, 0, -1, -1)}, q(1));
+  EXPECT_EQ(a.concurrent.kind, polygon_kind::point);
+  EXPECT_TRUE(a.concurrent.bounded);
+  EXPECT_FALSE(a.concurrent.area.has_value());
+  expect_vertices(a.concurrent.vertices, {{0, 0}});
+  EXPECT_TRUE(a.cross_check.agree);
+}
+
+TEST(polygon, bounded_segment) {
+  // C3 (1,1) n (-1,-1): S3 = {x <= 1, y <= 1}: the segment (0,0)-(0,1).
+  const auto a = analyse({planar(0, 0, 1, 1), planar(0, -2, -1, 1), planar(1, 1, -1, -1)}, q(1));
+  EXPECT_EQ(a.concurrent.kind, polygon_kind::segment);
+  EXPECT_TRUE(a.concurrent.bounded);
+  expect_vertices(a.concurrent.vertices, {{0, 0}, {0, 1}});
+  // The triangle (0,0), (0,-2), (1,1) touches the segment only at C1.
+  EXPECT_EQ(a.equilibrium.kind, polygon_kind::point);
+}
+
+TEST(polygon, ray) {
+  // C3 (2,-2) n (-1,1): S3 = {x <= 2, y >= -2} keeps the whole ray.
+  const auto a = analyse({planar(0, 0, 1, 1), planar(0, -2, -1, 1), planar(2, -2, -1, 1)}, q(1));
+  EXPECT_EQ(a.concurrent.kind, polygon_kind::segment);
+  EXPECT_FALSE(a.concurrent.bounded);
+  expect_vertices(a.concurrent.vertices, {{0, 0}});
+}
+
+TEST(polygon, unbounded_polygon) {
+  // Normals (0,1) at (0,0), (4,0), (2,1): T = {y >= max(|x|, |x-4|, 1 + |x-2|)}
+  // = {y >= max(4 - x, x)}, one vertex (2,2); it misses the triangle.
+  const auto a = analyse({planar(0, 0, 0, 1), planar(4, 0, 0, 1), planar(2, 1, 0, 1)}, q(1));
+  EXPECT_EQ(a.concurrent.kind, polygon_kind::polygon);
+  EXPECT_FALSE(a.concurrent.bounded);
+  EXPECT_FALSE(a.concurrent.area.has_value());
+  expect_vertices(a.concurrent.vertices, {{2, 2}});
+  EXPECT_EQ(a.equilibrium.kind, polygon_kind::empty);
+}
+
+TEST(polygon, bounded_pentagon_with_exact_area) {
+  // S1 = {x, y >= 0}, S2 = {x <= 4, y >= 0} at (4,0), S3 = {y <= 4 - |x - 2|} at
+  // (2,4): the pentagon (0,0), (4,0), (4,2), (2,4), (0,2), area 16 - 2 - 2 = 12.
+  // The contact triangle (0,0), (4,0), (2,4) lies inside it: area 8.
+  const auto a = analyse({planar(0, 0, 1, 1), planar(4, 0, -1, 1), planar(2, 4, 0, -1)}, q(1));
+  EXPECT_EQ(a.concurrent.kind, polygon_kind::polygon);
+  ASSERT_TRUE(a.concurrent.area.has_value());
+  EXPECT_NEAR(*a.concurrent.area, 12.0, 1e-12);
+  expect_vertices(a.concurrent.vertices, {{0, 0}, {4, 0}, {4, 2}, {2, 4}, {0, 2}});
+  EXPECT_EQ(a.equilibrium.kind, polygon_kind::polygon);
+  EXPECT_NEAR(*a.equilibrium.area, 8.0, 1e-12);
+  // Counter-clockwise about K = +z.
+  double twice = 0;
+  const auto& v = a.concurrent.vertices;
+  for (std::size_t t = 0; t < v.size(); ++t) twice += v[t][0] * v[(t + 1) % v.size()][1] - v[t][1] * v[(t + 1) % v.size()][0];
+  EXPECT_GT(twice, 0);
+}
+
+TEST(polygon, area_in_a_tilted_plane) {
+  // The 3-4-5 triangle grasp (T = the contact triangle, area 12) rotated by an
+  // exact rotation and scaled by 1/2: area 3.
+  const auto rot = concur::test::multiply(concur::test::pythagorean_rotation(0, 3, 4, 5),
+                                          concur::test::pythagorean_rotation(2, 5, 12, 13));
+  std::array<concur::contact, 3> cs = {planar(0, 0, 2, 1), planar(6, 0, -2, 1), planar(3, 4, 0, -1, q(3, 4))};
+  for (auto& c : cs) {
+    c.position = concur::test::apply(rot, c.position);
+    for (auto& x : c.position) x /= 2;
+    c.inward_normal = concur::test::apply(rot, c.inward_normal);
+  }
+  const auto a = analyse(cs, q(1, 2));
+  EXPECT_EQ(a.concurrent.kind, polygon_kind::polygon);
+  EXPECT_NEAR(*a.concurrent.area, 3.0, 1e-12);
+  EXPECT_EQ(a.concurrent.vertices.size(), 3u);
+}
+
+TEST(polygon, missing_sector_gives_an_empty_polygon) {
+  const auto a = analyse({concur::contact{{0, 0, 0}, {4, 0, 3}, std::nullopt}, planar(4, 0, -1, 1), planar(2, 4, 0, -1)},
+                         q(3, 4));
+  EXPECT_EQ(a.concurrent.kind, polygon_kind::empty);
+  EXPECT_EQ(a.equilibrium.kind, polygon_kind::empty);
+  EXPECT_TRUE(a.cross_check.agree);
+  EXPECT_NE(a.cross_check.reason.find("S1 tangent"), std::string::npos) << a.cross_check.reason;
+}
+
+TEST(polygon, paper_configuration_a_is_a_bounded_quadrilateral) {
+  std::ifstream in(CONCUR_EXAMPLES_DIR "/data/paper_ellipsoid.jsonl");
+  std::string line;
+  std::getline(in, line);
+  const concur::grasp g = concur::parse_grasp(line);
+  const auto j = concur::judge(g);
+  // Independent construction in long double: rotate each (in-plane) normal by
+  // +-20 degrees and intersect the six half-planes by brute force.
+  using L = long double;
+  const L pi = 3.141592653589793238462643383279502884L, alpha = 20 * pi / 180;
+  struct hp {
+    L px, py, dx, dy;
+  };
+  std::vector<hp> h;
+  for (int i = 0; i < 3; ++i) {
+    const L px = g[i].position[0].get_d(), py = g[i].position[1].get_d();
+    const L nx = g[i].inward_normal[0].get_d(), ny = g[i].inward_normal[1].get_d();
+    const L c = std::cos(alpha), s = std::sin(alpha);
+    h.push_back({px, py, c * nx + s * ny, -s * nx + c * ny});      // d- (clockwise): left side is inside
+    h.push_back({px, py, -(c * nx - s * ny), -(s * nx + c * ny)});  // -d+
+  }
+  std::vector<std::array<double, 2>> want;
+  for (std::size_t a = 0; a < h.size(); ++a)
+    for (std::size_t b = a + 1; b < h.size(); ++b) {
+      const L den = h[a].dx * h[b].dy - h[a].dy * h[b].dx;
+      if (std::abs(den) < 1e-15L) continue;
+      const L t = ((h[b].px - h[a].px) * h[b].dy - (h[b].py - h[a].py) * h[b].dx) / den;
+      const L x = h[a].px + t * h[a].dx, y = h[a].py + t * h[a].dy;
+      bool in = true;
+      for (const auto& k : h) in = in && k.dx * (y - k.py) - k.dy * (x - k.px) >= -1e-15L;
+      if (in) want.push_back({static_cast<double>(x), static_cast<double>(y)});
+    }
+  ASSERT_EQ(want.size(), 4u);
+  EXPECT_EQ(j.polygons.concurrent.kind, polygon_kind::polygon);
+  EXPECT_TRUE(j.polygons.concurrent.bounded);
+  expect_vertices(j.polygons.concurrent.vertices, want, 1e-12);
+  EXPECT_FALSE(j.polygons.cross_check.agree);  // erratum 2: the criterion says FALSE
+  EXPECT_FALSE(j.criterion.verdict);
+  EXPECT_TRUE(j.exists());
+}
+
+TEST(polygon_property, boolean_polygon_agrees_with_exact_vertex_enumeration) {
+  concur::test::random_grasps gen(5);
+  int polygons = 0, lower = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const concur::grasp g = trial % 2 ? gen.next() : gen.planar_degenerate();
+    const concur::detail::prepared p(g);
+    if (!p.all_sectors_exist()) continue;
+    const auto r = concur::detail::intersect(p, concur::detail::sector_lines(), true);
+    const auto a = concur::detail::polygons_of(p, concur::detail::criterion_of(p));
+    if (r.kind == polygon_kind::polygon) {
+      ++polygons;
+      // CGAL's vertices (clipping artefacts removed) are the exact vertices.
+      std::vector<std::array<double, 2>> want;
+      for (const auto& v : r.vertices) {
+        const auto q3 = p.approx_3d(v.approx[0], v.approx[1]);
+        want.push_back({q3[0], q3[1]});
+      }
+      ASSERT_EQ(a.concurrent.vertices.size(), r.vertices.size()) << "trial " << trial;
+      for (std::size_t t = 0; t < want.size(); ++t) {
+        bool found = false;
+        for (const auto& gv : a.concurrent.vertices)
+          found = found || (std::abs(gv[0] - want[t][0]) <= 1e-9 * (1 + std::abs(want[t][0])) &&
+                            std::abs(gv[1] - want[t][1]) <= 1e-9 * (1 + std::abs(want[t][1])));
+        EXPECT_TRUE(found) << "trial " << trial;
+      }
+      EXPECT_EQ(a.concurrent.area.has_value(), r.bounded);
+    } else {
+      ++lower;
+      // Regularised Booleans lose lower-dimensional results: CGAL finds nothing.
+      EXPECT_FALSE(concur::detail::cgal_intersection(p, {1024, 1024, 1024}, false).nonempty) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(polygons, 50);
+  EXPECT_GT(lower, 50);
+}
+
+TEST(polygon_property, cgal_predicates_classify_the_criterion_points_alike) {
+  concur::test::random_grasps gen(11);
+  int compared = 0, with_boundary = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const concur::grasp g = trial % 2 ? gen.next() : gen.planar_degenerate();
+    const concur::detail::prepared p(g);
+    if (!p.all_sectors_exist()) continue;
+    const auto fast = concur::detail::criterion_of(p);
+    const auto cg = concur::detail::cgal_criterion_counts(p);
+    for (int m = 0; m < 3; ++m) {
+      EXPECT_EQ(fast.permutations[m].inside, cg[m][0]) << "trial " << trial;
+      EXPECT_EQ(fast.permutations[m].boundary, cg[m][1]) << "trial " << trial;
+      EXPECT_EQ(fast.permutations[m].outside, cg[m][2]) << "trial " << trial;
+      with_boundary += cg[m][1] > 0;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_GT(with_boundary, 20);  // the degenerate generator must hit boundaries
+}
+
+TEST(polygon_property, criterion_true_implies_a_polygon_and_equilibrium_implies_force_closure) {
+  concur::test::random_grasps gen(77);
+  int verdicts = 0, equilibria = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const concur::grasp g = trial % 2 ? gen.next() : gen.planar_degenerate();
+    const auto j = concur::judge(g);
+    if (j.criterion.verdict) {
+      ++verdicts;
+      EXPECT_EQ(j.polygons.concurrent.kind, polygon_kind::polygon) << "trial " << trial;
+    }
+    // A 2-dimensional equilibrium polygon holds an interior concurrency point
+    // inside the triangle and strictly inside every sector: force closure.
+    if (j.polygons.equilibrium.kind == polygon_kind::polygon) {
+      ++equilibria;
+      EXPECT_TRUE(j.forces.force_closure) << "trial " << trial;
+    }
+    EXPECT_EQ(j.polygons.cross_check.agree, j.criterion.verdict == j.exists());
+  }
+  EXPECT_GT(verdicts, 100);
+  EXPECT_GT(equilibria, 100);
+}
