@@ -24,21 +24,21 @@ namespace {
 
 double mid(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
 
-/// Approximate frame coordinates of the crossing of a and b.
-std::array<double, 2> approximate(const prepared& pr, const hp_line& a, const hp_line& b) {
+/// Approximate coordinates of a vertex, in the interval frame's scale (the
+/// exact frame's times 2^-apex_exponent).
+std::array<double, 2> approximate(const prepared& pr, const vertex& v) {
   std::array<double, 2> r;
   {
     CGAL::Protect_FPU_rounding<true> guard;
-    const auto p = crossing(pr.interval_frame(), a, b);
+    const auto p = point_of(pr.interval_frame(), v);
     r = {mid(p.x / p.w), mid(p.y / p.w)};
   }
-  // Back from the interval frame's apex scale to the exact frame's.
-  r = {std::ldexp(r[0], static_cast<int>(pr.apex_exponent())), std::ldexp(r[1], static_cast<int>(pr.apex_exponent()))};
   if (std::isfinite(r[0]) && std::isfinite(r[1])) return r;
-  const auto p = crossing(pr.exact_frame(), a, b);
+  const auto p = point_of(pr.exact_frame(), v);
   const auto x = enclose(p.x), y = enclose(p.y), w = enclose(p.w);
   const double wm = 0.5 * w.inf() + 0.5 * w.sup();
-  return {(0.5 * x.inf() + 0.5 * x.sup()) / wm, (0.5 * y.inf() + 0.5 * y.sup()) / wm};
+  const int e = -static_cast<int>(pr.apex_exponent());  // to the interval frame's scale
+  return {std::ldexp((0.5 * x.inf() + 0.5 * x.sup()) / wm, e), std::ldexp((0.5 * y.inf() + 0.5 * y.sup()) / wm, e)};
 }
 
 }  // namespace
@@ -69,25 +69,24 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       const hp_line &a = lines[ia], &b = lines[ib];
       const int sw = pr.sign([&](const auto& f) { return cross(direction(f, a), direction(f, b)); });
       if (sw == 0) continue;
+      vertex c{a, b, shared_apex(a, b), {0, 0}};
+      const int sign_w = c.apex >= 0 ? 1 : sw;
       bool feasible = true;
       for (std::size_t ih = 0; ih < n && feasible; ++ih) {
-        if (ih == ia || ih == ib) continue;
         const hp_line& h = lines[ih];
-        // w * cross(d_h, p - r_h) = w cross(d_h, r_a - r_h) + nn cross(d_h, d_a)
-        const int s = pr.sign([&](const auto& f) {
-          const auto da = direction(f, a), db = direction(f, b), dh = direction(f, h);
-          const auto w = cross(da, db);
-          const auto nn = cross(f.apex[b.apex] - f.apex[a.apex], db);
-          return w * cross(dh, f.apex[a.apex] - f.apex[h.apex]) + nn * cross(dh, da);
-        });
-        feasible = s * sw >= 0;
+        if (ih == ia || ih == ib || (c.apex >= 0 && passes_through(h, c.apex))) continue;  // on its line
+        feasible = sign_w * pr.sign([&](const auto& f) { return side(f, c, h); }) >= 0;
       }
       if (!feasible) continue;
       bool seen = false;
       for (const vertex& v : out.vertices) {
+        if (c.apex >= 0 && v.apex == c.apex) {
+          seen = true;
+          break;
+        }
         auto same_coordinate = [&](bool y) {
           return pr.sign([&](const auto& f) {
-                   const auto p = crossing(f, a, b), q = crossing(f, v.a, v.b);
+                   const auto p = point_of(f, c), q = point_of(f, v);
                    return y ? p.y * q.w - q.y * p.w : p.x * q.w - q.x * p.w;
                  }) == 0;
         };
@@ -96,7 +95,10 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
           break;
         }
       }
-      if (!seen) out.vertices.push_back({a, b, approximate(pr, a, b)});
+      if (!seen) {
+        c.approx = approximate(pr, c);
+        out.vertices.push_back(c);
+      }
     }
   if (out.vertices.empty()) return out;
 
@@ -109,6 +111,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       for (int sd = 0; sd < 2; ++sd) {
         bool in_all = true;
         for (int k = 0; k < 3 && in_all; ++k) {
+          if (k == i) continue;  // d_i+- bounds its own closed cone
           in_all = pr.sign([&](const auto& f) { return cross(f.dir[k][minus], f.dir[i][sd]); }) >= 0 &&
                    pr.sign([&](const auto& f) { return cross(f.dir[i][sd], f.dir[k][plus]); }) >= 0;
         }
@@ -131,7 +134,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
     for (std::size_t t = 2; t < out.vertices.size() && affine_dim < 2; ++t) {
       const vertex& v2 = out.vertices[t];
       const int s = pr.sign([&](const auto& f) {
-        const auto p = crossing(f, v0.a, v0.b), q = crossing(f, v1.a, v1.b), r = crossing(f, v2.a, v2.b);
+        const auto p = point_of(f, v0), q = point_of(f, v1), r = point_of(f, v2);
         return p.x * (q.y * r.w - q.w * r.y) - p.y * (q.x * r.w - q.w * r.x) + p.w * (q.x * r.y - q.y * r.x);
       });
       if (s != 0) affine_dim = 2;
@@ -149,7 +152,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
     // Collinear vertices plus a ray: a ray iff the ray runs along their line.
     const vertex& v1 = out.vertices[1];
     const int s = pr.sign([&](const auto& f) {
-      const auto p = crossing(f, v0.a, v0.b), q = crossing(f, v1.a, v1.b);
+      const auto p = point_of(f, v0), q = point_of(f, v1);
       const vec2<std::decay_t<decltype(p.w)>> along{q.x * p.w - p.x * q.w, q.y * p.w - p.y * q.w};
       return cross(along, f.dir[ray->first][ray->second]);
     });
@@ -171,8 +174,7 @@ std::string line_name(const hp_line& l) {
 }
 
 std::string vertex_name(const vertex& v) {
-  if (v.a.kind != hp_line::edge && v.b.kind != hp_line::edge && v.a.apex == v.b.apex)
-    return "apex C" + std::to_string(v.a.apex + 1);
+  if (v.apex >= 0) return "apex C" + std::to_string(v.apex + 1);
   return line_name(v.a) + " x " + line_name(v.b);
 }
 
@@ -181,7 +183,7 @@ double reach(const prepared& pr, int i, const std::vector<vertex>& vs) {
   double ub = 0;
   for (const vertex& v : vs) {
     auto value = [&](const auto& f) {
-      const auto p = crossing(f, v.a, v.b);
+      const auto p = point_of(f, v);
       const vec2<std::decay_t<decltype(p.w)>> rel{p.x - p.w * f.apex[i].x, p.y - p.w * f.apex[i].y};
       const auto num = cross(rel, f.dir[i][plus]) + cross(f.dir[i][minus], rel);
       return num / (p.w * cross(f.dir[i][minus], f.dir[i][plus]));
@@ -191,9 +193,6 @@ double reach(const prepared& pr, int i, const std::vector<vertex>& vs) {
       CGAL::Protect_FPU_rounding<true> guard;
       hi = value(pr.interval_frame()).sup();
     }
-    // In the exact frame's units (the CGAL cones'): p - r_i scales with the
-    // apexes, d_i with its own exponent.
-    hi = std::ldexp(hi, static_cast<int>(pr.apex_exponent() - pr.direction_exponent(i)));
     if (!std::isfinite(hi)) return HUGE_VAL;
     ub = std::max(ub, hi);
   }
@@ -201,12 +200,13 @@ double reach(const prepared& pr, int i, const std::vector<vertex>& vs) {
 }
 
 polygon_result to_result(const prepared& pr, const region& r, const cgal_region* geometry) {
+  const int a = static_cast<int>(pr.apex_exponent());  // both geometries are in the interval frame's scale
   polygon_result out;
   out.kind = r.kind;
   out.bounded = r.bounded;
   if (geometry && geometry->nonempty) {
-    for (const auto& v : geometry->vertices) out.vertices.push_back(pr.approx_3d(v[0], v[1]));
-    if (r.bounded) out.area = pr.approx_area(geometry->area_frame);
+    for (const auto& v : geometry->vertices) out.vertices.push_back(pr.approx_3d(v[0], v[1], a));
+    if (r.bounded) out.area = pr.approx_area(geometry->area_frame, 2 * a);
     return out;
   }
   // Lower-dimensional sets (or no CGAL geometry): the exact vertices,
@@ -221,15 +221,15 @@ polygon_result to_result(const prepared& pr, const region& r, const cgal_region*
   std::sort(pts.begin(), pts.end(), [&](const auto& a, const auto& b) {
     return std::atan2(a[1] - cy, a[0] - cx) < std::atan2(b[1] - cy, b[0] - cx);
   });
-  for (const auto& p : pts) out.vertices.push_back(pr.approx_3d(p[0], p[1]));
+  for (const auto& p : pts) out.vertices.push_back(pr.approx_3d(p[0], p[1], a));
   if (r.kind == polygon_kind::polygon && r.bounded) {
-    double a = 0;
+    double twice = 0;
     for (std::size_t t = 0; t < pts.size(); ++t) {
       const auto& p = pts[t];
       const auto& q = pts[(t + 1) % pts.size()];
-      a += p[0] * q[1] - p[1] * q[0];
+      twice += p[0] * q[1] - p[1] * q[0];
     }
-    out.area = pr.approx_area(std::abs(a) / 2);
+    out.area = pr.approx_area(std::abs(twice) / 2, 2 * a);
   }
   return out;
 }
@@ -282,7 +282,7 @@ cross_check_result explain(const criterion_result& crit, const region& t, const 
   int from_pair = 0, apexes = 0;
   for (const vertex& v : t.vertices) {
     const int sa = v.a.apex, sb = v.b.apex;
-    if (sa == sb) ++apexes;
+    if (v.apex >= 0) ++apexes;
     else if ((sa == i && sb == j) || (sa == j && sb == i)) ++from_pair;
   }
   os << ", yet the polygon is 2-dimensional (" << (t.bounded ? "bounded" : "unbounded") << ", vertices " << vertices

@@ -3,6 +3,7 @@
 // kernel, and the criterion recomputed with CGAL predicates for the tests.
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel_with_sqrt.h>
+#include <CGAL/Lazy_kernel.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
 
@@ -14,16 +15,28 @@
 namespace concur::detail {
 namespace {
 
-using kernel = CGAL::Exact_predicates_exact_constructions_kernel_with_sqrt;
-using ft = kernel::FT;  // CORE::Expr
+// The sqrt kernel (Simple_cartesian<CORE::Expr> in CGAL 5.5) made lazy: every
+// construction carries an interval approximation and predicates are filtered,
+// so CORE's exact evaluation only runs when an interval cannot decide.
+using exact_kernel = CGAL::Exact_predicates_exact_constructions_kernel_with_sqrt;
+using kernel = CGAL::Lazy_kernel<exact_kernel>;
+using ft = kernel::FT;  // Lazy_exact_nt<CORE::Expr>
 using point = kernel::Point_2;
 using vec = kernel::Vector_2;
 using polygon = CGAL::Polygon_2<kernel>;
 using polygon_with_holes = CGAL::Polygon_with_holes_2<kernel>;
 
-ft expr(const mpz_class& z) { return ft(CORE::BigInt(z.get_mpz_t())); }
+/// z * 2^e, exactly.
+ft scaled(const mpz_class& z, long e) {
+  mpq_class q(z);
+  if (e >= 0) mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+  else mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+  return ft(CORE::Expr(CORE::BigRat(q.get_mpq_t())));
+}
 
-/// The sectors as CGAL cones: apex and the two boundary directions.
+/// The sectors as CGAL cones: apex and the two boundary directions, in the
+/// interval frame's power-of-two scaling (so that every approximation the lazy
+/// kernel keeps is finite).
 struct cone {
   point apex;
   vec minus, plus;
@@ -33,9 +46,10 @@ std::array<cone, 3> cones(const prepared& pr) {
   std::array<cone, 3> c;
   for (int i = 0; i < 3; ++i) {
     const sector_exact& s = pr.sector(i);
-    const ft root = CGAL::sqrt(expr(s.d));
-    const vec sv(expr(s.s[0]), expr(s.s[1])), wv(expr(s.w[0]), expr(s.w[1]));
-    c[i] = {point(expr(pr.apex(i)[0]), expr(pr.apex(i)[1])), sv - root * wv, sv + root * wv};
+    const long g = pr.direction_exponent(i), h = pr.radicand_exponent(i), a = pr.apex_exponent();
+    const ft root = CGAL::sqrt(scaled(s.d, -2 * h));
+    const vec sv(scaled(s.s[0], -g), scaled(s.s[1], -g)), wv(scaled(s.w[0], h - g), scaled(s.w[1], h - g));
+    c[i] = {point(scaled(pr.apex(i)[0], -a), scaled(pr.apex(i)[1], -a)), sv - root * wv, sv + root * wv};
   }
   return c;
 }

@@ -29,25 +29,55 @@ vec2<F> direction(const frame<F>& f, const hp_line& l) {
   return f.apex[(l.apex + 1) % 3] - f.apex[l.apex];
 }
 
-/// The crossing of two boundary lines in homogeneous form: P / W.
+/// Does the line pass through apex p?
+inline bool passes_through(const hp_line& l, int p) {
+  return l.apex == p || (l.kind == hp_line::edge && (l.apex + 1) % 3 == p);
+}
+
+/// The apex two lines share, or -1.  Two distinct lines through one apex
+/// cross exactly there, which is known without arithmetic.
+inline int shared_apex(const hp_line& a, const hp_line& b) {
+  for (int p = 0; p < 3; ++p)
+    if (passes_through(a, p) && passes_through(b, p)) return p;
+  return -1;
+}
+
+/// A vertex of a half-plane intersection: the crossing of two boundary lines.
+struct vertex {
+  hp_line a, b;
+  int apex = -1;                 ///< the apex it is, when the lines share one
+  std::array<double, 2> approx;  ///< coordinates in the interval frame's scale, approximate
+};
+
+/// A point in homogeneous form: P / W.
 template <class F>
 struct homogeneous_point {
   F x, y, w;
 };
 
 template <class F>
-homogeneous_point<F> crossing(const frame<F>& f, const hp_line& a, const hp_line& b) {
-  const vec2<F> da = direction(f, a), db = direction(f, b);
+homogeneous_point<F> point_of(const frame<F>& f, const vertex& v) {
+  if (v.apex >= 0) {
+    const F& x = f.apex[v.apex].x;
+    return {x, f.apex[v.apex].y, one_like(x)};
+  }
+  const vec2<F> da = direction(f, v.a), db = direction(f, v.b);
   const F w = cross(da, db);
-  const F n = cross(f.apex[b.apex] - f.apex[a.apex], db);  // p = r_a + (n / w) d_a
-  return {w * f.apex[a.apex].x + n * da.x, w * f.apex[a.apex].y + n * da.y, w};
+  const F n = cross(f.apex[v.b.apex] - f.apex[v.a.apex], db);  // p = r_a + (n / w) d_a
+  return {w * f.apex[v.a.apex].x + n * da.x, w * f.apex[v.a.apex].y + n * da.y, w};
 }
 
-/// A vertex of a half-plane intersection: the crossing of two boundary lines.
-struct vertex {
-  hp_line a, b;
-  std::array<double, 2> approx;  ///< frame coordinates, approximate
-};
+/// W * cross(d_h, p - r_h): the side of half-plane h that vertex v is on,
+/// times the sign of v's W.
+template <class F>
+F side(const frame<F>& f, const vertex& v, const hp_line& h) {
+  const vec2<F> dh = direction(f, h);
+  if (v.apex >= 0) return cross(dh, f.apex[v.apex] - f.apex[h.apex]);
+  const vec2<F> da = direction(f, v.a), db = direction(f, v.b);
+  const F w = cross(da, db);
+  const F n = cross(f.apex[v.b.apex] - f.apex[v.a.apex], db);
+  return w * cross(dh, f.apex[v.a.apex] - f.apex[h.apex]) + n * cross(dh, da);
+}
 
 /// The exact result of intersecting closed half-planes.
 struct region {
@@ -65,15 +95,17 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
 std::vector<hp_line> sector_lines();
 std::vector<hp_line> sector_and_edge_lines();
 
-/// 2D geometry from CGAL Boolean intersection (sqrt kernel).
+/// 2D geometry from CGAL Boolean intersection (sqrt kernel), in the interval
+/// frame's scaling (the exact frame's apexes times 2^-apex_exponent).
 struct cgal_region {
   bool nonempty = false;
-  double area_frame = 0;                          ///< area in frame units, approximate
+  double area_frame = 0;                          ///< area, approximate
   std::vector<std::array<double, 2>> vertices;  ///< CCW, clipping vertices removed
 };
 
 /// T (and T ∩ triangle when `with_triangle`) by Boolean intersection of the
-/// sectors clipped to triangles (r_i, r_i + lambda_i d_i-, r_i + lambda_i d_i+).
+/// sectors clipped to triangles (r_i, r_i + lambda_i d_i-, r_i + lambda_i d_i+),
+/// lambda in the interval frame's units.
 cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& lambda, bool with_triangle);
 
 /// The criterion's per-permutation (inside, boundary, outside) counts

@@ -182,7 +182,7 @@ TEST(polygon_property, boolean_polygon_agrees_with_exact_vertex_enumeration) {
       // CGAL's vertices (clipping artefacts removed) are the exact vertices.
       std::vector<std::array<double, 2>> want;
       for (const auto& v : r.vertices) {
-        const auto q3 = p.approx_3d(v.approx[0], v.approx[1]);
+        const auto q3 = p.approx_3d(v.approx[0], v.approx[1], static_cast<int>(p.apex_exponent()));
         want.push_back({q3[0], q3[1]});
       }
       ASSERT_EQ(a.concurrent.vertices.size(), r.vertices.size()) << "trial " << trial;

@@ -9,39 +9,38 @@
 namespace concur::detail {
 namespace {
 
-using v3 = vector_3;
+using z3 = std::array<mpz_class, 3>;
 
-v3 sub(const v3& a, const v3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-v3 scale(const rational& k, const v3& a) { return {k * a[0], k * a[1], k * a[2]}; }
-rational dot3(const v3& a, const v3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-v3 cross3(const v3& a, const v3& b) {
+z3 sub(const z3& a, const z3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+mpz_class dot3(const z3& a, const z3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+z3 cross3(const z3& a, const z3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-/// Double approximation of a rational (nearest; saturates to inf or 0).
-double approx(const rational& q) {
-  mpfr_t x;
-  mpfr_init2(x, 53);
-  mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN);
-  const double d = mpfr_get_d(x, MPFR_RNDN);
-  mpfr_clear(x);
-  return d;
+/// Approximation of z / d (nearest; saturates to inf or 0).
+long double approx_ld(const mpz_class& z, const mpz_class& d = 1) {
+  mpfr_t x, y;
+  mpfr_inits2(64, x, y, (mpfr_ptr) nullptr);
+  mpfr_set_z(x, z.get_mpz_t(), MPFR_RNDN);
+  mpfr_set_z(y, d.get_mpz_t(), MPFR_RNDN);
+  mpfr_div(x, x, y, MPFR_RNDN);
+  const long double r = mpfr_get_ld(x, MPFR_RNDN);
+  mpfr_clears(x, y, (mpfr_ptr) nullptr);
+  return r;
 }
+double approx(const mpz_class& z, const mpz_class& d = 1) { return static_cast<double>(approx_ld(z, d)); }
 
-/// Multiplies every rational by the lcm of their denominators and divides by
-/// the gcd of the numerators: a positive rescaling to coprime integers.
+/// Integers proportional (by a positive factor) to the rationals of `q`.
 template <std::size_t N>
-std::array<mpz_class, N> to_integers(const std::array<rational, N>& q, rational* factor = nullptr) {
-  mpz_class l = 1, g = 0;
-  for (const auto& x : q) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den_mpz_t());
+std::array<mpz_class, N> cleared(const std::array<const rational*, N>& q, mpz_class* lcm = nullptr) {
+  mpz_class l = 1;
+  for (const rational* x : q) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x->get_den_mpz_t());
   std::array<mpz_class, N> z;
   for (std::size_t i = 0; i < N; ++i) {
-    z[i] = q[i].get_num() * (l / q[i].get_den());
-    mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), z[i].get_mpz_t());
+    mpz_divexact(z[i].get_mpz_t(), l.get_mpz_t(), q[i]->get_den_mpz_t());
+    z[i] *= q[i]->get_num();
   }
-  if (g > 1)
-    for (auto& x : z) mpz_divexact(x.get_mpz_t(), x.get_mpz_t(), g.get_mpz_t());
-  if (factor) *factor = rational(l, g == 0 ? mpz_class(1) : g);
+  if (lcm) *lcm = l;
   return z;
 }
 
@@ -52,68 +51,61 @@ interval make_interval(const std::pair<double, double>& e) { return interval(e.f
 }  // namespace
 
 prepared::prepared(const grasp& g) {
-  const v3& r1 = g[0].position;
-  origin_ = r1;
-  const v3 k = cross3(sub(g[1].position, r1), sub(g[2].position, g[1].position));
-  u_ = sub(g[1].position, r1);
-  v_ = cross3(k, u_);
-  uu_ = dot3(u_, u_);
-  vv_ = dot3(v_, v_);
-  const rational kk = dot3(k, k);
-  auto map = [&](const v3& x) { return std::array<rational, 2>{dot3(x, u_), dot3(x, v_)}; };
-
-  // Apexes: M(r_i - r1), all three cleared together.
-  std::array<rational, 6> ap;
-  for (int i = 0; i < 3; ++i) {
-    auto m = map(sub(g[i].position, r1));
-    ap[2 * i] = m[0];
-    ap[2 * i + 1] = m[1];
-  }
-  const auto api = to_integers(ap, &apex_scale_);
-  for (int i = 0; i < 3; ++i) apex_[i] = {api[2 * i], api[2 * i + 1]};
+  // Positions: R_i = L r_i, one positive scale for all.
+  mpz_class scale;
+  const auto rz = cleared<9>({&g[0].position[0], &g[0].position[1], &g[0].position[2], &g[1].position[0],
+                              &g[1].position[1], &g[1].position[2], &g[2].position[0], &g[2].position[1],
+                              &g[2].position[2]},
+                             &scale);
+  const std::array<z3, 3> r = {z3{rz[0], rz[1], rz[2]}, z3{rz[3], rz[4], rz[5]}, z3{rz[6], rz[7], rz[8]}};
+  const z3 u = sub(r[1], r[0]);
+  const z3 k = cross3(u, sub(r[2], r[1]));
+  const z3 v = cross3(k, u);
+  const mpz_class kk = dot3(k, k), uu = dot3(u, u), vv = dot3(v, v);
+  auto map = [&](const z3& x) { return std::array<mpz_class, 2>{dot3(x, u), dot3(x, v)}; };
+  for (int i = 0; i < 3; ++i) apex_[i] = map(sub(r[i], r[0]));
   for (int d = 0; d < 3; ++d) {
-    origin_d_[d] = approx(r1[d]);
-    u_d_[d] = approx(u_[d] / (apex_scale_ * uu_));
-    v_d_[d] = approx(v_[d] / (apex_scale_ * vv_));
+    origin_d_[d] = static_cast<long double>(g[0].position[d].get_d());
+    u_d_[d] = approx_ld(u[d], uu * scale);
+    v_d_[d] = approx_ld(v[d], vv * scale);
   }
-  // frame area = scale^2 |u|^2 |v|^2 * (object area) / (|u| |v|), and |v| = |K| |u|.
-  area_factor_ = 1.0 / (approx(apex_scale_ * apex_scale_ * uu_) * std::sqrt(approx(kk)));
+  // frame area = |u|^2 |v|^2 (alpha, beta)-area, integer-space area = |u| |v|
+  // (alpha, beta)-area, object area = integer-space area / L^2, |v| = |K| |u|:
+  // an approximation only.
+  area_factor_ = 1.0L / (approx_ld(scale * scale * uu) * std::sqrt(approx_ld(kk)));
 
-  std::array<mpz_class, 3> radicand;
   for (int i = 0; i < 3; ++i) {
     sector_exact& se = sectors_[i];
-    const v3& n = g[i].inward_normal;
+    const z3 n = [&] {
+      const auto z = cleared<3>({&g[i].inward_normal[0], &g[i].inward_normal[1], &g[i].inward_normal[2]});
+      return z3{z[0], z[1], z[2]};
+    }();
     const rational& mu = g.friction_coefficient(i);
-    const rational c = dot3(n, k), nn = dot3(n, n);
-    const rational perp = nn * kk - c * c;  // |K|^2 |n_proj|^2 >= 0; 0 iff s = 0
-    se.tan2_delta = sgn(perp) == 0 ? HUGE_VAL : approx(c * c / perp);
-    radicand[i] = 0;
+    const mpz_class& p = mu.get_num();
+    const mpz_class& q = mu.get_den();
+    const mpz_class c = dot3(n, k), nn = dot3(n, n);
+    const mpz_class perp = nn * kk - c * c;  // |K|^2 |n_proj|^2 |n|-scaled, >= 0; 0 iff s = 0
+    se.tan2_delta = sgn(perp) == 0 ? HUGE_VAL : approx(c * c, perp);
     if (sgn(perp) == 0) continue;  // normal along K: the plane meets the cone at the apex only
-    // D = (mu^2 (|n|^2|K|^2 - c^2) - c^2) / (|n|^2 |K|^4): the spec's D_i, simplified
-    // with s . n = |K|^2 |n_proj|^2, |s|^2 = |K|^4 |n_proj|^2, |w|^2 = |K|^2 |s|^2.
-    rational dq = (mu * mu * perp - c * c) / (nn * kk * kk);
-    dq.canonicalize();
-    const int sd = sgn(dq);
+    // D_spec = (mu^2 (N k - c^2) - c^2) / (N k^2) = num / (q^2 N k^2).
+    const mpz_class num = p * p * perp - q * q * c * c;
+    const int sd = sgn(num);
     se.tangent = sd == 0;
     se.exists = sd > 0;
-    se.tan2_half_angle = approx(dq * kk);
+    se.tan2_half_angle = approx(num, q * q * nn * kk);  // D_spec |K|^2
     if (!se.exists) continue;
-    const v3 s = sub(scale(kk, n), scale(c, k));
-    const v3 w = cross3(k, s);
-    // sqrt(p/q) = sqrt(p q) / q: direction * q = q S +/- sqrt(p q) W.
-    const auto ms = map(s), mw = map(w);
-    const rational q(dq.get_den());
-    auto sw = to_integers(std::array<rational, 4>{q * ms[0], q * ms[1], mw[0], mw[1]});
-    mpz_class d = dq.get_num() * dq.get_den();
-    while (mpz_divisible_ui_p(d.get_mpz_t(), 4)) {  // sqrt(4 d) W = sqrt(d) (2 W)
-      d /= 4;
-      sw[2] *= 2;
-      sw[3] *= 2;
+    const auto mn = map(n), mkn = map(cross3(k, n));
+    const mpz_class f = q * nn * kk;
+    se.s = {f * mn[0], f * mn[1]};
+    se.w = {mkn[0], mkn[1]};
+    se.d = num * nn;
+    // sqrt(4^t d) W = sqrt(d) (2^t W): keep the radicand small.
+    const unsigned long t = mpz_scan1(se.d.get_mpz_t(), 0) / 2;
+    if (t > 0) {
+      se.d >>= 2 * t;
+      se.w[0] <<= t;
+      se.w[1] <<= t;
     }
-    se.s = {sw[0], sw[1]};
-    se.w = {sw[2], sw[3]};
-    se.d = d;
-    radicand[i] = d;
   }
 
   // Interval frame: the same data, each group scaled by a power of two so
@@ -130,6 +122,7 @@ prepared::prepared(const grasp& g) {
     const long h = bits(se.d) / 2;  // D 2^-2h ~ 1, W 2^h
     const long gb = std::max({bits(se.s[0]), bits(se.s[1]), bits(se.w[0]) + h, bits(se.w[1]) + h});
     direction_exponent_[i] = gb;
+    radicand_exponent_[i] = h;
     e[i] = {enclose(se.s[0], -gb), enclose(se.s[1], -gb), enclose(se.w[0], h - gb), enclose(se.w[1], h - gb),
             enclose(se.d, -2 * h)};
   }
@@ -170,18 +163,15 @@ const frame<element>& prepared::exact_frame() const {
   return exact_->fr;
 }
 
-std::array<double, 3> prepared::approx_3d(double x, double y) const {
-  return {origin_d_[0] + x * u_d_[0] + y * v_d_[0], origin_d_[1] + x * u_d_[1] + y * v_d_[1],
-          origin_d_[2] + x * u_d_[2] + y * v_d_[2]};
+std::array<double, 3> prepared::approx_3d(double x, double y, int e) const {
+  const long double lx = std::ldexp(static_cast<long double>(x), e), ly = std::ldexp(static_cast<long double>(y), e);
+  std::array<double, 3> p;
+  for (int d = 0; d < 3; ++d) p[d] = static_cast<double>(origin_d_[d] + lx * u_d_[d] + ly * v_d_[d]);
+  return p;
 }
 
-vector_3 prepared::to_3d(const rational& x, const rational& y) const {
-  // Apex coordinates are apex_scale * M(p - r1), and p - r1 = a u + b v with
-  // a = M_x / |u|^2, b = M_y / |v|^2 since u and v are orthogonal.
-  const rational a = x / (apex_scale_ * uu_), b = y / (apex_scale_ * vv_);
-  vector_3 p;
-  for (int d = 0; d < 3; ++d) p[d] = origin_[d] + a * u_[d] + b * v_[d];
-  return p;
+double prepared::approx_area(double a, int e) const {
+  return static_cast<double>(std::ldexp(static_cast<long double>(a), e) * area_factor_);
 }
 
 }  // namespace concur::detail

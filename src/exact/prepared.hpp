@@ -2,14 +2,17 @@
 /// @file prepared.hpp
 /// A grasp reduced to exact planar data, with filtered signs of predicates.
 ///
-/// The contact plane is mapped to 2D by M(x) = (x . u, x . v) with
-/// u = r2 - r1 and v = K x u.  M is linear with determinant |u|^2 |K|^2 > 0
-/// on the plane, so it keeps lines, rays, incidences and the orientation
-/// cross(a, b) = (a x b) . K up to a positive factor.  Positions are
-/// M(r_i - r1) and all share one positive scale; each contact's boundary
-/// directions are d_i(+/-) = S_i +/- sqrt(D_i) W_i with integer S_i, W_i, D_i
-/// (the spec's s_i, w_i, D_i after clearing denominators, which multiplies
-/// each direction by a positive rational and so changes no sign).
+/// Positions are first scaled by the lcm L of their denominators (R_i = L r_i)
+/// and each normal by the lcm of its own, so all data are integers.  The
+/// contact plane is mapped to 2D by M(x) = (x . u, x . v) with u = R2 - R1 and
+/// v = K x u.  M is linear with determinant |u|^2 |K|^2 > 0 on the plane, so
+/// it keeps lines, rays, incidences and the orientation cross(a, b) =
+/// (a x b) . K up to a positive factor.  Apexes are M(R_i - R1); each
+/// contact's boundary directions are d_i(+/-) = S_i +/- sqrt(D_i) W_i with
+///   S_i = q N k M(n),  W_i = M(K x n),  D_i = (p^2 (N k - c^2) - q^2 c^2) N,
+/// (mu = p/q, c = n . K, N = |n|^2, k = |K|^2), the spec's s_i +/- sqrt(D) w_i
+/// times the positive q N / k: M(s) = k M(n) because M(K) = 0, and
+/// M(w) = k M(K x n).  No sign changes.
 ///
 /// Exactness: every sign is exact; a double interval decides it when it can,
 /// else the exact layer (field.hpp) does.
@@ -47,6 +50,10 @@ F dot(const vec2<F>& a, const vec2<F>& b) {
   return a.x * b.x + a.y * b.y;
 }
 
+/// The constant 1 in the number type of x (intervals or exact elements).
+inline interval one_like(const interval&) { return interval(1); }
+inline element one_like(const element& x) { return element(x.r, exact_int(1)); }
+
 /// Side of a sector boundary: minus is d_i-, plus is d_i+ (cross(d-, d+) > 0).
 enum side : int { minus = 0, plus = 1 };
 
@@ -77,7 +84,7 @@ class prepared {
   bool all_sectors_exist() const {
     return sectors_[0].exists && sectors_[1].exists && sectors_[2].exists;
   }
-  /// Integer 2D apex of contact i (common positive scale).
+  /// Integer 2D apex of contact i.
   const std::array<mpz_class, 2>& apex(int i) const { return apex_[static_cast<std::size_t>(i)]; }
 
   /// Exact sign of expr(frame<F>) where expr is a generic callable; requires
@@ -102,23 +109,25 @@ class prepared {
   const frame<interval>& interval_frame() const { return interval_frame_; }
   long apex_exponent() const { return apex_exponent_; }
   long direction_exponent(int i) const { return direction_exponent_[static_cast<std::size_t>(i)]; }
+  /// ... with S_i 2^-g, W_i 2^(h - g), D_i 2^-2h, g = direction_exponent(i),
+  /// h = radicand_exponent(i).
+  long radicand_exponent(int i) const { return radicand_exponent_[static_cast<std::size_t>(i)]; }
   /// How many signs this grasp has needed the exact fallback for.
   int fallbacks() const { return fallbacks_; }
 
-  /// Maps 2D frame coordinates (x, y), in the apex scale, back to the 3D point.
-  /// Exactness: exact.
-  vector_3 to_3d(const rational& x, const rational& y) const;
-  /// The same for approximate frame coordinates.  Exactness: approximation.
-  std::array<double, 3> approx_3d(double x, double y) const;
-  /// Converts an area in frame units to the object frame.  Exactness: approximation.
-  double approx_area(double area_frame) const { return area_frame * area_factor_; }
+  /// Maps approximate 2D coordinates (x, y) * 2^e of the exact frame back to
+  /// the object frame.  Exactness: approximation.
+  std::array<double, 3> approx_3d(double x, double y, int e) const;
+  /// Converts an area a * 2^e of the exact frame to the object frame.
+  /// Exactness: approximation.
+  double approx_area(double a, int e) const;
 
  private:
   std::array<sector_exact, 3> sectors_;
   std::array<std::array<mpz_class, 2>, 3> apex_;
   frame<interval> interval_frame_;
   long apex_exponent_ = 0;
-  std::array<long, 3> direction_exponent_{};
+  std::array<long, 3> direction_exponent_{}, radicand_exponent_{};
   struct exact_state {
     radicands rad;
     frame<element> fr;
@@ -126,11 +135,9 @@ class prepared {
   };
   mutable std::unique_ptr<exact_state> exact_;
   mutable int fallbacks_ = 0;
-  // 3D back-map: p = r1 + (x*scale) * ... see to_3d.
-  vector_3 origin_, u_, v_;
-  rational uu_, vv_, apex_scale_;
-  std::array<double, 3> origin_d_, u_d_, v_d_;  // u / (scale |u|^2), v / (scale |v|^2)
-  double area_factor_ = 0;
+  // Back-map p = r1 + (x u / |u|^2 + y v / |v|^2) / L, approximated.
+  std::array<long double, 3> origin_d_, u_d_, v_d_;  // long double: a wider exponent range
+  long double area_factor_ = 0;
 };
 
 }  // namespace concur::detail
