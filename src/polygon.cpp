@@ -1,6 +1,7 @@
 #include "concur/polygon.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <sstream>
 
@@ -199,38 +200,60 @@ double reach(const prepared& pr, int i, const std::vector<vertex>& vs) {
   return ub;
 }
 
-polygon_result to_result(const prepared& pr, const region& r, const cgal_region* geometry) {
-  const int a = static_cast<int>(pr.apex_exponent());  // both geometries are in the interval frame's scale
+double shoelace(const std::vector<std::array<double, 2>>& pts) {
+  double twice = 0;
+  for (std::size_t t = 0; t < pts.size(); ++t) {
+    const auto& p = pts[t];
+    const auto& q = pts[(t + 1) % pts.size()];
+    twice += p[0] * q[1] - p[1] * q[0];
+  }
+  return std::abs(twice) / 2;
+}
+
+/// Keeps the CGAL vertices that are vertices of T, not of the clipping: a
+/// vertex of T has alpha + beta <= reach_i < lambda_i / 2 for every sector,
+/// a clipping vertex has alpha + beta = lambda_i for one; the gap is far
+/// beyond the error of the double approximations.
+std::vector<std::array<double, 2>> drop_clipping(const prepared& pr, const std::vector<std::array<double, 2>>& vs,
+                                                 const std::array<double, 3>& lambda) {
+  std::vector<std::array<double, 2>> out;
+  const auto& f = pr.interval_frame();
+  for (const auto& v : vs) {
+    bool clipped = false;
+    for (int i = 0; i < 3 && !clipped; ++i) {
+      const double rx = v[0] - mid(f.apex[i].x), ry = v[1] - mid(f.apex[i].y);
+      const double mx = mid(f.dir[i][minus].x), my = mid(f.dir[i][minus].y);
+      const double px = mid(f.dir[i][plus].x), py = mid(f.dir[i][plus].y);
+      const double reach = ((rx * py - ry * px) + (mx * ry - my * rx)) / (mx * py - my * px);
+      clipped = reach > 0.75 * lambda[i];
+    }
+    if (!clipped) out.push_back(v);
+  }
+  return out;
+}
+
+polygon_result to_result(const prepared& pr, const region& r, const std::vector<std::array<double, 2>>* ordered) {
+  const int a = static_cast<int>(pr.apex_exponent());  // coordinates are in the interval frame's scale
   polygon_result out;
   out.kind = r.kind;
   out.bounded = r.bounded;
-  if (geometry && geometry->nonempty) {
-    for (const auto& v : geometry->vertices) out.vertices.push_back(pr.approx_3d(v[0], v[1], a));
-    if (r.bounded) out.area = pr.approx_area(geometry->area_frame, 2 * a);
-    return out;
-  }
-  // Lower-dimensional sets (or no CGAL geometry): the exact vertices,
-  // approximated, in angular order about their centroid.
   std::vector<std::array<double, 2>> pts;
-  for (const vertex& v : r.vertices) pts.push_back(v.approx);
-  double cx = 0, cy = 0;
-  for (const auto& p : pts) {
-    cx += p[0] / static_cast<double>(pts.size());
-    cy += p[1] / static_cast<double>(pts.size());
-  }
-  std::sort(pts.begin(), pts.end(), [&](const auto& a, const auto& b) {
-    return std::atan2(a[1] - cy, a[0] - cx) < std::atan2(b[1] - cy, b[0] - cx);
-  });
-  for (const auto& p : pts) out.vertices.push_back(pr.approx_3d(p[0], p[1], a));
-  if (r.kind == polygon_kind::polygon && r.bounded) {
-    double twice = 0;
-    for (std::size_t t = 0; t < pts.size(); ++t) {
-      const auto& p = pts[t];
-      const auto& q = pts[(t + 1) % pts.size()];
-      twice += p[0] * q[1] - p[1] * q[0];
+  if (ordered) {
+    pts = *ordered;  // CGAL's counter-clockwise boundary
+  } else {
+    // The exact vertices, approximated, in angular order about their centroid.
+    for (const vertex& v : r.vertices) pts.push_back(v.approx);
+    double cx = 0, cy = 0;
+    for (const auto& p : pts) {
+      cx += p[0] / static_cast<double>(pts.size());
+      cy += p[1] / static_cast<double>(pts.size());
     }
-    out.area = pr.approx_area(std::abs(twice) / 2, 2 * a);
+    std::sort(pts.begin(), pts.end(), [&](const auto& p, const auto& q) {
+      return std::atan2(p[1] - cy, p[0] - cx) < std::atan2(q[1] - cy, q[0] - cx);
+    });
   }
+  for (const auto& p : pts) out.vertices.push_back(pr.approx_3d(p[0], p[1], a));
+  if (r.kind == polygon_kind::polygon && r.bounded) out.area = pr.approx_area(shoelace(pts), 2 * a);
   return out;
 }
 
@@ -308,24 +331,26 @@ polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit) {
   }
   const region t = intersect(pr, sector_lines(), true);
   const region e = t.kind == polygon_kind::empty ? region{} : intersect(pr, sector_and_edge_lines(), false);
-  cgal_region gt, ge;
+  std::optional<std::vector<std::array<double, 2>>> boundary;
   if (t.kind == polygon_kind::polygon) {
     // Clip each sector to the triangle (r_i, r_i + lambda d-, r_i + lambda d+),
-    // lambda beyond every vertex of T and of T ∩ triangle (docs/polygon.md).
+    // lambda beyond every vertex of T (docs/polygon.md), and intersect them.
     std::array<double, 3> lambda;
     bool finite = true;
     for (int i = 0; i < 3; ++i) {
-      const double reach_i = std::max(reach(pr, i, t.vertices), reach(pr, i, e.vertices));
-      lambda[i] = std::exp2(std::ceil(std::log2(2 * reach_i + 1)));
+      lambda[i] = std::exp2(std::ceil(std::log2(2 * reach(pr, i, t.vertices) + 1)));
       finite = finite && std::isfinite(lambda[i]);
     }
     if (finite) {
-      gt = cgal_intersection(pr, lambda, false);
-      if (e.kind == polygon_kind::polygon) ge = cgal_intersection(pr, lambda, true);
+      const cgal_region g = cgal_intersection(pr, lambda, false);
+      assert(g.nonempty);  // T is 2-dimensional: a regularised intersection keeps it
+      boundary = drop_clipping(pr, g.vertices, lambda);
+      assert(boundary->size() == t.vertices.size());
+      if (boundary->size() != t.vertices.size()) boundary.reset();  // never expected: use the exact vertices
     }
   }
-  out.concurrent = to_result(pr, t, t.kind == polygon_kind::polygon ? &gt : nullptr);
-  out.equilibrium = to_result(pr, e, e.kind == polygon_kind::polygon ? &ge : nullptr);
+  out.concurrent = to_result(pr, t, boundary ? &*boundary : nullptr);
+  out.equilibrium = to_result(pr, e, nullptr);
   out.cross_check = explain(crit, t, pr);
   return out;
 }

@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel_with_sqrt.h>
 #include <CGAL/Lazy_kernel.h>
 #include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
 
 #include <iterator>
@@ -62,13 +63,6 @@ polygon clip_triangle(const cone& c, const ft& lambda) {
   return p;
 }
 
-bool intersect_into(std::vector<polygon_with_holes>& acc, const polygon& q) {
-  std::vector<polygon_with_holes> next;
-  for (const auto& p : acc) CGAL::intersection(p, q, std::back_inserter(next));
-  acc = std::move(next);
-  return !acc.empty();
-}
-
 location locate(const cone& c, const point& p) {
   const CGAL::Orientation a = CGAL::orientation(c.apex, c.apex + c.minus, p);  // cross(d-, p - r) sign
   const CGAL::Orientation b = CGAL::orientation(c.apex, p, c.apex + c.plus);   // cross(p - r, d+) sign
@@ -81,27 +75,27 @@ location locate(const cone& c, const point& p) {
 
 cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& lambda, bool with_triangle) {
   const auto c = cones(pr);
-  std::array<polygon, 3> tri;
-  for (int i = 0; i < 3; ++i) tri[i] = clip_triangle(c[i], ft(lambda[i]));
-  std::vector<polygon_with_holes> acc{polygon_with_holes(tri[0])};
-  bool nonempty = intersect_into(acc, tri[1]) && intersect_into(acc, tri[2]);
-  if (nonempty && with_triangle) {
+  // One sweep over all the clipped sectors (Polygon_set_2's multi-way
+  // intersection): far cheaper than pairwise intersections, whose results
+  // would feed constructed points into the next sweep.
+  CGAL::Polygon_set_2<kernel> set;
+  set.insert(clip_triangle(c[0], ft(lambda[0])));
+  std::vector<polygon> rest = {clip_triangle(c[1], ft(lambda[1])), clip_triangle(c[2], ft(lambda[2]))};
+  if (with_triangle) {
     polygon contact;
     for (int i = 0; i < 3; ++i) contact.push_back(c[i].apex);  // counter-clockwise by the choice of K
-    nonempty = intersect_into(acc, contact);
+    rest.push_back(contact);
   }
+  set.intersection(rest.begin(), rest.end());
   cgal_region out;
-  if (!nonempty) return out;
+  std::vector<polygon_with_holes> result;
+  set.polygons_with_holes(std::back_inserter(result));
+  if (result.empty()) return out;
   // The intersection of convex sets is convex: one polygon without holes.
-  const polygon& boundary = acc.front().outer_boundary();
+  const polygon& boundary = result.front().outer_boundary();
   out.nonempty = true;
-  out.area_frame = CGAL::to_double(boundary.area());
-  for (auto v = boundary.vertices_begin(); v != boundary.vertices_end(); ++v) {
-    bool clipped = false;  // on a far edge: an artefact of the clipping
-    for (int i = 0; i < 3 && !clipped; ++i)
-      clipped = CGAL::collinear(tri[i][1], tri[i][2], *v);
-    if (!clipped) out.vertices.push_back({CGAL::to_double(v->x()), CGAL::to_double(v->y())});
-  }
+  for (auto v = boundary.vertices_begin(); v != boundary.vertices_end(); ++v)
+    out.vertices.push_back({CGAL::to_double(v->x()), CGAL::to_double(v->y())});
   return out;
 }
 

@@ -99,8 +99,7 @@ std::vector<hp_line> sector_and_edge_lines();
 /// frame's scaling (the exact frame's apexes times 2^-apex_exponent).
 struct cgal_region {
   bool nonempty = false;
-  double area_frame = 0;                          ///< area, approximate
-  std::vector<std::array<double, 2>> vertices;  ///< CCW, clipping vertices removed
+  std::vector<std::array<double, 2>> vertices;  ///< CCW, approximate; clipping vertices included
 };
 
 /// T (and T ∩ triangle when `with_triangle`) by Boolean intersection of the

@@ -198,6 +198,7 @@ TEST(polygon_property, boolean_polygon_agrees_with_exact_vertex_enumeration) {
       ++lower;
       // Regularised Booleans lose lower-dimensional results: CGAL finds nothing.
       EXPECT_FALSE(concur::detail::cgal_intersection(p, {1024, 1024, 1024}, false).nonempty) << "trial " << trial;
+      EXPECT_FALSE(concur::detail::cgal_intersection(p, {1024, 1024, 1024}, true).nonempty) << "trial " << trial;
     }
   }
   EXPECT_GT(polygons, 50);

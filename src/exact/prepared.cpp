@@ -62,17 +62,21 @@ prepared::prepared(const grasp& g) {
   const z3 k = cross3(u, sub(r[2], r[1]));
   const z3 v = cross3(k, u);
   const mpz_class kk = dot3(k, k), uu = dot3(u, u), vv = dot3(v, v);
-  auto map = [&](const z3& x) { return std::array<mpz_class, 2>{dot3(x, u), dot3(x, v)}; };
+  // |v| = |K| |u|: scale the first axis by 2^iso ~ |K| so that both coordinates
+  // have the same magnitude (a positive diagonal map: no sign changes), or the
+  // intervals of the second would swamp the first.
+  const long iso = bits(kk) / 2;
+  auto map = [&](const z3& x) { return std::array<mpz_class, 2>{mpz_class(dot3(x, u) << iso), dot3(x, v)}; };
   for (int i = 0; i < 3; ++i) apex_[i] = map(sub(r[i], r[0]));
   for (int d = 0; d < 3; ++d) {
     origin_d_[d] = static_cast<long double>(g[0].position[d].get_d());
-    u_d_[d] = approx_ld(u[d], uu * scale);
+    u_d_[d] = approx_ld(u[d], mpz_class(uu * scale << iso));
     v_d_[d] = approx_ld(v[d], vv * scale);
   }
   // frame area = |u|^2 |v|^2 (alpha, beta)-area, integer-space area = |u| |v|
   // (alpha, beta)-area, object area = integer-space area / L^2, |v| = |K| |u|:
   // an approximation only.
-  area_factor_ = 1.0L / (approx_ld(scale * scale * uu) * std::sqrt(approx_ld(kk)));
+  area_factor_ = 1.0L / (approx_ld(mpz_class(scale * scale * uu << iso)) * std::sqrt(approx_ld(kk)));
 
   for (int i = 0; i < 3; ++i) {
     sector_exact& se = sectors_[i];

@@ -4,8 +4,9 @@
 ///
 /// Positions are first scaled by the lcm L of their denominators (R_i = L r_i)
 /// and each normal by the lcm of its own, so all data are integers.  The
-/// contact plane is mapped to 2D by M(x) = (x . u, x . v) with u = R2 - R1 and
-/// v = K x u.  M is linear with determinant |u|^2 |K|^2 > 0 on the plane, so
+/// contact plane is mapped to 2D by M(x) = (2^e x . u, x . v) with u = R2 - R1,
+/// v = K x u and 2^e ~ |K| (so both axes have one scale: |v| = |K| |u|).  M is
+/// linear with determinant 2^e |u|^2 |K|^2 > 0 on the plane, so
 /// it keeps lines, rays, incidences and the orientation cross(a, b) =
 /// (a x b) . K up to a positive factor.  Apexes are M(R_i - R1); each
 /// contact's boundary directions are d_i(+/-) = S_i +/- sqrt(D_i) W_i with
