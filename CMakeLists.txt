@@ -15,12 +15,23 @@ endif()
 option(CONCUR_BUILD_TESTS "Build the GoogleTest suite" ${concur_top_level})
 option(CONCUR_BUILD_TOOLS "Build the concur command-line program" ${concur_top_level})
 option(CONCUR_BUILD_EXAMPLES "Build the examples" ${concur_top_level})
+option(CONCUR_BUILD_BENCHMARKS "Build the benchmarks" ${concur_top_level})
 
 find_package(CGAL REQUIRED COMPONENTS Core)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx)
 find_package(nlohmann_json 3.10 REQUIRED)
+
+# The Boolean polygon (CGAL arrangements, CORE numbers) allocates heavily; the
+# programs concur builds link tcmalloc, which halves judge's time.  The library
+# itself leaves the allocator to its user.
+option(CONCUR_USE_TCMALLOC "Link the concur programs with tcmalloc_minimal" ON)
+set(concur_program_libs "")
+if(CONCUR_USE_TCMALLOC)
+  pkg_check_modules(TCMALLOC REQUIRED IMPORTED_TARGET libtcmalloc_minimal)
+  set(concur_program_libs PkgConfig::TCMALLOC)
+endif()
 
 add_library(concur
   src/grasp.cpp
@@ -30,6 +41,7 @@ add_library(concur
   src/forces.cpp
   src/polygon.cpp
   src/polygon_cgal.cpp
+  src/float_reference.cpp
   src/io.cpp
   src/exact/prepared.cpp
   src/exact/field.cpp)
@@ -47,11 +59,15 @@ if(CONCUR_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)
   add_executable(concur_cli tools/concur.cpp)
   set_target_properties(concur_cli PROPERTIES OUTPUT_NAME concur)
-  target_link_libraries(concur_cli PRIVATE concur CLI11::CLI11)
+  target_link_libraries(concur_cli PRIVATE concur CLI11::CLI11 ${concur_program_libs})
 endif()
 
 if(CONCUR_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+if(CONCUR_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()
 
 if(CONCUR_BUILD_TESTS)

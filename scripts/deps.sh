@@ -2,7 +2,7 @@
 # Installs the Debian packages concur needs, if any is missing.
 set -euo pipefail
 packages=(cmake g++ make pkg-config python3 libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-          nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev)
+          nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev libgoogle-perftools-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,136 @@
+// Every comparison in one binary and one run, on the same inputs:
+//   random     grasps on the ellipsoid (x/3)^2 + (y/4)^2 + (z/3)^2 = 1
+//   degenerate exact rational grasps with a crossing exactly on a boundary
+//   near       the degenerate ones with C3 moved by a relative 1e-14
+// and every method: the float reference (the paper in doubles), the exact
+// criterion alone, and the default judge (criterion, Boolean polygon, force
+// closure).  Counters give per-grasp medians in microseconds.
+//
+//   ./build/bench/bench_judge --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+#include <concur/criterion.hpp>
+#include <concur/float_reference.hpp>
+#include <concur/judge.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace {
+
+struct input {
+  concur::grasp exact;
+  concur::float_reference::grasp approx;
+};
+
+input from_doubles(const double (&p)[3][3], const double (&n)[3][3], double mu) {
+  concur::float_reference::grasp f;
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) {
+      f.position[i][d] = p[i][d];
+      f.inward_normal[i][d] = n[i][d];
+    }
+  f.mu = mu;
+  return {concur::make_grasp(p, n, mu), f};
+}
+
+std::vector<input> random_set(unsigned seed, int count) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uni(0, 1);
+  std::normal_distribution<double> gauss;
+  std::vector<input> out;
+  while (static_cast<int>(out.size()) < count) {
+    double nrm[3] = {gauss(rng), gauss(rng), gauss(rng)};
+    const double l = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+    for (double& x : nrm) x /= l;
+    const double a[3] = {std::abs(nrm[0]) < 0.9 ? 1.0 : 0.0, std::abs(nrm[0]) < 0.9 ? 0.0 : 1.0, 0};
+    double u[3] = {nrm[1] * a[2] - nrm[2] * a[1], nrm[2] * a[0] - nrm[0] * a[2], nrm[0] * a[1] - nrm[1] * a[0]};
+    const double ul = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    for (double& x : u) x /= ul;
+    const double v[3] = {nrm[1] * u[2] - nrm[2] * u[1], nrm[2] * u[0] - nrm[0] * u[2], nrm[0] * u[1] - nrm[1] * u[0]};
+    const double off = uni(rng) - 0.5;
+    double ang[3] = {uni(rng) * 6.283185307179586, uni(rng) * 6.283185307179586, uni(rng) * 6.283185307179586};
+    std::sort(ang, ang + 3);
+    double p[3][3], n[3][3];
+    for (int i = 0; i < 3; ++i) {
+      double d[3];
+      for (int t = 0; t < 3; ++t) d[t] = off * nrm[t] + std::cos(ang[i]) * u[t] + std::sin(ang[i]) * v[t];
+      const double s = 1 / std::sqrt(d[0] * d[0] / 9 + d[1] * d[1] / 16 + d[2] * d[2] / 9);
+      for (int t = 0; t < 3; ++t) p[i][t] = s * d[t];
+      n[i][0] = -p[i][0] / 9;
+      n[i][1] = -p[i][1] / 16;
+      n[i][2] = -p[i][2] / 9;
+    }
+    try {
+      out.push_back(from_doubles(p, n, 0.2 + 0.8 * uni(rng)));
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  return out;
+}
+
+/// Plane z = 0, mu = 1, integer data: C3 placed so that the crossing of L1+
+/// and L2- lies exactly on a boundary ray of S3 (the direction (1,-1) from C3).
+std::vector<input> degenerate_set(unsigned seed, int count, double move) {
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> c(1, 4);
+  std::vector<input> out;
+  while (static_cast<int>(out.size()) < count) {
+    const double w = 2 * c(rng), h = c(rng);
+    // S1 = {x, y >= 0} at (0,0), S2 = {x <= w, y >= 0} at (w,0): L1+ is the y
+    // axis, L2- the line x = w; S3 looks down from (w/2 + h', ...) with rays
+    // (1,-1), (-1,-1) through (w, y0): pick C3 = (w - h, y0 + h).
+    const double y0 = c(rng);
+    const double p[3][3] = {{0, 0, 0}, {w, 0, 0}, {w - h, (y0 + h) * (1 + move), 0}};
+    const double n[3][3] = {{1, 1, 0}, {-1, 1, 0}, {0, -1, 0}};
+    out.push_back(from_doubles(p, n, 1.0));
+  }
+  return out;
+}
+
+const std::vector<input>& inputs(int set) {
+  static const std::vector<input> sets[3] = {random_set(1, 2000), degenerate_set(2, 500, 0),
+                                             degenerate_set(2, 500, 1e-14)};
+  return sets[set];
+}
+
+const char* set_name(int s) { return s == 0 ? "random" : s == 1 ? "degenerate" : "near"; }
+
+template <class F>
+void run(benchmark::State& state, F&& method) {
+  const auto& in = inputs(static_cast<int>(state.range(0)));
+  std::vector<double> times;
+  times.reserve(in.size());
+  for (auto _ : state) {
+    times.clear();
+    for (const input& g : in) {
+      const auto t0 = std::chrono::steady_clock::now();
+      benchmark::DoNotOptimize(method(g));
+      const auto t1 = std::chrono::steady_clock::now();
+      times.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+  }
+  std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
+  state.counters["median_us"] = times[times.size() / 2];
+  state.counters["grasps"] = static_cast<double>(in.size());
+  state.SetLabel(set_name(static_cast<int>(state.range(0))));
+}
+
+void float_reference(benchmark::State& s) {
+  run(s, [](const input& g) { return concur::float_reference::judge(g.approx).verdict; });
+}
+void exact_criterion(benchmark::State& s) {
+  run(s, [](const input& g) { return concur::evaluate_criterion(g.exact).verdict; });
+}
+void judge_default(benchmark::State& s) {
+  run(s, [](const input& g) { return concur::judge(g.exact).exists(); });
+}
+
+}  // namespace
+
+BENCHMARK(float_reference)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(exact_criterion)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(judge_default)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

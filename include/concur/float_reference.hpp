@@ -1,0 +1,53 @@
+#pragma once
+/// @file float_reference.hpp
+/// The paper's algorithm as a careful user writes it: doubles, acos/atan, an
+/// epsilon.  It is what users validate against concur's exact `judge`, and the
+/// baseline of the benchmarks.  Nothing here is exact.
+
+#include <array>
+#include <vector>
+
+namespace concur::float_reference {
+
+/// Which half-angle formula to use.
+enum class half_angle_formula {
+  corrected,  ///< cos psi = cos alpha / cos delta (docs/math.md)
+  paper,      ///< the paper's printed Eq. (4): psi = asin(sqrt(1 - tan^2 delta / tan^2 alpha))
+};
+
+struct options {
+  double epsilon = 1e-9;  ///< the paper's "small numerical tolerance"
+  half_angle_formula formula = half_angle_formula::corrected;
+};
+
+/// A grasp in doubles: positions, inward normals, mu (per-contact mu < 0 means
+/// "use the grasp's").
+struct grasp {
+  std::array<std::array<double, 3>, 3> position, inward_normal;
+  double mu = 0;
+  std::array<double, 3> contact_mu = {-1, -1, -1};
+};
+
+struct sector {
+  bool exists = false;
+  double delta_deg = 0, half_angle_deg = 0;
+};
+
+struct permutation {
+  int i = 0, j = 0, k = 0, inside = 0, boundary = 0, outside = 0;
+  bool satisfied = false;
+};
+
+/// Exactness: none.  Double approximations throughout, with `epsilon`.
+struct result {
+  std::array<sector, 3> sectors;
+  bool verdict = false;
+  int failed_step = 0;  ///< 0 when the verdict is true
+  std::vector<permutation> permutations;
+};
+
+/// Runs the paper's Steps 1-5.  Never throws: degenerate input (collinear
+/// contacts, zero normals) gives verdict false at Step 1.
+result judge(const grasp& g, const options& opt = {});
+
+}  // namespace concur::float_reference
