@@ -134,6 +134,7 @@ TEST(forces, three_point_bending_is_force_closure_with_an_empty_polygon) {
   const concur::grasp g({planar(0, -1, 0, 1), planar(2, 1, 0, -1), planar(-2, 1, 0, -1)}, q(1, 2));
   const auto j = concur::judge(g);
   EXPECT_FALSE(j.criterion.verdict);
+  EXPECT_EQ(j.polygons.concurrent.kind, concur::polygon_kind::empty);
   ASSERT_TRUE(j.forces.force_closure);
   ASSERT_TRUE(j.forces.witness.has_value());
   verify_witness(g, *j.forces.witness);
@@ -147,6 +148,10 @@ TEST(forces, polygon_outside_the_triangle_is_not_force_closure) {
   // y >= max(|x|, |x - 4|, 1 + |x - 2|) >= 2, above the triangle; every
   // admissible force has a positive y component, so none balance.
   const concur::grasp g({planar(0, 0, 0, 1), planar(4, 0, 0, 1), planar(2, 1, 0, 1)}, q(1));
+  const auto j = concur::judge(g);
+  EXPECT_TRUE(j.exists());                                                    // the polygon exists ...
+  EXPECT_EQ(j.polygons.equilibrium.kind, concur::polygon_kind::empty);       // ... outside the triangle
+  EXPECT_FALSE(j.forces.force_closure);
   EXPECT_FALSE(concur::decide_force_closure(g).force_closure);
   EXPECT_FALSE(concur::decide_force_closure(g).witness.has_value());
 }
