@@ -2,6 +2,8 @@
 #include <concur/judge.hpp>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "support.hpp"
 
 using concur::location;
@@ -174,4 +176,34 @@ TEST(criterion_property, invariant_under_rational_motions_scalings_and_relabelli
   // The generator must exercise both outcomes for the test to mean anything.
   EXPECT_GT(verdict_true, 20);
   EXPECT_GT(verdict_false_4, 20);
+}
+
+TEST(criterion_property, invariant_under_huge_and_tiny_scalings) {
+  // Scaling positions by 2^+-500 and each normal by 2^+-500 changes no sign;
+  // the double intervals overflow or underflow there, so this exercises the
+  // exact fallback and the power-of-two scaling of the filter.
+  concur::test::random_grasps gen(500);
+  const rational big = rational(mpz_class(1) << 500), tiny = 1 / big;
+  int compared = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const grasp g = trial % 2 ? gen.next() : gen.planar_degenerate();
+    const concur::judge_result base = concur::judge(g);
+    const auto id = concur::test::multiply(concur::test::pythagorean_rotation(2, 1, 0, 1),
+                                           concur::test::pythagorean_rotation(2, 1, 0, 1));
+    for (const rational& s : {big, tiny}) {
+      const auto j = concur::judge(transform(g, id, {0, 0, 0}, s, {s, 1 / s, s * s}));
+      expect_same(base, j, {0, 1, 2}, trial);
+      EXPECT_EQ(base.exists(), j.exists()) << trial;
+      EXPECT_EQ(base.polygons.concurrent.kind, j.polygons.concurrent.kind) << trial;
+      EXPECT_EQ(base.polygons.equilibrium.kind, j.polygons.equilibrium.kind) << trial;
+      EXPECT_EQ(base.forces.force_closure, j.forces.force_closure) << trial;
+      if (base.polygons.concurrent.area && j.polygons.concurrent.area) {
+        const double expected = *base.polygons.concurrent.area * std::ldexp(1.0, s == big ? 1000 : -1000);
+        if (std::isfinite(expected) && expected > 0)
+          EXPECT_NEAR(*j.polygons.concurrent.area / expected, 1.0, 1e-9) << trial;
+      }
+    }
+    ++compared;
+  }
+  EXPECT_EQ(compared, 150);
 }
