@@ -16,6 +16,7 @@ option(CONCUR_BUILD_TESTS "Build the GoogleTest suite" ${concur_top_level})
 option(CONCUR_BUILD_TOOLS "Build the concur command-line program" ${concur_top_level})
 option(CONCUR_BUILD_EXAMPLES "Build the examples" ${concur_top_level})
 option(CONCUR_BUILD_BENCHMARKS "Build the benchmarks" ${concur_top_level})
+option(CONCUR_BUILD_PYTHON "Build the Python module (pybind11)" ${concur_top_level})
 
 find_package(CGAL REQUIRED COMPONENTS Core)
 find_package(PkgConfig REQUIRED)
@@ -46,6 +47,7 @@ add_library(concur
   src/exact/prepared.cpp
   src/exact/field.cpp)
 add_library(concur::concur ALIAS concur)
+set_target_properties(concur PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also linked into the Python module
 target_include_directories(concur
   PUBLIC  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -55,11 +57,38 @@ target_link_libraries(concur
 # Interval arithmetic changes the rounding mode: keep GCC from folding across it.
 target_compile_options(concur PRIVATE $<$<CXX_COMPILER_ID:GNU>:-frounding-math> -Wall -Wextra)
 
+# The CMake package: find_package(concur) gives concur::concur.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(concur PROPERTIES EXPORT_NAME concur)
+install(TARGETS concur EXPORT concurTargets COMPONENT devel
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/concur DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT devel)
+install(EXPORT concurTargets NAMESPACE concur:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/concur COMPONENT devel)
+configure_package_config_file(cmake/concurConfig.cmake.in ${PROJECT_BINARY_DIR}/concurConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/concur)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/concurConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/concurConfig.cmake ${PROJECT_BINARY_DIR}/concurConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/concur COMPONENT devel)
+
 if(CONCUR_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)
   add_executable(concur_cli tools/concur.cpp)
   set_target_properties(concur_cli PROPERTIES OUTPUT_NAME concur)
   target_link_libraries(concur_cli PRIVATE concur CLI11::CLI11 ${concur_program_libs})
+  install(TARGETS concur_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
+endif()
+
+if(CONCUR_BUILD_PYTHON)
+  # Debian's interpreter, where python3-numpy and friends are installed.
+  if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(_concur python/bindings.cpp)
+  target_link_libraries(_concur PRIVATE concur)
+  set_target_properties(_concur PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/concur)
+  configure_file(python/concur/__init__.py ${PROJECT_BINARY_DIR}/python/concur/__init__.py COPYONLY)
 endif()
 
 if(CONCUR_BUILD_EXAMPLES)

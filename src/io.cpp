@@ -258,6 +258,12 @@ void fill(ojson& out, const judge_result& r) {
 
 }  // namespace
 
+std::string judgment_json(const judge_result& r) {
+  ojson out = ojson::object();
+  fill(out, r);
+  return out.dump();
+}
+
 grasp parse_grasp(std::string_view line, const read_options& options) {
   const document doc = parse_json(line);
   return reader{doc, options}.record();

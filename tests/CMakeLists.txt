@@ -22,3 +22,14 @@ if(CONCUR_BUILD_EXAMPLES AND CONCUR_BUILD_TOOLS)
            COMMAND sh -c "$<TARGET_FILE:concur_cli> judge ${PROJECT_SOURCE_DIR}/examples/data/paper_ellipsoid.jsonl | $<TARGET_FILE:paper_table> > paper_table.txt && grep -q 'concur verdict: FALSE at Step 4' paper_table.txt")
   add_test(NAME example_degenerate_certificate COMMAND degenerate_certificate)
 endif()
+
+add_test(NAME cmake_package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
+
+if(CONCUR_BUILD_PYTHON AND CONCUR_BUILD_TOOLS)
+  add_test(NAME pytest COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(pytest PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CONCUR_CLI=$<TARGET_FILE:concur_cli>"
+    TIMEOUT 600)
+endif()

@@ -31,6 +31,9 @@ grasp parse_grasp(std::string_view line, const read_options& options = {});
 /// judged.  `failed` is set to whether it could not.
 std::string judge_line(std::string_view line, const read_options& options, bool& failed);
 
+/// The contract's JSON object for a judgment, without the "id" field.
+std::string judgment_json(const judge_result& r);
+
 /// Judges a JSON Lines stream: one output line per input line, in order.
 /// Returns the number of lines that could not be judged.
 std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options);

@@ -1,0 +1,167 @@
+// Python bindings: concur._concur, wrapped by the concur package (python/concur).
+#include <concur/io.hpp>
+#include <concur/judge.hpp>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <string>
+
+namespace py = pybind11;
+
+namespace {
+
+/// An exact rational from a Python number: float (its exact binary value),
+/// int, fractions.Fraction (anything with numerator/denominator) or str.
+concur::rational to_rational(const py::handle& v, const std::string& field) {
+  if (py::isinstance<py::bool_>(v))
+    throw std::invalid_argument(field + ": expected a number, got a bool");
+  if (py::isinstance<py::int_>(v)) return concur::parse_rational(py::str(v).cast<std::string>(), field);
+  if (py::isinstance<py::float_>(v)) return concur::exact_value(v.cast<double>(), field);
+  if (py::isinstance<py::str>(v)) return concur::parse_rational(v.cast<std::string>(), field);
+  if (py::hasattr(v, "numerator") && py::hasattr(v, "denominator")) {
+    const std::string n = py::str(v.attr("numerator")).cast<std::string>();
+    const std::string d = py::str(v.attr("denominator")).cast<std::string>();
+    return concur::parse_rational(n + "/" + d, field);
+  }
+  if (py::hasattr(v, "__float__") && py::hasattr(v, "dtype")) {  // numpy scalars
+    const std::string kind = py::str(v.attr("dtype").attr("kind")).cast<std::string>();
+    if (kind == "i" || kind == "u") return concur::parse_rational(py::str(v).cast<std::string>(), field);
+    if (kind == "f") return concur::exact_value(v.cast<double>(), field);
+  }
+  throw std::invalid_argument(field + ": expected a number, got " + py::repr(v).cast<std::string>());
+}
+
+concur::vector_3 to_vector(const py::handle& v, const std::string& field) {
+  if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::len(v) != 3)
+    throw std::invalid_argument(field + ": expected 3 numbers, got " + py::repr(v).cast<std::string>());
+  const py::sequence s = py::reinterpret_borrow<py::sequence>(v);
+  return {to_rational(s[0], field + "[0]"), to_rational(s[1], field + "[1]"), to_rational(s[2], field + "[2]")};
+}
+
+const py::handle member(const py::dict& d, const char* key, const std::string& field) {
+  if (!d.contains(key)) throw std::invalid_argument((field.empty() ? "" : field + ".") + key + ": missing");
+  return d[key];
+}
+
+concur::grasp to_grasp(const py::dict& d) {
+  const concur::rational mu = to_rational(member(d, "mu", ""), "mu");
+  const py::handle cs = member(d, "contacts", "");
+  if (!py::isinstance<py::sequence>(cs) || py::len(cs) != 3)
+    throw std::invalid_argument("contacts: expected 3 contacts, got " + py::repr(cs).cast<std::string>());
+  std::array<concur::contact, 3> contacts;
+  const py::sequence seq = py::reinterpret_borrow<py::sequence>(cs);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const std::string at = "contacts[" + std::to_string(i) + "]";
+    if (!py::isinstance<py::dict>(seq[i])) throw std::invalid_argument(at + ": expected a dict");
+    const py::dict c = seq[i].cast<py::dict>();
+    contacts[i].position = to_vector(member(c, "position", at), at + ".position");
+    contacts[i].inward_normal = to_vector(member(c, "normal", at), at + ".normal");
+    if (c.contains("mu")) contacts[i].friction_coefficient = to_rational(c["mu"], at + ".mu");
+  }
+  return concur::grasp(std::move(contacts), mu);
+}
+
+int kind_code(concur::polygon_kind k) { return static_cast<int>(k); }
+
+py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forcecast> positions,
+                     py::array_t<double, py::array::c_style | py::array::forcecast> normals,
+                     py::array_t<double, py::array::c_style | py::array::forcecast> mu) {
+  if (positions.ndim() != 3 || positions.shape(1) != 3 || positions.shape(2) != 3)
+    throw std::invalid_argument("positions: expected shape (N, 3, 3)");
+  const py::ssize_t n = positions.shape(0);
+  if (normals.ndim() != 3 || normals.shape(0) != n || normals.shape(1) != 3 || normals.shape(2) != 3)
+    throw std::invalid_argument("normals: expected shape (N, 3, 3) with the positions' N");
+  if (!(mu.ndim() == 0 || (mu.ndim() == 1 && mu.shape(0) == n)))
+    throw std::invalid_argument("mu: expected shape () or (N,)");
+  py::array_t<bool> sector_exists({n, py::ssize_t(3)}), sector_tangent({n, py::ssize_t(3)}), criterion(n), exists(n),
+      bounded(n), force_closure(n), ok(n);
+  py::array_t<std::int8_t> kind(n), equilibrium_kind(n), failed_step(n);
+  py::list errors;
+  auto p = positions.unchecked<3>();
+  auto q = normals.unchecked<3>();
+  const double* m = mu.data();
+  auto se = sector_exists.mutable_unchecked<2>();
+  auto st = sector_tangent.mutable_unchecked<2>();
+  auto cr = criterion.mutable_unchecked<1>();
+  auto ex = exists.mutable_unchecked<1>();
+  auto bd = bounded.mutable_unchecked<1>();
+  auto fc = force_closure.mutable_unchecked<1>();
+  auto okv = ok.mutable_unchecked<1>();
+  auto kd = kind.mutable_unchecked<1>();
+  auto ek = equilibrium_kind.mutable_unchecked<1>();
+  auto fs = failed_step.mutable_unchecked<1>();
+  for (py::ssize_t r = 0; r < n; ++r) {
+    double pos[3][3], nor[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int d = 0; d < 3; ++d) {
+        pos[i][d] = p(r, i, d);
+        nor[i][d] = q(r, i, d);
+      }
+    for (int i = 0; i < 3; ++i) se(r, i) = st(r, i) = false;
+    cr(r) = ex(r) = bd(r) = fc(r) = okv(r) = false;
+    kd(r) = ek(r) = -1;
+    fs(r) = 0;
+    try {
+      concur::judge_result j;
+      {
+        py::gil_scoped_release release;
+        j = concur::judge(concur::make_grasp(pos, nor, mu.ndim() == 0 ? m[0] : m[r]));
+      }
+      for (int i = 0; i < 3; ++i) {
+        se(r, i) = j.sectors[i].exists;
+        st(r, i) = j.sectors[i].tangent;
+      }
+      cr(r) = j.criterion.verdict;
+      fs(r) = static_cast<std::int8_t>(j.criterion.failed_step.value_or(0));
+      ex(r) = j.exists();
+      kd(r) = static_cast<std::int8_t>(kind_code(j.polygons.concurrent.kind));
+      bd(r) = j.polygons.concurrent.bounded;
+      ek(r) = static_cast<std::int8_t>(kind_code(j.polygons.equilibrium.kind));
+      fc(r) = j.forces.force_closure;
+      okv(r) = true;
+      errors.append(py::none());
+    } catch (const std::invalid_argument& e) {
+      errors.append(std::string("row ") + std::to_string(r) + ": " + e.what());
+    }
+  }
+  py::dict out;
+  out["ok"] = ok;
+  out["error"] = errors;
+  out["sector_exists"] = sector_exists;
+  out["sector_tangent"] = sector_tangent;
+  out["criterion"] = criterion;
+  out["failed_step"] = failed_step;
+  out["exists"] = exists;
+  out["polygon_kind"] = kind;
+  out["polygon_bounded"] = bounded;
+  out["equilibrium_kind"] = equilibrium_kind;
+  out["force_closure"] = force_closure;
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_concur, m) {
+  m.doc() = "concur: exact judgments of three-finger frictional grasps (C++ core).";
+  m.def(
+      "judge_json",
+      [](const py::dict& grasp) {
+        const concur::grasp g = to_grasp(grasp);
+        py::gil_scoped_release release;
+        return concur::judgment_json(concur::judge(g));
+      },
+      py::arg("grasp"), "The contract's JSON object (without the id) for one grasp dict.");
+  m.def(
+      "judge_line",
+      [](const std::string& line, bool as_double) {
+        bool failed = false;
+        py::gil_scoped_release release;
+        return concur::judge_line(line, concur::read_options{as_double}, failed);
+      },
+      py::arg("line"), py::arg("as_double") = false,
+      "Judges one JSON Lines record exactly as `concur judge` does; returns the output line.");
+  m.def("judge_batch", &judge_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"),
+        "Judges N grasps given as float64 arrays; see concur.judge_batch.");
+}

@@ -1,0 +1,73 @@
+"""concur: exact, certified judgments of three-finger grasps with frictional
+point contacts (the C++ library's Python face).
+
+Every decision (sector existence, the paper's criterion, the polygon's kind,
+force closure) is exact: a double interval filter first, exact GMP arithmetic
+when it cannot decide.  Numbers are taken exactly: a Python float is its exact
+binary value (0.1 is 3602879701896397 / 2**55), an int or a
+fractions.Fraction is itself, a str holds an integer, a decimal ("0.1" is
+1/10) or "p/q".  Doubles in results are labelled approximations.
+"""
+
+import json
+
+from . import _concur
+
+__all__ = ["judge", "judge_line", "judge_batch", "KIND_NAMES"]
+
+#: polygon_kind / equilibrium_kind codes of judge_batch.
+KIND_NAMES = {-1: "error", 0: "empty", 1: "point", 2: "segment", 3: "polygon"}
+
+
+def judge(grasp):
+    """Judge one grasp, given as the JSON contract's dict.
+
+    ``grasp`` is ``{"id": any, "mu": NUM, "contacts": [{"position": [x, y, z],
+    "normal": [x, y, z], "mu": NUM (optional)} x 3]}`` with NUM a float, int,
+    Fraction or str; normals point into the object.
+
+    Returns the contract's dict (docs/cli.md): ``id``; ``exists`` (the paper's
+    "the polygon exists", exact); ``sectors`` (``exists``, ``tangent`` exact;
+    ``delta_deg``, ``half_angle_deg`` approximations); ``criterion``
+    (``verdict``, ``failed_step``, ``permutations`` with ``i, j, k, inside,
+    boundary, outside, satisfied``, exact); ``polygon`` and
+    ``equilibrium_polygon`` (``kind``, ``bounded`` exact; ``area``,
+    ``vertices`` approximations); ``cross_check`` (``agree``, ``reason``);
+    ``force_closure`` (exact); ``internal_force`` (a witness, or None).
+
+    Raises ValueError, with the C++ message naming the field, for bad input.
+    """
+    out = {"id": grasp.get("id")}
+    out.update(json.loads(_concur.judge_json(grasp)))
+    return out
+
+
+def judge_line(line, as_double=False):
+    """Judge one JSON Lines record exactly as ``concur judge`` does and return
+    its output line (an error object for a bad record, never an exception)."""
+    return _concur.judge_line(line, as_double)
+
+
+def judge_batch(positions, normals, mu):
+    """Judge N grasps given as arrays.
+
+    ``positions`` and ``normals`` have shape (N, 3, 3) (grasp, contact,
+    coordinate); ``mu`` has shape () or (N,).  Values are converted to float64
+    and each is taken as its exact binary value.
+
+    Returns a dict of numpy arrays: ``ok`` (N,) (False for a row that could
+    not be judged, whose message is in ``error``, a list of N str or None),
+    ``sector_exists`` and ``sector_tangent`` (N, 3), ``criterion`` (N,),
+    ``failed_step`` (N,) (0 when the verdict is true), ``exists`` (N,),
+    ``polygon_kind`` and ``equilibrium_kind`` (N,) codes (see KIND_NAMES),
+    ``polygon_bounded`` (N,), ``force_closure`` (N,).  A bad row does not stop
+    the others.
+    """
+    import numpy as np  # only the batch interface needs numpy
+
+    p = np.ascontiguousarray(positions, dtype=np.float64)
+    n = np.ascontiguousarray(normals, dtype=np.float64)
+    m = np.asarray(mu, dtype=np.float64)
+    if m.ndim == 0:  # one mu for every grasp (ascontiguousarray would make it 1-d)
+        m = np.full(p.shape[0] if p.ndim == 3 else 0, float(m))
+    return _concur.judge_batch(p, n, np.ascontiguousarray(m))

@@ -1,0 +1,151 @@
+"""pytest suite of the Python module (run by ctest with PYTHONPATH=build/python)."""
+
+import json
+import os
+import re
+from fractions import Fraction
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import concur
+
+ROOT = Path(__file__).resolve().parents[2]
+PAPER = [json.loads(l) for l in (ROOT / "examples/data/paper_ellipsoid.jsonl").read_text().splitlines()]
+
+
+def planar(x, y, nx, ny, mu=None):
+    c = {"position": [x, y, 0], "normal": [nx, ny, 0]}
+    if mu is not None:
+        c["mu"] = mu
+    return c
+
+
+def test_paper_configurations_follow_the_errata():
+    a, b, c = (concur.judge(g) for g in PAPER)
+    # (a): every normal in the plane, psi = alpha = 20 deg; criterion FALSE at
+    # Step 4, yet the polygon is a bounded quadrilateral (DESIGN.md errata 2, 3).
+    assert [s["exists"] for s in a["sectors"]] == [True] * 3
+    assert all(abs(s["half_angle_deg"] - 20) < 1e-9 for s in a["sectors"])
+    assert a["criterion"]["verdict"] is False and a["criterion"]["failed_step"] == 4
+    assert a["polygon"]["kind"] == "polygon" and a["polygon"]["bounded"]
+    assert len(a["polygon"]["vertices"]) == 4
+    assert a["exists"] is True and a["cross_check"]["agree"] is False
+    # (b): all three delta exceed 20 deg; (c): none exists either.
+    for r in (b, c):
+        assert all(not s["exists"] and s["delta_deg"] > 20 for s in r["sectors"])
+        assert r["criterion"]["failed_step"] == 1 and r["polygon"]["kind"] == "empty"
+    assert [r["id"] for r in (a, b, c)] == ["a", "b", "c"]
+
+
+def test_exact_degenerate_case_with_fractions_and_strings():
+    # mu = 1/2 at C1, C2, 3/4 at C3: every point of every P_ij lies exactly on
+    # the boundary of S_k; the polygon is the contact triangle, area 12.
+    g = {"id": 7, "mu": Fraction(1, 2),
+         "contacts": [planar(0, 0, 2, 1), planar(6, 0, -2, 1), planar(3, 4, 0, -1, mu="3/4")]}
+    r = concur.judge(g)
+    assert [p["boundary"] for p in r["criterion"]["permutations"]] == [3, 3, 3]
+    assert r["criterion"]["verdict"] is True
+    assert abs(r["polygon"]["area"] - 12) < 1e-12
+    # The tangent case: plane z = 0, normal (4, 0, 3), mu = 3/4.
+    t = concur.judge({"id": 1, "mu": "3/4", "contacts": [
+        {"position": [0, 0, 0], "normal": [4, 0, 3]}, planar(1, 0, -1, 0), planar(0, 1, 0, -1)]})
+    assert t["sectors"][0]["tangent"] is True and t["force_closure"] is False
+
+
+def test_floats_are_taken_as_their_exact_binary_values():
+    # mu = 0.75 is exact in binary: tangent.  The float 0.1 is not 1/10, and
+    # the string "0.1" is.
+    base = [{"position": [0, 0, 0], "normal": [4, 0, 3]}, planar(1, 0, -1, 0), planar(0, 1, 0, -1)]
+    assert concur.judge({"id": 0, "mu": 0.75, "contacts": base})["sectors"][0]["tangent"]
+    # 0.3 as a float is slightly below 3/10; as a string it is exactly 3/10.
+    base2 = [{"position": [0, 0, 0], "normal": [10, 0, 3]}, planar(1, 0, -1, 0), planar(0, 1, 0, -1)]
+    assert concur.judge({"id": 0, "mu": "0.3", "contacts": base2})["sectors"][0]["tangent"]
+    assert not concur.judge({"id": 0, "mu": 0.3, "contacts": base2})["sectors"][0]["tangent"]
+
+
+def test_errors_raise_value_error_with_the_field():
+    g = {"id": 1, "mu": 1, "contacts": [planar(0, 0, 1, 1), planar(4, 0, 0, 0), planar(2, 4, 0, -1)]}
+    with pytest.raises(ValueError, match=r"contacts\[1\]\.normal: inward normal must be non-zero"):
+        concur.judge(g)
+    with pytest.raises(ValueError, match="mu: missing"):
+        concur.judge({"contacts": []})
+    with pytest.raises(ValueError, match="mu: not a number"):
+        concur.judge({"id": 1, "mu": "x", "contacts": g["contacts"]})
+    with pytest.raises(ValueError, match=r"contacts\[0\]\.position\[2\]: value must be finite"):
+        concur.judge({"id": 1, "mu": 1, "contacts": [planar(0, 0, 1, 1) | {"position": [0, 0, float("nan")]},
+                                                      planar(4, 0, -1, 1), planar(2, 4, 0, -1)]})
+
+
+def random_arrays(seed, n):
+    rng = np.random.default_rng(seed)
+    pos = rng.integers(-4, 5, size=(n, 3, 3)).astype(np.float64) / 2
+    pos[:, :, 2] = rng.integers(-1, 2, size=(n, 3)) / 4
+    centroid = pos.mean(axis=1, keepdims=True)
+    normals = centroid - pos + rng.integers(-2, 3, size=(n, 3, 3)) / 4
+    mu = rng.integers(2, 12, size=n) / 8
+    return pos, normals, mu
+
+
+def test_batch_agrees_with_single_on_seeded_random_arrays():
+    pos, normals, mu = random_arrays(2026, 300)
+    b = concur.judge_batch(pos, normals, mu)
+    judged = 0
+    for r in range(len(mu)):
+        g = {"id": r, "mu": float(mu[r]),
+             "contacts": [{"position": list(map(float, pos[r, i])), "normal": list(map(float, normals[r, i]))}
+                          for i in range(3)]}
+        try:
+            s = concur.judge(g)
+        except ValueError as e:
+            assert not b["ok"][r] and str(e) in b["error"][r]
+            continue
+        judged += 1
+        assert b["ok"][r] and b["error"][r] is None
+        assert list(b["sector_exists"][r]) == [x["exists"] for x in s["sectors"]]
+        assert b["criterion"][r] == s["criterion"]["verdict"]
+        assert b["exists"][r] == s["exists"]
+        assert concur.KIND_NAMES[int(b["polygon_kind"][r])] == s["polygon"]["kind"]
+        assert concur.KIND_NAMES[int(b["equilibrium_kind"][r])] == s["equilibrium_polygon"]["kind"]
+        assert b["force_closure"][r] == s["force_closure"]
+    assert judged > 250
+    assert b["criterion"].any() and b["force_closure"].any() and not b["force_closure"].all()
+
+
+def test_batch_reports_bad_rows_and_goes_on():
+    pos, normals, mu = random_arrays(1, 4)
+    normals[1] = 0  # zero normals
+    pos[2, 1] = pos[2, 0]  # coincident contacts
+    b = concur.judge_batch(pos, normals, 0.5)
+    assert list(b["ok"]) == [True, False, False, True]
+    assert "row 1: contacts[0].normal" in b["error"][1]
+    assert "row 2: contacts: positions" in b["error"][2]
+    with pytest.raises(ValueError, match="positions: expected shape"):
+        concur.judge_batch(np.zeros((2, 3)), np.zeros((2, 3, 3)), 1.0)
+
+
+def test_docstring_matches_the_cli_contract():
+    # The output keys documented in docs/cli.md are the keys judge returns, and
+    # the docstring names each of them.
+    block = re.search(r"### Output\n\n```\n(.*?)```", (ROOT / "docs/cli.md").read_text(), re.S).group(1)
+    documented, depth = [], 0
+    for m in re.finditer(r'"(\w+)":|[\[{]|[\]}]', block):  # the keys at the top level
+        tok = m.group(0)
+        if tok in "[{":
+            depth += 1
+        elif tok in "]}":
+            depth -= 1
+        elif depth == 1:
+            documented.append(m.group(1))
+    r = concur.judge(PAPER[0])
+    assert list(r.keys()) == documented
+    for key in documented:
+        assert f"``{key}``" in concur.judge.__doc__, key
+
+
+def test_judge_line_is_the_cli():
+    line = (ROOT / "tests/data/mixed.jsonl").read_text().splitlines()[0]
+    out = json.loads(concur.judge_line(line))
+    assert out["id"] == 1 and out["criterion"]["verdict"] is True
+    assert "error" in json.loads(concur.judge_line("not json"))
