@@ -3,6 +3,7 @@
 // where the paper's tolerance lives; nothing here is exact.
 #include "concur/float_reference.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace concur::float_reference {
@@ -20,6 +21,72 @@ double norm(const v3& a) { return std::sqrt(dot(a, a)); }
 v3 unit(const v3& a) { return mul(1 / norm(a), a); }
 
 constexpr double pi = 3.14159265358979323846;
+
+using v2 = std::array<double, 2>;
+double cr(const v2& a, const v2& b) { return a[0] * b[1] - a[1] * b[0]; }
+
+struct half_plane {
+  v2 p, d;  // {x : cross(d, x - p) >= 0}
+};
+
+/// Vertex enumeration of an intersection of half-planes, with tolerance eps
+/// (data are scaled to unit size).  `rays` are the candidate recession
+/// directions with the cones they must lie in, or empty for a bounded set.
+region intersect(const std::vector<half_plane>& hs, const std::vector<v2>& rays,
+                 const std::vector<std::array<v2, 2>>& cones, double eps) {
+  region out;
+  std::vector<v2> vs;
+  for (std::size_t a = 0; a < hs.size(); ++a)
+    for (std::size_t b = a + 1; b < hs.size(); ++b) {
+      const double den = cr(hs[a].d, hs[b].d);
+      if (std::abs(den) < eps) continue;
+      const v2 e = {hs[b].p[0] - hs[a].p[0], hs[b].p[1] - hs[a].p[1]};
+      const double t = cr(e, hs[b].d) / den;
+      const v2 x = {hs[a].p[0] + t * hs[a].d[0], hs[a].p[1] + t * hs[a].d[1]};
+      bool in = true;
+      for (const auto& h : hs) in = in && cr(h.d, {x[0] - h.p[0], x[1] - h.p[1]}) >= -eps;
+      bool dup = false;
+      for (const auto& q : vs) dup = dup || std::hypot(x[0] - q[0], x[1] - q[1]) < eps;
+      if (in && !dup) vs.push_back(x);
+    }
+  if (vs.empty()) return out;
+  std::vector<v2> rec;
+  for (const auto& r : rays) {
+    bool in = true;
+    for (const auto& c : cones) in = in && cr(c[0], r) >= -eps && cr(r, c[1]) >= -eps;
+    if (in) rec.push_back(r);
+  }
+  int rdim = rec.empty() ? 0 : 1;
+  for (const auto& r : rec) rdim = std::abs(cr(rec[0], r)) > eps ? 2 : rdim;
+  int adim = vs.size() > 1 ? 1 : 0;
+  for (std::size_t t = 2; t < vs.size(); ++t)
+    if (std::abs(cr({vs[1][0] - vs[0][0], vs[1][1] - vs[0][1]}, {vs[t][0] - vs[0][0], vs[t][1] - vs[0][1]})) > eps)
+      adim = 2;
+  out.bounded = rdim == 0;
+  if (rdim == 2 || adim == 2) out.kind = polygon_kind::polygon;
+  else if (rdim == 0) out.kind = adim == 0 ? polygon_kind::point : polygon_kind::segment;
+  else if (adim == 0) out.kind = polygon_kind::segment;
+  else {
+    const v2 along = {vs[1][0] - vs[0][0], vs[1][1] - vs[0][1]};
+    out.kind = std::abs(cr(along, rec[0])) / std::hypot(along[0], along[1]) > eps ? polygon_kind::polygon
+                                                                                   : polygon_kind::segment;
+  }
+  double cx = 0, cy = 0;
+  for (const auto& v : vs) {
+    cx += v[0] / static_cast<double>(vs.size());
+    cy += v[1] / static_cast<double>(vs.size());
+  }
+  std::sort(vs.begin(), vs.end(), [&](const v2& a, const v2& b) {
+    return std::atan2(a[1] - cy, a[0] - cx) < std::atan2(b[1] - cy, b[0] - cx);
+  });
+  if (out.kind == polygon_kind::polygon && out.bounded) {
+    double twice = 0;
+    for (std::size_t t = 0; t < vs.size(); ++t) twice += cr(vs[t], vs[(t + 1) % vs.size()]);
+    out.area = std::abs(twice) / 2;
+  }
+  for (const auto& v : vs) out.vertices.push_back({v[0], v[1], 0});  // mapped to 3D by the caller
+  return out;
+}
 
 }  // namespace
 
@@ -114,6 +181,86 @@ result judge(const grasp& g, const options& opt) {
     out.permutations.push_back(pm);
   }
   if (!out.verdict) out.failed_step = 4;
+
+  // The concurrent and equilibrium polygons, on data scaled to unit size.
+  double size = 0;
+  for (const auto& a : apex) size = std::max(size, std::hypot(a[0], a[1]));
+  auto unit_pt = [&](const v2& p) { return v2{p[0] / size, p[1] / size}; };
+  std::vector<half_plane> hs;
+  std::vector<v2> rays;
+  std::vector<std::array<v2, 2>> cones;
+  for (int i = 0; i < 3; ++i) {
+    const v2& dp = dir[i][0];  // n_i1: the counter-clockwise boundary (d+)
+    const v2& dm = dir[i][1];  // n_i2: d-
+    hs.push_back({unit_pt(apex[i]), dm});
+    hs.push_back({unit_pt(apex[i]), {-dp[0], -dp[1]}});
+    rays.push_back(dm);
+    rays.push_back(dp);
+    cones.push_back({dm, dp});
+  }
+  auto to3 = [&](region r) {
+    for (auto& v : r.vertices) {
+      const v3 x = add(g.position[0], add(mul(v[0] * size, e1), mul(v[1] * size, e2)));
+      v = x;
+    }
+    if (r.area) *r.area *= size * size;
+    return r;
+  };
+  out.polygon = to3(intersect(hs, rays, cones, eps));
+  auto with_edges = hs;
+  for (int i = 0; i < 3; ++i) {
+    const v2 a = unit_pt(apex[i]), b = unit_pt(apex[(i + 1) % 3]);
+    with_edges.push_back({a, {b[0] - a[0], b[1] - a[1]}});
+  }
+  out.equilibrium = out.polygon.kind == polygon_kind::empty ? region{} : to3(intersect(with_edges, {}, {}, eps));
+
+  // Force closure: G a > 0 on the edge basis, by the extreme rays of {G a >= 0}.
+  std::array<v2, 3> e = {unit_pt(apex[1]), unit_pt(apex[2]), unit_pt(apex[2])};
+  const v2 e12 = e[0], e13 = e[1], e23 = {e[2][0] - e[0][0], e[2][1] - e[0][1]};
+  const std::array<std::array<v2, 3>, 3> basis = {
+      std::array<v2, 3>{e12, e13, v2{0, 0}}, std::array<v2, 3>{v2{-e12[0], -e12[1]}, v2{0, 0}, e23},
+      std::array<v2, 3>{v2{0, 0}, v2{-e13[0], -e13[1]}, v2{-e23[0], -e23[1]}}};
+  std::vector<v3> rows;
+  for (int i = 0; i < 3; ++i) {
+    v3 lo, hi;
+    for (int t = 0; t < 3; ++t) {
+      lo[t] = cr(dir[i][1], basis[i][t]);
+      hi[t] = cr(basis[i][t], dir[i][0]);
+    }
+    rows.push_back(lo);
+    rows.push_back(hi);
+  }
+  v3 w = {0, 0, 0};
+  for (int m = 0; m < 6; ++m)
+    for (int n = m + 1; n < 6; ++n) {
+      const v3 c = cross(rows[m], rows[n]);
+      if (norm(c) < eps) continue;
+      bool pos = true, neg = true;
+      for (int p = 0; p < 6; ++p) {
+        if (p == m || p == n) continue;
+        const double d = dot(rows[p], c) / norm(c);
+        pos = pos && d >= -eps;
+        neg = neg && d <= eps;
+      }
+      if (pos) w = add(w, unit(c));
+      else if (neg) w = sub(w, unit(c));
+    }
+  bool fc = norm(w) > eps;
+  for (const auto& r : rows) fc = fc && dot(r, w) > eps * norm(r) * norm(w);
+  out.force_closure = fc;
+  if (fc) {
+    std::array<v3, 3> f;
+    for (int d = 0; d < 3; ++d) {
+      const double a12 = g.position[1][d] - g.position[0][d], a13 = g.position[2][d] - g.position[0][d],
+                   a23 = g.position[2][d] - g.position[1][d];
+      f[0][d] = w[0] * a12 + w[1] * a13;
+      f[1][d] = -w[0] * a12 + w[2] * a23;
+      f[2][d] = -w[1] * a13 - w[2] * a23;
+    }
+    const double big = std::max({norm(f[0]), norm(f[1]), norm(f[2])});
+    for (auto& x : f) x = mul(1 / big, x);
+    out.forces = f;
+  }
   return out;
 }
 

@@ -93,16 +93,23 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
       if (nonneg) kept.push_back({m, n, +1});
       else if (nonpos) kept.push_back({m, n, -1});
     }
-  if (kept.empty()) return out;
+  if (kept.empty()) {
+    out.decision_tie = pr.take_tie();
+    return out;
+  }
   for (int p = 0; p < 6; ++p) {
     const int s = pr.sign([&](const auto& f) {
       const auto w = witness(f, kept);
       const auto gr = rows(f);
       return gr[p][0] * w[0] + gr[p][1] * w[1] + gr[p][2] * w[2];
     });
-    if (s <= 0) return out;
+    if (s <= 0) {
+      out.decision_tie = pr.take_tie();
+      return out;
+    }
   }
   out.force_closure = true;
+  out.decision_tie = pr.take_tie();
 
   // The witness, approximated.
   internal_force_witness wit;

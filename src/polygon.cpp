@@ -329,7 +329,9 @@ polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit) {
     out.cross_check = explain(crit, region{}, pr);
     return out;
   }
+  pr.take_tie();
   const region t = intersect(pr, sector_lines(), true);
+  out.concurrent_tie = pr.take_tie();
   const region e = t.kind == polygon_kind::empty ? region{} : intersect(pr, sector_and_edge_lines(), false);
   std::optional<std::vector<std::array<double, 2>>> boundary;
   if (t.kind == polygon_kind::polygon) {

@@ -95,7 +95,7 @@ TEST(io, stream_keeps_every_line_in_order_with_its_id) {
      << with(R"("mu": 1)", R"("mu": -3)") << "\n"
      << good;  // no trailing newline: still a line
   std::stringstream out;
-  EXPECT_EQ(concur::judge_stream(in, out, {}), 3u);
+  EXPECT_EQ(concur::judge_stream(in, out, concur::read_options{}), 3u);
   std::vector<nlohmann::json> lines;
   std::string l;
   while (std::getline(out, l)) lines.push_back(nlohmann::json::parse(l));
@@ -115,7 +115,7 @@ TEST(io, stream_keeps_every_line_in_order_with_its_id) {
 
 TEST(io, output_has_the_contract_fields) {
   bool failed = true;
-  const auto out = nlohmann::json::parse(concur::judge_line(good, {}, failed));
+  const auto out = nlohmann::json::parse(concur::judge_line(good, concur::read_options{}, failed));
   EXPECT_FALSE(failed);
   ASSERT_EQ(out["sectors"].size(), 3u);
   for (const auto& s : out["sectors"])

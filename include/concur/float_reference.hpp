@@ -5,7 +5,10 @@
 /// baseline of the benchmarks.  Nothing here is exact.
 
 #include <array>
+#include <optional>
 #include <vector>
+
+#include "concur/polygon.hpp"
 
 namespace concur::float_reference {
 
@@ -38,12 +41,23 @@ struct permutation {
   bool satisfied = false;
 };
 
+/// A convex region found by float vertex enumeration.
+struct region {
+  polygon_kind kind = polygon_kind::empty;
+  bool bounded = true;
+  std::optional<double> area;
+  std::vector<std::array<double, 3>> vertices;  ///< object frame, counter-clockwise
+};
+
 /// Exactness: none.  Double approximations throughout, with `epsilon`.
 struct result {
   std::array<sector, 3> sectors;
   bool verdict = false;
   int failed_step = 0;  ///< 0 when the verdict is true
   std::vector<permutation> permutations;
+  region polygon, equilibrium;  ///< S1 ∩ S2 ∩ S3, and within the contact triangle
+  bool force_closure = false;
+  std::optional<std::array<std::array<double, 3>, 3>> forces;  ///< a witness
 };
 
 /// Runs the paper's Steps 1-5.  Never throws: degenerate input (collinear

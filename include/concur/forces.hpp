@@ -44,6 +44,8 @@ struct internal_force_witness {
 struct force_closure_result {
   bool force_closure = false;                      ///< Exactness: exact (filtered).
   std::optional<internal_force_witness> witness;  ///< present iff force_closure
+  /// How close the decision came to a tie (see judge_result::ties).
+  int decision_tie = 0;
 };
 
 /// Decides force closure of a grasp and gives a witness.

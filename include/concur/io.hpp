@@ -2,6 +2,7 @@
 /// @file io.hpp
 /// The JSON Lines contract of `concur judge` (DESIGN.md section 3, docs/cli.md).
 
+#include "concur/float_reference.hpp"
 #include "concur/grasp.hpp"
 #include "concur/judge.hpp"
 
@@ -19,6 +20,18 @@ struct read_options {
   bool as_double = false;
 };
 
+/// Which implementation judges.
+enum class engine {
+  exact,  ///< concur's exact judge (the default)
+  float_reference  ///< the paper in doubles (float_reference.hpp), through the same contract
+};
+
+struct judge_options {
+  read_options read;
+  concur::engine engine = concur::engine::exact;
+  float_reference::options float_options;
+};
+
 /// Parses one grasp record: {"id": any, "mu": NUM, "contacts": [{"position":
 /// [x,y,z], "normal": [x,y,z], "mu": NUM?} x3]}; NUM is a JSON number or a
 /// string holding an integer, a decimal or p/q.
@@ -30,6 +43,15 @@ grasp parse_grasp(std::string_view line, const read_options& options = {});
 /// contract's object, or {"id": ..., "error": "..."} when the line cannot be
 /// judged.  `failed` is set to whether it could not.
 std::string judge_line(std::string_view line, const read_options& options, bool& failed);
+std::string judge_line(std::string_view line, const judge_options& options, bool& failed);
+
+/// The float reference's view of a grasp: every number rounded to the
+/// nearest double.  @throws std::invalid_argument when one overflows.
+float_reference::grasp to_doubles(const grasp& g);
+
+/// A float reference result in the shape of an exact judgment (for output):
+/// tangent is never reported, cross_check compares the float verdicts.
+judge_result as_judgment(const float_reference::result& r);
 
 /// The contract's JSON object for a judgment, without the "id" field.
 std::string judgment_json(const judge_result& r);
@@ -37,5 +59,6 @@ std::string judgment_json(const judge_result& r);
 /// Judges a JSON Lines stream: one output line per input line, in order.
 /// Returns the number of lines that could not be judged.
 std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options);
+std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_options& options);
 
 }  // namespace concur

@@ -23,6 +23,13 @@ struct judge_result {
   /// How many predicate signs needed the exact fallback (the double interval
   /// could not settle them): 0 on generic input.
   int exact_fallbacks = 0;
+  /// How close each verdict's computation came to a tie: 0 every sign was
+  /// settled by a double interval, 1 some sign needed the exact fallback (a
+  /// near tie), 2 some sign was exactly zero (an exact tie).  Sector existence
+  /// counts towards all three.
+  struct tie_levels {
+    int criterion = 0, polygon = 0, force_closure = 0;
+  } ties;
 };
 
 /// Judges a grasp.  Exactness: every bool is exact (filtered); angles are

@@ -41,6 +41,9 @@ struct polygon_analysis {
   polygon_result concurrent;   ///< T = S1 ∩ S2 ∩ S3; empty when a sector is missing
   polygon_result equilibrium;  ///< T ∩ closed contact triangle
   cross_check_result cross_check;
+  /// How close deciding the concurrent polygon's kind came to a tie (see
+  /// judge_result::ties).
+  int concurrent_tie = 0;
 };
 
 /// Builds both polygons and the cross-check (the criterion is run too).

@@ -92,9 +92,12 @@ prepared::prepared(const grasp& g) {
     se.tan2_delta = sgn(perp) == 0 ? HUGE_VAL : approx(c * c, perp);
     if (sgn(perp) == 0) continue;  // normal along K: the plane meets the cone at the apex only
     // D_spec = (mu^2 (N k - c^2) - c^2) / (N k^2) = num / (q^2 N k^2).
-    const mpz_class num = p * p * perp - q * q * c * c;
+    const mpz_class a2 = p * p * perp, b2 = q * q * c * c, num = a2 - b2;
     const int sd = sgn(num);
     se.tangent = sd == 0;
+    // A double evaluation carries ~2^-50 relative error per term: closer than
+    // that, float code cannot know the sign.
+    se.tie = sd == 0 ? 2 : (bits(num) + 50 < std::max(bits(a2), bits(b2)) ? 1 : 0);
     se.exists = sd > 0;
     se.tan2_half_angle = approx(num, q * q * nn * kk);  // D_spec |K|^2
     if (!se.exists) continue;

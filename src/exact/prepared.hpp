@@ -21,6 +21,7 @@
 #include "concur/grasp.hpp"
 #include "exact/field.hpp"
 
+#include <algorithm>
 #include <array>
 #include <memory>
 
@@ -73,6 +74,9 @@ struct sector_exact {
   mpz_class d;                    ///< radicand (0 when the sector does not exist)
   double tan2_delta = 0;          ///< approximation; +inf when the normal is along K
   double tan2_half_angle = 0;     ///< approximation; meaningful when exists
+  /// How close existence was: 2 tangent (D = 0), 1 a double evaluation of D's
+  /// numerator could not have settled its sign, else 0.
+  int tie = 0;
 };
 
 class prepared {
@@ -97,11 +101,23 @@ class prepared {
       const int s = interval_sign(expr(interval_frame_));
       if (s != 2) {
         ++stats().filtered;
+        if (s == 0) tie_ = 2;  // a point interval [0, 0]: exactly zero
         return s;
       }
     }
     ++fallbacks_;
-    return detail::sign(expr(exact_frame()));
+    const int s = detail::sign(expr(exact_frame()));
+    tie_ = std::max(tie_, s == 0 ? 2 : 1);
+    return s;
+  }
+
+  /// The closest call among the signs taken since the last take_tie():
+  /// 0 all settled by the double interval, 1 some needed the exact fallback
+  /// (a near tie), 2 some were exactly zero (an exact tie).
+  int take_tie() const {
+    const int t = tie_;
+    tie_ = 0;
+    return t;
   }
 
   const frame<element>& exact_frame() const;
@@ -136,6 +152,7 @@ class prepared {
   };
   mutable std::unique_ptr<exact_state> exact_;
   mutable int fallbacks_ = 0;
+  mutable int tie_ = 0;
   // Back-map p = r1 + (x u / |u|^2 + y v / |v|^2) / L, approximated.
   std::array<long double, 3> origin_d_, u_d_, v_d_;  // long double: a wider exponent range
   long double area_factor_ = 0;
