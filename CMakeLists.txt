@@ -43,6 +43,8 @@ add_library(concur
   src/polygon.cpp
   src/polygon_cgal.cpp
   src/float_reference.cpp
+  src/validate.cpp
+  src/generate.cpp
   src/io.cpp
   src/exact/prepared.cpp
   src/exact/field.cpp)

@@ -1,7 +1,8 @@
 // Every comparison in one binary and one run, on the same inputs:
 //   random     grasps on the ellipsoid (x/3)^2 + (y/4)^2 + (z/3)^2 = 1
-//   degenerate exact rational grasps with a crossing exactly on a boundary
-//   near       the degenerate ones with C3 moved by a relative 1e-14
+//   degenerate `concur generate --kind degenerate`: points exactly on boundaries,
+//              tangent sectors, T a point or a segment, in random rational poses
+//   near       `concur generate --kind near`: those moved by a relative 1e-14
 // and every method: the float reference (the paper in doubles), the exact
 // criterion alone, and the default judge (criterion, Boolean polygon, force
 // closure).  Counters give per-grasp medians in microseconds.
@@ -10,6 +11,8 @@
 #include <benchmark/benchmark.h>
 #include <concur/criterion.hpp>
 #include <concur/float_reference.hpp>
+#include <concur/generate.hpp>
+#include <concur/io.hpp>
 #include <concur/judge.hpp>
 
 #include <algorithm>
@@ -71,28 +74,22 @@ std::vector<input> random_set(unsigned seed, int count) {
   return out;
 }
 
-/// Plane z = 0, mu = 1, integer data: C3 placed so that the crossing of L1+
-/// and L2- lies exactly on a boundary ray of S3 (the direction (1,-1) from C3).
-std::vector<input> degenerate_set(unsigned seed, int count, double move) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> c(1, 4);
+/// concur's own generator: exactly degenerate grasps, or those moved by a
+/// relative 1e-14; the float reference sees their nearest doubles.
+std::vector<input> generated_set(concur::generate_kind kind, int count) {
   std::vector<input> out;
-  while (static_cast<int>(out.size()) < count) {
-    const double w = 2 * c(rng), h = c(rng);
-    // S1 = {x, y >= 0} at (0,0), S2 = {x <= w, y >= 0} at (w,0): L1+ is the y
-    // axis, L2- the line x = w; S3 looks down from (w/2 + h', ...) with rays
-    // (1,-1), (-1,-1) through (w, y0): pick C3 = (w - h, y0 + h).
-    const double y0 = c(rng);
-    const double p[3][3] = {{0, 0, 0}, {w, 0, 0}, {w - h, (y0 + h) * (1 + move), 0}};
-    const double n[3][3] = {{1, 1, 0}, {-1, 1, 0}, {0, -1, 0}};
-    out.push_back(from_doubles(p, n, 1.0));
+  for (const concur::grasp& g : concur::generate(kind, static_cast<std::size_t>(count), 2)) {
+    try {
+      out.push_back({g, concur::to_doubles(g)});
+    } catch (const std::invalid_argument&) {
+    }
   }
   return out;
 }
 
 const std::vector<input>& inputs(int set) {
-  static const std::vector<input> sets[3] = {random_set(1, 2000), degenerate_set(2, 500, 0),
-                                             degenerate_set(2, 500, 1e-14)};
+  static const std::vector<input> sets[3] = {random_set(1, 2000), generated_set(concur::generate_kind::degenerate, 500),
+                                             generated_set(concur::generate_kind::near, 500)};
   return sets[set];
 }
 

@@ -33,6 +33,7 @@ criterion_result criterion_of(const prepared& pr) {
     return out;
   }
   out.verdict = true;
+  pr.take_tie();
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
     permutation_result perm;
@@ -78,6 +79,7 @@ criterion_result criterion_of(const prepared& pr) {
       else ++perm.outside;
     }
     perm.satisfied = perm.inside >= 1 || perm.boundary >= 3;
+    perm.tie = pr.take_tie();
     out.verdict = out.verdict && perm.satisfied;
     out.permutations.push_back(std::move(perm));
   }

@@ -97,6 +97,9 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
     out.decision_tie = pr.take_tie();
     return out;
   }
+  // Decisive: the six signs of G w (w certifies feasibility when all are
+  // positive, and a non-positive one shows infeasibility).
+  pr.take_tie();
   for (int p = 0; p < 6; ++p) {
     const int s = pr.sign([&](const auto& f) {
       const auto w = witness(f, kept);

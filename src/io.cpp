@@ -258,6 +258,21 @@ void fill(ojson& out, const judge_result& r) {
 
 }  // namespace
 
+record read_record(std::string_view line, const read_options& options) {
+  record out;
+  out.id = "null";
+  try {
+    const document doc = parse_json(line);
+    const reader rd{doc, options};
+    if (doc.dom.is_object())
+      if (auto it = doc.dom.find("id"); it != doc.dom.end()) out.id = rd.echo(*it).dump();
+    out.value = rd.record();
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
 std::string judgment_json(const judge_result& r) {
   ojson out = ojson::object();
   fill(out, r);

@@ -68,7 +68,12 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
   for (std::size_t ia = 0; ia < n; ++ia)
     for (std::size_t ib = ia + 1; ib < n; ++ib) {
       const hp_line &a = lines[ia], &b = lines[ib];
+      // Parallel and duplicate tests are about coincident structure, not the
+      // kind: they do not count towards the tie level.
+      const int tie_before = pr.take_tie();
       const int sw = pr.sign([&](const auto& f) { return cross(direction(f, a), direction(f, b)); });
+      pr.take_tie();
+      pr.restore_tie(tie_before);
       if (sw == 0) continue;
       vertex c{a, b, shared_apex(a, b), {0, 0}};
       const int sign_w = c.apex >= 0 ? 1 : sw;
@@ -79,6 +84,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         feasible = sign_w * pr.sign([&](const auto& f) { return side(f, c, h); }) >= 0;
       }
       if (!feasible) continue;
+      const int tie_kept = pr.take_tie();
       bool seen = false;
       for (const vertex& v : out.vertices) {
         if (c.apex >= 0 && v.apex == c.apex) {
@@ -96,6 +102,8 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
           break;
         }
       }
+      pr.take_tie();
+      pr.restore_tie(tie_kept);
       if (!seen) {
         c.approx = approximate(pr, c);
         out.vertices.push_back(c);

@@ -4,7 +4,9 @@
 #include <fstream>
 #include <iostream>
 
+#include "concur/generate.hpp"
 #include "concur/io.hpp"
+#include "concur/validate.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"concur: exact judgments of three-finger frictional grasps"};
@@ -25,6 +27,24 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   judge->add_flag("--paper-eq4", paper_eq4, "float engine: the paper's printed Eq. (4) instead of the corrected one");
 
+  CLI::App* gen = app.add_subcommand("generate", "write reproducible certified test grasps (JSON Lines)");
+  std::string kind = "random";
+  std::size_t count = 100;
+  std::uint32_t seed = 1;
+  gen->add_option("--kind", kind, "random, degenerate, near or tangent")
+      ->check(CLI::IsMember({"random", "degenerate", "near", "tangent"}))
+      ->capture_default_str();
+  gen->add_option("--count", count, "how many grasps")->capture_default_str();
+  gen->add_option("--seed", seed, "random seed; the same seed gives the same file")->capture_default_str();
+
+  CLI::App* val = app.add_subcommand("validate", "compare float verdicts with exact judgments");
+  std::string grasps_file, verdicts_file;
+  bool as_json = false;
+  val->add_option("GRASPS", grasps_file, "JSON Lines grasps")->required();
+  val->add_option("VERDICTS", verdicts_file, "JSON Lines {id, criterion?, exists?, force_closure?}")->required();
+  val->add_flag("--json", as_json, "print the summary as JSON");
+  val->add_flag("--as-double", options.read.as_double, "read the grasps' numbers as the nearest binary64");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -37,6 +57,26 @@ int main(int argc, char** argv) {
   if (engine == "float") options.engine = concur::engine::float_reference;
   if (paper_eq4) options.float_options.formula = concur::float_reference::half_angle_formula::paper;
   std::ios::sync_with_stdio(false);
+  if (gen->parsed()) {
+    const concur::generate_kind k = kind == "random"       ? concur::generate_kind::random
+                                    : kind == "degenerate" ? concur::generate_kind::degenerate
+                                    : kind == "near"       ? concur::generate_kind::near
+                                                           : concur::generate_kind::tangent;
+    std::size_t n = 0;
+    for (const auto& g : concur::generate(k, count, seed))
+      std::cout << concur::certified_record(kind + "-" + std::to_string(seed) + "-" + std::to_string(n++), g) << '\n';
+    return std::cout ? 0 : 1;
+  }
+  if (val->parsed()) {
+    std::ifstream g(grasps_file), v(verdicts_file);
+    if (!g || !v) {
+      std::cerr << "concur validate: cannot open " << (!g ? grasps_file : verdicts_file) << "\n";
+      return 2;
+    }
+    const concur::validation_report r = concur::validate_streams(g, v, options.read);
+    std::cout << (as_json ? concur::to_json(r) + "\n" : concur::to_text(r));
+    return r.clean() ? 0 : 1;
+  }
   std::size_t failures = 0;
   if (judge->parsed()) {
     if (input == "-") {

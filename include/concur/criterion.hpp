@@ -29,6 +29,8 @@ struct permutation_result {
   int inside = 0, boundary = 0, outside = 0;  ///< counts of distinct points of P_ij
   bool satisfied = false;                     ///< inside >= 1 or boundary >= 3
   std::vector<pair_point> points;             ///< the points of P_ij, classified
+  /// How close its signs came to a tie (see judge_result::ties).
+  int tie = 0;
 };
 
 /// The paper's verdict.

@@ -7,6 +7,7 @@
 #include "concur/judge.hpp"
 
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -38,6 +39,15 @@ struct judge_options {
 /// @throws std::invalid_argument naming the field (e.g. "contacts[1].normal[2]")
 ///         and the offending value, for malformed JSON too.
 grasp parse_grasp(std::string_view line, const read_options& options = {});
+
+/// One record read from a JSON Lines grasp file: its id (as compact JSON
+/// text, "null" when absent) and the grasp, or the error message.
+struct record {
+  std::string id;
+  std::optional<grasp> value;
+  std::string error;
+};
+record read_record(std::string_view line, const read_options& options = {});
 
 /// Judges one input line and returns one output line (no newline): the
 /// contract's object, or {"id": ..., "error": "..."} when the line cannot be

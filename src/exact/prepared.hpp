@@ -119,6 +119,8 @@ class prepared {
     tie_ = 0;
     return t;
   }
+  /// Puts back a level taken earlier (raising the current one to it).
+  void restore_tie(int level) const { tie_ = std::max(tie_, level); }
 
   const frame<element>& exact_frame() const;
   /// The interval frame is the exact one scaled by powers of two: apexes by

@@ -1,0 +1,176 @@
+#include "concur/generate.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <random>
+
+#include "concur/io.hpp"
+
+namespace concur {
+namespace {
+
+using m3 = std::array<std::array<rational, 3>, 3>;
+
+rational q(long p, long d = 1) {
+  rational r(p, d);
+  r.canonicalize();
+  return r;
+}
+
+/// Uniform integer in [lo, hi] from raw 32-bit draws (the same on every
+/// standard library, unlike std::uniform_int_distribution).
+long draw(std::mt19937& rng, long lo, long hi) { return lo + static_cast<long>(rng() % static_cast<unsigned long>(hi - lo + 1)); }
+
+m3 rotation(std::mt19937& rng) {
+  static const long triples[5][3] = {{3, 4, 5}, {5, 12, 13}, {8, 15, 17}, {7, 24, 25}, {20, 21, 29}};
+  m3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r[i][j] = i == j ? 1 : 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    const long* t = triples[draw(rng, 0, 4)];
+    const rational c = q(t[0], t[2]), s = q(draw(rng, 0, 1) ? t[1] : -t[1], t[2]);
+    m3 a;
+    for (auto& row : a) row = {0, 0, 0};
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    a[axis][axis] = 1;
+    a[u][u] = c;
+    a[u][v] = -s;
+    a[v][u] = s;
+    a[v][v] = c;
+    m3 b;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        b[i][j] = 0;
+        for (int k = 0; k < 3; ++k) b[i][j] += a[i][k] * r[k][j];
+      }
+    r = b;
+  }
+  return r;
+}
+
+vector_3 rotate(const m3& m, const vector_3& x) {
+  vector_3 y;
+  for (int i = 0; i < 3; ++i) y[i] = m[i][0] * x[0] + m[i][1] * x[1] + m[i][2] * x[2];
+  return y;
+}
+
+/// Moves a planar construction into a random rational pose in space.
+grasp place(std::mt19937& rng, std::array<contact, 3> cs, const rational& mu) {
+  const m3 r = rotation(rng);
+  const vector_3 shift = {q(draw(rng, -40, 40), 8), q(draw(rng, -40, 40), 8), q(draw(rng, -40, 40), 8)};
+  for (auto& c : cs) {
+    c.position = rotate(r, c.position);
+    for (int d = 0; d < 3; ++d) c.position[d] += shift[d];
+    c.inward_normal = rotate(r, c.inward_normal);
+  }
+  return grasp(cs, mu);
+}
+
+contact planar(rational x, rational y, rational nx, rational ny, std::optional<rational> mu = std::nullopt) {
+  return contact{{x, y, 0}, {nx, ny, 0}, mu};
+}
+
+grasp random_grasp(std::mt19937& rng) {
+  for (;;) {
+    std::array<contact, 3> cs;
+    for (auto& c : cs) c.position = {q(draw(rng, -32, 32), 8), q(draw(rng, -32, 32), 8), q(draw(rng, -8, 8), 8)};
+    vector_3 g = {0, 0, 0};
+    for (const auto& c : cs)
+      for (int d = 0; d < 3; ++d) g[d] += c.position[d] / 3;
+    for (auto& c : cs)
+      for (int d = 0; d < 3; ++d) c.inward_normal[d] = g[d] - c.position[d] + q(draw(rng, -4, 4), 16);
+    try {
+      return grasp(cs, q(draw(rng, 2, 16), 16));
+    } catch (const std::invalid_argument&) {  // collinear or a zero normal: draw again
+    }
+  }
+}
+
+/// The exactly degenerate constructions, all with rational boundary directions
+/// in their plane (z = 0, in-plane normals, Pythagorean mu) before placing.
+grasp degenerate_grasp(std::mt19937& rng, int variant) {
+  const rational a = q(draw(rng, 1, 6), 2), b = q(draw(rng, 1, 6), 2), c = q(draw(rng, 1, 6), 2);
+  switch (variant) {
+    case 0: {
+      // S1 = {x, y >= 0}, S2 = {x <= w, y >= 0}: P_12 = {C1, C2}, and S3's
+      // boundary ray along (1,-1) from C3 = (w - b, b) passes exactly through C2.
+      const rational w = a + b;
+      return place(rng, {planar(0, 0, 1, 1), planar(w, 0, -1, 1), planar(w - b, b + 0 * c, 0, -1)}, q(1));
+    }
+    case 1:  // T is the single point (0,0)
+      return place(rng, {planar(0, 0, 1, 1), planar(0, -a, -1, 1), planar(b, 0, -1, -1)}, q(1));
+    case 2:  // T is the segment (0,0)-(0,c)
+      return place(rng, {planar(0, 0, 1, 1), planar(0, -a, -1, 1), planar(b, c, -1, -1)}, q(1));
+    case 3: {
+      // The 3-4-5 grasp scaled: every point of every P_ij on a boundary.
+      const rational s = a;
+      return place(rng, {planar(0, 0, 2, 1), planar(6 * s, 0, -2, 1), planar(3 * s, 4 * s, 0, -1, q(3, 4))}, q(1, 2));
+    }
+    default: {
+      // A tangent sector: in-plane part 4 (3/5, 4/5), out of plane 3, mu = 3/4.
+      return place(rng,
+                   {contact{{0, 0, 0}, {q(12, 5), q(16, 5), 3}, q(3, 4)}, planar(4 * a, 0, -1, 1),
+                    planar(2 * a, 4 * b, 0, -1)},
+                   q(1));
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<grasp> generate(generate_kind kind, std::size_t count, std::uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::vector<grasp> out;
+  out.reserve(count);
+  for (std::size_t n = 0; n < count; ++n) {
+    switch (kind) {
+      case generate_kind::random: out.push_back(random_grasp(rng)); break;
+      case generate_kind::degenerate: out.push_back(degenerate_grasp(rng, static_cast<int>(draw(rng, 0, 4)))); break;
+      case generate_kind::tangent: out.push_back(degenerate_grasp(rng, 4)); break;
+      case generate_kind::near: {
+        // Every position coordinate and normal component moved by -1, 0 or +1
+        // times 1e-14 of its magnitude: each exact coincidence is broken, by
+        // far less than a double can see around it.
+        grasp g = degenerate_grasp(rng, static_cast<int>(draw(rng, 0, 4)));
+        std::array<contact, 3> cs = g.contacts();
+        mpz_class ten14;
+        mpz_ui_pow_ui(ten14.get_mpz_t(), 10, 14);
+        auto nudge = [&](rational& x) {
+          const rational scale = sgn(x) == 0 ? rational(1) : rational(abs(x));
+          x += rational(draw(rng, -1, 1)) * scale / rational(ten14);
+        };
+        for (auto& c : cs) {
+          for (auto& x : c.position) nudge(x);
+          for (auto& x : c.inward_normal) nudge(x);
+        }
+        try {
+          out.push_back(grasp(cs, g.friction_coefficient()));
+        } catch (const std::invalid_argument&) {
+          out.push_back(g);  // cannot happen for these constructions; keep N out
+        }
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+std::string certified_record(const std::string& id, const grasp& g) {
+  using ojson = nlohmann::ordered_json;
+  ojson o = ojson::object();
+  o["id"] = id;
+  o["mu"] = to_string(g.friction_coefficient());
+  ojson cs = ojson::array();
+  for (const contact& c : g.contacts()) {
+    ojson j = ojson::object();
+    j["position"] = {to_string(c.position[0]), to_string(c.position[1]), to_string(c.position[2])};
+    j["normal"] = {to_string(c.inward_normal[0]), to_string(c.inward_normal[1]), to_string(c.inward_normal[2])};
+    if (c.friction_coefficient) j["mu"] = to_string(*c.friction_coefficient);
+    cs.push_back(j);
+  }
+  o["contacts"] = cs;
+  o["certified"] = ojson::parse(judgment_json(judge(g)));
+  return o.dump();
+}
+
+}  // namespace concur

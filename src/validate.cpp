@@ -1,0 +1,183 @@
+#include "concur/validate.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <istream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace concur {
+
+const char* to_string(verdict_kind v) {
+  switch (v) {
+    case verdict_kind::criterion: return "criterion";
+    case verdict_kind::exists: return "exists";
+    case verdict_kind::force_closure: return "force_closure";
+  }
+  return "?";
+}
+
+const char* to_string(mismatch_class c) {
+  switch (c) {
+    case mismatch_class::exact_tie: return "exact tie";
+    case mismatch_class::near_tie: return "near tie";
+    case mismatch_class::gross: return "gross";
+  }
+  return "?";
+}
+
+mismatch_class classify(int tie_level) {
+  return tie_level >= 2 ? mismatch_class::exact_tie : tie_level == 1 ? mismatch_class::near_tie : mismatch_class::gross;
+}
+
+void add_comparison(validation_report& report, const std::string& id, const judge_result& exact,
+                    const claimed_verdicts& claimed) {
+  const std::array<std::optional<bool>, 3> claims = {claimed.criterion, claimed.exists, claimed.force_closure};
+  const std::array<bool, 3> truth = {exact.criterion.verdict, exact.exists(), exact.forces.force_closure};
+  const std::array<int, 3> ties = {exact.ties.criterion, exact.ties.polygon, exact.ties.force_closure};
+  for (int v = 0; v < 3; ++v) {
+    if (!claims[v]) continue;
+    const mismatch_class cls = classify(ties[v]);
+    ++report.matrices[v][truth[v]][*claims[v]];
+    ++report.tie_counts[v][static_cast<int>(cls)];
+    if (truth[v] != *claims[v]) {
+      ++report.mismatch_counts[v][static_cast<int>(cls)];
+      report.mismatches.push_back({id, static_cast<verdict_kind>(v), truth[v], *claims[v], cls});
+    }
+  }
+}
+
+validation_report validate_streams(std::istream& grasps, std::istream& verdicts, const read_options& options) {
+  validation_report report;
+  // Verdicts first (small records), keyed by the compact JSON of their id.
+  std::map<std::string, claimed_verdicts> claims;
+  std::set<std::string> duplicates;
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(verdicts, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    try {
+      const auto j = nlohmann::json::parse(line);
+      if (!j.is_object() || !j.contains("id")) throw std::invalid_argument("id: missing");
+      claimed_verdicts c;
+      if (j.contains("error")) throw std::invalid_argument("id " + j["id"].dump() + " carries an error, no verdicts");
+      auto get = [&](const char* key, std::optional<bool>& slot) {
+        if (!j.contains(key) || j[key].is_null()) return;
+        // `concur judge` output works as a verdict file too: criterion.verdict.
+        const auto& v = j[key].is_object() && j[key].contains("verdict") ? j[key]["verdict"] : j[key];
+        if (!v.is_boolean()) throw std::invalid_argument(std::string(key) + ": expected true or false");
+        slot = v.get<bool>();
+      };
+      get("criterion", c.criterion);
+      get("exists", c.exists);
+      get("force_closure", c.force_closure);
+      const std::string id = j["id"].dump();
+      if (!claims.emplace(id, c).second) duplicates.insert(id);
+    } catch (const std::exception& e) {
+      report.invalid.push_back("verdicts line " + std::to_string(n) + ": " + e.what());
+    }
+  }
+  std::set<std::string> seen;
+  n = 0;
+  while (std::getline(grasps, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const record r = read_record(line, options);
+    if (!r.value) {
+      report.invalid.push_back("grasps line " + std::to_string(n) + " (id " + r.id + "): " + r.error);
+      claims.erase(r.id);  // not unknown: the grasp was there but unreadable
+      continue;
+    }
+    if (!seen.insert(r.id).second) {
+      duplicates.insert(r.id);
+      continue;
+    }
+    auto it = claims.find(r.id);
+    if (it == claims.end()) {
+      report.missing_ids.push_back(r.id);
+      continue;
+    }
+    add_comparison(report, r.id, judge(*r.value), it->second);
+    claims.erase(it);
+  }
+  for (const auto& [id, c] : claims) report.unknown_ids.push_back(id);
+  report.duplicate_ids.assign(duplicates.begin(), duplicates.end());
+  return report;
+}
+
+std::string to_text(const validation_report& r) {
+  std::ostringstream os;
+  for (int v = 0; v < 3; ++v) {
+    const auto& m = r.matrices[v];
+    const std::size_t n = m[0][0] + m[0][1] + m[1][0] + m[1][1];
+    if (n == 0) continue;
+    const auto& c = r.mismatch_counts[v];
+    os << to_string(static_cast<verdict_kind>(v)) << ": " << n << " compared, " << (m[0][1] + m[1][0])
+       << " mismatches (exact tie " << c[0] << ", near tie " << c[1] << ", gross " << c[2] << ")\n"
+       << "                 claimed true  claimed false\n"
+       << "    exact true   " << std::string(12 - std::min<std::size_t>(12, std::to_string(m[1][1]).size()), ' ')
+       << m[1][1] << "  " << std::string(13 - std::min<std::size_t>(13, std::to_string(m[1][0]).size()), ' ') << m[1][0]
+       << "\n"
+       << "    exact false  " << std::string(12 - std::min<std::size_t>(12, std::to_string(m[0][1]).size()), ' ')
+       << m[0][1] << "  " << std::string(13 - std::min<std::size_t>(13, std::to_string(m[0][0]).size()), ' ') << m[0][0]
+       << "\n";
+  }
+  if (!r.mismatches.empty()) {
+    os << "mismatches:\n";
+    for (const auto& x : r.mismatches)
+      os << "  id " << x.id << ": " << to_string(x.verdict) << " exact " << (x.exact ? "true" : "false") << ", claimed "
+         << (x.claimed ? "true" : "false") << " (" << to_string(x.cls) << ")\n";
+  }
+  auto list = [&](const char* what, const std::vector<std::string>& ids) {
+    if (ids.empty()) return;
+    os << what << " (" << ids.size() << "):";
+    for (const auto& id : ids) os << " " << id;
+    os << "\n";
+  };
+  list("unknown ids, verdicts without a grasp", r.unknown_ids);
+  list("missing ids, grasps without a verdict", r.missing_ids);
+  list("duplicate ids", r.duplicate_ids);
+  if (!r.invalid.empty()) {
+    os << "unreadable lines (" << r.invalid.size() << "):\n";
+    for (const auto& s : r.invalid) os << "  " << s << "\n";
+  }
+  if (r.clean()) os << "no mismatches\n";
+  return os.str();
+}
+
+std::string to_json(const validation_report& r) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  nlohmann::ordered_json verdicts = nlohmann::ordered_json::object();
+  for (int v = 0; v < 3; ++v) {
+    const auto& m = r.matrices[v];
+    nlohmann::ordered_json o = nlohmann::ordered_json::object();
+    o["compared"] = m[0][0] + m[0][1] + m[1][0] + m[1][1];
+    o["confusion"] = {{"exact_true_claimed_true", m[1][1]},
+                      {"exact_true_claimed_false", m[1][0]},
+                      {"exact_false_claimed_true", m[0][1]},
+                      {"exact_false_claimed_false", m[0][0]}};
+    o["mismatches"] = {{"exact_tie", r.mismatch_counts[v][0]},
+                       {"near_tie", r.mismatch_counts[v][1]},
+                       {"gross", r.mismatch_counts[v][2]}};
+    o["compared_by_class"] = {
+        {"exact_tie", r.tie_counts[v][0]}, {"near_tie", r.tie_counts[v][1]}, {"gross", r.tie_counts[v][2]}};
+    verdicts[to_string(static_cast<verdict_kind>(v))] = o;
+  }
+  out["verdicts"] = verdicts;
+  nlohmann::ordered_json ms = nlohmann::ordered_json::array();
+  for (const auto& x : r.mismatches)
+    ms.push_back({{"id", x.id}, {"verdict", to_string(x.verdict)}, {"exact", x.exact}, {"claimed", x.claimed},
+                  {"class", x.cls == mismatch_class::exact_tie ? "exact_tie"
+                            : x.cls == mismatch_class::near_tie ? "near_tie"
+                                                                : "gross"}});
+  out["mismatches"] = ms;
+  out["unknown_ids"] = r.unknown_ids;
+  out["missing_ids"] = r.missing_ids;
+  out["duplicate_ids"] = r.duplicate_ids;
+  out["invalid"] = r.invalid;
+  return out.dump();
+}
+
+}  // namespace concur
