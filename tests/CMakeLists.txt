@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(concur_unit_tests grasp exact sector criterion forces polygon float_reference io judge)
+set(concur_unit_tests grasp exact sector criterion forces polygon float_reference io judge validate)
 foreach(t IN LISTS concur_unit_tests)
   add_executable(test_${t} test_${t}.cpp)
   target_include_directories(test_${t} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
@@ -32,4 +32,9 @@ if(CONCUR_BUILD_PYTHON AND CONCUR_BUILD_TOOLS)
   set_tests_properties(pytest PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CONCUR_CLI=$<TARGET_FILE:concur_cli>"
     TIMEOUT 600)
+endif()
+
+if(CONCUR_BUILD_EXAMPLES)
+  add_test(NAME example_validate_float COMMAND validate_float 300 1)
+  set_tests_properties(example_validate_float PROPERTIES PASS_REGULAR_EXPRESSION "force_closure +[0-9.]+%")
 endif()
