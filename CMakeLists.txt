@@ -53,8 +53,9 @@ set_target_properties(concur PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also li
 target_include_directories(concur
   PUBLIC  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
+find_package(Threads REQUIRED)
 target_link_libraries(concur
-  PUBLIC  PkgConfig::GMPXX
+  PUBLIC  PkgConfig::GMPXX Threads::Threads
   PRIVATE CGAL::CGAL CGAL::CGAL_Core PkgConfig::MPFR nlohmann_json::nlohmann_json)
 # Interval arithmetic changes the rounding mode: keep GCC from folding across it.
 target_compile_options(concur PRIVATE $<$<CXX_COMPILER_ID:GNU>:-frounding-math> -Wall -Wextra)

@@ -3,6 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <thread>
 #include <cstdlib>
 #include <istream>
 #include <ostream>
@@ -340,7 +344,9 @@ judge_result as_judgment(const float_reference::result& f) {
 }
 
 std::string judge_line(std::string_view line, const read_options& options, bool& failed) {
-  return judge_line(line, judge_options{options, engine::exact, {}}, failed);
+  judge_options o;
+  o.read = options;
+  return judge_line(line, o, failed);
 }
 
 std::string judge_line(std::string_view line, const judge_options& options, bool& failed) {
@@ -353,7 +359,7 @@ std::string judge_line(std::string_view line, const judge_options& options, bool
     const grasp g = rd.record();
     ojson out = ojson::object();
     out["id"] = id;
-    if (options.engine == engine::exact) fill(out, judge(g));
+    if (options.engine == engine::exact) fill(out, judge(g, options.settings));
     else fill(out, as_judgment(float_reference::judge(to_doubles(g), options.float_options)));
     failed = false;
     return out.dump();
@@ -370,18 +376,82 @@ std::string judge_line(std::string_view line, const judge_options& options, bool
 }
 
 std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options) {
-  return judge_stream(in, out, judge_options{options, engine::exact, {}});
+  judge_options o;
+  o.read = options;
+  return judge_stream(in, out, o);
 }
 
 std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_options& options) {
-  std::size_t failures = 0;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    bool failed = false;
-    out << judge_line(line, options, failed) << '\n';
-    failures += failed;
+  // Blocks of lines, pipelined: while `threads` workers judge block k (taking
+  // lines from a shared counter), this thread writes block k-1 and reads block
+  // k+1.  Output order is input order; memory is three blocks.
+  const unsigned threads = std::max(1u, options.threads);
+  const std::size_t block = 2048 * threads;
+  struct batch {
+    std::vector<std::string> lines, results;
+    std::vector<char> failed;
+  };
+  batch cur, prev, next;
+  std::size_t failures = 0, done = 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto last_report = start;
+  bool more = true;
+  auto read = [&](batch& b) {
+    b.lines.clear();
+    std::string line;
+    while (b.lines.size() < block && (more = static_cast<bool>(std::getline(in, line)))) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      b.lines.push_back(std::move(line));
+    }
+  };
+  auto write = [&](batch& b) {
+    for (std::size_t k = 0; k < b.results.size(); ++k) {
+      out << b.results[k] << '\n';
+      failures += static_cast<std::size_t>(b.failed[k]);
+    }
+    done += b.results.size();
+    b.results.clear();
+    if (options.progress) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_report > std::chrono::milliseconds(500)) {
+        last_report = now;
+        const double secs = std::chrono::duration<double>(now - start).count();
+        std::fprintf(stderr, "\rconcur: %zu lines, %.0f lines/s", done, secs > 0 ? static_cast<double>(done) / secs : 0.0);
+        std::fflush(stderr);
+      }
+    }
+  };
+  read(cur);
+  while (!cur.lines.empty()) {
+    cur.results.assign(cur.lines.size(), std::string());
+    cur.failed.assign(cur.lines.size(), 0);
+    std::atomic<std::size_t> next_line{0};
+    auto work = [&] {
+      for (std::size_t k; (k = next_line.fetch_add(16)) < cur.lines.size();)
+        for (std::size_t e = std::min(k + 16, cur.lines.size()); k < e; ++k) {
+          bool f = false;
+          cur.results[k] = judge_line(cur.lines[k], options, f);
+          cur.failed[k] = f;
+        }
+    };
+    if (threads == 1) {
+      work();
+      write(cur);
+      if (more) read(next);
+      else next.lines.clear();
+    } else {
+      std::vector<std::thread> pool;
+      for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+      write(prev);  // overlapped with the workers
+      if (more) read(next);
+      else next.lines.clear();
+      for (auto& th : pool) th.join();
+      std::swap(prev, cur);
+    }
+    std::swap(cur, next);
   }
+  write(prev);
+  if (options.progress && done > 0) std::fprintf(stderr, "\rconcur: %zu lines\n", done);
   out.flush();
   return failures;
 }

@@ -7,7 +7,7 @@
 
 namespace concur {
 
-judge_result judge(const grasp& g) {
+judge_result judge(const grasp& g, const judge_settings& settings) {
   const detail::prepared p(g);
   judge_result r;
   r.sectors = detail::sectors_of(p);
@@ -22,7 +22,7 @@ judge_result judge(const grasp& g) {
     crit_tie = r.criterion.verdict ? std::max(crit_tie, perm.tie) : perm.satisfied ? crit_tie : std::min(crit_tie, perm.tie);
   if (r.criterion.permutations.empty()) crit_tie = 0;
   r.ties.criterion = std::max(sector_tie, crit_tie);
-  r.polygons = detail::polygons_of(p, r.criterion);
+  r.polygons = detail::polygons_of(p, r.criterion, settings.boolean_polygon);
   r.ties.polygon = std::max(sector_tie, r.polygons.concurrent_tie);
   r.forces = detail::force_closure_of(p, g);
   r.ties.force_closure = std::max(sector_tie, r.forces.decision_tie);

@@ -331,7 +331,7 @@ cross_check_result explain(const criterion_result& crit, const region& t, const 
 
 }  // namespace
 
-polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit) {
+polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit, bool boolean_polygon) {
   polygon_analysis out;
   if (!pr.all_sectors_exist()) {
     out.cross_check = explain(crit, region{}, pr);
@@ -342,7 +342,7 @@ polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit) {
   out.concurrent_tie = pr.take_tie();
   const region e = t.kind == polygon_kind::empty ? region{} : intersect(pr, sector_and_edge_lines(), false);
   std::optional<std::vector<std::array<double, 2>>> boundary;
-  if (t.kind == polygon_kind::polygon) {
+  if (t.kind == polygon_kind::polygon && boolean_polygon) {
     // Clip each sector to the triangle (r_i, r_i + lambda d-, r_i + lambda d+),
     // lambda beyond every vertex of T (docs/polygon.md), and intersect them.
     std::array<double, 3> lambda;

@@ -111,6 +111,6 @@ cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& l
 /// recomputed independently with CGAL rays and predicates (tests).
 std::array<std::array<int, 3>, 3> cgal_criterion_counts(const prepared& pr);
 
-polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit);
+polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit, bool boolean_polygon = true);
 
 }  // namespace concur::detail

@@ -1,6 +1,9 @@
 // concur: the command-line program.  The contract is docs/cli.md.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
@@ -26,6 +29,11 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   judge->add_flag("--paper-eq4", paper_eq4, "float engine: the paper's printed Eq. (4) instead of the corrected one");
+  bool fast = false;
+  judge->add_flag("--fast", fast, "every field from the filtered exact layer alone (no CGAL Boolean polygon)");
+  judge->add_option("--threads", options.threads, "worker threads (output order is kept)")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 256u));
 
   CLI::App* gen = app.add_subcommand("generate", "write reproducible certified test grasps (JSON Lines)");
   std::string kind = "random";
@@ -55,6 +63,8 @@ int main(int argc, char** argv) {
   }
 
   if (engine == "float") options.engine = concur::engine::float_reference;
+  options.settings.boolean_polygon = !fast;
+  options.progress = isatty(fileno(stderr)) != 0;  // count and rate on a terminal only
   if (paper_eq4) options.float_options.formula = concur::float_reference::half_angle_formula::paper;
   std::ios::sync_with_stdio(false);
   if (gen->parsed()) {

@@ -31,6 +31,9 @@ struct judge_options {
   read_options read;
   concur::engine engine = concur::engine::exact;
   float_reference::options float_options;
+  judge_settings settings;  ///< settings.boolean_polygon = false is `--fast`
+  unsigned threads = 1;     ///< judge_stream: worker threads (output order is kept)
+  bool progress = false;    ///< judge_stream: count, rate and ETA on stderr
 };
 
 /// Parses one grasp record: {"id": any, "mu": NUM, "contacts": [{"position":
@@ -66,7 +69,8 @@ judge_result as_judgment(const float_reference::result& r);
 /// The contract's JSON object for a judgment, without the "id" field.
 std::string judgment_json(const judge_result& r);
 
-/// Judges a JSON Lines stream: one output line per input line, in order.
+/// Judges a JSON Lines stream: one output line per input line, in order,
+/// reading and writing in blocks so that memory stays flat in the input size.
 /// Returns the number of lines that could not be judged.
 std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options);
 std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_options& options);

@@ -32,8 +32,17 @@ struct judge_result {
   } ties;
 };
 
+/// How to judge.
+struct judge_settings {
+  /// Build the concurrent polygon's boundary by CGAL Boolean intersection
+  /// (the default).  When false (`judge --fast`) every field comes from the
+  /// filtered exact layer alone: the same verdicts, kinds and vertices, the
+  /// vertices ordered by angle about their centroid.
+  bool boolean_polygon = true;
+};
+
 /// Judges a grasp.  Exactness: every bool is exact (filtered); angles are
 /// labelled approximations.
-judge_result judge(const grasp& g);
+judge_result judge(const grasp& g, const judge_settings& settings = {});
 
 }  // namespace concur
