@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_judge bench_judge.cpp)
 target_link_libraries(bench_judge PRIVATE concur::concur benchmark::benchmark ${concur_program_libs})
+target_include_directories(bench_judge PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_judge PRIVATE CGAL::CGAL)

@@ -4,8 +4,10 @@
 //              tangent sectors, T a point or a segment, in random rational poses
 //   near       `concur generate --kind near`: those moved by a relative 1e-14
 // and every method: the float reference (the paper in doubles), the exact
-// criterion alone, and the default judge (criterion, Boolean polygon, force
-// closure).  Counters give per-grasp medians in microseconds.
+// criterion alone, judge --fast (every field from the filtered exact layer),
+// the default judge (criterion, Boolean polygon, force closure), and the
+// criterion written plainly on CGAL's sqrt kernel.  Counters give per-grasp
+// medians in microseconds.
 //
 //   ./build/bench/bench_judge --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -14,6 +16,9 @@
 #include <concur/generate.hpp>
 #include <concur/io.hpp>
 #include <concur/judge.hpp>
+
+#include "exact/prepared.hpp"
+#include "polygon_detail.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -124,10 +129,23 @@ void exact_criterion(benchmark::State& s) {
 void judge_default(benchmark::State& s) {
   run(s, [](const input& g) { return concur::judge(g.exact).exists(); });
 }
+void judge_fast(benchmark::State& s) {
+  run(s, [](const input& g) { return concur::judge(g.exact, concur::judge_settings{false}).exists(); });
+}
+/// The "plain CGAL" peer: the criterion written straight on CGAL's sqrt kernel
+/// (Simple_cartesian<CORE::Expr>): Ray_2 intersections and orientation tests.
+void plain_cgal_criterion(benchmark::State& s) {
+  run(s, [](const input& g) {
+    const concur::detail::prepared p(g.exact);
+    return p.all_sectors_exist() ? concur::detail::cgal_criterion_counts(p)[0][0] : 0;
+  });
+}
 
 }  // namespace
 
 BENCHMARK(float_reference)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(exact_criterion)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(judge_fast)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(judge_default)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(plain_cgal_criterion)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();

@@ -113,6 +113,16 @@ prepared::prepared(const grasp& g) {
       se.w[0] <<= t;
       se.w[1] <<= t;
     }
+    // A perfect square (e.g. normals in the plane with rational mu): the
+    // directions are rational; fold the root into W and keep D = 1, which the
+    // exact frame turns into constant directions.
+    if (mpz_perfect_square_p(se.d.get_mpz_t())) {
+      mpz_class root;
+      mpz_sqrt(root.get_mpz_t(), se.d.get_mpz_t());
+      se.w[0] *= root;
+      se.w[1] *= root;
+      se.d = 1;
+    }
   }
 
   // Interval frame: the same data, each group scaled by a power of two so
@@ -162,6 +172,11 @@ const frame<element>& prepared::exact_frame() const {
         if (!sectors_[i].exists) continue;
         const mpz_class wx = sd == plus ? sectors_[i].w[0] : mpz_class(-sectors_[i].w[0]);
         const mpz_class wy = sd == plus ? sectors_[i].w[1] : mpz_class(-sectors_[i].w[1]);
+        if (sectors_[i].d == 1) {  // rational directions: no root at all
+          dir.x = element(r, to_exact(sectors_[i].s[0] + wx));
+          dir.y = element(r, to_exact(sectors_[i].s[1] + wy));
+          continue;
+        }
         dir.x.set(1 << i, to_exact(wx));
         dir.y.set(1 << i, to_exact(wy));
       }
