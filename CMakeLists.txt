@@ -17,6 +17,12 @@ option(CONCUR_BUILD_TOOLS "Build the concur command-line program" ${concur_top_l
 option(CONCUR_BUILD_EXAMPLES "Build the examples" ${concur_top_level})
 option(CONCUR_BUILD_BENCHMARKS "Build the benchmarks" ${concur_top_level})
 option(CONCUR_BUILD_PYTHON "Build the Python module (pybind11)" ${concur_top_level})
+option(CONCUR_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
+set(CONCUR_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
+if(CONCUR_SANITIZE)
+  add_compile_options(-fsanitize=${CONCUR_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${CONCUR_SANITIZE})
+endif()
 
 find_package(CGAL REQUIRED COMPONENTS Core)
 find_package(PkgConfig REQUIRED)
@@ -59,6 +65,11 @@ target_link_libraries(concur
   PRIVATE CGAL::CGAL CGAL::CGAL_Core PkgConfig::MPFR nlohmann_json::nlohmann_json)
 # Interval arithmetic changes the rounding mode: keep GCC from folding across it.
 target_compile_options(concur PRIVATE $<$<CXX_COMPILER_ID:GNU>:-frounding-math> -Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # clang has no -frounding-math guarantee in version 14; CGAL's interval code
+  # protects itself with volatile barriers (CGAL_IA_FORCE_TO_DOUBLE).
+  target_compile_options(concur PRIVATE -ffp-model=strict)
+endif()
 
 # The CMake package: find_package(concur) gives concur::concur.
 include(GNUInstallDirs)
@@ -100,6 +111,10 @@ endif()
 
 if(CONCUR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(CONCUR_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(CONCUR_BUILD_TESTS)

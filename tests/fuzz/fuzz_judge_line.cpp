@@ -1,0 +1,34 @@
+// libFuzzer harness: arbitrary bytes through the JSON Lines reader and judge.
+// Every line must give exactly one output line that is valid JSON with the id
+// or an error; nothing may crash, leak or hang.
+#include <concur/io.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  std::istringstream in(text);
+  std::ostringstream out;
+  concur::judge_stream(in, out, concur::read_options{size % 2 == 1});
+  // N lines in, N lines out, each valid JSON.
+  std::size_t lines_in = 0;
+  {
+    std::istringstream count(text);
+    std::string l;
+    while (std::getline(count, l)) ++lines_in;
+  }
+  std::istringstream res(out.str());
+  std::string l;
+  std::size_t lines_out = 0;
+  while (std::getline(res, l)) {
+    ++lines_out;
+    const auto j = nlohmann::json::parse(l, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("id")) std::abort();
+  }
+  if (lines_in != lines_out) std::abort();
+  return 0;
+}
