@@ -18,9 +18,12 @@ option(CONCUR_BUILD_EXAMPLES "Build the examples" ${concur_top_level})
 option(CONCUR_BUILD_BENCHMARKS "Build the benchmarks" ${concur_top_level})
 option(CONCUR_BUILD_PYTHON "Build the Python module (pybind11)" ${concur_top_level})
 option(CONCUR_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
+option(CONCUR_PACKAGE_TEST "Test the installed CMake package with a consumer project" ON)
 set(CONCUR_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 if(CONCUR_SANITIZE)
-  add_compile_options(-fsanitize=${CONCUR_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # vptr is off: CGAL's arrangement iterators downcast list nodes in a way
+  # UBSan's vptr check flags (inside CGAL, not concur).
+  add_compile_options(-fsanitize=${CONCUR_SANITIZE} -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${CONCUR_SANITIZE})
 endif()
 

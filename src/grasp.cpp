@@ -88,6 +88,7 @@ rational parse_rational(std::string_view text, std::string_view field) {
     fail(field, "not a number: \"" + std::string(text.substr(0, 64)) + (text.size() > 64 ? "...\"" : "\"") +
                     " (" + why + ")");
   };
+  if (text.size() > 100000) return bad("longer than 100000 characters");
   std::size_t p = 0;
   const std::size_t n = text.size();
   bool negative = false;

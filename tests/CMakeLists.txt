@@ -23,9 +23,11 @@ if(CONCUR_BUILD_EXAMPLES AND CONCUR_BUILD_TOOLS)
   add_test(NAME example_degenerate_certificate COMMAND degenerate_certificate)
 endif()
 
+if(CONCUR_PACKAGE_TEST)
 add_test(NAME cmake_package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
+endif()
 
 if(CONCUR_BUILD_PYTHON AND CONCUR_BUILD_TOOLS)
   add_test(NAME pytest COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)

@@ -126,3 +126,23 @@ TEST(io, output_has_the_contract_fields) {
     EXPECT_TRUE(out["criterion"]["permutations"][0].contains(k)) << k;
   EXPECT_TRUE(out["criterion"]["failed_step"].is_null());
 }
+
+TEST(io, a_100_megabyte_line_is_one_clear_error_and_the_batch_goes_on) {
+  std::string huge = R"({"id": "big", "mu": ")";
+  huge.append(100u << 20, '7');
+  huge += R"(", "contacts": []})";
+  std::stringstream in;
+  in << huge << "\n" << good << "\n";
+  std::stringstream out;
+  EXPECT_EQ(concur::judge_stream(in, out, concur::read_options{}), 1u);
+  std::string first, second;
+  std::getline(out, first);
+  std::getline(out, second);
+  const auto a = nlohmann::json::parse(first), b = nlohmann::json::parse(second);
+  EXPECT_EQ(a["id"], "big");
+  EXPECT_NE(a["error"].get<std::string>().find("mu: not a number"), std::string::npos);
+  EXPECT_NE(a["error"].get<std::string>().find("longer than 100000 characters"), std::string::npos);
+  EXPECT_LT(first.size(), 1000u);  // the message quotes a prefix, not the line
+  EXPECT_EQ(b["id"], 7);
+  EXPECT_FALSE(b.contains("error"));
+}

@@ -66,7 +66,8 @@ rational exact_value(double value, std::string_view field);
 
 /// Parses an integer ("-12"), a decimal ("0.1", "-1.5e-3", taken exactly:
 /// 0.1 is 1/10) or a fraction ("p/q", q != 0) into an exact rational.
-/// Exponents are limited to |e| <= 100000.
+/// Exponents are limited to |e| <= 100000 and the text to 100000 characters
+/// (so that one absurd number cannot stall a batch).
 /// @throws std::invalid_argument naming `field` and quoting `text`.
 rational parse_rational(std::string_view text, std::string_view field);
 
