@@ -19,6 +19,9 @@ option(CONCUR_BUILD_BENCHMARKS "Build the benchmarks" ${concur_top_level})
 option(CONCUR_BUILD_PYTHON "Build the Python module (pybind11)" ${concur_top_level})
 option(CONCUR_BUILD_FUZZERS "Build the libFuzzer harnesses (clang)" OFF)
 option(CONCUR_PACKAGE_TEST "Test the installed CMake package with a consumer project" ON)
+if(CONCUR_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback from the library too
+endif()
 set(CONCUR_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 if(CONCUR_SANITIZE)
   # vptr is off: CGAL's arrangement iterators downcast list nodes in a way
