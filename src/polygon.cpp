@@ -29,17 +29,22 @@ double mid(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
 /// exact frame's times 2^-apex_exponent).
 std::array<double, 2> approximate(const prepared& pr, const vertex& v) {
   std::array<double, 2> r;
+  bool tight;
   {
     CGAL::Protect_FPU_rounding<true> guard;
     const auto p = point_of(pr.interval_frame(), v);
-    r = {mid(p.x / p.w), mid(p.y / p.w)};
+    const interval x = p.x / p.w, y = p.y / p.w;
+    r = {mid(x), mid(y)};
+    // Nearly parallel lines make the quotient's interval wide: then evaluate
+    // the exact construction in high precision instead.
+    tight = std::isfinite(r[0]) && std::isfinite(r[1]) &&
+            x.sup() - x.inf() <= 1e-12 * (std::abs(r[0]) + std::abs(r[1]) + 1e-300) &&
+            y.sup() - y.inf() <= 1e-12 * (std::abs(r[0]) + std::abs(r[1]) + 1e-300);
   }
-  if (std::isfinite(r[0]) && std::isfinite(r[1])) return r;
+  if (tight) return r;
   const auto p = point_of(pr.exact_frame(), v);
-  const auto x = enclose(p.x), y = enclose(p.y), w = enclose(p.w);
-  const double wm = 0.5 * w.inf() + 0.5 * w.sup();
-  const int e = -static_cast<int>(pr.apex_exponent());  // to the interval frame's scale
-  return {std::ldexp((0.5 * x.inf() + 0.5 * x.sup()) / wm, e), std::ldexp((0.5 * y.inf() + 0.5 * y.sup()) / wm, e)};
+  const long e = -pr.apex_exponent();  // to the interval frame's scale
+  return {approx_ratio(p.x, p.w, e), approx_ratio(p.y, p.w, e)};
 }
 
 }  // namespace

@@ -46,3 +46,29 @@ TEST(paper_example, configurations_a_b_c) {
   }
   EXPECT_EQ(r[2].criterion.failed_step, 1);
 }
+
+#include <concur/generate.hpp>
+
+TEST(judge_fast, agrees_with_the_default_path_on_every_field_it_decides) {
+  std::vector<concur::grasp> grasps = concur::generate(concur::generate_kind::random, 150, 4);
+  for (auto kind : {concur::generate_kind::degenerate, concur::generate_kind::near})
+    for (const auto& g : concur::generate(kind, 75, 4)) grasps.push_back(g);
+  int polygons = 0;
+  for (const auto& g : grasps) {
+    const auto a = concur::judge(g), b = concur::judge(g, concur::judge_settings{false});
+    EXPECT_EQ(a.criterion.verdict, b.criterion.verdict);
+    EXPECT_EQ(a.exists(), b.exists());
+    EXPECT_EQ(a.polygons.concurrent.kind, b.polygons.concurrent.kind);
+    EXPECT_EQ(a.polygons.concurrent.bounded, b.polygons.concurrent.bounded);
+    EXPECT_EQ(a.polygons.equilibrium.kind, b.polygons.equilibrium.kind);
+    EXPECT_EQ(a.polygons.cross_check.agree, b.polygons.cross_check.agree);
+    EXPECT_EQ(a.forces.force_closure, b.forces.force_closure);
+    ASSERT_EQ(a.polygons.concurrent.vertices.size(), b.polygons.concurrent.vertices.size());
+    if (a.polygons.concurrent.area) {
+      ++polygons;
+      ASSERT_TRUE(b.polygons.concurrent.area.has_value());
+      EXPECT_NEAR(*a.polygons.concurrent.area, *b.polygons.concurrent.area, 1e-9 * (1 + *a.polygons.concurrent.area));
+    }
+  }
+  EXPECT_GT(polygons, 30);
+}

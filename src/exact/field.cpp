@@ -93,6 +93,41 @@ std::pair<double, double> enclose(const mpz_class& z, long shift) {
   return {lo, hi};
 }
 
+namespace {
+void evaluate(mpfr_t out, const element& x) {
+  mpfr_t term, root;
+  mpfr_inits2(mpfr_get_prec(out), term, root, (mpfr_ptr) nullptr);
+  mpfr_set_ui(out, 0, MPFR_RNDN);
+  for (int m = 0; m < 8; ++m) {
+    if (!(x.used & (1u << m))) continue;
+    const mpq_class c = static_cast<mpq_class>(x.c[m]);
+    mpfr_set_q(term, c.get_mpq_t(), MPFR_RNDN);
+    for (int k = 0; k < 3; ++k)
+      if (m & (1 << k)) {
+        const mpq_class d = static_cast<mpq_class>(x.r->product[1 << k]);
+        mpfr_set_q(root, d.get_mpq_t(), MPFR_RNDN);
+        mpfr_sqrt(root, root, MPFR_RNDN);
+        mpfr_mul(term, term, root, MPFR_RNDN);
+      }
+    mpfr_add(out, out, term, MPFR_RNDN);
+  }
+  mpfr_clears(term, root, (mpfr_ptr) nullptr);
+}
+}  // namespace
+
+double approx_ratio(const element& x, const element& y, long shift) {
+  mpfr_t a, b;
+  mpfr_inits2(1024, a, b, (mpfr_ptr) nullptr);
+  evaluate(a, x);
+  evaluate(b, y);
+  mpfr_div(a, a, b, MPFR_RNDN);
+  if (shift >= 0) mpfr_mul_2ui(a, a, static_cast<unsigned long>(shift), MPFR_RNDN);
+  else mpfr_div_2ui(a, a, static_cast<unsigned long>(-shift), MPFR_RNDN);
+  const double r = mpfr_get_d(a, MPFR_RNDN);
+  mpfr_clears(a, b, (mpfr_ptr) nullptr);
+  return r;
+}
+
 CGAL::Interval_nt<false> enclose(const element& x) {
   std::array<std::pair<double, double>, 8> ci;
   for (int m = 0; m < 8; ++m)

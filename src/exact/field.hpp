@@ -68,6 +68,10 @@ int sign(const element& x);
 /// Rigorous enclosure of the value of `x`; call in default rounding mode.
 CGAL::Interval_nt<false> enclose(const element& x);
 
+/// x / y * 2^shift to about double precision, evaluated with 1024-bit MPFR
+/// (for approximations of exact constructions whose double interval is wide).
+double approx_ratio(const element& x, const element& y, long shift);
+
 /// Interval enclosure of z * 2^shift (default rounding mode in, any out).
 std::pair<double, double> enclose(const mpz_class& z, long shift);
 
