@@ -354,7 +354,10 @@ polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit, b
     bool finite = true;
     for (int i = 0; i < 3; ++i) {
       lambda[i] = std::exp2(std::ceil(std::log2(2 * reach(pr, i, t.vertices) + 1)));
-      finite = finite && std::isfinite(lambda[i]);
+      // Beyond 2^200 (sectors of nearly 180 degrees) the lazy kernel's double
+      // approximations would overflow in its predicates: use the exact
+      // vertices instead (found by fuzzing).
+      finite = finite && std::isfinite(lambda[i]) && lambda[i] <= 0x1p200;
     }
     if (finite) {
       const cgal_region g = cgal_intersection(pr, lambda, false);

@@ -23,3 +23,10 @@ run(0 judge ${DATA}/good.jsonl)
 run(2 judge --no-such-flag)
 run(2 judge ${DATA}/does-not-exist.jsonl)
 run(2)
+
+# Found by fuzzing: mu = 1e300 (sectors of nearly 180 degrees) with extreme
+# magnitudes used to crash the Boolean polygon; it must be judged.
+run(0 judge --as-double ${DATA}/regression_huge_mu.jsonl)
+if(NOT out MATCHES "\"exists\":(true|false)")
+  message(FATAL_ERROR "regression_huge_mu not judged:\n${out}")
+endif()
