@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole GoogleTest suite under ASan + UBSan (build-asan), then a short
 # libFuzzer smoke run of both harnesses (build-fuzz, clang).  Called by
-# scripts/test.sh; FUZZ_SECONDS sets the smoke run's length per harness.
+# scripts/test.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCONCUR_SANITIZE=address,undefined -DCONCUR_BUILD_PYTHON=OFF
@@ -13,13 +13,15 @@ ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir bu
 CXX=clang++ cmake -S . -B build-fuzz "${common[@]}" -DCONCUR_BUILD_FUZZERS=ON -DCONCUR_BUILD_TESTS=OFF \
   -DCONCUR_BUILD_EXAMPLES=OFF -DCONCUR_BUILD_TOOLS=OFF
 cmake --build build-fuzz -j2
-seconds=${FUZZ_SECONDS:-45}
+# A fixed seed and run count: the smoke run is reproducible (a crash found here
+# is found again by the same command).
 work=$(mktemp -d)
-for f in judge_line:json:4096 api_doubles:doubles:152; do
-  IFS=: read -r name corpus len <<<"$f"
+for f in judge_line:json:4096:20000 api_doubles:doubles:152:600; do
+  IFS=: read -r name corpus len runs <<<"$f"
   mkdir -p "$work/$name"
-  ./build-fuzz/tests/fuzz/fuzz_$name -max_total_time="$seconds" -timeout=20 -rss_limit_mb=4096 -max_len="$len" \
-    -artifact_prefix="$work/" "$work/$name" "tests/fuzz/corpus_$corpus" 2>&1 | tail -n 3
+  ./build-fuzz/tests/fuzz/fuzz_$name -seed=1 -runs="$runs" -timeout=20 -rss_limit_mb=4096 -max_len="$len" \
+    -artifact_prefix="$work/" "$work/$name" "tests/fuzz/corpus_$corpus" > "$work/$name.log" 2>&1 ||
+    { tail -n 40 "$work/$name.log"; exit 1; }
+  tail -n 1 "$work/$name.log"
 done
 rm -rf "$work"
-echo "sanitizers and fuzz smoke: 0 failed"
