@@ -8,11 +8,6 @@
 
 namespace concur::detail {
 
-sign_stats& stats() {
-  thread_local sign_stats s;
-  return s;
-}
-
 radicands::radicands(const std::array<mpz_class, 3>& d) {
   for (int m = 0; m < 8; ++m) {
     mpz_class p = 1;
@@ -178,7 +173,6 @@ int sign_below(const element& x, int level) {
 }  // namespace
 
 int sign(const element& x) {
-  ++stats().exact;
   int level = 0;
   for (int m = 0; m < 8; ++m)
     if (x.used & (1u << m))

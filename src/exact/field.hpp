@@ -86,11 +86,4 @@ inline int interval_sign(const interval& v) {
   return 2;
 }
 
-/// Counters of how predicates were decided (for statistics and tests).
-struct sign_stats {
-  std::uint64_t filtered = 0;
-  std::uint64_t exact = 0;
-};
-sign_stats& stats();
-
 }  // namespace concur::detail

@@ -100,7 +100,6 @@ class prepared {
       CGAL::Protect_FPU_rounding<true> guard;
       const int s = interval_sign(expr(interval_frame_));
       if (s != 2) {
-        ++stats().filtered;
         if (s == 0) tie_ = 2;  // a point interval [0, 0]: exactly zero
         return s;
       }
