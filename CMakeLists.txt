@@ -51,6 +51,7 @@ add_library(concur
   src/sector.cpp
   src/criterion.cpp
   src/judge.cpp
+  src/draw.cpp
   src/forces.cpp
   src/polygon.cpp
   src/polygon_cgal.cpp
@@ -95,7 +96,7 @@ if(CONCUR_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)
   add_executable(concur_cli tools/concur.cpp)
   set_target_properties(concur_cli PROPERTIES OUTPUT_NAME concur)
-  target_link_libraries(concur_cli PRIVATE concur CLI11::CLI11 ${concur_program_libs})
+  target_link_libraries(concur_cli PRIVATE concur CLI11::CLI11 nlohmann_json::nlohmann_json ${concur_program_libs})
   install(TARGETS concur_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
 endif()
 

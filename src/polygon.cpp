@@ -25,8 +25,8 @@ namespace {
 
 double mid(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
 
-/// Approximate coordinates of a vertex, in the interval frame's scale (the
-/// exact frame's times 2^-apex_exponent).
+}  // namespace
+
 std::array<double, 2> approximate(const prepared& pr, const vertex& v) {
   std::array<double, 2> r;
   bool tight;
@@ -46,8 +46,6 @@ std::array<double, 2> approximate(const prepared& pr, const vertex& v) {
   const long e = -pr.apex_exponent();  // to the interval frame's scale
   return {approx_ratio(p.x, p.w, e), approx_ratio(p.y, p.w, e)};
 }
-
-}  // namespace
 
 std::vector<hp_line> sector_lines() {
   std::vector<hp_line> l;

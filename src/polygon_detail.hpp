@@ -79,6 +79,11 @@ F side(const frame<F>& f, const vertex& v, const hp_line& h) {
   return w * cross(dh, f.apex[v.a.apex] - f.apex[h.apex]) + n * cross(dh, da);
 }
 
+/// Approximate coordinates of a vertex, in the interval frame's scale (the
+/// exact frame's times 2^-apex_exponent); nearly parallel lines are evaluated
+/// from the exact construction in high precision.
+std::array<double, 2> approximate(const prepared& pr, const vertex& v);
+
 /// The exact result of intersecting closed half-planes.
 struct region {
   polygon_kind kind = polygon_kind::empty;

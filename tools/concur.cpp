@@ -3,13 +3,78 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <set>
 
+#include "concur/draw.hpp"
 #include "concur/generate.hpp"
 #include "concur/io.hpp"
 #include "concur/validate.hpp"
+
+namespace {
+
+/// A file name from a record's id (its JSON text): letters, digits, '.', '_'
+/// and '-' kept, anything else '_'; "line-N" when there is nothing to keep.
+std::string file_stem(const std::string& id_json, std::size_t line) {
+  std::string text = id_json;
+  if (text.size() >= 2 && text.front() == '"') text = nlohmann::json::parse(text).get<std::string>();
+  std::string stem;
+  for (const char ch : text.substr(0, 100)) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-';
+    stem += keep ? ch : '_';
+  }
+  if (id_json == "null" || stem.empty() || stem.front() == '.') stem = "line-" + std::to_string(line) + stem;
+  return stem;
+}
+
+/// `concur draw`: one SVG per judged line, one output line per input line.
+std::size_t draw_stream(std::istream& in, const std::filesystem::path& dir, const concur::read_options& read,
+                        const concur::judge_settings& settings) {
+  std::size_t failures = 0, line_no = 0;
+  std::set<std::string> used;
+  std::string line;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const concur::record rec = concur::read_record(line, read);
+    nlohmann::ordered_json out;
+    out["id"] = nlohmann::json::parse(rec.id);
+    if (!rec.value) {
+      out["error"] = rec.error;
+      ++failures;
+      std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+      continue;
+    }
+    std::string stem = file_stem(rec.id, line_no);
+    if (!used.insert(stem).second) {
+      stem += "-line-" + std::to_string(line_no);  // a repeated id: keep both pictures
+      used.insert(stem);
+    }
+    const std::filesystem::path file = dir / (stem + ".svg");
+    std::string name = rec.id;
+    if (name.size() >= 2 && name.front() == '"') name = nlohmann::json::parse(name).get<std::string>();
+    try {
+      const concur::picture p = concur::draw(*rec.value, {name, settings});
+      std::ofstream f(file, std::ios::binary);
+      f << p.svg;
+      if (!f.flush()) throw std::runtime_error("cannot write " + file.string());
+      out["svg"] = file.string();
+      out["exists"] = p.judgment.exists();
+      out["force_closure"] = p.judgment.forces.force_closure;
+    } catch (const std::exception& e) {
+      out["error"] = e.what();
+      ++failures;
+    }
+    std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+  }
+  return failures;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"concur: exact judgments of three-finger frictional grasps"};
@@ -44,6 +109,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   gen->add_option("--count", count, "how many grasps")->capture_default_str();
   gen->add_option("--seed", seed, "random seed; the same seed gives the same file")->capture_default_str();
+
+  CLI::App* drw = app.add_subcommand("draw", "draw each grasp in its contact plane, one SVG file per line");
+  std::string draw_input = "-", out_dir;
+  drw->add_option("FILE", draw_input, "input file, or - for standard input")->capture_default_str();
+  drw->add_option("--out", out_dir, "directory for the SVG files (created if missing)")->required();
+  drw->add_flag("--as-double", options.read.as_double,
+                "round every input number to the nearest binary64 before judging");
+  drw->add_flag("--fast", fast, "judge with the filtered exact layer alone (same verdicts)");
 
   CLI::App* val = app.add_subcommand("validate", "compare float verdicts with exact judgments");
   std::string grasps_file, verdicts_file;
@@ -88,6 +161,24 @@ int main(int argc, char** argv) {
     return r.clean() ? 0 : 1;
   }
   std::size_t failures = 0;
+  if (drw->parsed()) {
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec || !std::filesystem::is_directory(out_dir)) {
+      std::cerr << "concur draw: cannot create directory " << out_dir << "\n";
+      return 2;
+    }
+    if (draw_input == "-") {
+      failures = draw_stream(std::cin, out_dir, options.read, options.settings);
+    } else {
+      std::ifstream in(draw_input);
+      if (!in) {
+        std::cerr << "concur draw: cannot open " << draw_input << "\n";
+        return 2;
+      }
+      failures = draw_stream(in, out_dir, options.read, options.settings);
+    }
+  }
   if (judge->parsed()) {
     if (input == "-") {
       failures = concur::judge_stream(std::cin, std::cout, options);

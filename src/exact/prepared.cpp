@@ -66,6 +66,11 @@ prepared::prepared(const grasp& g) {
   // have the same magnitude (a positive diagonal map: no sign changes), or the
   // intervals of the second would swamp the first.
   const long iso = bits(kk) / 2;
+  {
+    long e = 0;
+    const double m = mpz_get_d_2exp(&e, kk.get_mpz_t());  // kk = m 2^e, e - 2 iso in {0, 1}
+    stretch_ = std::sqrt(std::ldexp(m, static_cast<int>(e - 2 * iso)));
+  }
   auto map = [&](const z3& x) { return std::array<mpz_class, 2>{mpz_class(dot3(x, u) << iso), dot3(x, v)}; };
   for (int i = 0; i < 3; ++i) apex_[i] = map(sub(r[i], r[0]));
   for (int d = 0; d < 3; ++d) {
@@ -100,10 +105,12 @@ prepared::prepared(const grasp& g) {
     se.tie = sd == 0 ? 2 : (bits(num) + 50 < std::max(bits(a2), bits(b2)) ? 1 : 0);
     se.exists = sd > 0;
     se.tan2_half_angle = approx(num, q * q * nn * kk);  // D_spec |K|^2
-    if (!se.exists) continue;
-    const auto mn = map(n), mkn = map(cross3(k, n));
+    if (!se.exists && !se.tangent) continue;
+    const auto mn = map(n);
     const mpz_class f = q * nn * kk;
-    se.s = {f * mn[0], f * mn[1]};
+    se.s = {f * mn[0], f * mn[1]};  // a tangent plane touches the cone along s
+    if (!se.exists) continue;
+    const auto mkn = map(cross3(k, n));
     se.w = {mkn[0], mkn[1]};
     se.d = num * nn;
     // sqrt(4^t d) W = sqrt(d) (2^t W): keep the radicand small.
@@ -194,6 +201,19 @@ std::array<double, 3> prepared::approx_3d(double x, double y, int e) const {
 
 double prepared::approx_area(double a, int e) const {
   return static_cast<double>(std::ldexp(static_cast<long double>(a), e) * area_factor_);
+}
+
+std::array<std::array<double, 3>, 2> prepared::approx_axes() const {
+  std::array<std::array<double, 3>, 2> out{};
+  const std::array<const std::array<long double, 3>*, 2> src = {&u_d_, &v_d_};  // positive multiples of u, K x u
+  for (int a = 0; a < 2; ++a) {
+    const auto& x = *src[static_cast<std::size_t>(a)];
+    const long double m = std::max({std::fabs(x[0]), std::fabs(x[1]), std::fabs(x[2])});
+    long double n2 = 0;
+    for (int d = 0; d < 3; ++d) n2 += (x[d] / m) * (x[d] / m);
+    for (int d = 0; d < 3; ++d) out[static_cast<std::size_t>(a)][d] = static_cast<double>(x[d] / m / std::sqrt(n2));
+  }
+  return out;
 }
 
 }  // namespace concur::detail

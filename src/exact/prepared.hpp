@@ -70,7 +70,7 @@ struct frame {
 struct sector_exact {
   bool exists = false;
   bool tangent = false;
-  std::array<mpz_class, 2> s, w;  ///< 2D images of s_i, w_i, scaled
+  std::array<mpz_class, 2> s, w;  ///< 2D images of s_i, w_i, scaled (s also when tangent)
   mpz_class d;                    ///< radicand (0 when the sector does not exist)
   double tan2_delta = 0;          ///< approximation; +inf when the normal is along K
   double tan2_half_angle = 0;     ///< approximation; meaningful when exists
@@ -139,6 +139,13 @@ class prepared {
   /// Converts an area a * 2^e of the exact frame to the object frame.
   /// Exactness: approximation.
   double approx_area(double a, int e) const;
+  /// The frame stretches its second axis against the first by a factor
+  /// 2^iso / |K| in [2^-1/2, 2^1/2]: (x * stretch(), y) is a similarity image of
+  /// the contact plane (for pictures).  Exactness: approximation.
+  double stretch() const { return stretch_; }
+  /// Unit vectors of the object frame along the frame's two axes, u / |u| and
+  /// (K x u) / |K x u|.  Exactness: approximation.
+  std::array<std::array<double, 3>, 2> approx_axes() const;
 
  private:
   std::array<sector_exact, 3> sectors_;
@@ -157,6 +164,7 @@ class prepared {
   // Back-map p = r1 + (x u / |u|^2 + y v / |v|^2) / L, approximated.
   std::array<long double, 3> origin_d_, u_d_, v_d_;  // long double: a wider exponent range
   long double area_factor_ = 0;
+  double stretch_ = 1;
 };
 
 }  // namespace concur::detail
