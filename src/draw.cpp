@@ -384,7 +384,7 @@ std::string svg_of(const scene& s, const judge_result& r, const std::array<doubl
       << "\n";
   } else if (T.kind == polygon_kind::point && !s.concurrent.empty()) {
     const pt q = v.px(s.concurrent.front());
-    o << "<circle class=\"concurrent\" cx=\"" << num(q.x) << "\" cy=\"" << num(q.y) << "\" r=\"9\" fill=\"" << polygon_fill
+    o << "<circle class=\"concurrent\" cx=\"" << num(q.x) << "\" cy=\"" << num(q.y) << "\" r=\"13\" fill=\"" << polygon_fill
       << "\"/>\n";
   }
   for (const pt& p : s.concurrent) {

@@ -40,3 +40,11 @@ if(CONCUR_BUILD_EXAMPLES)
   add_test(NAME example_validate_float COMMAND validate_float 300 1)
   set_tests_properties(example_validate_float PROPERTIES PASS_REGULAR_EXPRESSION "force_closure +[0-9.]+%")
 endif()
+
+if(CONCUR_BUILD_TOOLS)
+  # The pictures of `concur draw`: XML, librsvg rendering, geometry.
+  add_test(NAME draw_pictures
+           COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/draw)
+  set_tests_properties(draw_pictures PROPERTIES
+    ENVIRONMENT "CONCUR_CLI=$<TARGET_FILE:concur_cli>;CONCUR_SOURCE=${PROJECT_SOURCE_DIR}" TIMEOUT 600)
+endif()
