@@ -1,4 +1,5 @@
 // Python bindings: concur._concur, wrapped by the concur package (python/concur).
+#include <concur/draw.hpp>
 #include <concur/io.hpp>
 #include <concur/judge.hpp>
 #include <pybind11/numpy.h>
@@ -162,6 +163,14 @@ PYBIND11_MODULE(_concur, m) {
       },
       py::arg("line"), py::arg("as_double") = false,
       "Judges one JSON Lines record exactly as `concur judge` does; returns the output line.");
+  m.def(
+      "draw_svg",
+      [](const py::dict& grasp, const std::string& name) {
+        const concur::grasp g = to_grasp(grasp);
+        py::gil_scoped_release release;
+        return concur::draw(g, {name, {}}).svg;
+      },
+      py::arg("grasp"), py::arg("name") = "", "The SVG picture of one grasp dict (concur draw).");
   m.def("judge_batch", &judge_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"),
         "Judges N grasps given as float64 arrays; see concur.judge_batch.");
 }

@@ -13,7 +13,7 @@ import json
 
 from . import _concur
 
-__all__ = ["judge", "judge_line", "judge_batch", "KIND_NAMES"]
+__all__ = ["judge", "judge_line", "judge_batch", "draw", "KIND_NAMES"]
 
 #: polygon_kind / equilibrium_kind codes of judge_batch.
 KIND_NAMES = {-1: "error", 0: "empty", 1: "point", 2: "segment", 3: "polygon"}
@@ -46,6 +46,16 @@ def judge_line(line, as_double=False):
     """Judge one JSON Lines record exactly as ``concur judge`` does and return
     its output line (an error object for a bad record, never an exception)."""
     return _concur.judge_line(line, as_double)
+
+
+def draw(grasp, name=None):
+    """The picture of one grasp (the contract's dict, as for ``judge``): an SVG
+    document as a str, exactly what ``concur draw`` writes.  The title shows
+    ``name``, or the grasp's ``id`` when ``name`` is None.  Raises ValueError
+    for bad input, like ``judge``."""
+    if name is None:
+        name = "" if grasp.get("id") is None else str(grasp.get("id"))
+    return _concur.draw_svg(grasp, name)
 
 
 def judge_batch(positions, normals, mu):

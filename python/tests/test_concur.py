@@ -149,3 +149,16 @@ def test_judge_line_is_the_cli():
     out = json.loads(concur.judge_line(line))
     assert out["id"] == 1 and out["criterion"]["verdict"] is True
     assert "error" in json.loads(concur.judge_line("not json"))
+
+
+def test_draw_is_the_cli_picture():
+    # The same bytes as `concur draw` writes for configuration (a).
+    committed = (ROOT / "docs/img/a.svg").read_text()
+    assert concur.draw(PAPER[0]) == committed
+    import xml.etree.ElementTree as ET
+
+    root = ET.fromstring(concur.draw(PAPER[1], name="b & c"))
+    title = "".join(next(e for e in root.iter() if e.get("class") == "title").itertext())
+    assert title.startswith("b & c: the concurrent polygon does not exist")
+    with pytest.raises(ValueError, match=r"contacts\[0\]\.normal"):
+        concur.draw({"id": 1, "mu": 1, "contacts": [planar(0, 0, 0, 0), planar(1, 0, 0, 1), planar(0, 1, 1, 0)]})
