@@ -162,3 +162,17 @@ def test_draw_is_the_cli_picture():
     assert title.startswith("b & c: the concurrent polygon does not exist")
     with pytest.raises(ValueError, match=r"contacts\[0\]\.normal"):
         concur.draw({"id": 1, "mu": 1, "contacts": [planar(0, 0, 0, 0), planar(1, 0, 0, 1), planar(0, 1, 1, 0)]})
+
+
+def test_every_cli_flag_is_documented():
+    import subprocess
+
+    cli = os.environ["CONCUR_CLI"]
+    doc = (ROOT / "docs/cli.md").read_text()
+    for sub in ("judge", "draw", "generate", "validate"):
+        helptext = subprocess.run([cli, sub, "--help"], capture_output=True, text=True, check=True).stdout
+        flags = set(re.findall(r"--[a-z][a-z0-9-]*", helptext)) - {"--help"}
+        assert flags, sub
+        heading = next(l for l in doc.splitlines() if l.startswith(f"## `concur {sub}"))
+        for flag in flags:
+            assert flag in heading, (sub, flag)
