@@ -8,7 +8,9 @@ By default a LocalCluster with --workers worker processes (on this machine;
 the workers import concur from the same PYTHONPATH).  Each partition is a
 list of lines judged with concur.judge_line, i.e. exactly what `concur judge`
 prints; partitions are gathered in order, so N lines in give N lines out, in
-order.  The exit status is 1 if any line could not be judged, as for the CLI.
+order.  As the CLI, a line repeating an earlier line's id becomes an error
+line (unless --allow-duplicate-ids).  The exit status is 1 if any line could
+not be judged, as for the CLI.
 """
 
 import argparse
@@ -30,6 +32,7 @@ def main(argv=None):
     ap.add_argument("--workers", type=int, default=2, help="LocalCluster worker processes (default 2)")
     ap.add_argument("--partition", type=int, default=1000, help="lines per partition (default 1000)")
     ap.add_argument("--as-double", action="store_true", help="as concur judge --as-double")
+    ap.add_argument("--allow-duplicate-ids", action="store_true", help="as concur judge --allow-duplicate-ids")
     args = ap.parse_args(argv)
 
     from dask.distributed import Client, LocalCluster
@@ -55,8 +58,22 @@ def main(argv=None):
 
     out = open(args.output, "w", encoding="utf-8") if args.output else sys.stdout
     failed = 0
+    seen = {}  # id text -> first line number, as concur judge checks it
+    decoder = json.JSONDecoder()
+    number = 0
     for part in results:
         for line in part:
+            number += 1
+            if not args.allow_duplicate_ids and line.startswith('{"id":'):
+                end = decoder.raw_decode(line, 6)[1]
+                id_text = line[6:end]
+                if id_text != "null":
+                    if id_text in seen:
+                        message = (f"id: {id_text} repeats the id of line {seen[id_text]}"
+                                   " (ids must be unique in a stream)")
+                        line = '{"id":' + id_text + ',"error":' + json.dumps(message, ensure_ascii=False) + "}"
+                    else:
+                        seen[id_text] = number
             failed += "error" in json.loads(line)
             out.write(line + "\n")
     if out is not sys.stdout:

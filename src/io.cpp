@@ -5,10 +5,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <thread>
 #include <cstdlib>
 #include <istream>
+#include <memory>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 
@@ -349,13 +352,20 @@ std::string judge_line(std::string_view line, const read_options& options, bool&
   return judge_line(line, o, failed);
 }
 
-std::string judge_line(std::string_view line, const judge_options& options, bool& failed) {
+namespace {
+
+/// judge_line, also giving the id's compact JSON text ("" when unreadable).
+std::string judge_line_id(std::string_view line, const judge_options& options, bool& failed, std::string* id_text) {
   ojson id = nullptr;
+  if (id_text) id_text->clear();
   try {
     const document doc = parse_json(line);
     const reader rd{doc, options.read};
     if (doc.dom.is_object())
-      if (auto it = doc.dom.find("id"); it != doc.dom.end()) id = rd.echo(*it);
+      if (auto it = doc.dom.find("id"); it != doc.dom.end()) {
+        id = rd.echo(*it);
+        if (id_text && !id.is_null()) *id_text = id.dump(-1, ' ', false, ojson::error_handler_t::replace);
+      }
     const grasp g = rd.record();
     ojson out = ojson::object();
     out["id"] = id;
@@ -375,6 +385,105 @@ std::string judge_line(std::string_view line, const judge_options& options, bool
   }
 }
 
+/// The ids seen so far in a stream, each with the line it was first seen on:
+/// entries (line, length, bytes) packed in 1 MiB chunks (no reallocation
+/// peaks) and an open-addressing table of 32-bit entry offsets, about
+/// (length + 10) bytes per distinct id.
+class id_registry {
+ public:
+  /// Registers `id` for `line`; returns the line it was first seen on when it
+  /// is a repeat.  Exact: ids are compared byte by byte, never by hash alone.
+  std::optional<std::size_t> insert(std::string_view id, std::size_t line) {
+    if (full_) return std::nullopt;
+    if (4 * (count_ + 1) > 3 * slots_.size()) grow();
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t h = hash(id) & mask;; h = (h + 1) & mask) {
+      if (slots_[h] == 0) {
+        const std::size_t need = id.size() + 20;
+        if (need > chunk_size) return std::nullopt;  // an id over 1 MiB is not remembered
+        if (chunks_.empty() || used_ + need > chunk_size) {
+          if ((chunks_.size() + 1) * chunk_size >= 0xffffffffu) {
+            full_ = true;  // 4 GiB of ids: stop checking
+            return std::nullopt;
+          }
+          chunks_.emplace_back(new char[chunk_size]);
+          used_ = 0;
+        }
+        const std::size_t at = (chunks_.size() - 1) * chunk_size + used_;
+        char* p = chunks_.back().get() + used_;
+        p = put(p, line);
+        p = put(p, id.size());
+        std::copy(id.begin(), id.end(), p);
+        used_ = static_cast<std::size_t>(p + id.size() - chunks_.back().get());
+        slots_[h] = static_cast<std::uint32_t>(at + 1);
+        ++count_;
+        return std::nullopt;
+      }
+      const entry e = read(slots_[h]);
+      if (e.id == id) return e.line;
+    }
+  }
+
+ private:
+  static constexpr std::size_t chunk_size = 1u << 20;
+  struct entry {
+    std::size_t line;
+    std::string_view id;
+  };
+  static std::size_t hash(std::string_view s) {
+    std::uint64_t h = 1469598103934665603ull;  // FNV-1a
+    for (const char c : s) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+  static char* put(char* p, std::size_t v) {  // LEB128
+    do {
+      const unsigned char byte = static_cast<unsigned char>(v & 0x7f);
+      v >>= 7;
+      *p++ = static_cast<char>(byte | (v ? 0x80 : 0));
+    } while (v);
+    return p;
+  }
+  static const char* get(const char* p, std::size_t& v) {
+    v = 0;
+    for (int shift = 0;; shift += 7) {
+      const unsigned char byte = static_cast<unsigned char>(*p++);
+      v |= static_cast<std::size_t>(byte & 0x7f) << shift;
+      if (!(byte & 0x80)) return p;
+    }
+  }
+  entry read(std::uint32_t slot) const {
+    const std::size_t at = slot - 1;
+    const char* p = chunks_[at / chunk_size].get() + at % chunk_size;
+    entry e{};
+    std::size_t length = 0;
+    p = get(get(p, e.line), length);
+    e.id = std::string_view(p, length);
+    return e;
+  }
+  void grow() {
+    std::vector<std::uint32_t> old(std::max<std::size_t>(1024, 2 * slots_.size()), 0);
+    old.swap(slots_);
+    const std::size_t mask = slots_.size() - 1;
+    for (const std::uint32_t slot : old) {
+      if (slot == 0) continue;
+      std::size_t h = hash(read(slot).id) & mask;
+      while (slots_[h] != 0) h = (h + 1) & mask;
+      slots_[h] = slot;
+    }
+  }
+  std::vector<std::unique_ptr<char[]>> chunks_;
+  std::size_t used_ = 0;  // bytes used in the last chunk
+  std::vector<std::uint32_t> slots_;
+  std::size_t count_ = 0;
+  bool full_ = false;
+};
+
+}  // namespace
+
+std::string judge_line(std::string_view line, const judge_options& options, bool& failed) {
+  return judge_line_id(line, options, failed, nullptr);
+}
+
 std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options) {
   judge_options o;
   o.read = options;
@@ -386,26 +495,52 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
   // lines from a shared counter), this thread writes block k-1 and reads block
   // k+1.  Output order is input order; memory is three blocks.
   const unsigned threads = std::max(1u, options.threads);
-  const std::size_t block = 2048 * threads;
+  const std::size_t block = 1024 * threads;
   struct batch {
-    std::vector<std::string> lines, results;
+    std::vector<std::string> lines, results, ids;
     std::vector<char> failed;
+    double end_bytes = 0;  // input bytes read up to the end of this block
   };
+  id_registry seen;
+  std::size_t written = 0;  // lines written so far
   batch cur, prev, next;
   std::size_t failures = 0, done = 0;
   const auto start = std::chrono::steady_clock::now();
   auto last_report = start;
   bool more = true;
+  // The input's size, when it can be known (a file), for the progress ETA.
+  double total_bytes = 0, read_bytes = 0;
+  if (options.progress) {
+    const auto here = in.tellg();
+    if (here != std::istream::pos_type(-1) && in.seekg(0, std::ios::end)) {
+      total_bytes = static_cast<double>(in.tellg() - here);
+      in.seekg(here);
+    }
+    in.clear();
+  }
   auto read = [&](batch& b) {
     b.lines.clear();
     std::string line;
     while (b.lines.size() < block && (more = static_cast<bool>(std::getline(in, line)))) {
+      read_bytes += static_cast<double>(line.size() + 1);
       if (!line.empty() && line.back() == '\r') line.pop_back();
       b.lines.push_back(std::move(line));
     }
+    b.end_bytes = read_bytes;
   };
   auto write = [&](batch& b) {
     for (std::size_t k = 0; k < b.results.size(); ++k) {
+      ++written;
+      if (options.unique_ids && !b.ids[k].empty())
+        if (const auto first = seen.insert(b.ids[k], written)) {
+          // In input order, so "first" is the same whatever the threads do.
+          // The id exactly as the line's own output would echo it.
+          const ojson message = "id: " + b.ids[k] + " repeats the id of line " + std::to_string(*first) +
+                                " (ids must be unique in a stream)";
+          b.results[k] = "{\"id\":" + b.ids[k] + ",\"error\":" +
+                         message.dump(-1, ' ', false, ojson::error_handler_t::replace) + "}";
+          b.failed[k] = 1;
+        }
       out << b.results[k] << '\n';
       failures += static_cast<std::size_t>(b.failed[k]);
     }
@@ -417,6 +552,9 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
         last_report = now;
         const double secs = std::chrono::duration<double>(now - start).count();
         std::fprintf(stderr, "\rconcur: %zu lines, %.0f lines/s", done, secs > 0 ? static_cast<double>(done) / secs : 0.0);
+        // ETA from the share of the input's bytes written so far.
+        const double share = total_bytes > 0 ? std::min(1.0, b.end_bytes / total_bytes) : 0;
+        if (share > 0) std::fprintf(stderr, ", %.0f%%, ETA %.0f s  ", 100 * share, secs * (1 - share) / share);
         std::fflush(stderr);
       }
     }
@@ -424,13 +562,14 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
   read(cur);
   while (!cur.lines.empty()) {
     cur.results.assign(cur.lines.size(), std::string());
+    cur.ids.resize(cur.lines.size());
     cur.failed.assign(cur.lines.size(), 0);
     std::atomic<std::size_t> next_line{0};
     auto work = [&] {
       for (std::size_t k; (k = next_line.fetch_add(16)) < cur.lines.size();)
         for (std::size_t e = std::min(k + 16, cur.lines.size()); k < e; ++k) {
           bool f = false;
-          cur.results[k] = judge_line(cur.lines[k], options, f);
+          cur.results[k] = judge_line_id(cur.lines[k], options, f, &cur.ids[k]);
           cur.failed[k] = f;
         }
     };

@@ -30,3 +30,13 @@ run(0 judge --as-double ${DATA}/regression_huge_mu.jsonl)
 if(NOT out MATCHES "\"exists\":(true|false)")
   message(FATAL_ERROR "regression_huge_mu not judged:\n${out}")
 endif()
+
+# A repeated id is an error line naming the first line with it; the check can be turned off.
+file(READ ${DATA}/good.jsonl good)
+string(REGEX REPLACE "\n.*" "" first "${good}")
+file(WRITE ${OUT}/repeated.jsonl "${first}\n${first}\n")
+run(1 judge ${OUT}/repeated.jsonl)
+if(NOT out MATCHES "\n{\"id\":[^\n]*\"error\":\"id: [^\n]* repeats the id of line 1 ")
+  message(FATAL_ERROR "repeated id not reported:\n${out}")
+endif()
+run(0 judge --allow-duplicate-ids ${OUT}/repeated.jsonl)

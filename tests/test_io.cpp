@@ -92,7 +92,7 @@ TEST(io, stream_keeps_every_line_in_order_with_its_id) {
      << "garbage\n"
      << with(R"("id": 7)", R"("id": {"run": [1, 2.5]})") << "\r\n"
      << "\n"
-     << with(R"("mu": 1)", R"("mu": -3)") << "\n"
+     << with(R"("mu": 1)", R"("mu": -3)").replace(1, 7, R"("id": 8)") << "\n"
      << good;  // no trailing newline: still a line
   std::stringstream out;
   EXPECT_EQ(concur::judge_stream(in, out, concur::read_options{}), 3u);
@@ -107,10 +107,47 @@ TEST(io, stream_keeps_every_line_in_order_with_its_id) {
   EXPECT_EQ(lines[2]["id"]["run"][1], 2.5);
   EXPECT_FALSE(lines[2].contains("error"));
   EXPECT_TRUE(lines[3].contains("error"));
-  EXPECT_EQ(lines[4]["id"], 7);
+  EXPECT_EQ(lines[4]["id"], 8);
   EXPECT_TRUE(lines[4].contains("error"));
   EXPECT_EQ(lines[5]["id"], 7);
   EXPECT_FALSE(lines[5].contains("error"));
+}
+
+TEST(io, a_repeated_id_is_an_error_line_naming_the_first) {
+  // 5000 lines over several blocks: ids 0..4999 once each, then repeats of
+  // 3 (a judged line), 4999 (the last one) and "bad" (whose own line was an
+  // error); 1.0 is not 1 (ids compare as their JSON text).
+  std::string input;
+  auto line_with = [&](const std::string& id) { return with(R"("id": 7)", "\"id\": " + id); };
+  for (int n = 0; n < 5000; ++n) input += line_with(std::to_string(n)) + "\n";
+  input += R"({"id": "bad", "mu": 1})" "\n";
+  input += line_with("3") + "\n" + line_with("1.0") + "\n" + line_with("4999") + "\n" + line_with("\"bad\"") + "\n";
+  for (const unsigned threads : {1u, 2u}) {
+    for (const bool unique : {true, false}) {
+      concur::judge_options o;
+      o.threads = threads;
+      o.unique_ids = unique;
+      std::stringstream in(input), out;
+      const std::size_t failures = concur::judge_stream(in, out, o);
+      std::vector<nlohmann::json> lines;
+      for (std::string l; std::getline(out, l);) lines.push_back(nlohmann::json::parse(l));
+      ASSERT_EQ(lines.size(), 5005u);
+      for (int n = 0; n < 5000; ++n) ASSERT_FALSE(lines[n].contains("error")) << n;
+      EXPECT_TRUE(lines[5000].contains("error"));
+      EXPECT_FALSE(lines[5002].contains("error"));  // 1.0
+      if (!unique) {
+        EXPECT_EQ(failures, 1u);  // only the line without contacts
+        EXPECT_FALSE(lines[5004].contains("error"));
+        EXPECT_FALSE(lines[5001].contains("error"));
+        continue;
+      }
+      EXPECT_EQ(failures, 4u) << threads;
+      EXPECT_EQ(lines[5001]["id"], 3);
+      EXPECT_EQ(lines[5001]["error"], "id: 3 repeats the id of line 4 (ids must be unique in a stream)");
+      EXPECT_EQ(lines[5003]["error"], "id: 4999 repeats the id of line 5000 (ids must be unique in a stream)");
+      EXPECT_EQ(lines[5004]["error"], "id: \"bad\" repeats the id of line 5001 (ids must be unique in a stream)");
+    }
+  }
 }
 
 TEST(io, output_has_the_contract_fields) {

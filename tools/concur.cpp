@@ -96,6 +96,9 @@ int main(int argc, char** argv) {
   judge->add_flag("--paper-eq4", paper_eq4, "float engine: the paper's printed Eq. (4) instead of the corrected one");
   bool fast = false;
   judge->add_flag("--fast", fast, "every field from the filtered exact layer alone (no CGAL Boolean polygon)");
+  bool allow_duplicates = false;
+  judge->add_flag("--allow-duplicate-ids", allow_duplicates,
+                  "do not check that ids are unique (memory then stays flat in the number of lines)");
   judge->add_option("--threads", options.threads, "worker threads (output order is kept)")
       ->capture_default_str()
       ->check(CLI::Range(1u, 256u));
@@ -137,6 +140,7 @@ int main(int argc, char** argv) {
 
   if (engine == "float") options.engine = concur::engine::float_reference;
   options.settings.boolean_polygon = !fast;
+  options.unique_ids = !allow_duplicates;
   options.progress = isatty(fileno(stderr)) != 0;  // count and rate on a terminal only
   if (paper_eq4) options.float_options.formula = concur::float_reference::half_angle_formula::paper;
   std::ios::sync_with_stdio(false);

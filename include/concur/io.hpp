@@ -34,6 +34,10 @@ struct judge_options {
   judge_settings settings;  ///< settings.boolean_polygon = false is `--fast`
   unsigned threads = 1;     ///< judge_stream: worker threads (output order is kept)
   bool progress = false;    ///< judge_stream: count, rate and ETA on stderr
+  /// judge_stream: a line repeating an earlier line's id gets an error line
+  /// (`--allow-duplicate-ids` turns this off).  Costs about (id length + 10)
+  /// bytes per distinct id.
+  bool unique_ids = true;
 };
 
 /// Parses one grasp record: {"id": any, "mu": NUM, "contacts": [{"position":
