@@ -80,11 +80,29 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       if (sw == 0) continue;
       vertex c{a, b, shared_apex(a, b), {0, 0}};
       const int sign_w = c.apex >= 0 ? 1 : sw;
+      // The sides of c against the other half-planes: the interval point once
+      // for all of them (the same polynomials as side()), and the full
+      // filtered-exact sign only for those its interval cannot settle.
+      std::array<int, 9> quick;
+      quick.fill(2);
+      {
+        CGAL::Protect_FPU_rounding<true> guard;
+        const auto& f = pr.interval_frame();
+        const auto p = point_of(f, c);
+        for (std::size_t ih = 0; ih < n && ih < quick.size(); ++ih) {
+          const hp_line& h = lines[ih];
+          const vec2<interval> dh = direction(f, h);
+          const vec2<interval> rel{p.x - p.w * f.apex[h.apex].x, p.y - p.w * f.apex[h.apex].y};
+          const int q = interval_sign(cross(dh, rel));
+          quick[ih] = q == 0 ? 2 : q;  // exact zeros are the full sign's to report (tie level)
+        }
+      }
       bool feasible = true;
       for (std::size_t ih = 0; ih < n && feasible; ++ih) {
         const hp_line& h = lines[ih];
         if (ih == ia || ih == ib || (c.apex >= 0 && passes_through(h, c.apex))) continue;  // on its line
-        feasible = sign_w * pr.sign([&](const auto& f) { return side(f, c, h); }) >= 0;
+        const int q = ih < quick.size() ? quick[ih] : 2;
+        feasible = sign_w * (q != 2 ? q : pr.sign([&](const auto& f) { return side(f, c, h); })) >= 0;
       }
       if (!feasible) continue;
       const int tie_kept = pr.take_tie();

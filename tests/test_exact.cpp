@@ -5,6 +5,9 @@
 
 #include <CGAL/gmpxx.h>
 
+#include <cfenv>
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "exact/field.hpp"
@@ -158,4 +161,50 @@ TEST(exact_layer, gmp_integers_convert_with_their_sign) {
     const mpz_class v(z);
     EXPECT_EQ(static_cast<mpq_class>(to_exact(v)), mpq_class(v)) << z;
   }
+}
+
+TEST(exact_layer, integer_enclosures_contain_the_value_and_are_tight) {
+  // enclose(z, shift) must contain z 2^shift in every rounding mode, be the
+  // tightest double interval for normal results (MPFR's directed roundings
+  // of the exact value), and stay a narrow enclosure on overflow/underflow.
+  std::mt19937_64 rng(11);
+  mpfr_t t;
+  mpfr_init2(t, 400);  // exact for |z| < 2^400
+  auto check = [&](const mpz_class& z, long shift) {
+    mpfr_set_z_2exp(t, z.get_mpz_t(), shift, MPFR_RNDN);
+    const double down = mpfr_get_d(t, MPFR_RNDD), up = mpfr_get_d(t, MPFR_RNDU);
+    for (const int mode : {FE_TONEAREST, FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO}) {
+      std::fesetround(mode);
+      const auto [lo, hi] = enclose(z, shift);
+      std::fesetround(FE_TONEAREST);
+      ASSERT_TRUE(mpfr_cmp_d(t, lo) >= 0 && mpfr_cmp_d(t, hi) <= 0)
+          << z << " 2^" << shift << " not in [" << lo << ", " << hi << "]";
+      if (std::isnormal(down) && std::isnormal(up)) {
+        EXPECT_EQ(lo, down) << z << " 2^" << shift;
+        EXPECT_EQ(hi, up) << z << " 2^" << shift;
+      } else if (std::isfinite(up) && std::isfinite(down)) {  // subnormal or zero: within a few steps
+        EXPECT_LE(hi - lo, (up - down) + 4 * 4.9406564584124654e-324) << z << " 2^" << shift;
+      } else {  // overflow: the largest double and infinity
+        EXPECT_TRUE(std::isinf(lo) || std::isinf(hi)) << z << " 2^" << shift;
+        EXPECT_EQ(std::isinf(lo) ? std::fabs(hi) : std::fabs(lo), std::numeric_limits<double>::max());
+      }
+    }
+  };
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int bits = 1 + static_cast<int>(rng() % 300);
+    mpz_class z = 0;
+    for (int b = 0; b < bits; b += 32) z = (z << 32) + static_cast<unsigned long>(rng() & 0xffffffffu);
+    z >>= (32 - bits % 32) % 32;
+    if (trial % 3 == 0) z = (mpz_class(1) << bits) - (trial % 2);  // powers of two and all-ones
+    if (rng() % 2) z = -z;
+    const long shift = static_cast<long>(rng() % 2300) - 1150 - bits;  // normal, subnormal, overflow
+    check(z, shift);
+  }
+  check(mpz_class(1), 1023);   // 2^1023: the largest power of two
+  check(mpz_class(3), 1023);   // overflows
+  check(mpz_class(1), -1074);  // the least subnormal
+  check(mpz_class(1), -1075);  // below it
+  check(mpz_class(-5), -1076);
+  EXPECT_EQ(enclose(mpz_class(0), 5), std::make_pair(0.0, 0.0));
+  mpfr_clear(t);
 }

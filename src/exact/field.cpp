@@ -4,6 +4,9 @@
 #include <CGAL/gmpxx.h>
 #include <mpfr.h>
 
+#include <cmath>
+#include <limits>
+
 #include <cassert>
 
 namespace concur::detail {
@@ -78,14 +81,32 @@ element operator*(const element& a, const element& b) {
 }
 
 std::pair<double, double> enclose(const mpz_class& z, long shift) {
-  mpfr_t x;
-  mpfr_init2(x, 53);
-  mpfr_set_z_2exp(x, z.get_mpz_t(), shift, MPFR_RNDD);
-  const double lo = mpfr_get_d(x, MPFR_RNDD);
-  mpfr_set_z_2exp(x, z.get_mpz_t(), shift, MPFR_RNDU);
-  const double hi = mpfr_get_d(x, MPFR_RNDU);
-  mpfr_clear(x);
-  return {lo, hi};
+  // GMP alone (no MPFR on the setup path): |z| = (t + r) 2^e with t the
+  // 53-bit truncation in [1/2, 1) and 0 <= r < 2^-53, r = 0 when the bits
+  // below t's are zero.  Scaling by 2^(e + shift) is exact for normal results.
+  const int s = sgn(z);
+  if (s == 0) return {0.0, 0.0};
+  long e = 0;
+  const double t = std::fabs(mpz_get_d_2exp(&e, z.get_mpz_t()));
+  const long bits = static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2));
+  const bool exact = bits <= 53 || static_cast<long>(mpz_scan1(z.get_mpz_t(), 0)) >= bits - 53;
+  double lo = t, hi = exact ? t : std::nextafter(t, 2.0);  // magnitudes
+  const long k = e + shift;
+  constexpr long max_k = 1024, min_normal_k = -1021;  // t 2^k with t in [1/2, 1)
+  if (k > max_k) {
+    lo = std::numeric_limits<double>::max();
+    hi = HUGE_VAL;
+  } else if (k < min_normal_k) {
+    // Subnormal or zero results: ldexp rounds; widen by one subnormal step.
+    lo = std::max(0.0, std::nextafter(std::ldexp(lo, static_cast<int>(std::max(k, -1100L))), 0.0));
+    hi = std::nextafter(std::ldexp(hi, static_cast<int>(std::max(k, -1100L))), 1.0);
+  } else {
+    lo = std::ldexp(lo, static_cast<int>(k));
+    hi = std::ldexp(hi, static_cast<int>(k));  // 2^1024 overflows to inf: an upper bound still
+    if (std::isinf(lo)) lo = std::numeric_limits<double>::max();
+  }
+  if (s > 0) return {lo, hi};
+  return {-hi, -lo};
 }
 
 namespace {

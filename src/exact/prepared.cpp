@@ -1,6 +1,5 @@
 #include "exact/prepared.hpp"
 
-#include <mpfr.h>
 
 #include <algorithm>
 #include <cassert>
@@ -17,16 +16,15 @@ z3 cross3(const z3& a, const z3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-/// Approximation of z / d (nearest; saturates to inf or 0).
+/// Approximation of z / d (saturates to inf or 0), from the leading 53 bits
+/// of each: an approximation only, never a decision.
 long double approx_ld(const mpz_class& z, const mpz_class& d = 1) {
-  mpfr_t x, y;
-  mpfr_inits2(64, x, y, (mpfr_ptr) nullptr);
-  mpfr_set_z(x, z.get_mpz_t(), MPFR_RNDN);
-  mpfr_set_z(y, d.get_mpz_t(), MPFR_RNDN);
-  mpfr_div(x, x, y, MPFR_RNDN);
-  const long double r = mpfr_get_ld(x, MPFR_RNDN);
-  mpfr_clears(x, y, (mpfr_ptr) nullptr);
-  return r;
+  if (sgn(z) == 0) return 0.0L;
+  long ez = 0, ed = 0;
+  const long double mz = mpz_get_d_2exp(&ez, z.get_mpz_t()), md = mpz_get_d_2exp(&ed, d.get_mpz_t());
+  const long k = ez - ed;
+  if (k > 20000) return (mz / md > 0 ? 1 : -1) * HUGE_VALL;
+  return std::ldexp(mz / md, static_cast<int>(std::max(k, -20000L)));
 }
 double approx(const mpz_class& z, const mpz_class& d = 1) { return static_cast<double>(approx_ld(z, d)); }
 
