@@ -192,6 +192,8 @@ std::string escape(const std::string& text) {
 
 std::string num(double v) {
   char buf[32];
+  // Pixels; anything far outside the picture is clamped (it is clipped anyway).
+  v = std::isnan(v) ? 0.0 : std::max(-1e7, std::min(1e7, v));
   std::snprintf(buf, sizeof buf, "%.2f", v == 0 ? 0.0 : v);  // no "-0.00"
   return std::string(buf) == "-0.00" ? "0.00" : buf;
 }
@@ -286,10 +288,8 @@ std::string svg_of(const scene& s, const judge_result& r, const std::array<doubl
   double diameter = std::max({norm(s.apex[1] - s.apex[0]), norm(s.apex[2] - s.apex[1]), norm(s.apex[0] - s.apex[2])});
   if (!(diameter > 0) || !std::isfinite(diameter)) diameter = 1;
   std::vector<pt> framed(s.apex.begin(), s.apex.end());
-  int off_view = 0;
   auto consider = [&](pt p) {
     if (norm(p - centre) <= 4 * diameter) framed.push_back(p);
-    else ++off_view;
   };
   for (const pt& p : s.concurrent) consider(p);
   for (const marker& m : s.pij) consider(m.p);
@@ -303,6 +303,12 @@ std::string svg_of(const scene& s, const judge_result& r, const std::array<doubl
   v.centre = {(lo_x + hi_x) / 2, (lo_y + hi_y) / 2};
   const double extent = std::max({hi_x - lo_x, hi_y - lo_y, 0.25 * diameter});
   v.scale = plot_size / (extent * 1.2);
+  // What falls outside the square is not drawn, and counted in the legend.
+  auto in_view = [&](pt p) { return std::fabs(p.x - v.centre.x) <= v.half() && std::fabs(p.y - v.centre.y) <= v.half(); };
+  int off_view = 0;
+  for (const pt& p : s.concurrent) off_view += !in_view(p);
+  for (const marker& m : s.pij) off_view += !in_view(m.p);
+  if (s.meet) off_view += !in_view(*s.meet);
 
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -388,6 +394,7 @@ std::string svg_of(const scene& s, const judge_result& r, const std::array<doubl
       << "\"/>\n";
   }
   for (const pt& p : s.concurrent) {
+    if (!in_view(p)) continue;
     const pt q = v.px(p);
     o << "<circle class=\"vertex\" cx=\"" << num(q.x) << "\" cy=\"" << num(q.y) << "\" r=\"3\" fill=\"#880e4f\"/>\n";
   }
@@ -421,13 +428,14 @@ std::string svg_of(const scene& s, const judge_result& r, const std::array<doubl
                         "\" stroke=\"#000\" stroke-width=\"2.4\" marker-end=\"url(#arrow)\"")
         << "\n";
     }
-    if (s.meet) {
+    if (s.meet && in_view(*s.meet)) {
       const pt q = v.px(*s.meet);
       o << "<circle class=\"meet\" cx=\"" << num(q.x) << "\" cy=\"" << num(q.y)
         << "\" r=\"5\" fill=\"#fff\" stroke=\"#2e7d32\" stroke-width=\"2\"/>\n";
     }
   }
-  for (const marker& m : s.pij) o << marker_svg(v, m) << "\n";
+  for (const marker& m : s.pij)
+    if (in_view(m.p)) o << marker_svg(v, m) << "\n";
   for (int i = 0; i < 3; ++i) {
     const pt q = v.px(s.apex[i]);
     const pt away = unit(s.apex[i] - centre);
@@ -519,7 +527,7 @@ std::string svg_of(const scene& s, const judge_result& r, const std::array<doubl
   }
   if (off_view > 0) {
     y += 6;
-    text(legend_x, std::to_string(off_view) + " point" + (off_view > 1 ? "s" : "") + " beyond the view (over 4 diameters out)",
+    text(legend_x, std::to_string(off_view) + " point" + (off_view > 1 ? "s" : "") + " beyond the view, not drawn",
          " fill=\"#555\"");
     y += 20;
   }

@@ -5,6 +5,7 @@ Run by ctest (draw_pictures) with CONCUR_CLI and CONCUR_SOURCE set.
 """
 import json
 import math
+import re
 import os
 import subprocess
 import xml.etree.ElementTree as ET
@@ -112,14 +113,35 @@ def test_usage_errors():
 
 
 def test_elements_match_the_judgment(drawn):
-    assert len(drawn) == 9  # the repeated id is the same grasp
+    assert len(drawn) == 10  # the repeated id is the same grasp
     for name, (pic, j, _) in drawn.items():
         counts = {"inside": 0, "boundary": 0, "outside": 0}
         for perm in j["criterion"]["permutations"]:
             for k in counts:
                 counts[k] += perm[k]
+        # Every point of every P_ij is drawn, or counted in the legend as
+        # beyond the view (with the vertices of T and the witness meeting
+        # point, whose coordinates the judgment gives).
+        frame = pic.classed("frame")[0]
+        x0, y0 = float(frame.get("x")), float(frame.get("y"))
+        (ax, ay), (bx, by) = (pic.to_object(x0, y0 + float(frame.get("height"))),
+                              pic.to_object(x0 + float(frame.get("width")), y0))
+
+        def outside(p):
+            return not (ax - 1e-9 <= p[0] <= bx + 1e-9 and ay - 1e-9 <= p[1] <= by + 1e-9)
+
+        legend = " ".join("".join(e.itertext()) for e in pic.classed("legend"))
+        match = re.search(r"(\d+) points? beyond the view", legend)
+        beyond = int(match.group(1)) if match else 0
+        beyond -= sum(outside(v) for v in j["polygon"]["vertices"])
+        if j["internal_force"] and j["internal_force"]["point"]:
+            beyond -= outside(j["internal_force"]["point"])
+        drawn_markers = sum(len(pic.classed(k)) for k in counts)
+        assert drawn_markers + beyond == sum(counts.values()), name
         for k, n in counts.items():
-            assert len(pic.classed(k)) == n, (name, k)
+            assert len(pic.classed(k)) <= n, (name, k)
+            if beyond == 0:
+                assert len(pic.classed(k)) == n, (name, k)
         kind = j["polygon"]["kind"]
         concurrent = pic.classed("concurrent")
         expected_tag = {"empty": None, "point": "circle", "segment": "line", "polygon": "polygon"}[kind]
@@ -182,6 +204,19 @@ def test_hand_derived_geometry(drawn):
     assert bx == pytest.approx(0, abs=1e-3) and by > 1
     assert not [e for e in pic.classed("sector") if e.get("data-contact") == "1"]
     assert not pic.classed("pij")
+
+
+def test_points_beyond_the_view_are_counted_not_drawn(drawn):
+    # P_12's crossing of L1+ and L2+ is at (-100, 100) and the witness lines
+    # meet near (-100, -895): far beyond a triangle of diameter 1.1.
+    pic, j, _ = drawn["far"]
+    assert "beyond the view" in " ".join("".join(e.itertext()) for e in pic.classed("legend"))
+    assert not pic.classed("meet")
+    assert len(pic.classed("pij")) < sum(p["inside"] + p["boundary"] + p["outside"] for p in j["criterion"]["permutations"])
+    for e in pic.root.iter():
+        for attr in ("cx", "cy", "x1", "y1", "x2", "y2"):
+            if e.get(attr) is not None:
+                assert abs(float(e.get(attr))) < 1e7
 
 
 def test_witness_lines_meet_at_the_drawn_point(drawn):

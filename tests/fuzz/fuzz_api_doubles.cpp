@@ -1,6 +1,7 @@
 // libFuzzer harness: the C++ API on arbitrary doubles (subnormals, +-0,
 // 1e+-308, NaN, Inf, huge and tiny mixed).  Bad input must throw
 // std::invalid_argument; good input must be judged with consistent results.
+#include <concur/draw.hpp>
 #include <concur/judge.hpp>
 
 #include <cmath>
@@ -8,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   double v[19] = {0};
@@ -27,6 +29,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (r.forces.force_closure != r.forces.witness.has_value()) std::abort();
     for (const auto& s : r.sectors)
       if (s.exists && s.tangent) std::abort();
+    if (size % 2 == 1) {  // the picture too: same verdicts, no NaN or Inf written
+      const concur::picture pic = concur::draw(g);
+      if (pic.judgment.exists() != r.exists() || pic.judgment.forces.force_closure != r.forces.force_closure)
+        std::abort();
+      if (pic.svg.find("nan") != std::string::npos || pic.svg.find("inf") != std::string::npos) std::abort();
+    }
   } catch (const std::invalid_argument&) {
   }
   return 0;
