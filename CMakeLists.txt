@@ -100,11 +100,13 @@ if(CONCUR_BUILD_TOOLS)
   install(TARGETS concur_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
 endif()
 
+# Debian's interpreter, where python3-numpy and friends are installed (the
+# Python module and the Python-driven tests).
+if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3)
+endif()
+
 if(CONCUR_BUILD_PYTHON)
-  # Debian's interpreter, where python3-numpy and friends are installed.
-  if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(PYTHON_EXECUTABLE /usr/bin/python3)
-  endif()
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(_concur python/bindings.cpp)
   target_link_libraries(_concur PRIVATE concur)
