@@ -75,13 +75,26 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   // every f_i onto two independent directions, so f = 0 and a = 0), so every
   // extreme ray is +-(g_m x g_n) for two rows.  The open cone {G a > 0} is
   // non-empty iff the sum of all admissible such candidates satisfies it.
+  // The rows once in intervals: a sign their determinant settles is the
+  // filtered sign; only the unsettled ones go through prepared::sign.
+  std::array<std::array<std::array<int, 6>, 6>, 6> quick;  // [m][n][p], 2 = unsettled
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const auto gr = rows(pr.interval_frame());
+    for (int m = 0; m < 6; ++m)
+      for (int n = m + 1; n < 6; ++n)
+        for (int p = 0; p < 6; ++p) {
+          const int q = p == m || p == n ? 2 : interval_sign(det3(gr[p], gr[m], gr[n]));
+          quick[m][n][p] = q == 0 ? 2 : q;  // exact zeros: prepared::sign reports the tie
+        }
+  }
   std::vector<ray_of_cone> kept;
   for (int m = 0; m < 6; ++m)
     for (int n = m + 1; n < 6; ++n) {
       bool nonneg = true, nonpos = true, nonzero = false;
       for (int p = 0; p < 6 && (nonneg || nonpos); ++p) {
         if (p == m || p == n) continue;
-        const int s = pr.sign([&](const auto& f) {
+        const int s = quick[m][n][p] != 2 ? quick[m][n][p] : pr.sign([&](const auto& f) {
           const auto gr = rows(f);
           return det3(gr[p], gr[m], gr[n]);
         });
@@ -100,8 +113,18 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   // Decisive: the six signs of G w (w certifies feasibility when all are
   // positive, and a non-positive one shows infeasibility).
   pr.take_tie();
+  std::array<int, 6> quick_gw;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const auto w = witness(pr.interval_frame(), kept);
+    const auto gr = rows(pr.interval_frame());
+    for (int p = 0; p < 6; ++p) {
+      const int q = interval_sign(gr[p][0] * w[0] + gr[p][1] * w[1] + gr[p][2] * w[2]);
+      quick_gw[p] = q == 0 ? 2 : q;
+    }
+  }
   for (int p = 0; p < 6; ++p) {
-    const int s = pr.sign([&](const auto& f) {
+    const int s = quick_gw[p] != 2 ? quick_gw[p] : pr.sign([&](const auto& f) {
       const auto w = witness(f, kept);
       const auto gr = rows(f);
       return gr[p][0] * w[0] + gr[p][1] * w[1] + gr[p][2] * w[2];
