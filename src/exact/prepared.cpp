@@ -130,6 +130,8 @@ prepared::prepared(const grasp& g) {
     }
   }
 
+  rational_ = all_sectors_exist() && sectors_[0].d == 1 && sectors_[1].d == 1 && sectors_[2].d == 1;
+
   // Interval frame: the same data, each group scaled by a power of two so
   // that the enclosures stay in range (a positive scale changes no sign).
   long ab = 0;
@@ -160,6 +162,20 @@ prepared::prepared(const grasp& g) {
     interval_frame_.dir[i][minus] = s - rw;
     interval_frame_.dir[i][plus] = s + rw;
   }
+}
+
+const frame<exact_int>& prepared::rational_frame() const {
+  if (!rational_frame_) {
+    rational_frame_ = std::make_unique<frame<exact_int>>();
+    frame<exact_int>& fr = *rational_frame_;
+    for (int i = 0; i < 3; ++i) {
+      fr.apex[i] = {to_exact(apex_[i][0]), to_exact(apex_[i][1])};
+      const sector_exact& se = sectors_[i];
+      fr.dir[i][minus] = {to_exact(se.s[0] - se.w[0]), to_exact(se.s[1] - se.w[1])};  // D = 1: s -+ w
+      fr.dir[i][plus] = {to_exact(se.s[0] + se.w[0]), to_exact(se.s[1] + se.w[1])};
+    }
+  }
+  return *rational_frame_;
 }
 
 const frame<element>& prepared::exact_frame() const {

@@ -55,6 +55,8 @@ F dot(const vec2<F>& a, const vec2<F>& b) {
 /// The constant 1 in the number type of x (intervals or exact elements).
 inline interval one_like(const interval&) { return interval(1); }
 inline element one_like(const element& x) { return element(x.r, exact_int(1)); }
+inline exact_int one_like(const exact_int&) { return exact_int(1); }
+inline int sign(const exact_int& x) { return CGAL::sign(x); }
 
 /// Side of a sector boundary: minus is d_i-, plus is d_i+ (cross(d-, d+) > 0).
 enum side : int { minus = 0, plus = 1 };
@@ -105,7 +107,9 @@ class prepared {
       }
     }
     ++fallbacks_;
-    const int s = detail::sign(expr(exact_frame()));
+    // All directions rational (every radicand a perfect square): plain
+    // integers, no field elements.
+    const int s = rational_ ? detail::sign(expr(rational_frame())) : detail::sign(expr(exact_frame()));
     tie_ = std::max(tie_, s == 0 ? 2 : 1);
     return s;
   }
@@ -122,6 +126,10 @@ class prepared {
   void restore_tie(int level) const { tie_ = std::max(tie_, level); }
 
   const frame<element>& exact_frame() const;
+  /// The exact frame over plain integers, when every direction is rational
+  /// (rational_directions()).
+  const frame<exact_int>& rational_frame() const;
+  bool rational_directions() const { return rational_; }
   /// The interval frame is the exact one scaled by powers of two: apexes by
   /// 2^-apex_exponent(), contact i's directions by 2^-direction_exponent(i).
   const frame<interval>& interval_frame() const { return interval_frame_; }
@@ -159,6 +167,8 @@ class prepared {
     explicit exact_state(const std::array<mpz_class, 3>& d) : rad(d) {}
   };
   mutable std::unique_ptr<exact_state> exact_;
+  mutable std::unique_ptr<frame<exact_int>> rational_frame_;
+  bool rational_ = false;
   mutable int fallbacks_ = 0;
   mutable int tie_ = 0;
   // Back-map p = r1 + (x u / |u|^2 + y v / |v|^2) / L, approximated.
