@@ -85,6 +85,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       // filtered-exact sign only for those its interval cannot settle.
       std::array<int, 9> quick;
       quick.fill(2);
+      std::array<bool, 9> point_zero{};  // the interval was exactly [0, 0]
       {
         CGAL::Protect_FPU_rounding<true> guard;
         const auto& f = pr.interval_frame();
@@ -95,14 +96,27 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
           const vec2<interval> rel{p.x - p.w * f.apex[h.apex].x, p.y - p.w * f.apex[h.apex].y};
           const int q = interval_sign(cross(dh, rel));
           quick[ih] = q == 0 ? 2 : q;  // exact zeros are the full sign's to report (tie level)
+          point_zero[ih] = q == 0;
         }
       }
+      // With rational directions, the exact point once for every unsettled side.
+      std::optional<homogeneous_point<exact_int>> exact_point;
       bool feasible = true;
       for (std::size_t ih = 0; ih < n && feasible; ++ih) {
         const hp_line& h = lines[ih];
         if (ih == ia || ih == ib || (c.apex >= 0 && passes_through(h, c.apex))) continue;  // on its line
         const int q = ih < quick.size() ? quick[ih] : 2;
-        feasible = sign_w * (q != 2 ? q : pr.sign([&](const auto& f) { return side(f, c, h); })) >= 0;
+        int s = q;
+        if (q == 2 && pr.rational_directions() && !(ih < point_zero.size() && point_zero[ih])) {
+          const auto& f = pr.rational_frame();
+          if (!exact_point) exact_point = point_of(f, c);
+          const auto& p = *exact_point;
+          const vec2<exact_int> rel{p.x - p.w * f.apex[h.apex].x, p.y - p.w * f.apex[h.apex].y};
+          s = pr.book_exact(sign(cross(direction(f, h), rel)));
+        } else if (q == 2) {
+          s = pr.sign([&](const auto& f) { return side(f, c, h); });
+        }
+        feasible = sign_w * s >= 0;
       }
       if (!feasible) continue;
       const int tie_kept = pr.take_tie();
