@@ -33,6 +33,7 @@ criterion_result criterion_of(const prepared& pr) {
     return out;
   }
   out.verdict = true;
+  const prepared::upward_scope upward(pr);  // every sign below; no approximations
   pr.take_tie();
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;

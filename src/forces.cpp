@@ -1,6 +1,7 @@
 #include "concur/forces.hpp"
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "internal.hpp"
@@ -78,8 +79,9 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   // The rows once in intervals: a sign their determinant settles is the
   // filtered sign; only the unsettled ones go through prepared::sign.
   std::array<std::array<std::array<int, 6>, 6>, 6> quick;  // [m][n][p], 2 = unsettled
+  std::optional<prepared::upward_scope> upward;  // the decision's signs; ended before the approximations
+  upward.emplace(pr);
   {
-    CGAL::Protect_FPU_rounding<true> guard;
     const auto gr = rows(pr.interval_frame());
     for (int m = 0; m < 6; ++m)
       for (int n = m + 1; n < 6; ++n)
@@ -115,7 +117,6 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   pr.take_tie();
   std::array<int, 6> quick_gw;
   {
-    CGAL::Protect_FPU_rounding<true> guard;
     const auto w = witness(pr.interval_frame(), kept);
     const auto gr = rows(pr.interval_frame());
     for (int p = 0; p < 6; ++p) {
@@ -136,6 +137,7 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   }
   out.force_closure = true;
   out.decision_tie = pr.take_tie();
+  upward.reset();
 
   // The witness, approximated.
   internal_force_witness wit;

@@ -42,6 +42,7 @@ std::array<double, 2> approximate(const prepared& pr, const vertex& v) {
             y.sup() - y.inf() <= 1e-12 * (std::abs(r[0]) + std::abs(r[1]) + 1e-300);
   }
   if (tight) return r;
+  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // MPFR below, maybe inside an upward_scope
   const auto p = point_of(pr.exact_frame(), v);
   const long e = -pr.apex_exponent();  // to the interval frame's scale
   return {approx_ratio(p.x, p.w, e), approx_ratio(p.y, p.w, e)};
@@ -63,6 +64,7 @@ std::vector<hp_line> sector_and_edge_lines() {
 }
 
 region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may_be_unbounded) {
+  const prepared::upward_scope upward(pr);  // approximate() sets its own mode for MPFR
   region out;
   const std::size_t n = lines.size();
   // Every vertex of the (line-free) intersection is the crossing of two
@@ -87,8 +89,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       quick.fill(2);
       std::array<bool, 9> point_zero{};  // the interval was exactly [0, 0]
       {
-        CGAL::Protect_FPU_rounding<true> guard;
-        const auto& f = pr.interval_frame();
+        const auto& f = pr.interval_frame();  // rounding upward: the scope above
         const auto p = point_of(f, c);
         for (std::size_t ih = 0; ih < n && ih < quick.size(); ++ih) {
           const hp_line& h = lines[ih];

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <memory>
+#include <optional>
 
 namespace concur::detail {
 
@@ -99,7 +100,10 @@ class prepared {
   template <class Expr>
   int sign(Expr&& expr) const {
     {
-      CGAL::Protect_FPU_rounding<true> guard;
+      // Setting the rounding mode costs several times an interval operation:
+      // inside an upward_scope it is already set.
+      std::optional<CGAL::Protect_FPU_rounding<true>> guard;
+      if (upward_depth_ == 0) guard.emplace();
       const int s = interval_sign(expr(interval_frame_));
       if (s != 2) {
         if (s == 0) tie_ = 2;  // a point interval [0, 0]: exactly zero
@@ -113,6 +117,21 @@ class prepared {
     tie_ = std::max(tie_, s == 0 ? 2 : 1);
     return s;
   }
+
+  /// Rounding upward for a region of many signs (the interval frame's
+  /// arithmetic needs it; the exact fallback is integer arithmetic and does
+  /// not care).  Approximations that use libm or MPFR must not run inside.
+  class upward_scope {
+   public:
+    explicit upward_scope(const prepared& p) : p_(p) { ++p_.upward_depth_; }
+    ~upward_scope() { --p_.upward_depth_; }
+    upward_scope(const upward_scope&) = delete;
+    upward_scope& operator=(const upward_scope&) = delete;
+
+   private:
+    const prepared& p_;
+    CGAL::Protect_FPU_rounding<true> guard_;
+  };
 
   /// Books a sign the caller computed exactly itself (from exact_frame() or
   /// rational_frame()) after the interval frame could not settle it, as
@@ -179,6 +198,7 @@ class prepared {
   mutable std::unique_ptr<frame<exact_int>> rational_frame_;
   bool rational_ = false;
   mutable int fallbacks_ = 0;
+  mutable int upward_depth_ = 0;
   mutable int tie_ = 0;
   // Back-map p = r1 + (x u / |u|^2 + y v / |v|^2) / L, approximated.
   std::array<long double, 3> origin_d_, u_d_, v_d_;  // long double: a wider exponent range
