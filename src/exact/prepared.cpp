@@ -10,10 +10,27 @@ namespace {
 
 using z3 = std::array<mpz_class, 3>;
 
-z3 sub(const z3& a, const z3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-mpz_class dot3(const z3& a, const z3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+// Straight GMP calls, no expression temporaries (the setup is on every path).
+z3 sub(const z3& a, const z3& b) {
+  z3 r;
+  for (int d = 0; d < 3; ++d) mpz_sub(r[d].get_mpz_t(), a[d].get_mpz_t(), b[d].get_mpz_t());
+  return r;
+}
+mpz_class dot3(const z3& a, const z3& b) {
+  mpz_class r;
+  mpz_mul(r.get_mpz_t(), a[0].get_mpz_t(), b[0].get_mpz_t());
+  mpz_addmul(r.get_mpz_t(), a[1].get_mpz_t(), b[1].get_mpz_t());
+  mpz_addmul(r.get_mpz_t(), a[2].get_mpz_t(), b[2].get_mpz_t());
+  return r;
+}
 z3 cross3(const z3& a, const z3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  z3 r;
+  for (int d = 0; d < 3; ++d) {
+    const int p = (d + 1) % 3, q = (d + 2) % 3;  // r_d = a_p b_q - a_q b_p
+    mpz_mul(r[d].get_mpz_t(), a[p].get_mpz_t(), b[q].get_mpz_t());
+    mpz_submul(r[d].get_mpz_t(), a[q].get_mpz_t(), b[p].get_mpz_t());
+  }
+  return r;
 }
 
 /// Approximation of z / d (saturates to inf or 0), from the leading 53 bits
