@@ -9,6 +9,9 @@
 #include <cstdio>
 #include <thread>
 #include <cstdlib>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
 #include <istream>
 #include <memory>
 #include <optional>
@@ -478,6 +481,65 @@ class id_registry {
   bool full_ = false;
 };
 
+/// Worker threads that live for a whole stream (a thread per block would
+/// rebuild every thread-local cache, the allocator's included, each block).
+class worker_pool {
+ public:
+  explicit worker_pool(unsigned n) {
+    for (unsigned t = 0; t < n; ++t) threads_.emplace_back([this] { loop(); });
+  }
+  ~worker_pool() {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      stop_ = true;
+    }
+    start_.notify_all();
+    for (auto& t : threads_) t.join();
+  }
+  worker_pool(const worker_pool&) = delete;
+  worker_pool& operator=(const worker_pool&) = delete;
+
+  /// Runs `job` once on every worker; returns at once.
+  void start(std::function<void()> job) {
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      job_ = std::move(job);
+      running_ = threads_.size();
+      ++generation_;
+    }
+    start_.notify_all();
+  }
+  /// Waits until every worker has finished the job started last.
+  void wait() {
+    std::unique_lock<std::mutex> lock(m_);
+    done_.wait(lock, [&] { return running_ == 0; });
+  }
+
+ private:
+  void loop() {
+    std::size_t seen = 0;
+    for (;;) {
+      std::function<void()> job;
+      {
+        std::unique_lock<std::mutex> lock(m_);
+        start_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        if (stop_) return;
+        seen = generation_;
+        job = job_;
+      }
+      job();
+      std::lock_guard<std::mutex> lock(m_);
+      if (--running_ == 0) done_.notify_one();
+    }
+  }
+  std::vector<std::thread> threads_;
+  std::mutex m_;
+  std::condition_variable start_, done_;
+  std::function<void()> job_;
+  std::size_t running_ = 0, generation_ = 0;
+  bool stop_ = false;
+};
+
 }  // namespace
 
 std::string judge_line(std::string_view line, const judge_options& options, bool& failed) {
@@ -559,6 +621,8 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
       }
     }
   };
+  std::optional<worker_pool> pool;
+  if (threads > 1) pool.emplace(threads);
   read(cur);
   while (!cur.lines.empty()) {
     cur.results.assign(cur.lines.size(), std::string());
@@ -579,12 +643,11 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
       if (more) read(next);
       else next.lines.clear();
     } else {
-      std::vector<std::thread> pool;
-      for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+      pool->start(work);
       write(prev);  // overlapped with the workers
       if (more) read(next);
       else next.lines.clear();
-      for (auto& th : pool) th.join();
+      pool->wait();
       std::swap(prev, cur);
     }
     std::swap(cur, next);
