@@ -10,7 +10,11 @@
 #include <limits>
 #include <random>
 
+#include <concur/generate.hpp>
+
 #include "exact/field.hpp"
+#include "internal.hpp"
+#include "polygon_detail.hpp"
 #include "exact/prepared.hpp"
 #include "support.hpp"
 
@@ -207,4 +211,140 @@ TEST(exact_layer, integer_enclosures_contain_the_value_and_are_tight) {
   check(mpz_class(-5), -1076);
   EXPECT_EQ(enclose(mpz_class(0), 5), std::make_pair(0.0, 0.0));
   mpfr_clear(t);
+}
+
+namespace {
+
+/// The grasp with every number rounded to the nearest double (exact doubles).
+concur::grasp rounded(const concur::grasp& g) {
+  double p[3][3], n[3][3], mu[3];
+  for (int i = 0; i < 3; ++i) {
+    for (int d = 0; d < 3; ++d) {
+      p[i][d] = g[i].position[d].get_d();
+      n[i][d] = g[i].inward_normal[d].get_d();
+    }
+    mu[i] = g.friction_coefficient(i).get_d();
+  }
+  return concur::make_grasp(p, n, mu[0], mu);
+}
+
+/// Double grasps of every sort: random in [-4, 4] scaled by 2^-40..2^40, and
+/// the generator's exactly degenerate and near-degenerate grasps rounded to
+/// doubles (many exact and near ties, so the integer data are needed).
+std::vector<concur::grasp> double_grasps() {
+  std::vector<concur::grasp> out;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> x(-4, 4);
+  std::uniform_int_distribution<int> e(-40, 40);
+  while (out.size() < 400) {
+    double p[3][3], n[3][3];
+    const double s = std::ldexp(1.0, e(rng)), t = std::ldexp(1.0, e(rng));
+    for (int i = 0; i < 3; ++i)
+      for (int d = 0; d < 3; ++d) {
+        p[i][d] = s * x(rng);
+        n[i][d] = t * x(rng);
+      }
+    try {
+      out.push_back(concur::make_grasp(p, n, std::fabs(x(rng)) / 2));
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  for (concur::generate_kind k : {concur::generate_kind::degenerate, concur::generate_kind::near})
+    for (const auto& g : concur::generate(k, 200, 3)) {
+      try {
+        out.push_back(rounded(g));
+      } catch (const std::invalid_argument&) {
+      }
+    }
+  // Planar, dyadic mu: rational directions and exact ties, as doubles.
+  concur::test::random_grasps gen(17);
+  for (int t = 0; t < 200; ++t) {
+    const concur::grasp g = gen.planar_degenerate();
+    if (g.friction_coefficient() == concur::rational(4, 3)) continue;
+    out.push_back(rounded(g));
+  }
+  return out;
+}
+
+bool overlap(const CGAL::Interval_nt<false>& a, const interval& b) { return a.inf() <= b.sup() && b.inf() <= a.sup(); }
+
+CGAL::Interval_nt<false> scaled(const CGAL::Interval_nt<false>& v, long e) {
+  return {std::ldexp(v.inf(), static_cast<int>(e)), std::ldexp(v.sup(), static_cast<int>(e))};
+}
+
+}  // namespace
+
+TEST(exact_layer, double_setup_encloses_the_integer_data) {
+  // The interval frame built straight from doubles must enclose the integer
+  // data computed later, scaled by the exponents it announces (a wrong power
+  // of two or factor would make the tight intervals miss them).
+  int doubles = 0, checked = 0;
+  for (const auto& g : double_grasps()) {
+    const prepared p(g);
+    if (!p.from_doubles()) continue;
+    ++doubles;
+    if (!p.all_sectors_exist()) continue;
+    const auto& fi = p.interval_frame();
+    const auto& fe = p.exact_frame();
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_TRUE(overlap(scaled(enclose(fe.apex[i].x), -p.apex_exponent()), fi.apex[i].x));
+      EXPECT_TRUE(overlap(scaled(enclose(fe.apex[i].y), -p.apex_exponent()), fi.apex[i].y));
+      for (int sd = 0; sd < 2; ++sd) {
+        EXPECT_TRUE(overlap(scaled(enclose(fe.dir[i][sd].x), -p.direction_exponent(i)), fi.dir[i][sd].x)) << i;
+        EXPECT_TRUE(overlap(scaled(enclose(fe.dir[i][sd].y), -p.direction_exponent(i)), fi.dir[i][sd].y)) << i;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(doubles, 500);
+  EXPECT_GT(checked, 300);
+}
+
+TEST(exact_layer, double_and_integer_setups_judge_alike) {
+  int doubles = 0, ties = 0, lazily = 0;
+  for (const auto& g : double_grasps()) {
+    const prepared a(g), b(g, false);
+    ASSERT_FALSE(b.from_doubles());
+    doubles += a.from_doubles();
+    const auto sa = sectors_of(a), sb = sectors_of(b);
+    for (int i = 0; i < 3; ++i) {
+      ASSERT_EQ(sa[i].exists, sb[i].exists);
+      ASSERT_EQ(sa[i].tangent, sb[i].tangent);
+      EXPECT_NEAR(sa[i].delta_deg, sb[i].delta_deg, 1e-9);
+      if (sa[i].exists) EXPECT_NEAR(*sa[i].half_angle_deg, *sb[i].half_angle_deg, 1e-9);
+    }
+    const auto ca = criterion_of(a), cb = criterion_of(b);
+    ASSERT_EQ(ca.verdict, cb.verdict);
+    ASSERT_EQ(ca.permutations.size(), cb.permutations.size());
+    for (std::size_t t = 0; t < ca.permutations.size(); ++t) {
+      EXPECT_EQ(ca.permutations[t].inside, cb.permutations[t].inside);
+      EXPECT_EQ(ca.permutations[t].boundary, cb.permutations[t].boundary);
+      EXPECT_EQ(ca.permutations[t].outside, cb.permutations[t].outside);
+      ties += ca.permutations[t].boundary;
+    }
+    for (const bool boolean : {false, true}) {
+      const auto pa = polygons_of(a, ca, boolean), pb = polygons_of(b, cb, boolean);
+      for (const auto* q : {&pa.concurrent, &pa.equilibrium}) {
+        const auto& r = q == &pa.concurrent ? pb.concurrent : pb.equilibrium;
+        ASSERT_EQ(q->kind, r.kind);
+        ASSERT_EQ(q->bounded, r.bounded);
+        ASSERT_EQ(q->vertices.size(), r.vertices.size());
+        ASSERT_EQ(q->area.has_value(), r.area.has_value());
+        // Approximations of the same exact vertices: near-degenerate slivers
+        // carry the shoelace's absolute rounding (coordinates are O(1)).
+        if (q->area) EXPECT_NEAR(*q->area, *r.area, 1e-9 * std::fabs(*r.area) + 1e-12);
+      }
+      EXPECT_EQ(pa.cross_check.agree, pb.cross_check.agree);
+    }
+    // The decision is the same; the witness is another interior point (the
+    // sum of the extreme rays depends on how each contact's directions are
+    // scaled), so only its existence is compared.
+    const auto fa = force_closure_of(a, g), fb = force_closure_of(b, g);
+    ASSERT_EQ(fa.force_closure, fb.force_closure);
+    EXPECT_EQ(fa.witness.has_value(), fb.witness.has_value());
+    lazily += a.from_doubles() && a.fallbacks() > 0;
+  }
+  EXPECT_GT(doubles, 500);
+  EXPECT_GT(ties, 10);
+  EXPECT_GT(lazily, 50);  // exact fallbacks went through the lazily built integers
 }

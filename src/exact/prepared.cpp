@@ -65,7 +65,179 @@ interval make_interval(const std::pair<double, double>& e) { return interval(e.f
 
 }  // namespace
 
-prepared::prepared(const grasp& g) {
+prepared::prepared(const grasp& g) : prepared(g, true) {}
+
+prepared::prepared(const grasp& g, bool from_doubles) {
+  if (!from_doubles || !set_up_from_doubles(g)) integers(g, true);
+}
+
+namespace {
+
+/// x as a double when it is one exactly, of binary exponent within +-80 (or
+/// zero); `den_exp` is the exponent of its denominator, a power of two.
+bool moderate_double(const rational& x, double& out, long& den_exp) {
+  if (sgn(x) == 0) {
+    out = 0;
+    den_exp = 0;
+    return true;
+  }
+  const std::size_t db = mpz_sizeinbase(x.get_den_mpz_t(), 2);
+  if (mpz_scan1(x.get_den_mpz_t(), 0) != db - 1) return false;  // not a power of two
+  if (mpz_sizeinbase(x.get_num_mpz_t(), 2) > 53) return false;
+  out = mpq_get_d(x.get_mpq_t());  // exact: a 53-bit numerator over a power of two, in range
+  int e = 0;
+  std::frexp(out, &e);
+  if (e < -80 || e > 80) return false;
+  den_exp = static_cast<long>(db) - 1;
+  return true;
+}
+
+using ivec3 = std::array<interval, 3>;
+ivec3 isub(const ivec3& a, const ivec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+interval idot(const ivec3& a, const ivec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+ivec3 icross(const ivec3& a, const ivec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+interval iscale(const interval& x, long e) {  // x 2^e, exact in range
+  return interval(std::ldexp(x.inf(), static_cast<int>(e)), std::ldexp(x.sup(), static_cast<int>(e)));
+}
+double magnitude(const interval& x) { return std::max(std::fabs(x.inf()), std::fabs(x.sup())); }
+int exponent_of(double m) {
+  int e = 0;
+  std::frexp(m, &e);
+  return e;
+}
+double midpoint(const interval& x) { return 0.5 * x.inf() + 0.5 * x.sup(); }
+
+}  // namespace
+
+bool prepared::set_up_from_doubles(const grasp& g) {
+  // Exact doubles of moderate exponent only; L = 2^m clears the positions,
+  // 2^mn[i] normal i, 2^qm[i] its mu.
+  auto in = std::make_unique<double_inputs>();
+  long m = 0;
+  std::array<long, 3> mn{}, qm{};
+  for (int i = 0; i < 3; ++i) {
+    for (int d = 0; d < 3; ++d) {
+      long e = 0;
+      if (!moderate_double(g[i].position[d], in->position[i][d], e)) return false;
+      m = std::max(m, e);
+      if (!moderate_double(g[i].inward_normal[d], in->normal[i][d], e)) return false;
+      mn[i] = std::max(mn[i], e);
+    }
+    if (!moderate_double(g.friction_coefficient(i), in->mu[i], qm[i])) return false;
+  }
+
+  // The integer setup's data in real terms (r, n, mu the inputs): u = L u_r,
+  // K = L^2 K_r, v = L^3 v_r; with 2^iso = L^2 2^iso_r the map gives apexes
+  // L^4 M_r(r_i - r_1), M_r(x) = (2^iso_r x.u_r, x.v_r), and directions
+  // 2^(qm + 3 mn + 7 m) (N k M_r(n) +- sqrt(num N) M_r(K_r x n)) with
+  // N = |n|^2, k = |K_r|^2, c = n.K_r, num = mu^2 (N k - c^2) - c^2.  The
+  // interval frame encloses those integers times powers of two, so the
+  // integers computed later are its exact frame.
+  std::array<interval, 3> num_i, perp_i, c2_i, a2_i;
+  std::array<std::array<vec2<interval>, 2>, 3> dir;
+  std::array<vec2<interval>, 3> apex;
+  interval kk_i, uu_i, vv_i;
+  ivec3 u_i, v_i;
+  long iso_r = 0;
+  std::array<long, 3> g_r{};
+  bool ok = true;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    std::array<ivec3, 3> r, n;
+    for (int i = 0; i < 3; ++i)
+      for (int d = 0; d < 3; ++d) {
+        r[i][d] = interval(in->position[i][d]);
+        n[i][d] = interval(in->normal[i][d]);
+      }
+    u_i = isub(r[1], r[0]);
+    const ivec3 k3 = icross(u_i, isub(r[2], r[1]));
+    v_i = icross(k3, u_i);
+    kk_i = idot(k3, k3);
+    uu_i = idot(u_i, u_i);
+    vv_i = idot(v_i, v_i);
+    if (!(kk_i.inf() > 0)) ok = false;
+    iso_r = exponent_of(kk_i.sup()) / 2;
+    auto map = [&](const ivec3& x) { return vec2<interval>{iscale(idot(x, u_i), iso_r), idot(x, v_i)}; };
+    double big = 0;
+    for (int i = 0; i < 3; ++i) {
+      apex[i] = map(isub(r[i], r[0]));
+      big = std::max({big, magnitude(apex[i].x), magnitude(apex[i].y)});
+    }
+    const long a_r = big > 0 ? exponent_of(big) : 0;
+    for (int i = 0; i < 3; ++i) interval_frame_.apex[i] = {iscale(apex[i].x, -a_r), iscale(apex[i].y, -a_r)};
+    apex_exponent_ = 4 * m + a_r;
+    for (int i = 0; i < 3 && ok; ++i) {
+      const interval mu(in->mu[i]);
+      const interval c = idot(n[i], k3), nn = idot(n[i], n[i]);
+      perp_i[i] = nn * kk_i - c * c;
+      if (!(perp_i[i].inf() > 0)) ok = false;  // a normal (nearly) along K: the integer setup decides
+      c2_i[i] = c * c;
+      a2_i[i] = mu * mu * perp_i[i];
+      num_i[i] = a2_i[i] - c2_i[i];
+      if (!(num_i[i].inf() > 0 || num_i[i].sup() < 0)) ok = false;  // tangent or too close to call
+      // The reported angles come from these: when cancellation has made an
+      // interval loose, the integer setup gives them to full precision.
+      auto loose = [](const interval& x) { return x.sup() - x.inf() > 0x1p-45 * magnitude(x); };
+      if (loose(num_i[i]) || loose(perp_i[i])) ok = false;
+      if (!ok || num_i[i].sup() < 0) continue;
+      const vec2<interval> mnv = map(n[i]), mkn = map(icross(k3, n[i]));
+      const interval f = nn * kk_i, root = CGAL::sqrt(num_i[i] * nn);
+      const vec2<interval> sv{f * mnv.x, f * mnv.y}, rw{root * mkn.x, root * mkn.y};
+      dir[i] = {sv - rw, sv + rw};
+      double b = 0;
+      for (const auto& dv : dir[i]) b = std::max({b, magnitude(dv.x), magnitude(dv.y)});
+      g_r[i] = exponent_of(b);
+      for (int sd = 0; sd < 2; ++sd)
+        interval_frame_.dir[i][sd] = {iscale(dir[i][sd].x, -g_r[i]), iscale(dir[i][sd].y, -g_r[i])};
+      direction_exponent_[i] = qm[i] + 3 * mn[i] + 7 * m + g_r[i];
+    }
+  }
+  if (!ok) {  // the integer setup overwrites the interval frame and the exponents
+    direction_exponent_ = {};
+    return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    sector_exact& se = sectors_[i];
+    se.exists = num_i[i].inf() > 0;
+    se.tangent = false;
+    // Closer than 2^-50 of its terms, float code cannot know the sign.
+    se.tie = std::fabs(midpoint(num_i[i])) < 0x1p-50 * std::max(midpoint(a2_i[i]), midpoint(c2_i[i])) ? 1 : 0;
+    se.tan2_delta = midpoint(c2_i[i]) / midpoint(perp_i[i]);
+    se.tan2_half_angle = midpoint(num_i[i]) / midpoint(perp_i[i] + c2_i[i]);  // num / (N k)
+    if (!se.exists) interval_frame_.dir[i] = {};
+  }
+  iso_ = iso_r + 2 * m;
+  // Approximations in the integer setup's terms: u_int / (uu_int L 2^iso) and
+  // so on, with the powers of L written out.
+  const long double k_mid = midpoint(kk_i);
+  for (int d = 0; d < 3; ++d) {
+    origin_d_[d] = in->position[0][d];
+    u_d_[d] = std::ldexp(static_cast<long double>(midpoint(u_i[d])) / midpoint(uu_i), static_cast<int>(-(iso_r + 4 * m)));
+    v_d_[d] = std::ldexp(static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i), static_cast<int>(-4 * m));
+  }
+  area_factor_ = std::ldexp(1.0L / (static_cast<long double>(midpoint(uu_i)) * std::sqrt(k_mid)),
+                            static_cast<int>(-(8 * m + iso_r)));
+  stretch_ = static_cast<double>(std::ldexp(std::sqrt(k_mid), static_cast<int>(-iso_r)));
+  doubles_ = std::move(in);
+  return true;
+}
+
+void prepared::build_integers() const {
+  // The stored doubles are the grasp's exact values.
+  std::array<contact, 3> cs;
+  for (int i = 0; i < 3; ++i) {
+    for (int d = 0; d < 3; ++d) {
+      cs[i].position[d] = rational(doubles_->position[i][d]);
+      cs[i].inward_normal[d] = rational(doubles_->normal[i][d]);
+    }
+    cs[i].friction_coefficient = rational(doubles_->mu[i]);
+  }
+  integers(grasp(cs, rational(doubles_->mu[0])), false);
+}
+
+void prepared::integers(const grasp& g, bool full) const {
   // Positions: R_i = L r_i, one positive scale for all.
   mpz_class scale;
   const auto rz = cleared<9>({&g[0].position[0], &g[0].position[1], &g[0].position[2], &g[1].position[0],
@@ -80,23 +252,28 @@ prepared::prepared(const grasp& g) {
   // |v| = |K| |u|: scale the first axis by 2^iso ~ |K| so that both coordinates
   // have the same magnitude (a positive diagonal map: no sign changes), or the
   // intervals of the second would swamp the first.
-  const long iso = bits(kk) / 2;
-  {
+  // (The double setup chose iso_ already, consistently with its interval frame.)
+  const long iso = full ? bits(kk) / 2 : iso_;
+  auto& self = const_cast<prepared&>(*this);  // full runs from the constructor only
+  if (full) {
+    self.iso_ = iso;
     long e = 0;
     const double m = mpz_get_d_2exp(&e, kk.get_mpz_t());  // kk = m 2^e, e - 2 iso in {0, 1}
-    stretch_ = std::sqrt(std::ldexp(m, static_cast<int>(e - 2 * iso)));
+    self.stretch_ = std::sqrt(std::ldexp(m, static_cast<int>(e - 2 * iso)));
   }
   auto map = [&](const z3& x) { return std::array<mpz_class, 2>{mpz_class(dot3(x, u) << iso), dot3(x, v)}; };
   for (int i = 0; i < 3; ++i) apex_[i] = map(sub(r[i], r[0]));
-  for (int d = 0; d < 3; ++d) {
-    origin_d_[d] = static_cast<long double>(g[0].position[d].get_d());
-    u_d_[d] = approx_ld(u[d], mpz_class(uu * scale << iso));
-    v_d_[d] = approx_ld(v[d], vv * scale);
+  if (full) {
+    for (int d = 0; d < 3; ++d) {
+      self.origin_d_[d] = static_cast<long double>(g[0].position[d].get_d());
+      self.u_d_[d] = approx_ld(u[d], mpz_class(uu * scale << iso));
+      self.v_d_[d] = approx_ld(v[d], vv * scale);
+    }
+    // frame area = |u|^2 |v|^2 (alpha, beta)-area, integer-space area = |u| |v|
+    // (alpha, beta)-area, object area = integer-space area / L^2, |v| = |K| |u|:
+    // an approximation only.
+    self.area_factor_ = 1.0L / (approx_ld(mpz_class(scale * scale * uu << iso)) * std::sqrt(approx_ld(kk)));
   }
-  // frame area = |u|^2 |v|^2 (alpha, beta)-area, integer-space area = |u| |v|
-  // (alpha, beta)-area, object area = integer-space area / L^2, |v| = |K| |u|:
-  // an approximation only.
-  area_factor_ = 1.0L / (approx_ld(mpz_class(scale * scale * uu << iso)) * std::sqrt(approx_ld(kk)));
 
   for (int i = 0; i < 3; ++i) {
     sector_exact& se = sectors_[i];
@@ -109,17 +286,20 @@ prepared::prepared(const grasp& g) {
     const mpz_class& q = mu.get_den();
     const mpz_class c = dot3(n, k), nn = dot3(n, n);
     const mpz_class perp = nn * kk - c * c;  // |K|^2 |n_proj|^2 |n|-scaled, >= 0; 0 iff s = 0
-    se.tan2_delta = sgn(perp) == 0 ? HUGE_VAL : approx(c * c, perp);
+    if (full) se.tan2_delta = sgn(perp) == 0 ? HUGE_VAL : approx(c * c, perp);
     if (sgn(perp) == 0) continue;  // normal along K: the plane meets the cone at the apex only
     // D_spec = (mu^2 (N k - c^2) - c^2) / (N k^2) = num / (q^2 N k^2).
     const mpz_class a2 = p * p * perp, b2 = q * q * c * c, num = a2 - b2;
     const int sd = sgn(num);
-    se.tangent = sd == 0;
-    // A double evaluation carries ~2^-50 relative error per term: closer than
-    // that, float code cannot know the sign.
-    se.tie = sd == 0 ? 2 : (bits(num) + 50 < std::max(bits(a2), bits(b2)) ? 1 : 0);
-    se.exists = sd > 0;
-    se.tan2_half_angle = approx(num, q * q * nn * kk);  // D_spec |K|^2
+    if (full) {
+      se.tangent = sd == 0;
+      // A double evaluation carries ~2^-50 relative error per term: closer than
+      // that, float code cannot know the sign.
+      se.tie = sd == 0 ? 2 : (bits(num) + 50 < std::max(bits(a2), bits(b2)) ? 1 : 0);
+      se.exists = sd > 0;
+      se.tan2_half_angle = approx(num, q * q * nn * kk);  // D_spec |K|^2
+    }
+    assert(se.exists == (sd > 0) && se.tangent == (sd == 0));  // the double setup's intervals decided alike
     if (!se.exists && !se.tangent) continue;
     const auto mn = map(n);
     const mpz_class f = q * nn * kk;
@@ -148,21 +328,27 @@ prepared::prepared(const grasp& g) {
   }
 
   rational_ = all_sectors_exist() && sectors_[0].d == 1 && sectors_[1].d == 1 && sectors_[2].d == 1;
+  if (!full) {  // the interval frame and the direction exponents are the double setup's
+    for (int i = 0; i < 3; ++i)
+      if (sectors_[i].exists) radicand_exponent_[i] = bits(sectors_[i].d) / 2;
+    integers_ready_ = true;
+    return;
+  }
 
   // Interval frame: the same data, each group scaled by a power of two so
   // that the enclosures stay in range (a positive scale changes no sign).
   long ab = 0;
   for (const auto& a : apex_) ab = std::max({ab, bits(a[0]), bits(a[1])});
-  apex_exponent_ = ab;
+  self.apex_exponent_ = ab;
   for (int i = 0; i < 3; ++i)
-    interval_frame_.apex[i] = {make_interval(enclose(apex_[i][0], -ab)), make_interval(enclose(apex_[i][1], -ab))};
+    self.interval_frame_.apex[i] = {make_interval(enclose(apex_[i][0], -ab)), make_interval(enclose(apex_[i][1], -ab))};
   std::array<std::array<std::pair<double, double>, 5>, 3> e{};  // S, W, D enclosures
   for (int i = 0; i < 3; ++i) {
     const sector_exact& se = sectors_[i];
     if (!se.exists) continue;
     const long h = bits(se.d) / 2;  // D 2^-2h ~ 1, W 2^h
     const long gb = std::max({bits(se.s[0]), bits(se.s[1]), bits(se.w[0]) + h, bits(se.w[1]) + h});
-    direction_exponent_[i] = gb;
+    self.direction_exponent_[i] = gb;
     radicand_exponent_[i] = h;
     e[i] = {enclose(se.s[0], -gb), enclose(se.s[1], -gb), enclose(se.w[0], h - gb), enclose(se.w[1], h - gb),
             enclose(se.d, -2 * h)};
@@ -170,18 +356,20 @@ prepared::prepared(const grasp& g) {
   CGAL::Protect_FPU_rounding<true> guard;
   for (int i = 0; i < 3; ++i) {
     if (!sectors_[i].exists) {
-      interval_frame_.dir[i] = {};
+      self.interval_frame_.dir[i] = {};
       continue;
     }
     const interval root = CGAL::sqrt(interval(std::max(0.0, e[i][4].first), e[i][4].second));
     const vec2<interval> s{make_interval(e[i][0]), make_interval(e[i][1])};
     const vec2<interval> rw{root * make_interval(e[i][2]), root * make_interval(e[i][3])};
-    interval_frame_.dir[i][minus] = s - rw;
-    interval_frame_.dir[i][plus] = s + rw;
+    self.interval_frame_.dir[i][minus] = s - rw;
+    self.interval_frame_.dir[i][plus] = s + rw;
   }
+  integers_ready_ = true;
 }
 
 const frame<exact_int>& prepared::rational_frame() const {
+  ensure_integers();
   if (!rational_frame_) {
     rational_frame_ = std::make_unique<frame<exact_int>>();
     frame<exact_int>& fr = *rational_frame_;
@@ -196,6 +384,7 @@ const frame<exact_int>& prepared::rational_frame() const {
 }
 
 const frame<element>& prepared::exact_frame() const {
+  ensure_integers();
   if (!exact_) {
     std::array<mpz_class, 3> d = {sectors_[0].d, sectors_[1].d, sectors_[2].d};
     exact_ = std::make_unique<exact_state>(d);

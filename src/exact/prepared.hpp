@@ -85,15 +85,27 @@ struct sector_exact {
 class prepared {
  public:
   explicit prepared(const grasp& g);
+  /// As above; `from_doubles = false` forces the integer setup (tests).
+  prepared(const grasp& g, bool from_doubles);
   prepared(const prepared&) = delete;
   prepared& operator=(const prepared&) = delete;
 
+  /// Existence, tangency, tie level and the approximate angles of sector i.
+  /// Its integer data (s, w, d) are valid only through exact_sector().
   const sector_exact& sector(int i) const { return sectors_[static_cast<std::size_t>(i)]; }
+  /// Sector i with its integer data.
+  const sector_exact& exact_sector(int i) const {
+    ensure_integers();
+    return sectors_[static_cast<std::size_t>(i)];
+  }
   bool all_sectors_exist() const {
     return sectors_[0].exists && sectors_[1].exists && sectors_[2].exists;
   }
   /// Integer 2D apex of contact i.
-  const std::array<mpz_class, 2>& apex(int i) const { return apex_[static_cast<std::size_t>(i)]; }
+  const std::array<mpz_class, 2>& apex(int i) const {
+    ensure_integers();
+    return apex_[static_cast<std::size_t>(i)];
+  }
 
   /// Exact sign of expr(frame<F>) where expr is a generic callable; requires
   /// all sectors to exist.  Tries the interval frame, then the exact one.
@@ -113,7 +125,7 @@ class prepared {
     ++fallbacks_;
     // All directions rational (every radicand a perfect square): plain
     // integers, no field elements.
-    const int s = rational_ ? detail::sign(expr(rational_frame())) : detail::sign(expr(exact_frame()));
+    const int s = rational_directions() ? detail::sign(expr(rational_frame())) : detail::sign(expr(exact_frame()));
     tie_ = std::max(tie_, s == 0 ? 2 : 1);
     return s;
   }
@@ -157,7 +169,10 @@ class prepared {
   /// The exact frame over plain integers, when every direction is rational
   /// (rational_directions()).
   const frame<exact_int>& rational_frame() const;
-  bool rational_directions() const { return rational_; }
+  bool rational_directions() const {
+    ensure_integers();
+    return rational_;
+  }
   /// The interval frame is the exact one scaled by powers of two: apexes by
   /// 2^-apex_exponent(), contact i's directions by 2^-direction_exponent(i).
   const frame<interval>& interval_frame() const { return interval_frame_; }
@@ -165,7 +180,13 @@ class prepared {
   long direction_exponent(int i) const { return direction_exponent_[static_cast<std::size_t>(i)]; }
   /// ... with S_i 2^-g, W_i 2^(h - g), D_i 2^-2h, g = direction_exponent(i),
   /// h = radicand_exponent(i).
-  long radicand_exponent(int i) const { return radicand_exponent_[static_cast<std::size_t>(i)]; }
+  long radicand_exponent(int i) const {
+    ensure_integers();
+    return radicand_exponent_[static_cast<std::size_t>(i)];
+  }
+  /// Whether the setup came straight from double inputs (the integer data
+  /// then follow on first use).
+  bool from_doubles() const { return doubles_ != nullptr; }
   /// How many signs this grasp has needed the exact fallback for.
   int fallbacks() const { return fallbacks_; }
 
@@ -184,11 +205,31 @@ class prepared {
   std::array<std::array<double, 3>, 2> approx_axes() const;
 
  private:
-  std::array<sector_exact, 3> sectors_;
-  std::array<std::array<mpz_class, 2>, 3> apex_;
+  // Two setups.  Any rational input: integer data first (integers(g, true)),
+  // the interval frame enclosing them.  Inputs that are all doubles of
+  // moderate exponent: the interval frame straight from the doubles
+  // (set_up_from_doubles), scaled to enclose the same integer data, which
+  // are computed on first use (ensure_integers) -- most grasps never need them.
+  bool set_up_from_doubles(const grasp& g);
+  void integers(const grasp& g, bool full) const;
+  void ensure_integers() const {
+    if (doubles_ && !integers_ready_) build_integers();
+  }
+  void build_integers() const;
+  struct double_inputs {
+    std::array<std::array<double, 3>, 3> position, normal;
+    std::array<double, 3> mu;
+  };
+  std::unique_ptr<double_inputs> doubles_;
+  mutable bool integers_ready_ = false;
+  long iso_ = 0;  ///< the frame's first axis is scaled by 2^iso_ (integer data)
+  // Lazily completed caches (integer data) are mutable.
+  mutable std::array<sector_exact, 3> sectors_;
+  mutable std::array<std::array<mpz_class, 2>, 3> apex_;
   frame<interval> interval_frame_;
   long apex_exponent_ = 0;
-  std::array<long, 3> direction_exponent_{}, radicand_exponent_{};
+  std::array<long, 3> direction_exponent_{};
+  mutable std::array<long, 3> radicand_exponent_{};
   struct exact_state {
     radicands rad;
     frame<element> fr;
@@ -196,7 +237,7 @@ class prepared {
   };
   mutable std::unique_ptr<exact_state> exact_;
   mutable std::unique_ptr<frame<exact_int>> rational_frame_;
-  bool rational_ = false;
+  mutable bool rational_ = false;
   mutable int fallbacks_ = 0;
   mutable int upward_depth_ = 0;
   mutable int tie_ = 0;
