@@ -139,7 +139,7 @@ scene build_scene(const detail::prepared& pr, const judge_result& r) {
         }
     }
     if (t.kind != polygon_kind::empty)
-      s.equilibrium = vertices_of(detail::intersect(pr, detail::sector_and_edge_lines(), false));
+      s.equilibrium = vertices_of(detail::intersect(pr, detail::sector_and_edge_lines(), false, &t));
     for (const auto& perm : r.criterion.permutations) {
       const int i = perm.i - 1, j = perm.j - 1;
       for (const auto& q : perm.points) {

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <sstream>
+#include <string>
+#include <type_traits>
 
 #include "internal.hpp"
 #include "polygon_detail.hpp"
@@ -63,16 +64,37 @@ std::vector<hp_line> sector_and_edge_lines() {
   return l;
 }
 
-region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may_be_unbounded) {
+region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may_be_unbounded, const region* inner) {
   const prepared::upward_scope upward(pr);  // approximate() sets its own mode for MPFR
   region out;
   const std::size_t n = lines.size();
+  // A vertex known to satisfy the non-edge lines: keep it if it satisfies the
+  // edges too (see `inner`).
+  if (inner)
+    for (const vertex& v : inner->vertices) {
+      const int tie_before = pr.take_tie();
+      const int sign_w = v.apex >= 0 ? 1 : pr.sign([&](const auto& f) {
+        return cross(direction(f, v.a), direction(f, v.b));
+      });
+      bool feasible = true;
+      for (std::size_t ih = 0; ih < n && feasible; ++ih) {
+        const hp_line& h = lines[ih];
+        if (h.kind != hp_line::edge || (v.apex >= 0 && passes_through(h, v.apex))) continue;
+        feasible = sign_w * pr.sign([&](const auto& f) { return side(f, v, h); }) >= 0;
+      }
+      pr.take_tie();
+      pr.restore_tie(tie_before);
+      if (feasible) out.vertices.push_back(v);  // distinct already; its approximation kept
+    }
   // Every vertex of the (line-free) intersection is the crossing of two
   // non-parallel boundary lines lying in every half-plane; conversely such a
   // crossing is a vertex.  A non-empty line-free convex set has a vertex.
   for (std::size_t ia = 0; ia < n; ++ia)
     for (std::size_t ib = ia + 1; ib < n; ++ib) {
       const hp_line &a = lines[ia], &b = lines[ib];
+      // Two non-edge lines cross at a vertex of `inner` or nowhere useful: a
+      // point of the inner set on two of its non-parallel lines is its vertex.
+      if (inner && a.kind != hp_line::edge && b.kind != hp_line::edge) continue;
       // Parallel and duplicate tests are about coincident structure, not the
       // kind: they do not count towards the tie level.
       const int tie_before = pr.take_tie();
@@ -301,11 +323,34 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
   return out;
 }
 
+/// A string built with <<, without a stream's locale machinery (this runs
+/// for every judged grasp).
+struct text {
+  std::string s;
+  text& operator<<(const std::string& x) {
+    s += x;
+    return *this;
+  }
+  text& operator<<(const char* x) {
+    s += x;
+    return *this;
+  }
+  text& operator<<(char x) {
+    s += x;
+    return *this;
+  }
+  template <class I, class = std::enable_if_t<std::is_integral_v<I>>>
+  text& operator<<(I x) {
+    s += std::to_string(x);
+    return *this;
+  }
+};
+
 cross_check_result explain(const criterion_result& crit, const region& t, const prepared& pr) {
   cross_check_result cc;
   const bool exists = t.kind == polygon_kind::polygon;
   cc.agree = crit.verdict == exists;
-  std::ostringstream os;
+  text os;
   if (crit.failed_step == 1) {
     os << "a sector is missing (";
     bool first = true;
@@ -315,7 +360,7 @@ cross_check_result explain(const criterion_result& crit, const region& t, const 
         first = false;
       }
     os << "): the criterion fails at Step 1 and the polygon is empty";
-    cc.reason = os.str();
+    cc.reason = os.s;
     return cc;
   }
   std::string vertices;
@@ -327,7 +372,7 @@ cross_check_result explain(const criterion_result& crit, const region& t, const 
     else
       os << "criterion TRUE but the polygon is " << to_string(t.kind)
          << ": the criterion's soundness is violated (please report this grasp)";
-    cc.reason = os.str();
+    cc.reason = os.s;
     return cc;
   }
   const permutation_result* failed = nullptr;
@@ -341,7 +386,7 @@ cross_check_result explain(const criterion_result& crit, const region& t, const 
   if (!exists) {
     os << "; the polygon is " << to_string(t.kind);
     if (!t.vertices.empty()) os << " (vertices " << vertices << ")";
-    cc.reason = os.str();
+    cc.reason = os.s;
     return cc;
   }
   // Disagreement: the polygon exists.  Say which vertices the permutation saw.
@@ -361,7 +406,7 @@ cross_check_result explain(const criterion_result& crit, const region& t, const 
     os << from_pair << " of its vertices are crossings of S" << i + 1 << " and S" << j + 1 << " lying on the boundary of S"
        << failed->k << ", which the criterion counts as boundary points, not inside";
   if (apexes > 0) os << "; " << apexes << " vertex" << (apexes > 1 ? "es are apexes" : " is an apex");
-  cc.reason = os.str();
+  cc.reason = os.s;
   return cc;
 }
 
@@ -376,7 +421,7 @@ polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit, b
   pr.take_tie();
   const region t = intersect(pr, sector_lines(), true);
   out.concurrent_tie = pr.take_tie();
-  const region e = t.kind == polygon_kind::empty ? region{} : intersect(pr, sector_and_edge_lines(), false);
+  const region e = t.kind == polygon_kind::empty ? region{} : intersect(pr, sector_and_edge_lines(), false, &t);
   std::optional<std::vector<std::array<double, 2>>> boundary;
   if (t.kind == polygon_kind::polygon && boolean_polygon) {
     // Clip each sector to the triangle (r_i, r_i + lambda d-, r_i + lambda d+),

@@ -94,7 +94,11 @@ struct region {
 /// Intersects the closed half-planes of `lines`; `recession` lists the
 /// candidate recession directions (sector boundary directions) or is empty
 /// for a set known to be bounded.  Requires all sectors to exist.
-region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may_be_unbounded);
+/// `inner`, when given, is the intersection of the non-edge lines' half-planes
+/// (T when intersecting with the triangle): its vertices are tested against
+/// the edges only and crossings of two non-edge lines are not enumerated again.
+region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may_be_unbounded,
+                 const region* inner = nullptr);
 
 /// The half-planes of T, and of T ∩ triangle.
 std::vector<hp_line> sector_lines();

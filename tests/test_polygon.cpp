@@ -247,3 +247,38 @@ TEST(polygon_property, criterion_true_implies_a_polygon_and_equilibrium_implies_
   EXPECT_GT(verdicts, 100);
   EXPECT_GT(equilibria, 100);
 }
+
+TEST(polygon_property, equilibrium_from_the_vertices_of_t_is_the_full_enumeration) {
+  // T ∩ triangle computed from T's vertices plus the crossings with the edges
+  // (the judge's way) equals the enumeration of all 36 crossings of the nine
+  // lines: the same kind and the same exact vertices.
+  concur::test::random_grasps gen(23);
+  int compared = 0, nonempty = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const concur::grasp g = trial % 2 ? gen.next() : gen.planar_degenerate();
+    const concur::detail::prepared p(g);
+    if (!p.all_sectors_exist()) continue;
+    const auto t = concur::detail::intersect(p, concur::detail::sector_lines(), true);
+    if (t.kind == polygon_kind::empty) continue;
+    const auto full = concur::detail::intersect(p, concur::detail::sector_and_edge_lines(), false);
+    const auto fast = concur::detail::intersect(p, concur::detail::sector_and_edge_lines(), false, &t);
+    ++compared;
+    ASSERT_EQ(fast.kind, full.kind) << "trial " << trial;
+    ASSERT_EQ(fast.vertices.size(), full.vertices.size()) << "trial " << trial;
+    nonempty += full.kind != polygon_kind::empty;
+    for (const auto& v : full.vertices) {
+      bool found = false;
+      for (const auto& w : fast.vertices)
+        found = found || p.sign([&](const auto& f) {
+                  const auto a = concur::detail::point_of(f, v), b = concur::detail::point_of(f, w);
+                  return a.x * b.w - b.x * a.w;
+                }) == 0 && p.sign([&](const auto& f) {
+                  const auto a = concur::detail::point_of(f, v), b = concur::detail::point_of(f, w);
+                  return a.y * b.w - b.y * a.w;
+                }) == 0;
+      EXPECT_TRUE(found) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(compared, 300);
+  EXPECT_GT(nonempty, 200);
+}

@@ -84,11 +84,12 @@ bool moderate_double(const rational& x, double& out, long& den_exp) {
   const std::size_t db = mpz_sizeinbase(x.get_den_mpz_t(), 2);
   if (mpz_scan1(x.get_den_mpz_t(), 0) != db - 1) return false;  // not a power of two
   if (mpz_sizeinbase(x.get_num_mpz_t(), 2) > 53) return false;
-  out = mpq_get_d(x.get_mpq_t());  // exact: a 53-bit numerator over a power of two, in range
+  den_exp = static_cast<long>(db) - 1;
+  // Exact: a 53-bit numerator (mpz_get_d is exact below 2^53) over 2^den_exp.
+  out = std::ldexp(mpz_get_d(x.get_num_mpz_t()), static_cast<int>(std::max(-2000L, -den_exp)));
   int e = 0;
   std::frexp(out, &e);
   if (e < -80 || e > 80) return false;
-  den_exp = static_cast<long>(db) - 1;
   return true;
 }
 
