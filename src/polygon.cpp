@@ -68,6 +68,8 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
   const prepared::upward_scope upward(pr);  // approximate() sets its own mode for MPFR
   region out;
   const std::size_t n = lines.size();
+  // Interval points of the vertices kept, for cheap distinctness tests.
+  std::vector<homogeneous_point<interval>> interval_points;
   // A vertex known to satisfy the non-edge lines: keep it if it satisfies the
   // edges too (see `inner`).
   if (inner)
@@ -84,7 +86,10 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       }
       pr.take_tie();
       pr.restore_tie(tie_before);
-      if (feasible) out.vertices.push_back(v);  // distinct already; its approximation kept
+      if (feasible) {  // distinct already; its approximation kept
+        out.vertices.push_back(v);
+        interval_points.push_back(point_of(pr.interval_frame(), v));
+      }
     }
   // Every vertex of the (line-free) intersection is the crossing of two
   // non-parallel boundary lines lying in every half-plane; conversely such a
@@ -110,9 +115,10 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       std::array<int, 9> quick;
       quick.fill(2);
       std::array<bool, 9> point_zero{};  // the interval was exactly [0, 0]
+      const homogeneous_point<interval> ip = point_of(pr.interval_frame(), c);  // rounding upward: the scope
       {
-        const auto& f = pr.interval_frame();  // rounding upward: the scope above
-        const auto p = point_of(f, c);
+        const auto& f = pr.interval_frame();
+        const auto& p = ip;
         for (std::size_t ih = 0; ih < n && ih < quick.size(); ++ih) {
           const hp_line& h = lines[ih];
           const vec2<interval> dh = direction(f, h);
@@ -144,10 +150,16 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       if (!feasible) continue;
       const int tie_kept = pr.take_tie();
       bool seen = false;
-      for (const vertex& v : out.vertices) {
+      for (std::size_t vi = 0; vi < out.vertices.size(); ++vi) {
+        const vertex& v = out.vertices[vi];
         if (c.apex >= 0 && v.apex == c.apex) {
           seen = true;
           break;
+        }
+        {  // distinct when an interval of a coordinate difference excludes 0
+          const auto& q = interval_points[vi];
+          const int qx = interval_sign(ip.x * q.w - q.x * ip.w), qy = interval_sign(ip.y * q.w - q.y * ip.w);
+          if (qx == 1 || qx == -1 || qy == 1 || qy == -1) continue;
         }
         auto same_coordinate = [&](bool y) {
           return pr.sign([&](const auto& f) {
@@ -165,6 +177,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       if (!seen) {
         c.approx = approximate(pr, c);
         out.vertices.push_back(c);
+        interval_points.push_back(ip);
       }
     }
   if (out.vertices.empty()) return out;
