@@ -46,7 +46,7 @@ struct cone {
 std::array<cone, 3> cones(const prepared& pr) {
   std::array<cone, 3> c;
   for (int i = 0; i < 3; ++i) {
-    const sector_exact& s = pr.sector(i);
+    const sector_exact& s = pr.exact_sector(i);  // with its integer data
     const long g = pr.direction_exponent(i), h = pr.radicand_exponent(i), a = pr.apex_exponent();
     const ft root = CGAL::sqrt(scaled(s.d, -2 * h));
     const vec sv(scaled(s.s[0], -g), scaled(s.s[1], -g)), wv(scaled(s.w[0], h - g), scaled(s.w[1], h - g));
