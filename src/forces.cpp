@@ -84,11 +84,14 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   {
     const auto gr = rows(pr.interval_frame());
     for (int m = 0; m < 6; ++m)
-      for (int n = m + 1; n < 6; ++n)
+      for (int n = m + 1; n < 6; ++n) {
+        // det3(g_p, g_m, g_n) = g_p . (g_m x g_n): the cross product once per pair.
+        const row<interval> c = cross3(gr[m], gr[n]);
         for (int p = 0; p < 6; ++p) {
-          const int q = p == m || p == n ? 2 : interval_sign(det3(gr[p], gr[m], gr[n]));
+          const int q = p == m || p == n ? 2 : interval_sign(gr[p][0] * c[0] + gr[p][1] * c[1] + gr[p][2] * c[2]);
           quick[m][n][p] = q == 0 ? 2 : q;  // exact zeros: prepared::sign reports the tie
         }
+      }
   }
   std::vector<ray_of_cone> kept;
   for (int m = 0; m < 6; ++m)

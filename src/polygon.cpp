@@ -91,6 +91,14 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         interval_points.push_back(point_of(pr.interval_frame(), v));
       }
     }
+  // Each line's interval direction and constant cross(d_h, r_h), once: the
+  // side of a point P / W is cross(d_h, P) - W cross(d_h, r_h).
+  std::array<vec2<interval>, 9> line_dir;
+  std::array<interval, 9> line_const;
+  for (std::size_t ih = 0; ih < n && ih < line_dir.size(); ++ih) {
+    line_dir[ih] = direction(pr.interval_frame(), lines[ih]);
+    line_const[ih] = cross(line_dir[ih], pr.interval_frame().apex[lines[ih].apex]);
+  }
   // Every vertex of the (line-free) intersection is the crossing of two
   // non-parallel boundary lines lying in every half-plane; conversely such a
   // crossing is a vertex.  A non-empty line-free convex set has a vertex.
@@ -102,10 +110,13 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       if (inner && a.kind != hp_line::edge && b.kind != hp_line::edge) continue;
       // Parallel and duplicate tests are about coincident structure, not the
       // kind: they do not count towards the tie level.
-      const int tie_before = pr.take_tie();
-      const int sw = pr.sign([&](const auto& f) { return cross(direction(f, a), direction(f, b)); });
-      pr.take_tie();
-      pr.restore_tie(tie_before);
+      int sw = ia < line_dir.size() && ib < line_dir.size() ? interval_sign(cross(line_dir[ia], line_dir[ib])) : 2;
+      if (sw != 1 && sw != -1) {
+        const int tie_before = pr.take_tie();
+        sw = pr.sign([&](const auto& f) { return cross(direction(f, a), direction(f, b)); });
+        pr.take_tie();
+        pr.restore_tie(tie_before);
+      }
       if (sw == 0) continue;
       vertex c{a, b, shared_apex(a, b), {0, 0}};
       const int sign_w = c.apex >= 0 ? 1 : sw;
@@ -116,17 +127,11 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       quick.fill(2);
       std::array<bool, 9> point_zero{};  // the interval was exactly [0, 0]
       const homogeneous_point<interval> ip = point_of(pr.interval_frame(), c);  // rounding upward: the scope
-      {
-        const auto& f = pr.interval_frame();
-        const auto& p = ip;
-        for (std::size_t ih = 0; ih < n && ih < quick.size(); ++ih) {
-          const hp_line& h = lines[ih];
-          const vec2<interval> dh = direction(f, h);
-          const vec2<interval> rel{p.x - p.w * f.apex[h.apex].x, p.y - p.w * f.apex[h.apex].y};
-          const int q = interval_sign(cross(dh, rel));
-          quick[ih] = q == 0 ? 2 : q;  // exact zeros are the full sign's to report (tie level)
-          point_zero[ih] = q == 0;
-        }
+      for (std::size_t ih = 0; ih < n && ih < quick.size(); ++ih) {
+        const vec2<interval>& dh = line_dir[ih];
+        const int q = interval_sign(dh.x * ip.y - dh.y * ip.x - ip.w * line_const[ih]);
+        quick[ih] = q == 0 ? 2 : q;  // exact zeros are the full sign's to report (tie level)
+        point_zero[ih] = q == 0;
       }
       // With rational directions, the exact point once for every unsettled side.
       std::optional<homogeneous_point<exact_int>> exact_point;
