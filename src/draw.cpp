@@ -104,13 +104,13 @@ scene build_scene(const detail::prepared& pr, const judge_result& r) {
   auto to_pic = [&](double x, double y) { return rotate(pt{x * c, y}); };
   for (int i = 0; i < 3; ++i) s.apex[i] = to_pic(mid(f.apex[i].x), mid(f.apex[i].y));
   for (int i = 0; i < 3; ++i) {
-    const auto& se = pr.exact_sector(i);  // s of a tangent plane
+    const auto& se = pr.sector(i);
     if (se.exists) {
       std::array<pt, 2> d;
       for (int sd = 0; sd < 2; ++sd) d[sd] = unit(to_pic(mid(f.dir[i][sd].x), mid(f.dir[i][sd].y)));
       s.dir[i] = d;
     } else if (se.tangent) {
-      const pt d = scaled_pair(se.s);
+      const pt d = scaled_pair(pr.exact_sector(i).s);  // the one ray of a tangent plane
       s.tangent[i] = unit(to_pic(d.x, d.y));
     }
   }

@@ -633,7 +633,7 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
       for (std::size_t k; (k = next_line.fetch_add(16)) < cur.lines.size();)
         for (std::size_t e = std::min(k + 16, cur.lines.size()); k < e; ++k) {
           bool f = false;
-          cur.results[k] = judge_line_id(cur.lines[k], options, f, &cur.ids[k]);
+          cur.results[k] = judge_line_id(cur.lines[k], options, f, options.unique_ids ? &cur.ids[k] : nullptr);
           cur.failed[k] = f;
         }
     };

@@ -18,11 +18,15 @@
 
 namespace {
 
+/// A record's id as text for people: a string id unquoted, else its JSON text.
+std::string id_name(const std::string& id_json) {
+  return id_json.size() >= 2 && id_json.front() == '"' ? nlohmann::json::parse(id_json).get<std::string>() : id_json;
+}
+
 /// A file name from a record's id (its JSON text): letters, digits, '.', '_'
 /// and '-' kept, anything else '_'; "line-N" when there is nothing to keep.
 std::string file_stem(const std::string& id_json, std::size_t line) {
-  std::string text = id_json;
-  if (text.size() >= 2 && text.front() == '"') text = nlohmann::json::parse(text).get<std::string>();
+  const std::string text = id_name(id_json);
   std::string stem;
   for (const char ch : text.substr(0, 100)) {
     const bool keep = std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '_' || ch == '-';
@@ -55,10 +59,8 @@ std::size_t draw_stream(std::istream& in, const std::filesystem::path& dir, cons
       used.insert(stem);
     }
     const std::filesystem::path file = dir / (stem + ".svg");
-    std::string name = rec.id;
-    if (name.size() >= 2 && name.front() == '"') name = nlohmann::json::parse(name).get<std::string>();
     try {
-      const concur::picture p = concur::draw(*rec.value, {name, settings});
+      const concur::picture p = concur::draw(*rec.value, {id_name(rec.id), settings});
       std::ofstream f(file, std::ios::binary);
       f << p.svg;
       if (!f.flush()) throw std::runtime_error("cannot write " + file.string());
