@@ -76,19 +76,22 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   // every f_i onto two independent directions, so f = 0 and a = 0), so every
   // extreme ray is +-(g_m x g_n) for two rows.  The open cone {G a > 0} is
   // non-empty iff the sum of all admissible such candidates satisfies it.
-  // The rows once in intervals: a sign their determinant settles is the
+  // The rows once in the filter: a sign their determinant settles is the
   // filtered sign; only the unsettled ones go through prepared::sign.
   std::array<std::array<std::array<int, 6>, 6>, 6> quick;  // [m][n][p], 2 = unsettled
   std::optional<prepared::upward_scope> upward;  // the decision's signs; ended before the approximations
   upward.emplace(pr);
-  {
-    const auto gr = rows(pr.interval_frame());
+  for (auto& q : quick)
+    for (auto& r : q) r.fill(2);
+  if (pr.filter_ok()) {
+    const auto gr = rows(pr.filter_frame());
     for (int m = 0; m < 6; ++m)
       for (int n = m + 1; n < 6; ++n) {
         // det3(g_p, g_m, g_n) = g_p . (g_m x g_n): the cross product once per pair.
-        const row<interval> c = cross3(gr[m], gr[n]);
+        const row<filtered> c = cross3(gr[m], gr[n]);
         for (int p = 0; p < 6; ++p) {
-          const int q = p == m || p == n ? 2 : interval_sign(gr[p][0] * c[0] + gr[p][1] * c[1] + gr[p][2] * c[2]);
+          if (p == m || p == n) continue;
+          const int q = filtered_sign(gr[p][0] * c[0] + gr[p][1] * c[1] + gr[p][2] * c[2]);
           quick[m][n][p] = q == 0 ? 2 : q;  // exact zeros: prepared::sign reports the tie
         }
       }
@@ -119,11 +122,12 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   // positive, and a non-positive one shows infeasibility).
   pr.take_tie();
   std::array<int, 6> quick_gw;
-  {
-    const auto w = witness(pr.interval_frame(), kept);
-    const auto gr = rows(pr.interval_frame());
+  quick_gw.fill(2);
+  if (pr.filter_ok()) {
+    const auto w = witness(pr.filter_frame(), kept);
+    const auto gr = rows(pr.filter_frame());
     for (int p = 0; p < 6; ++p) {
-      const int q = interval_sign(gr[p][0] * w[0] + gr[p][1] * w[1] + gr[p][2] * w[2]);
+      const int q = filtered_sign(gr[p][0] * w[0] + gr[p][1] * w[1] + gr[p][2] * w[2]);
       quick_gw[p] = q == 0 ? 2 : q;
     }
   }

@@ -32,7 +32,7 @@ std::array<double, 2> approximate(const prepared& pr, const vertex& v) {
   std::array<double, 2> r;
   bool tight;
   {
-    CGAL::Protect_FPU_rounding<true> guard;
+    const upward_rounding guard;  // no switch inside intersect's scope
     const auto p = point_of(pr.interval_frame(), v);
     const interval x = p.x / p.w, y = p.y / p.w;
     r = {mid(x), mid(y)};
@@ -65,11 +65,14 @@ std::vector<hp_line> sector_and_edge_lines() {
 }
 
 region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may_be_unbounded, const region* inner) {
-  const prepared::upward_scope upward(pr);  // approximate() sets its own mode for MPFR
+  const prepared::upward_scope upward(pr);  // lazily; approximate() sets its own mode for MPFR
   region out;
   const std::size_t n = lines.size();
-  // Interval points of the vertices kept, for cheap distinctness tests.
-  std::vector<homogeneous_point<interval>> interval_points;
+  constexpr std::size_t most = 9;  // the quick tests' arrays (T and T ∩ triangle have 6 and 9 lines)
+  const bool quick_ok = pr.filter_ok() && n <= most;
+  const frame<filtered>& ff = pr.filter_frame();
+  // Filter points of the vertices kept, for cheap distinctness tests.
+  std::vector<homogeneous_point<filtered>> kept_points;
   // A vertex known to satisfy the non-edge lines: keep it if it satisfies the
   // edges too (see `inner`).
   if (inner)
@@ -88,17 +91,31 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       pr.restore_tie(tie_before);
       if (feasible) {  // distinct already; its approximation kept
         out.vertices.push_back(v);
-        interval_points.push_back(point_of(pr.interval_frame(), v));
+        kept_points.push_back(point_of(ff, v));
       }
     }
-  // Each line's interval direction and constant cross(d_h, r_h), once: the
-  // side of a point P / W is cross(d_h, P) - W cross(d_h, r_h).
-  std::array<vec2<interval>, 9> line_dir;
-  std::array<interval, 9> line_const;
-  for (std::size_t ih = 0; ih < n && ih < line_dir.size(); ++ih) {
-    line_dir[ih] = direction(pr.interval_frame(), lines[ih]);
-    line_const[ih] = cross(line_dir[ih], pr.interval_frame().apex[lines[ih].apex]);
-  }
+  // Each line's direction and constant cross(d_h, r_h), once, in the filter
+  // (and in intervals when the filter leaves a side open): the side of a
+  // point P / W is cross(d_h, P) - W cross(d_h, r_h).
+  std::array<vec2<filtered>, most> line_dir;
+  std::array<filtered, most> line_const;
+  if (quick_ok)
+    for (std::size_t ih = 0; ih < n; ++ih) {
+      line_dir[ih] = direction(ff, lines[ih]);
+      line_const[ih] = cross(line_dir[ih], ff.apex[lines[ih].apex]);
+    }
+  std::optional<std::pair<std::array<vec2<interval>, most>, std::array<interval, most>>> interval_lines;
+  auto interval_line = [&](std::size_t ih) -> std::pair<const vec2<interval>&, const interval&> {
+    if (!interval_lines) {
+      pr.ensure_upward();
+      interval_lines.emplace();
+      for (std::size_t t = 0; t < n; ++t) {
+        interval_lines->first[t] = direction(pr.interval_frame(), lines[t]);
+        interval_lines->second[t] = cross(interval_lines->first[t], pr.interval_frame().apex[lines[t].apex]);
+      }
+    }
+    return {interval_lines->first[ih], interval_lines->second[ih]};
+  };
   // Every vertex of the (line-free) intersection is the crossing of two
   // non-parallel boundary lines lying in every half-plane; conversely such a
   // crossing is a vertex.  A non-empty line-free convex set has a vertex.
@@ -110,7 +127,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       if (inner && a.kind != hp_line::edge && b.kind != hp_line::edge) continue;
       // Parallel and duplicate tests are about coincident structure, not the
       // kind: they do not count towards the tie level.
-      int sw = ia < line_dir.size() && ib < line_dir.size() ? interval_sign(cross(line_dir[ia], line_dir[ib])) : 2;
+      int sw = quick_ok ? filtered_sign(cross(line_dir[ia], line_dir[ib])) : 2;
       if (sw != 1 && sw != -1) {
         const int tie_before = pr.take_tie();
         sw = pr.sign([&](const auto& f) { return cross(direction(f, a), direction(f, b)); });
@@ -120,34 +137,45 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       if (sw == 0) continue;
       vertex c{a, b, shared_apex(a, b), {0, 0}};
       const int sign_w = c.apex >= 0 ? 1 : sw;
-      // The sides of c against the other half-planes: the interval point once
-      // for all of them (the same polynomials as side()), and the full
-      // filtered-exact sign only for those its interval cannot settle.
-      std::array<int, 9> quick;
-      quick.fill(2);
-      std::array<bool, 9> point_zero{};  // the interval was exactly [0, 0]
-      const homogeneous_point<interval> ip = point_of(pr.interval_frame(), c);  // rounding upward: the scope
-      for (std::size_t ih = 0; ih < n && ih < quick.size(); ++ih) {
-        const vec2<interval>& dh = line_dir[ih];
-        const int q = interval_sign(dh.x * ip.y - dh.y * ip.x - ip.w * line_const[ih]);
-        quick[ih] = q == 0 ? 2 : q;  // exact zeros are the full sign's to report (tie level)
-        point_zero[ih] = q == 0;
-      }
+      // The sides of c against the other half-planes: the point once for all
+      // of them (the same polynomials as side()) in the filter, then in
+      // intervals, and the full filtered-exact sign only for those neither
+      // settles.  Exact zeros are the full sign's to report (tie level).
+      const homogeneous_point<filtered> fp = point_of(ff, c);
+      std::optional<homogeneous_point<interval>> ip;
       // With rational directions, the exact point once for every unsettled side.
       std::optional<homogeneous_point<exact_int>> exact_point;
       bool feasible = true;
       for (std::size_t ih = 0; ih < n && feasible; ++ih) {
         const hp_line& h = lines[ih];
         if (ih == ia || ih == ib || (c.apex >= 0 && passes_through(h, c.apex))) continue;  // on its line
-        const int q = ih < quick.size() ? quick[ih] : 2;
-        int s = q;
-        if (q == 2 && pr.rational_directions() && !(ih < point_zero.size() && point_zero[ih])) {
+        int s = 2;
+        bool point_zero = false;  // an enclosure was exactly 0
+        if (quick_ok) {
+          const vec2<filtered>& dh = line_dir[ih];
+          s = filtered_sign(dh.x * fp.y - dh.y * fp.x - fp.w * line_const[ih]);
+          if (s == 0) {
+            point_zero = true;
+            s = 2;
+          }
+          if (s == 2 && !point_zero) {
+            pr.ensure_upward();
+            if (!ip) ip = point_of(pr.interval_frame(), c);
+            const auto [dh_i, const_i] = interval_line(ih);
+            s = interval_sign(dh_i.x * ip->y - dh_i.y * ip->x - ip->w * const_i);
+            if (s == 0) {
+              point_zero = true;
+              s = 2;
+            }
+          }
+        }
+        if (s == 2 && pr.rational_directions() && !point_zero) {
           const auto& f = pr.rational_frame();
           if (!exact_point) exact_point = point_of(f, c);
           const auto& p = *exact_point;
           const vec2<exact_int> rel{p.x - p.w * f.apex[h.apex].x, p.y - p.w * f.apex[h.apex].y};
           s = pr.book_exact(sign(cross(direction(f, h), rel)));
-        } else if (q == 2) {
+        } else if (s == 2) {
           s = pr.sign([&](const auto& f) { return side(f, c, h); });
         }
         feasible = sign_w * s >= 0;
@@ -161,9 +189,9 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
           seen = true;
           break;
         }
-        {  // distinct when an interval of a coordinate difference excludes 0
-          const auto& q = interval_points[vi];
-          const int qx = interval_sign(ip.x * q.w - q.x * ip.w), qy = interval_sign(ip.y * q.w - q.y * ip.w);
+        if (quick_ok) {  // distinct when the filter proves a coordinate difference non-zero
+          const auto& q = kept_points[vi];
+          const int qx = filtered_sign(fp.x * q.w - q.x * fp.w), qy = filtered_sign(fp.y * q.w - q.y * fp.w);
           if (qx == 1 || qx == -1 || qy == 1 || qy == -1) continue;
         }
         auto same_coordinate = [&](bool y) {
@@ -180,9 +208,10 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       pr.take_tie();
       pr.restore_tie(tie_kept);
       if (!seen) {
+        pr.ensure_upward();  // approximate()'s intervals, without a switch per vertex
         c.approx = approximate(pr, c);
         out.vertices.push_back(c);
-        interval_points.push_back(ip);
+        kept_points.push_back(fp);
       }
     }
   if (out.vertices.empty()) return out;

@@ -4,6 +4,7 @@
 #include <CGAL/gmpxx.h>
 #include <mpfr.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -200,6 +201,28 @@ int sign(const element& x) {
       for (int k = 0; k < 3; ++k)
         if (m & (1 << k)) level = std::max(level, k + 1);
   return sign_below(x, level);
+}
+
+filtered filter_input(const interval& x, bool& ok) {
+  const double lo = x.inf(), hi = x.sup();
+  if (!std::isfinite(lo) || !std::isfinite(hi)) {
+    ok = false;
+    return {};
+  }
+  if (lo == hi) {  // an exact double: no input error
+    if (lo == 0) return {0, 0, 0};
+    if (std::fabs(lo) >= 0x1p-60) return {lo, std::fabs(lo), 64};
+  }
+  double mid = 0.5 * lo + 0.5 * hi;  // any double will do as the centre
+  // r >= |x - mid| for every x in [lo, hi] (the intervals round upward).
+  const double r = std::max((interval(hi) - interval(mid)).sup(), (interval(mid) - interval(lo)).sup());
+  double m = std::max(std::fabs(mid), r * 0x1p44);  // |x - mid| <= 2^-44 m; exact scaling
+  if (std::fabs(mid) < 0x1p-60) {
+    // Too small for the degree bound: 0 with |x| <= 2^-60 + 2^-44 m <= 2^-44 (m + 2^-16).
+    mid = 0;
+    m = (interval(m) + interval(0x1p-15)).sup();
+  }
+  return {mid, m, 64};
 }
 
 }  // namespace concur::detail

@@ -75,6 +75,74 @@ double approx_ratio(const element& x, const element& y, long shift);
 /// Interval enclosure of z * 2^shift (default rounding mode in, any out).
 std::pair<double, double> enclose(const mpz_class& z, long shift);
 
+/// The first and cheapest stage of every sign: a double evaluation that
+/// carries a bound on its own error (a dynamic filter in the manner of
+/// Shewchuk's and of CGAL's static filters).  `v` is the value computed in
+/// floating point, `m` the same expression evaluated on the inputs' magnitude
+/// bounds with every - replaced by + (also in floating point), `e` an error
+/// count: an input 64, a sum max(e_a, e_b) + 1, a product e_a + e_b + 2, an
+/// exact constant 0.
+///
+/// Inputs: for each exact real x a double x~ and a magnitude m with
+/// |x - x~| <= 2^-44 m, |x~| <= m, and m = 0 or m >= 2^-60 (filter_input).  Then, in any
+/// rounding mode (the unit error of one operation is below 2^-52, 2^-1074
+/// absolutely on underflow), by induction on the expression with
+/// t(e) = (1 + 2^-50)^e - 1 and F the exact magnitude expression:
+///   |v - x| <= t(e) F,  |v| <= (1 + t(e)) F,  m >= F (1 - 2^-52)^e,
+/// for every node with t(e) <= 2^-25 (a product needs t_a t_b <= 2^-50); an
+/// input has t(64) >= 2^-44.  Each product of inputs adds 64 to e, so
+/// e <= 1000 bounds the degree by 15 and every non-zero F by 2^-900 from below:
+/// no magnitude underflows, and an underflowing value product errs by at most
+/// 2^-1074 <= 2^-52 F.  For e <= 1000, t(e) < 0.98 * 2^-40, so |v| > 2^-40 m
+/// proves sign(x) = sign(v), and m = 0 proves x = 0.  m >= 2^1000 (or inf, NaN)
+/// decides nothing, which also covers overflow.
+struct filtered {
+  double v = 0;
+  double m = 0;
+  int e = 0;
+};
+inline filtered operator+(const filtered& a, const filtered& b) {
+  return {a.v + b.v, a.m + b.m, (a.e > b.e ? a.e : b.e) + 1};
+}
+inline filtered operator-(const filtered& a, const filtered& b) {
+  return {a.v - b.v, a.m + b.m, (a.e > b.e ? a.e : b.e) + 1};
+}
+inline filtered operator-(const filtered& a) { return {-a.v, a.m, a.e}; }
+inline filtered operator*(const filtered& a, const filtered& b) { return {a.v * b.v, a.m * b.m, a.e + b.e + 2}; }
+
+/// The sign the filter proves (-1, 0, +1), or 2 when it proves none.
+inline int filtered_sign(const filtered& x) {
+  if (!(x.m < 0x1p1000) || x.e > 1000) return 2;
+  const double bound = x.m * 0x1p-40;
+  if (x.v > bound) return 1;
+  if (x.v < -bound) return -1;
+  if (x.m == 0) return 0;
+  return 2;
+}
+
+/// The filter's input for an exact real known to lie in `x`; call with the
+/// rounding mode upward.  `ok` is cleared when x is not finite.
+filtered filter_input(const interval& x, bool& ok);
+
+/// Rounding upward to the end of the scope; switches (and switches back) only
+/// when the mode is not upward already, since a switch costs several interval
+/// operations.
+class upward_rounding {
+ public:
+  upward_rounding() : old_(CGAL::FPU_get_cw()), set_(old_ != CGAL_FE_UPWARD) {
+    if (set_) CGAL::FPU_set_cw(CGAL_FE_UPWARD);
+  }
+  ~upward_rounding() {
+    if (set_) CGAL::FPU_set_cw(old_);
+  }
+  upward_rounding(const upward_rounding&) = delete;
+  upward_rounding& operator=(const upward_rounding&) = delete;
+
+ private:
+  CGAL::FPU_CW_t old_;
+  bool set_;
+};
+
 /// Sign of an interval if it is finite and excludes zero or is exactly {0};
 /// else 2 (undecided).
 inline int interval_sign(const interval& v) {

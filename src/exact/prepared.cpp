@@ -69,6 +69,19 @@ prepared::prepared(const grasp& g) : prepared(g, true) {}
 
 prepared::prepared(const grasp& g, bool from_doubles) {
   if (!from_doubles || !set_up_from_doubles(g)) integers(g, true);
+  set_up_filter();
+}
+
+void prepared::set_up_filter() {
+  bool ok = true;
+  CGAL::Protect_FPU_rounding<true> upward;
+  for (int i = 0; i < 3; ++i) {
+    filter_frame_.apex[i] = {filter_input(interval_frame_.apex[i].x, ok), filter_input(interval_frame_.apex[i].y, ok)};
+    for (int sd = 0; sd < 2; ++sd)
+      filter_frame_.dir[i][sd] = {filter_input(interval_frame_.dir[i][sd].x, ok),
+                                  filter_input(interval_frame_.dir[i][sd].y, ok)};
+  }
+  filter_ok_ = ok;
 }
 
 namespace {

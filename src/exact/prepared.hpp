@@ -55,6 +55,7 @@ F dot(const vec2<F>& a, const vec2<F>& b) {
 
 /// The constant 1 in the number type of x (intervals or exact elements).
 inline interval one_like(const interval&) { return interval(1); }
+inline filtered one_like(const filtered&) { return {1, 1, 0}; }
 inline element one_like(const element& x) { return element(x.r, exact_int(1)); }
 inline exact_int one_like(const exact_int&) { return exact_int(1); }
 inline int sign(const exact_int& x) { return CGAL::sign(x); }
@@ -108,14 +109,23 @@ class prepared {
   }
 
   /// Exact sign of expr(frame<F>) where expr is a generic callable; requires
-  /// all sectors to exist.  Tries the interval frame, then the exact one.
+  /// all sectors to exist.  Tries the filter frame, the interval frame, then
+  /// the exact one.
   template <class Expr>
   int sign(Expr&& expr) const {
+    if (filter_ok_) {  // no rounding mode needed
+      const int s = filtered_sign(expr(filter_frame_));
+      if (s != 2) {
+        if (s == 0) tie_ = 2;  // proved exactly zero
+        return s;
+      }
+    }
     {
       // Setting the rounding mode costs several times an interval operation:
       // inside an upward_scope it is already set.
       std::optional<CGAL::Protect_FPU_rounding<true>> guard;
       if (upward_depth_ == 0) guard.emplace();
+      else ensure_upward();
       const int s = interval_sign(expr(interval_frame_));
       if (s != 2) {
         if (s == 0) tie_ = 2;  // a point interval [0, 0]: exactly zero
@@ -131,19 +141,33 @@ class prepared {
   }
 
   /// Rounding upward for a region of many signs (the interval frame's
-  /// arithmetic needs it; the exact fallback is integer arithmetic and does
-  /// not care).  Approximations that use libm or MPFR must not run inside.
+  /// arithmetic needs it; the filter and the exact fallback do not care).
+  /// Lazy: the mode is switched on the first sign that reaches the interval
+  /// frame (or ensure_upward()), and restored when the outermost scope ends.
+  /// Approximations that use libm or MPFR must set their own mode inside.
   class upward_scope {
    public:
     explicit upward_scope(const prepared& p) : p_(p) { ++p_.upward_depth_; }
-    ~upward_scope() { --p_.upward_depth_; }
+    ~upward_scope() {
+      if (--p_.upward_depth_ == 0 && p_.switched_) {
+        CGAL::FPU_set_cw(p_.saved_mode_);
+        p_.switched_ = false;
+      }
+    }
     upward_scope(const upward_scope&) = delete;
     upward_scope& operator=(const upward_scope&) = delete;
 
    private:
     const prepared& p_;
-    CGAL::Protect_FPU_rounding<true> guard_;
   };
+  /// Inside an upward_scope: rounding upward from here to the scope's end
+  /// (for interval arithmetic the caller does itself).
+  void ensure_upward() const {
+    if (upward_depth_ > 0 && !switched_) {
+      saved_mode_ = CGAL::FPU_get_and_set_cw(CGAL_FE_UPWARD);
+      switched_ = true;
+    }
+  }
 
   /// Books a sign the caller computed exactly itself (from exact_frame() or
   /// rational_frame()) after the interval frame could not settle it, as
@@ -155,7 +179,7 @@ class prepared {
   }
 
   /// The closest call among the signs taken since the last take_tie():
-  /// 0 all settled by the double interval, 1 some needed the exact fallback
+  /// 0 all settled by the filter or the double interval, 1 some needed the exact fallback
   /// (a near tie), 2 some were exactly zero (an exact tie).
   int take_tie() const {
     const int t = tie_;
@@ -176,6 +200,10 @@ class prepared {
   /// The interval frame is the exact one scaled by powers of two: apexes by
   /// 2^-apex_exponent(), contact i's directions by 2^-direction_exponent(i).
   const frame<interval>& interval_frame() const { return interval_frame_; }
+  /// The interval frame as the filter's inputs (same scale); usable only when
+  /// filter_ok() (every enclosure finite).
+  const frame<filtered>& filter_frame() const { return filter_frame_; }
+  bool filter_ok() const { return filter_ok_; }
   long apex_exponent() const { return apex_exponent_; }
   long direction_exponent(int i) const { return direction_exponent_[static_cast<std::size_t>(i)]; }
   /// ... with S_i 2^-g, W_i 2^(h - g), D_i 2^-2h, g = direction_exponent(i),
@@ -227,6 +255,9 @@ class prepared {
   mutable std::array<sector_exact, 3> sectors_;
   mutable std::array<std::array<mpz_class, 2>, 3> apex_;
   frame<interval> interval_frame_;
+  void set_up_filter();
+  frame<filtered> filter_frame_;
+  bool filter_ok_ = false;
   long apex_exponent_ = 0;
   std::array<long, 3> direction_exponent_{};
   mutable std::array<long, 3> radicand_exponent_{};
@@ -240,6 +271,8 @@ class prepared {
   mutable bool rational_ = false;
   mutable int fallbacks_ = 0;
   mutable int upward_depth_ = 0;
+  mutable bool switched_ = false;  ///< an upward_scope has set the mode
+  mutable CGAL::FPU_CW_t saved_mode_{};
   mutable int tie_ = 0;
   // Back-map p = r1 + (x u / |u|^2 + y v / |v|^2) / L, approximated.
   std::array<long double, 3> origin_d_, u_d_, v_d_;  // long double: a wider exponent range
