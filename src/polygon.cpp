@@ -81,17 +81,26 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       const int sign_w = v.apex >= 0 ? 1 : pr.sign([&](const auto& f) {
         return cross(direction(f, v.a), direction(f, v.b));
       });
+      const homogeneous_point<filtered> fp = quick_ok ? point_of(ff, v) : homogeneous_point<filtered>{};
       bool feasible = true;
       for (std::size_t ih = 0; ih < n && feasible; ++ih) {
         const hp_line& h = lines[ih];
         if (h.kind != hp_line::edge || (v.apex >= 0 && passes_through(h, v.apex))) continue;
-        feasible = sign_w * pr.sign([&](const auto& f) { return side(f, v, h); }) >= 0;
+        int s = 2;
+        if (quick_ok) {  // W cross(d_h, P / W - r_h), times sign(W)
+          const vec2<filtered> dh = direction(ff, h);
+          s = filtered_sign(dh.x * fp.y - dh.y * fp.x - fp.w * cross(dh, ff.apex[h.apex]));
+          if (s != 1 && s != -1) s = 2;  // exact zeros: the full sign reports the tie
+          else if (v.apex < 0) s *= sign_w;
+        }
+        if (s == 2) s = sign_w * pr.sign([&](const auto& f) { return side(f, v, h); });
+        feasible = s >= 0;
       }
       pr.take_tie();
       pr.restore_tie(tie_before);
       if (feasible) {  // distinct already; its approximation kept
         out.vertices.push_back(v);
-        kept_points.push_back(point_of(ff, v));
+        kept_points.push_back(fp);
       }
     }
   // Each line's direction and constant cross(d_h, r_h), once, in the filter
@@ -127,7 +136,8 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       if (inner && a.kind != hp_line::edge && b.kind != hp_line::edge) continue;
       // Parallel and duplicate tests are about coincident structure, not the
       // kind: they do not count towards the tie level.
-      int sw = quick_ok ? filtered_sign(cross(line_dir[ia], line_dir[ib])) : 2;
+      const filtered wf = quick_ok ? cross(line_dir[ia], line_dir[ib]) : filtered{};
+      int sw = quick_ok ? filtered_sign(wf) : 2;
       if (sw != 1 && sw != -1) {
         const int tie_before = pr.take_tie();
         sw = pr.sign([&](const auto& f) { return cross(direction(f, a), direction(f, b)); });
@@ -141,7 +151,16 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       // of them (the same polynomials as side()) in the filter, then in
       // intervals, and the full filtered-exact sign only for those neither
       // settles.  Exact zeros are the full sign's to report (tie level).
-      const homogeneous_point<filtered> fp = point_of(ff, c);
+      // point_of(ff, c), with the lines' data at hand.
+      homogeneous_point<filtered> fp;
+      if (quick_ok && c.apex >= 0) {
+        fp = {ff.apex[c.apex].x, ff.apex[c.apex].y, filtered{1, 1, 0}};
+      } else if (quick_ok) {
+        const vec2<filtered>& ra = ff.apex[a.apex];
+        const vec2<filtered>& da = line_dir[ia];
+        const filtered nf = cross(ff.apex[b.apex] - ra, line_dir[ib]);
+        fp = {wf * ra.x + nf * da.x, wf * ra.y + nf * da.y, wf};
+      }
       std::optional<homogeneous_point<interval>> ip;
       // With rational directions, the exact point once for every unsettled side.
       std::optional<homogeneous_point<exact_int>> exact_point;
@@ -277,19 +296,35 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
 
 namespace {
 
-std::string line_name(const hp_line& l) {
-  const std::string c = "C" + std::to_string(l.apex + 1);
+/// Appends a line's name (L1-, L2+, edge C1C2): no temporaries, this runs for
+/// every judged grasp.
+void append_line_name(std::string& s, const hp_line& l) {
+  const char c = static_cast<char>('1' + l.apex);
   switch (l.kind) {
-    case hp_line::sector_minus: return "L" + std::to_string(l.apex + 1) + "-";
-    case hp_line::sector_plus: return "L" + std::to_string(l.apex + 1) + "+";
-    case hp_line::edge: return "edge C" + std::to_string(l.apex + 1) + "C" + std::to_string((l.apex + 1) % 3 + 1);
+    case hp_line::sector_minus:
+    case hp_line::sector_plus:
+      s += 'L';
+      s += c;
+      s += l.kind == hp_line::sector_minus ? '-' : '+';
+      return;
+    case hp_line::edge:
+      s += "edge C";
+      s += c;
+      s += 'C';
+      s += static_cast<char>('1' + (l.apex + 1) % 3);
+      return;
   }
-  return c;
 }
 
-std::string vertex_name(const vertex& v) {
-  if (v.apex >= 0) return "apex C" + std::to_string(v.apex + 1);
-  return line_name(v.a) + " x " + line_name(v.b);
+void append_vertex_name(std::string& s, const vertex& v) {
+  if (v.apex >= 0) {
+    s += "apex C";
+    s += static_cast<char>('1' + v.apex);
+    return;
+  }
+  append_line_name(s, v.a);
+  s += " x ";
+  append_line_name(s, v.b);
 }
 
 /// Upper bound of alpha + beta for p - r_i = alpha d_i- + beta d_i+ over the vertices.
@@ -354,16 +389,25 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
   if (ordered) {
     pts = *ordered;  // CGAL's counter-clockwise boundary
   } else {
-    // The exact vertices, approximated, in angular order about their centroid.
-    for (const vertex& v : r.vertices) pts.push_back(v.approx);
+    // The exact vertices, approximated, in angular order about their centroid
+    // from angle -pi up (by a pseudo-angle in (-2, 2] that increases with the
+    // angle, computed once each).
     double cx = 0, cy = 0;
-    for (const auto& p : pts) {
-      cx += p[0] / static_cast<double>(pts.size());
-      cy += p[1] / static_cast<double>(pts.size());
+    for (const vertex& v : r.vertices) {
+      cx += v.approx[0] / static_cast<double>(r.vertices.size());
+      cy += v.approx[1] / static_cast<double>(r.vertices.size());
     }
-    std::sort(pts.begin(), pts.end(), [&](const auto& p, const auto& q) {
-      return std::atan2(p[1] - cy, p[0] - cx) < std::atan2(q[1] - cy, q[0] - cx);
-    });
+    std::vector<std::pair<double, std::array<double, 2>>> keyed;
+    keyed.reserve(r.vertices.size());
+    for (const vertex& v : r.vertices) {
+      const double dx = v.approx[0] - cx, dy = v.approx[1] - cy, l1 = std::abs(dx) + std::abs(dy);
+      const double t = l1 > 0 ? dy / l1 : 0;  // sin-like in [-1, 1]
+      const double key = dx >= 0 ? t : (t >= 0 ? 2 - t : -2 - t);
+      keyed.push_back({key, v.approx});
+    }
+    std::sort(keyed.begin(), keyed.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
+    pts.reserve(keyed.size());
+    for (const auto& k : keyed) pts.push_back(k.second);
   }
   for (const auto& p : pts) out.vertices.push_back(pr.approx_3d(p[0], p[1], a));
   if (r.kind == polygon_kind::polygon && r.bounded) out.area = pr.approx_area(shoelace(pts), 2 * a);
@@ -388,7 +432,8 @@ struct text {
   }
   template <class I, class = std::enable_if_t<std::is_integral_v<I>>>
   text& operator<<(I x) {
-    s += std::to_string(x);
+    if (x >= 0 && x < 10) s += static_cast<char>('0' + x);
+    else s += std::to_string(x);
     return *this;
   }
 };
@@ -411,7 +456,12 @@ cross_check_result explain(const criterion_result& crit, const region& t, const 
     return cc;
   }
   std::string vertices;
-  for (const vertex& v : t.vertices) vertices += (vertices.empty() ? "" : ", ") + vertex_name(v);
+  vertices.reserve(24 * t.vertices.size());
+  for (const vertex& v : t.vertices) {
+    if (!vertices.empty()) vertices += ", ";
+    append_vertex_name(vertices, v);
+  }
+  os.s.reserve(160 + vertices.size());
   if (crit.verdict) {
     if (exists)
       os << "criterion TRUE and the polygon is 2-dimensional (" << (t.bounded ? "bounded" : "unbounded")

@@ -101,17 +101,17 @@ struct filtered {
   double m = 0;
   int e = 0;
 };
-inline filtered operator+(const filtered& a, const filtered& b) {
+[[gnu::always_inline]] inline filtered operator+(const filtered& a, const filtered& b) {
   return {a.v + b.v, a.m + b.m, (a.e > b.e ? a.e : b.e) + 1};
 }
-inline filtered operator-(const filtered& a, const filtered& b) {
+[[gnu::always_inline]] inline filtered operator-(const filtered& a, const filtered& b) {
   return {a.v - b.v, a.m + b.m, (a.e > b.e ? a.e : b.e) + 1};
 }
-inline filtered operator-(const filtered& a) { return {-a.v, a.m, a.e}; }
-inline filtered operator*(const filtered& a, const filtered& b) { return {a.v * b.v, a.m * b.m, a.e + b.e + 2}; }
+[[gnu::always_inline]] inline filtered operator-(const filtered& a) { return {-a.v, a.m, a.e}; }
+[[gnu::always_inline]] inline filtered operator*(const filtered& a, const filtered& b) { return {a.v * b.v, a.m * b.m, a.e + b.e + 2}; }
 
 /// The sign the filter proves (-1, 0, +1), or 2 when it proves none.
-inline int filtered_sign(const filtered& x) {
+[[gnu::always_inline]] inline int filtered_sign(const filtered& x) {
   if (!(x.m < 0x1p1000) || x.e > 1000) return 2;
   const double bound = x.m * 0x1p-40;
   if (x.v > bound) return 1;

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace concur::detail {
 namespace {
@@ -86,24 +88,55 @@ void prepared::set_up_filter() {
 
 namespace {
 
+/// 2^e exactly, for e in the normal range [-1022, 1023].
+double pow2(long e) {
+  assert(e >= -1022 && e <= 1023);
+  const std::uint64_t b = static_cast<std::uint64_t>(e + 1023) << 52;
+  double d;
+  std::memcpy(&d, &b, sizeof d);
+  return d;
+}
+
+/// The binary exponent frexp gives (m = f 2^e, f in [1/2, 1)).
+int exponent_of(double m) {
+  std::uint64_t b;
+  std::memcpy(&b, &m, sizeof b);
+  const int biased = static_cast<int>((b >> 52) & 0x7ff);
+  if (biased != 0 && biased != 0x7ff) return biased - 1022;
+  int e = 0;  // zero, subnormal, inf or NaN
+  std::frexp(m, &e);
+  return e;
+}
+
 /// x as a double when it is one exactly, of binary exponent within +-80 (or
 /// zero); `den_exp` is the exponent of its denominator, a power of two.
 bool moderate_double(const rational& x, double& out, long& den_exp) {
-  if (sgn(x) == 0) {
+  const __mpz_struct* num = x.get_num_mpz_t();
+  const __mpz_struct* den = x.get_den_mpz_t();
+  if (num->_mp_size == 0) {
     out = 0;
     den_exp = 0;
     return true;
   }
-  const std::size_t db = mpz_sizeinbase(x.get_den_mpz_t(), 2);
-  if (mpz_scan1(x.get_den_mpz_t(), 0) != db - 1) return false;  // not a power of two
-  if (mpz_sizeinbase(x.get_num_mpz_t(), 2) > 53) return false;
+#if GMP_NUMB_BITS == 64 && GMP_NAIL_BITS == 0
+  if (den->_mp_size == 1 && (num->_mp_size == 1 || num->_mp_size == -1)) {  // one limb each: no GMP calls
+    const std::uint64_t n = num->_mp_d[0], d = den->_mp_d[0];
+    if ((d & (d - 1)) != 0 || (n >> 53) != 0) return false;  // not a power of two, or more than 53 bits
+    den_exp = __builtin_ctzll(d);
+    out = static_cast<double>(n) * pow2(-den_exp);  // exact: n < 2^53, den_exp < 64
+    if (num->_mp_size < 0) out = -out;
+    const int e = exponent_of(out);
+    return e >= -80 && e <= 80;
+  }
+#endif
+  const std::size_t db = mpz_sizeinbase(den, 2);
+  if (mpz_scan1(den, 0) != db - 1) return false;  // not a power of two
+  if (mpz_sizeinbase(num, 2) > 53) return false;
   den_exp = static_cast<long>(db) - 1;
   // Exact: a 53-bit numerator (mpz_get_d is exact below 2^53) over 2^den_exp.
-  out = std::ldexp(mpz_get_d(x.get_num_mpz_t()), static_cast<int>(std::max(-2000L, -den_exp)));
-  int e = 0;
-  std::frexp(out, &e);
-  if (e < -80 || e > 80) return false;
-  return true;
+  out = std::ldexp(mpz_get_d(num), static_cast<int>(std::max(-2000L, -den_exp)));
+  const int e = exponent_of(out);
+  return e >= -80 && e <= 80;
 }
 
 using ivec3 = std::array<interval, 3>;
@@ -112,15 +145,15 @@ interval idot(const ivec3& a, const ivec3& b) { return a[0] * b[0] + a[1] * b[1]
 ivec3 icross(const ivec3& a, const ivec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-interval iscale(const interval& x, long e) {  // x 2^e, exact in range
-  return interval(std::ldexp(x.inf(), static_cast<int>(e)), std::ldexp(x.sup(), static_cast<int>(e)));
+/// An enclosure of x 2^e, |e| <= 2044 (rounding upward: an underflowing bound
+/// is rounded outward by the interval product).
+interval iscale(const interval& x, long e) {
+  assert(e >= -2044 && e <= 2046);
+  if (e >= -1022 && e <= 1023) return x * pow2(e);
+  const long half = e / 2;
+  return (x * pow2(half)) * pow2(e - half);
 }
 double magnitude(const interval& x) { return std::max(std::fabs(x.inf()), std::fabs(x.sup())); }
-int exponent_of(double m) {
-  int e = 0;
-  std::frexp(m, &e);
-  return e;
-}
 double midpoint(const interval& x) { return 0.5 * x.inf() + 0.5 * x.sup(); }
 
 }  // namespace
@@ -427,7 +460,8 @@ const frame<element>& prepared::exact_frame() const {
 }
 
 std::array<double, 3> prepared::approx_3d(double x, double y, int e) const {
-  const long double lx = std::ldexp(static_cast<long double>(x), e), ly = std::ldexp(static_cast<long double>(y), e);
+  const long double scale = e == 0 ? 1.0L : std::ldexp(1.0L, e);  // long double: no overflow for |e| < 16000
+  const long double lx = static_cast<long double>(x) * scale, ly = static_cast<long double>(y) * scale;
   std::array<double, 3> p;
   for (int d = 0; d < 3; ++d) p[d] = static_cast<double>(origin_d_[d] + lx * u_d_[d] + ly * v_d_[d]);
   return p;

@@ -53,6 +53,22 @@ F dot(const vec2<F>& a, const vec2<F>& b) {
   return a.x * b.x + a.y * b.y;
 }
 
+// The filter's vector operations, inlined always: they are most of the work
+// of a judgment and cheap enough that a call would double them.
+[[gnu::always_inline]] inline vec2<filtered> operator-(const vec2<filtered>& a, const vec2<filtered>& b) {
+  return {a.x - b.x, a.y - b.y};
+}
+[[gnu::always_inline]] inline vec2<filtered> operator+(const vec2<filtered>& a, const vec2<filtered>& b) {
+  return {a.x + b.x, a.y + b.y};
+}
+[[gnu::always_inline]] inline vec2<filtered> operator-(const vec2<filtered>& a) { return {-a.x, -a.y}; }
+[[gnu::always_inline]] inline filtered cross(const vec2<filtered>& a, const vec2<filtered>& b) {
+  return a.x * b.y - a.y * b.x;
+}
+[[gnu::always_inline]] inline filtered dot(const vec2<filtered>& a, const vec2<filtered>& b) {
+  return a.x * b.x + a.y * b.y;
+}
+
 /// The constant 1 in the number type of x (intervals or exact elements).
 inline interval one_like(const interval&) { return interval(1); }
 inline filtered one_like(const filtered&) { return {1, 1, 0}; }
