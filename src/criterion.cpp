@@ -33,6 +33,7 @@ criterion_result criterion_of(const prepared& pr) {
     return out;
   }
   out.verdict = true;
+  out.permutations.reserve(3);
   const prepared::upward_scope upward(pr);  // every sign below; no approximations
   pr.take_tie();
   for (int i = 0; i < 3; ++i) {
@@ -41,6 +42,7 @@ criterion_result criterion_of(const prepared& pr) {
     perm.i = i + 1;
     perm.j = j + 1;
     perm.k = k + 1;
+    perm.points.reserve(6);
     // Two distinct ray pairs meet at the same point only at an apex (rays from one
     // apex along d- and d+ share nothing else), so P_ij is: the apexes lying on the
     // other sector's rays (this covers collinear overlaps, whose endpoints are such
@@ -49,23 +51,30 @@ criterion_result criterion_of(const prepared& pr) {
       perm.points.push_back({pair_point::origin::apex_i, 0, 0, locate_apex(pr, i, k)});
     if (apex_on_ray(pr, j, i, minus) || apex_on_ray(pr, j, i, plus))
       perm.points.push_back({pair_point::origin::apex_j, 0, 0, locate_apex(pr, j, k)});
+    // The filter's shared subexpressions, once per permutation and crossing
+    // (each sign falls back to its own full expression when they do not decide).
+    const frame<filtered>& ff = pr.filter_frame();
+    const vec2<filtered> e = ff.apex[j] - ff.apex[i], rik = ff.apex[i] - ff.apex[k];
+    const filtered cm = cross(ff.dir[k][minus], rik), cp = cross(rik, ff.dir[k][plus]);
     for (int x = 0; x < 2; ++x) {
       for (int y = 0; y < 2; ++y) {
-        const int sd = pr.sign([&](const auto& f) { return cross(f.dir[i][x], f.dir[j][y]); });
+        const vec2<filtered>&a_f = ff.dir[i][x], &b_f = ff.dir[j][y];
+        const filtered ab = cross(a_f, b_f), eb = cross(e, b_f);
+        const int sd = pr.sign(ab, [&](const auto& f) { return cross(f.dir[i][x], f.dir[j][y]); });
         if (sd == 0) continue;  // parallel: no crossing, collinear overlaps handled above
         // r_i + t a = r_j + u b with t = cross(e, b) / den, u = cross(e, a) / den, e = r_j - r_i.
-        const int st = pr.sign([&](const auto& f) { return cross(f.apex[j] - f.apex[i], f.dir[j][y]); });
+        const int st = pr.sign(eb, [&](const auto& f) { return cross(f.apex[j] - f.apex[i], f.dir[j][y]); });
         if (st != sd) continue;  // t <= 0: t = 0 is apex r_i, counted above
-        const int su = pr.sign([&](const auto& f) { return cross(f.apex[j] - f.apex[i], f.dir[i][x]); });
+        const int su = pr.sign(cross(e, a_f), [&](const auto& f) { return cross(f.apex[j] - f.apex[i], f.dir[i][x]); });
         if (su != sd) continue;
         // den * cross(d_k-, p - r_k) = den * cross(d_k-, r_i - r_k) + N cross(d_k-, a), N = cross(e, b).
-        const int sm = sd * pr.sign([&](const auto& f) {
+        const int sm = sd * pr.sign(ab * cm + eb * cross(ff.dir[k][minus], a_f), [&](const auto& f) {
           const auto& a = f.dir[i][x];
           const auto& b = f.dir[j][y];
           const auto& dm = f.dir[k][minus];
           return cross(a, b) * cross(dm, f.apex[i] - f.apex[k]) + cross(f.apex[j] - f.apex[i], b) * cross(dm, a);
         });
-        const int sp = sd * pr.sign([&](const auto& f) {
+        const int sp = sd * pr.sign(ab * cp + eb * cross(a_f, ff.dir[k][plus]), [&](const auto& f) {
           const auto& a = f.dir[i][x];
           const auto& b = f.dir[j][y];
           const auto& dp = f.dir[k][plus];

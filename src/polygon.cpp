@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <type_traits>
 
@@ -29,11 +30,19 @@ double mid(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
 }  // namespace
 
 std::array<double, 2> approximate(const prepared& pr, const vertex& v) {
+  homogeneous_point<interval> p;
+  {
+    const upward_rounding guard;
+    p = point_of(pr.interval_frame(), v);
+  }
+  return approximate(pr, v, p);
+}
+
+std::array<double, 2> approximate(const prepared& pr, const vertex& v, const homogeneous_point<interval>& p) {
   std::array<double, 2> r;
   bool tight;
   {
     const upward_rounding guard;  // no switch inside intersect's scope
-    const auto p = point_of(pr.interval_frame(), v);
     const interval x = p.x / p.w, y = p.y / p.w;
     r = {mid(x), mid(y)};
     // Nearly parallel lines make the quotient's interval wide: then evaluate
@@ -44,35 +53,43 @@ std::array<double, 2> approximate(const prepared& pr, const vertex& v) {
   }
   if (tight) return r;
   CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // MPFR below, maybe inside an upward_scope
-  const auto p = point_of(pr.exact_frame(), v);
-  const long e = -pr.apex_exponent();  // to the interval frame's scale
-  return {approx_ratio(p.x, p.w, e), approx_ratio(p.y, p.w, e)};
+  const auto e = point_of(pr.exact_frame(), v);
+  const long shift = -pr.apex_exponent();  // to the interval frame's scale
+  return {approx_ratio(e.x, e.w, shift), approx_ratio(e.y, e.w, shift)};
 }
 
-std::vector<hp_line> sector_lines() {
-  std::vector<hp_line> l;
-  for (int i = 0; i < 3; ++i) {
-    l.push_back({hp_line::sector_minus, i});
-    l.push_back({hp_line::sector_plus, i});
-  }
-  return l;
+const std::vector<hp_line>& sector_lines() {
+  static const std::vector<hp_line> lines = [] {
+    std::vector<hp_line> l;
+    for (int i = 0; i < 3; ++i) {
+      l.push_back({hp_line::sector_minus, i});
+      l.push_back({hp_line::sector_plus, i});
+    }
+    return l;
+  }();
+  return lines;
 }
 
-std::vector<hp_line> sector_and_edge_lines() {
-  auto l = sector_lines();
-  for (int i = 0; i < 3; ++i) l.push_back({hp_line::edge, i});
-  return l;
+const std::vector<hp_line>& sector_and_edge_lines() {
+  static const std::vector<hp_line> lines = [] {
+    auto l = sector_lines();
+    for (int i = 0; i < 3; ++i) l.push_back({hp_line::edge, i});
+    return l;
+  }();
+  return lines;
 }
 
 region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may_be_unbounded, const region* inner) {
   const prepared::upward_scope upward(pr);  // lazily; approximate() sets its own mode for MPFR
   region out;
   const std::size_t n = lines.size();
+  out.vertices.reserve(8);
   constexpr std::size_t most = 9;  // the quick tests' arrays (T and T ∩ triangle have 6 and 9 lines)
   const bool quick_ok = pr.filter_ok() && n <= most;
   const frame<filtered>& ff = pr.filter_frame();
   // Filter points of the vertices kept, for cheap distinctness tests.
   std::vector<homogeneous_point<filtered>> kept_points;
+  kept_points.reserve(8);
   // A vertex known to satisfy the non-edge lines: keep it if it satisfies the
   // edges too (see `inner`).
   if (inner)
@@ -162,8 +179,25 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         fp = {wf * ra.x + nf * da.x, wf * ra.y + nf * da.y, wf};
       }
       std::optional<homogeneous_point<interval>> ip;
-      // With rational directions, the exact point once for every unsettled side.
-      std::optional<homogeneous_point<exact_int>> exact_point;
+      auto interval_point = [&]() -> const homogeneous_point<interval>& {  // point_of in intervals, once
+        if (!ip) {
+          pr.ensure_upward();
+          const frame<interval>& fi = pr.interval_frame();
+          if (c.apex >= 0) {
+            ip = homogeneous_point<interval>{fi.apex[c.apex].x, fi.apex[c.apex].y, interval(1)};
+          } else {
+            const vec2<interval>& ra = fi.apex[a.apex];
+            const vec2<interval>& da = interval_line(ia).first;
+            const vec2<interval>& db = interval_line(ib).first;
+            const interval w = cross(da, db), nn = cross(fi.apex[b.apex] - ra, db);
+            ip = homogeneous_point<interval>{w * ra.x + nn * da.x, w * ra.y + nn * da.y, w};
+          }
+        }
+        return *ip;
+      };
+      // With rational directions, the exact point once for every unsettled side
+      // (rarely needed: a pointer, not an optional of three big numbers).
+      std::unique_ptr<homogeneous_point<exact_int>> exact_point;
       bool feasible = true;
       for (std::size_t ih = 0; ih < n && feasible; ++ih) {
         const hp_line& h = lines[ih];
@@ -178,10 +212,9 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
             s = 2;
           }
           if (s == 2 && !point_zero) {
-            pr.ensure_upward();
-            if (!ip) ip = point_of(pr.interval_frame(), c);
+            const homogeneous_point<interval>& q = interval_point();
             const auto [dh_i, const_i] = interval_line(ih);
-            s = interval_sign(dh_i.x * ip->y - dh_i.y * ip->x - ip->w * const_i);
+            s = interval_sign(dh_i.x * q.y - dh_i.y * q.x - q.w * const_i);
             if (s == 0) {
               point_zero = true;
               s = 2;
@@ -190,7 +223,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         }
         if (s == 2 && pr.rational_directions() && !point_zero) {
           const auto& f = pr.rational_frame();
-          if (!exact_point) exact_point = point_of(f, c);
+          if (!exact_point) exact_point = std::make_unique<homogeneous_point<exact_int>>(point_of(f, c));
           const auto& p = *exact_point;
           const vec2<exact_int> rel{p.x - p.w * f.apex[h.apex].x, p.y - p.w * f.apex[h.apex].y};
           s = pr.book_exact(sign(cross(direction(f, h), rel)));
@@ -227,8 +260,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       pr.take_tie();
       pr.restore_tie(tie_kept);
       if (!seen) {
-        pr.ensure_upward();  // approximate()'s intervals, without a switch per vertex
-        c.approx = approximate(pr, c);
+        c.approx = approximate(pr, c, interval_point());
         out.vertices.push_back(c);
         kept_points.push_back(fp);
       }

@@ -83,6 +83,8 @@ F side(const frame<F>& f, const vertex& v, const hp_line& h) {
 /// exact frame's times 2^-apex_exponent); nearly parallel lines are evaluated
 /// from the exact construction in high precision.
 std::array<double, 2> approximate(const prepared& pr, const vertex& v);
+/// As above, from v's interval point (point_of on the interval frame).
+std::array<double, 2> approximate(const prepared& pr, const vertex& v, const homogeneous_point<interval>& p);
 
 /// The exact result of intersecting closed half-planes.
 struct region {
@@ -101,8 +103,8 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
                  const region* inner = nullptr);
 
 /// The half-planes of T, and of T ∩ triangle.
-std::vector<hp_line> sector_lines();
-std::vector<hp_line> sector_and_edge_lines();
+const std::vector<hp_line>& sector_lines();
+const std::vector<hp_line>& sector_and_edge_lines();
 
 /// 2D geometry from CGAL Boolean intersection (sqrt kernel), in the interval
 /// frame's scaling (the exact frame's apexes times 2^-apex_exponent).

@@ -25,6 +25,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <utility>
 
 namespace concur::detail {
 
@@ -154,6 +155,18 @@ class prepared {
     const int s = rational_directions() ? detail::sign(expr(rational_frame())) : detail::sign(expr(exact_frame()));
     tie_ = std::max(tie_, s == 0 ? 2 : 1);
     return s;
+  }
+
+  /// sign(expr) when `quick`, the caller's own filter evaluation of the same
+  /// expression (possibly rearranged, from shared subexpressions), does not
+  /// prove a non-zero sign; `quick` is only used when filter_ok().
+  template <class Expr>
+  int sign(const filtered& quick, Expr&& expr) const {
+    if (filter_ok_) {
+      const int s = filtered_sign(quick);
+      if (s == 1 || s == -1) return s;
+    }
+    return sign(std::forward<Expr>(expr));
   }
 
   /// Rounding upward for a region of many signs (the interval frame's
