@@ -76,35 +76,25 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   // every f_i onto two independent directions, so f = 0 and a = 0), so every
   // extreme ray is +-(g_m x g_n) for two rows.  The open cone {G a > 0} is
   // non-empty iff the sum of all admissible such candidates satisfies it.
-  // The rows once in the filter: a sign their determinant settles is the
-  // filtered sign; only the unsettled ones go through prepared::sign.
-  std::array<std::array<std::array<int, 6>, 6>, 6> quick;  // [m][n][p], 2 = unsettled
+  // The rows once in the filter, and per pair its cross product: the quick
+  // value of det3(g_p, g_m, g_n) = g_p . (g_m x g_n); prepared::sign takes
+  // the full determinant only when that does not decide.
   std::optional<prepared::upward_scope> upward;  // the decision's signs; ended before the approximations
   upward.emplace(pr);
-  for (auto& q : quick)
-    for (auto& r : q) r.fill(2);
-  if (pr.filter_ok()) {
-    const auto gr = rows(pr.filter_frame());
-    for (int m = 0; m < 6; ++m)
-      for (int n = m + 1; n < 6; ++n) {
-        // det3(g_p, g_m, g_n) = g_p . (g_m x g_n): the cross product once per pair.
-        const row<filtered> c = cross3(gr[m], gr[n]);
-        for (int p = 0; p < 6; ++p) {
-          if (p == m || p == n) continue;
-          const int q = filtered_sign(gr[p][0] * c[0] + gr[p][1] * c[1] + gr[p][2] * c[2]);
-          quick[m][n][p] = q == 0 ? 2 : q;  // exact zeros: prepared::sign reports the tie
-        }
-      }
-  }
+  const bool filter = pr.filter_ok();
+  const frame<filtered>& ff = pr.filter_frame();
+  const std::array<row<filtered>, 6> gr = filter ? rows(ff) : std::array<row<filtered>, 6>{};
   std::vector<ray_of_cone> kept;
+  kept.reserve(15);
   for (int m = 0; m < 6; ++m)
     for (int n = m + 1; n < 6; ++n) {
+      const row<filtered> c = filter ? cross3(gr[m], gr[n]) : row<filtered>{};
       bool nonneg = true, nonpos = true, nonzero = false;
       for (int p = 0; p < 6 && (nonneg || nonpos); ++p) {
         if (p == m || p == n) continue;
-        const int s = quick[m][n][p] != 2 ? quick[m][n][p] : pr.sign([&](const auto& f) {
-          const auto gr = rows(f);
-          return det3(gr[p], gr[m], gr[n]);
+        const int s = pr.sign(gr[p][0] * c[0] + gr[p][1] * c[1] + gr[p][2] * c[2], [&](const auto& f) {
+          const auto g = rows(f);
+          return det3(g[p], g[m], g[n]);
         });
         nonneg = nonneg && s >= 0;
         nonpos = nonpos && s <= 0;
@@ -121,18 +111,9 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   // Decisive: the six signs of G w (w certifies feasibility when all are
   // positive, and a non-positive one shows infeasibility).
   pr.take_tie();
-  std::array<int, 6> quick_gw;
-  quick_gw.fill(2);
-  if (pr.filter_ok()) {
-    const auto w = witness(pr.filter_frame(), kept);
-    const auto gr = rows(pr.filter_frame());
-    for (int p = 0; p < 6; ++p) {
-      const int q = filtered_sign(gr[p][0] * w[0] + gr[p][1] * w[1] + gr[p][2] * w[2]);
-      quick_gw[p] = q == 0 ? 2 : q;
-    }
-  }
+  const row<filtered> w_f = filter ? witness(ff, kept) : row<filtered>{};
   for (int p = 0; p < 6; ++p) {
-    const int s = quick_gw[p] != 2 ? quick_gw[p] : pr.sign([&](const auto& f) {
+    const int s = pr.sign(gr[p][0] * w_f[0] + gr[p][1] * w_f[1] + gr[p][2] * w_f[2], [&](const auto& f) {
       const auto w = witness(f, kept);
       const auto gr = rows(f);
       return gr[p][0] * w[0] + gr[p][1] * w[1] + gr[p][2] * w[2];
@@ -182,7 +163,10 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   wit.coefficients = a;
 
   // Lines of action: r_i + t f_i.  Parallel iff cross(f_1, f_2) = 0.
-  const int den = pr.sign([&](const auto& fr) {
+  // The witness's forces in the filter, for the quick values of the signs below.
+  const vec2<filtered> f1_f = force(ff, w_f, 0), f2_f = force(ff, w_f, 1);
+  const filtered den_f = cross(f1_f, f2_f);
+  const int den = pr.sign(den_f, [&](const auto& fr) {
     const auto w = witness(fr, kept);
     return cross(force(fr, w, 0), force(fr, w, 1));
   });
@@ -194,8 +178,11 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
     // closed triangle iff den * cross(r_{i+1} - r_i, p - r_i) has sign(den) or is 0
     // for all i, where den (p - r_i) = den (r1 - r_i) + N f1.
     bool inside = true;
+    const filtered nn_f = cross(ff.apex[1] - ff.apex[0], f2_f);
     for (int i = 0; i < 3 && inside; ++i) {
-      const int s = pr.sign([&](const auto& fr) {
+      const vec2<filtered> edge_f = ff.apex[(i + 1) % 3] - ff.apex[i];
+      const filtered quick_in = den_f * cross(edge_f, ff.apex[0] - ff.apex[i]) + nn_f * cross(edge_f, f1_f);
+      const int s = pr.sign(quick_in, [&](const auto& fr) {
         const auto w = witness(fr, kept);
         const auto f1 = force(fr, w, 0), f2 = force(fr, w, 1);
         const auto dn = cross(f1, f2), nn = cross(fr.apex[1] - fr.apex[0], f2);
