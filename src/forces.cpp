@@ -1,7 +1,9 @@
 #include "concur/forces.hpp"
 
 #include <cmath>
+#include <memory>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "internal.hpp"
@@ -67,6 +69,9 @@ vec2<F> force(const frame<F>& f, const row<F>& a, int i) {
 
 double midpoint(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
 
+template <class F>
+using six_rows = std::array<row<F>, 6>;
+
 }  // namespace
 
 force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
@@ -84,6 +89,11 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   const bool filter = pr.filter_ok();
   const frame<filtered>& ff = pr.filter_frame();
   const std::array<row<filtered>, 6> gr = filter ? rows(ff) : std::array<row<filtered>, 6>{};
+  per_frame<six_rows> row_cache;
+  auto rows_of = [&](const auto& f) -> const auto& {
+    using F = std::decay_t<decltype(f.apex[0].x)>;
+    return row_cache.get<F>([&] { return rows(f); });
+  };
   std::vector<ray_of_cone> kept;
   kept.reserve(15);
   for (int m = 0; m < 6; ++m)
@@ -93,7 +103,7 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
       for (int p = 0; p < 6 && (nonneg || nonpos); ++p) {
         if (p == m || p == n) continue;
         const int s = pr.sign(gr[p][0] * c[0] + gr[p][1] * c[1] + gr[p][2] * c[2], [&](const auto& f) {
-          const auto g = rows(f);
+          const auto& g = rows_of(f);
           return det3(g[p], g[m], g[n]);
         });
         nonneg = nonneg && s >= 0;
@@ -112,10 +122,15 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   // positive, and a non-positive one shows infeasibility).
   pr.take_tie();
   const row<filtered> w_f = filter ? witness(ff, kept) : row<filtered>{};
+  per_frame<row> witness_cache;
+  auto witness_of = [&](const auto& f) -> const auto& {
+    using F = std::decay_t<decltype(f.apex[0].x)>;
+    return witness_cache.get<F>([&] { return witness(f, kept); });
+  };
   for (int p = 0; p < 6; ++p) {
     const int s = pr.sign(gr[p][0] * w_f[0] + gr[p][1] * w_f[1] + gr[p][2] * w_f[2], [&](const auto& f) {
-      const auto w = witness(f, kept);
-      const auto gr = rows(f);
+      const auto& w = witness_of(f);
+      const auto& gr = rows_of(f);
       return gr[p][0] * w[0] + gr[p][1] * w[1] + gr[p][2] * w[2];
     });
     if (s <= 0) {
@@ -167,7 +182,7 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   const vec2<filtered> f1_f = force(ff, w_f, 0), f2_f = force(ff, w_f, 1);
   const filtered den_f = cross(f1_f, f2_f);
   const int den = pr.sign(den_f, [&](const auto& fr) {
-    const auto w = witness(fr, kept);
+    const auto& w = witness_of(fr);
     return cross(force(fr, w, 0), force(fr, w, 1));
   });
   if (den == 0) {
@@ -183,7 +198,7 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
       const vec2<filtered> edge_f = ff.apex[(i + 1) % 3] - ff.apex[i];
       const filtered quick_in = den_f * cross(edge_f, ff.apex[0] - ff.apex[i]) + nn_f * cross(edge_f, f1_f);
       const int s = pr.sign(quick_in, [&](const auto& fr) {
-        const auto w = witness(fr, kept);
+        const auto& w = witness_of(fr);
         const auto f1 = force(fr, w, 0), f2 = force(fr, w, 1);
         const auto dn = cross(f1, f2), nn = cross(fr.apex[1] - fr.apex[0], f2);
         const auto edge = fr.apex[(i + 1) % 3] - fr.apex[i];

@@ -87,9 +87,25 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
   constexpr std::size_t most = 9;  // the quick tests' arrays (T and T ∩ triangle have 6 and 9 lines)
   const bool quick_ok = pr.filter_ok() && n <= most;
   const frame<filtered>& ff = pr.filter_frame();
-  // Filter points of the vertices kept, for cheap distinctness tests.
+  // Filter points of the vertices kept, for cheap distinctness tests, and
+  // each vertex's point in the other frames once it is needed.
   std::vector<homogeneous_point<filtered>> kept_points;
   kept_points.reserve(8);
+  // (Allocated on the first fallback: most vertices never need one.)
+  using point_cache = std::unique_ptr<per_frame<homogeneous_point>>;
+  std::vector<point_cache> kept_cache;
+  kept_cache.reserve(8);
+  auto cached_point = [](point_cache& cache, const vertex& v, const auto& f) -> const auto& {
+    using F = std::decay_t<decltype(f.apex[0].x)>;
+    if (!cache) cache = std::make_unique<per_frame<homogeneous_point>>();
+    return cache->template get<F>([&] { return point_of(f, v); });
+  };
+  // side(f, v, h) from v's point P / W: W cross(d_h, P / W - r_h).
+  auto side_of = [](const auto& p, const auto& f, const hp_line& h) {
+    const auto dh = direction(f, h);
+    const auto& r = f.apex[h.apex];
+    return dh.x * (p.y - p.w * r.y) - dh.y * (p.x - p.w * r.x);
+  };
   // A vertex known to satisfy the non-edge lines: keep it if it satisfies the
   // edges too (see `inner`).
   if (inner)
@@ -99,6 +115,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         return cross(direction(f, v.a), direction(f, v.b));
       });
       const homogeneous_point<filtered> fp = quick_ok ? point_of(ff, v) : homogeneous_point<filtered>{};
+      point_cache v_cache;
       bool feasible = true;
       for (std::size_t ih = 0; ih < n && feasible; ++ih) {
         const hp_line& h = lines[ih];
@@ -110,7 +127,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
           if (s != 1 && s != -1) s = 2;  // exact zeros: the full sign reports the tie
           else if (v.apex < 0) s *= sign_w;
         }
-        if (s == 2) s = sign_w * pr.sign([&](const auto& f) { return side(f, v, h); });
+        if (s == 2) s = sign_w * pr.sign([&](const auto& f) { return side_of(cached_point(v_cache, v, f), f, h); });
         feasible = s >= 0;
       }
       pr.take_tie();
@@ -118,6 +135,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       if (feasible) {  // distinct already; its approximation kept
         out.vertices.push_back(v);
         kept_points.push_back(fp);
+        kept_cache.push_back(std::move(v_cache));
       }
     }
   // Each line's direction and constant cross(d_h, r_h), once, in the filter
@@ -195,9 +213,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         }
         return *ip;
       };
-      // With rational directions, the exact point once for every unsettled side
-      // (rarely needed: a pointer, not an optional of three big numbers).
-      std::unique_ptr<homogeneous_point<exact_int>> exact_point;
+      point_cache c_cache;  // c's point in each frame a sign falls back to, once
       bool feasible = true;
       for (std::size_t ih = 0; ih < n && feasible; ++ih) {
         const hp_line& h = lines[ih];
@@ -221,15 +237,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
             }
           }
         }
-        if (s == 2 && pr.rational_directions() && !point_zero) {
-          const auto& f = pr.rational_frame();
-          if (!exact_point) exact_point = std::make_unique<homogeneous_point<exact_int>>(point_of(f, c));
-          const auto& p = *exact_point;
-          const vec2<exact_int> rel{p.x - p.w * f.apex[h.apex].x, p.y - p.w * f.apex[h.apex].y};
-          s = pr.book_exact(sign(cross(direction(f, h), rel)));
-        } else if (s == 2) {
-          s = pr.sign([&](const auto& f) { return side(f, c, h); });
-        }
+        if (s == 2) s = pr.sign([&](const auto& f) { return side_of(cached_point(c_cache, c, f), f, h); });
         feasible = sign_w * s >= 0;
       }
       if (!feasible) continue;
@@ -248,7 +256,8 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         }
         auto same_coordinate = [&](bool y) {
           return pr.sign([&](const auto& f) {
-                   const auto p = point_of(f, c), q = point_of(f, v);
+                   const auto& p = cached_point(c_cache, c, f);
+                   const auto& q = cached_point(kept_cache[vi], v, f);
                    return y ? p.y * q.w - q.y * p.w : p.x * q.w - q.x * p.w;
                  }) == 0;
         };
@@ -263,6 +272,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         c.approx = approximate(pr, c, interval_point());
         out.vertices.push_back(c);
         kept_points.push_back(fp);
+        kept_cache.push_back(std::move(c_cache));
       }
     }
   if (out.vertices.empty()) return out;

@@ -25,6 +25,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <type_traits>
 #include <utility>
 
 namespace concur::detail {
@@ -100,6 +101,32 @@ struct sector_exact {
   int tie = 0;
 };
 
+/// Something computed from a prepared grasp's frame, once per number type:
+/// the fallbacks of many signs need the same subexpression (rows, a point) of
+/// the same frame, and each number type has one frame per grasp.
+template <template <class> class V>
+class per_frame {
+ public:
+  template <class F, class Make>
+  const V<F>& get(Make&& make) {
+    std::unique_ptr<V<F>>& slot = slot_for<F>();
+    if (!slot) slot = std::make_unique<V<F>>(make());
+    return *slot;
+  }
+
+ private:
+  template <class F>
+  std::unique_ptr<V<F>>& slot_for() {
+    if constexpr (std::is_same_v<F, filtered>) return filtered_;
+    else if constexpr (std::is_same_v<F, interval>) return interval_;
+    else if constexpr (std::is_same_v<F, exact_int>) return rational_;
+    else return exact_;
+  }
+  std::unique_ptr<V<filtered>> filtered_;
+  std::unique_ptr<V<interval>> interval_;
+  std::unique_ptr<V<exact_int>> rational_;
+  std::unique_ptr<V<element>> exact_;
+};
 class prepared {
  public:
   explicit prepared(const grasp& g);
