@@ -97,26 +97,44 @@ std::pair<double, double> enclose(const mpz_class& z, long shift);
 /// proves sign(x) = sign(v), and m = 0 proves x = 0.  m >= 2^1000 (or inf, NaN)
 /// decides nothing, which also covers overflow.
 struct filtered {
-  double v = 0;
-  double m = 0;
+  /// (value, magnitude) in one vector register: a sum or product is one
+  /// instruction for both (GCC/Clang vector extension).
+  using pair = double __attribute__((vector_size(16)));
+  pair vm = {0, 0};
   int e = 0;
+
+  filtered() = default;
+  filtered(double v, double m, int e_) : vm{v, m}, e(e_) {}
+  filtered(pair p, int e_) : vm(p), e(e_) {}
+  double v() const { return vm[0]; }
+  double m() const { return vm[1]; }
 };
+namespace filter_detail {
+using bits = long long __attribute__((vector_size(16)));
+/// -v, m: flips the value's sign bit only (exact in every rounding mode).
+[[gnu::always_inline]] inline filtered::pair negate_value(filtered::pair p) {
+  return reinterpret_cast<filtered::pair>(reinterpret_cast<bits>(p) ^ bits{static_cast<long long>(1ULL << 63), 0});
+}
+}  // namespace filter_detail
 [[gnu::always_inline]] inline filtered operator+(const filtered& a, const filtered& b) {
-  return {a.v + b.v, a.m + b.m, (a.e > b.e ? a.e : b.e) + 1};
+  return {a.vm + b.vm, (a.e > b.e ? a.e : b.e) + 1};
 }
 [[gnu::always_inline]] inline filtered operator-(const filtered& a, const filtered& b) {
-  return {a.v - b.v, a.m + b.m, (a.e > b.e ? a.e : b.e) + 1};
+  return {a.vm + filter_detail::negate_value(b.vm), (a.e > b.e ? a.e : b.e) + 1};  // v_a - v_b, m_a + m_b
 }
-[[gnu::always_inline]] inline filtered operator-(const filtered& a) { return {-a.v, a.m, a.e}; }
-[[gnu::always_inline]] inline filtered operator*(const filtered& a, const filtered& b) { return {a.v * b.v, a.m * b.m, a.e + b.e + 2}; }
+[[gnu::always_inline]] inline filtered operator-(const filtered& a) { return {filter_detail::negate_value(a.vm), a.e}; }
+[[gnu::always_inline]] inline filtered operator*(const filtered& a, const filtered& b) {
+  return {a.vm * b.vm, a.e + b.e + 2};
+}
 
 /// The sign the filter proves (-1, 0, +1), or 2 when it proves none.
 [[gnu::always_inline]] inline int filtered_sign(const filtered& x) {
-  if (!(x.m < 0x1p1000) || x.e > 1000) return 2;
-  const double bound = x.m * 0x1p-40;
-  if (x.v > bound) return 1;
-  if (x.v < -bound) return -1;
-  if (x.m == 0) return 0;
+  const double v = x.v(), m = x.m();
+  if (!(m < 0x1p1000) || x.e > 1000) return 2;
+  const double bound = m * 0x1p-40;
+  if (v > bound) return 1;
+  if (v < -bound) return -1;
+  if (m == 0) return 0;
   return 2;
 }
 
