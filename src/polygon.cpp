@@ -338,35 +338,35 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
 
 namespace {
 
-/// Appends a line's name (L1-, L2+, edge C1C2): no temporaries, this runs for
-/// every judged grasp.
-void append_line_name(std::string& s, const hp_line& l) {
+/// Writes a line's name (L1-, L2+, edge C1C2) at `out`, returns its end: no
+/// string operations, this runs for every judged grasp.
+char* line_name(char* out, const hp_line& l) {
   const char c = static_cast<char>('1' + l.apex);
-  switch (l.kind) {
-    case hp_line::sector_minus:
-    case hp_line::sector_plus:
-      s += 'L';
-      s += c;
-      s += l.kind == hp_line::sector_minus ? '-' : '+';
-      return;
-    case hp_line::edge:
-      s += "edge C";
-      s += c;
-      s += 'C';
-      s += static_cast<char>('1' + (l.apex + 1) % 3);
-      return;
+  if (l.kind == hp_line::edge) {
+    for (const char* p = "edge C"; *p; ++p) *out++ = *p;
+    *out++ = c;
+    *out++ = 'C';
+    *out++ = static_cast<char>('1' + (l.apex + 1) % 3);
+    return out;
   }
+  *out++ = 'L';
+  *out++ = c;
+  *out++ = l.kind == hp_line::sector_minus ? '-' : '+';
+  return out;
 }
 
 void append_vertex_name(std::string& s, const vertex& v) {
+  char buf[32];  // "edge C1C2 x edge C2C3" is the longest
+  char* end = buf;
   if (v.apex >= 0) {
-    s += "apex C";
-    s += static_cast<char>('1' + v.apex);
-    return;
+    for (const char* p = "apex C"; *p; ++p) *end++ = *p;
+    *end++ = static_cast<char>('1' + v.apex);
+  } else {
+    end = line_name(end, v.a);
+    for (const char* p = " x "; *p; ++p) *end++ = *p;
+    end = line_name(end, v.b);
   }
-  append_line_name(s, v.a);
-  s += " x ";
-  append_line_name(s, v.b);
+  s.append(buf, static_cast<std::size_t>(end - buf));
 }
 
 /// Upper bound of alpha + beta for p - r_i = alpha d_i- + beta d_i+ over the vertices.
@@ -451,6 +451,7 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
     pts.reserve(keyed.size());
     for (const auto& k : keyed) pts.push_back(k.second);
   }
+  out.vertices.reserve(pts.size());
   for (const auto& p : pts) out.vertices.push_back(pr.approx_3d(p[0], p[1], a));
   if (r.kind == polygon_kind::polygon && r.bounded) out.area = pr.approx_area(shoelace(pts), 2 * a);
   return out;

@@ -140,9 +140,9 @@ bool moderate_double(const rational& x, double& out, long& den_exp) {
 }
 
 using ivec3 = std::array<interval, 3>;
-ivec3 isub(const ivec3& a, const ivec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-interval idot(const ivec3& a, const ivec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-ivec3 icross(const ivec3& a, const ivec3& b) {
+[[gnu::always_inline]] inline ivec3 isub(const ivec3& a, const ivec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+[[gnu::always_inline]] inline interval idot(const ivec3& a, const ivec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+[[gnu::always_inline]] inline ivec3 icross(const ivec3& a, const ivec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 /// An enclosure of x 2^e, |e| <= 2044 (rounding upward: an underflowing bound
@@ -460,7 +460,11 @@ const frame<element>& prepared::exact_frame() const {
 }
 
 std::array<double, 3> prepared::approx_3d(double x, double y, int e) const {
-  const long double scale = e == 0 ? 1.0L : std::ldexp(1.0L, e);  // long double: no overflow for |e| < 16000
+  if (e != scale_exponent_) {  // the same e for all of a polygon's vertices: ldexp once
+    scale_ = std::ldexp(1.0L, e);  // long double: no overflow for |e| < 16000
+    scale_exponent_ = e;
+  }
+  const long double scale = scale_;
   const long double lx = static_cast<long double>(x) * scale, ly = static_cast<long double>(y) * scale;
   std::array<double, 3> p;
   for (int d = 0; d < 3; ++d) p[d] = static_cast<double>(origin_d_[d] + lx * u_d_[d] + ly * v_d_[d]);

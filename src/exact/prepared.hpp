@@ -333,6 +333,8 @@ class prepared {
   // Back-map p = r1 + (x u / |u|^2 + y v / |v|^2) / L, approximated.
   std::array<long double, 3> origin_d_, u_d_, v_d_;  // long double: a wider exponent range
   long double area_factor_ = 0;
+  mutable int scale_exponent_ = 0;  ///< approx_3d's last exponent and its power of two
+  mutable long double scale_ = 1;
   double stretch_ = 1;
 };
 
