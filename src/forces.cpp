@@ -20,7 +20,7 @@ using row = std::array<F, 3>;
 template <class F>
 std::array<row<F>, 6> rows(const frame<F>& f) {
   const vec2<F> e12 = f.apex[1] - f.apex[0], e13 = f.apex[2] - f.apex[0], e23 = f.apex[2] - f.apex[1];
-  const F zero = e12.x - e12.x;
+  const F zero = zero_like(e12.x);
   const auto& d = f.dir;
   return {{
       {cross(d[0][minus], e12), cross(d[0][minus], e13), zero},  // f1 = a12 e12 + a13 e13
@@ -50,7 +50,7 @@ struct ray_of_cone {
 template <class F>
 row<F> witness(const frame<F>& f, const std::vector<ray_of_cone>& kept) {
   const auto g = rows(f);
-  row<F> w = {g[0][0] - g[0][0], g[0][0] - g[0][0], g[0][0] - g[0][0]};
+  row<F> w = {zero_like(g[0][0]), zero_like(g[0][0]), zero_like(g[0][0])};
   for (const ray_of_cone& r : kept) {
     const row<F> c = cross3(g[r.m], g[r.n]);
     for (int t = 0; t < 3; ++t) w[t] = r.sign > 0 ? w[t] + c[t] : w[t] - c[t];
@@ -64,7 +64,7 @@ vec2<F> force(const frame<F>& f, const row<F>& a, int i) {
   auto mul = [](const F& s, const vec2<F>& v) { return vec2<F>{s * v.x, s * v.y}; };
   if (i == 0) return mul(a[0], e12) + mul(a[1], e13);
   if (i == 1) return mul(a[2], e23) - mul(a[0], e12);
-  return vec2<F>{e13.x - e13.x, e13.x - e13.x} - mul(a[1], e13) - mul(a[2], e23);
+  return -(mul(a[1], e13) + mul(a[2], e23));
 }
 
 double midpoint(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }

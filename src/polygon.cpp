@@ -205,8 +205,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
             ip = homogeneous_point<interval>{fi.apex[c.apex].x, fi.apex[c.apex].y, interval(1)};
           } else {
             const vec2<interval>& ra = fi.apex[a.apex];
-            const vec2<interval>& da = interval_line(ia).first;
-            const vec2<interval>& db = interval_line(ib).first;
+            const vec2<interval> da = direction(fi, a), db = direction(fi, b);
             const interval w = cross(da, db), nn = cross(fi.apex[b.apex] - ra, db);
             ip = homogeneous_point<interval>{w * ra.x + nn * da.x, w * ra.y + nn * da.y, w};
           }
@@ -287,8 +286,10 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         bool in_all = true;
         for (int k = 0; k < 3 && in_all; ++k) {
           if (k == i) continue;  // d_i+- bounds its own closed cone
-          in_all = pr.sign([&](const auto& f) { return cross(f.dir[k][minus], f.dir[i][sd]); }) >= 0 &&
-                   pr.sign([&](const auto& f) { return cross(f.dir[i][sd], f.dir[k][plus]); }) >= 0;
+          in_all = pr.sign(cross(ff.dir[k][minus], ff.dir[i][sd]),
+                           [&](const auto& f) { return cross(f.dir[k][minus], f.dir[i][sd]); }) >= 0 &&
+                   pr.sign(cross(ff.dir[i][sd], ff.dir[k][plus]),
+                           [&](const auto& f) { return cross(f.dir[i][sd], f.dir[k][plus]); }) >= 0;
         }
         if (in_all) members.push_back({i, sd});
       }

@@ -71,6 +71,11 @@ F dot(const vec2<F>& a, const vec2<F>& b) {
   return a.x * b.x + a.y * b.y;
 }
 
+/// The constant 0 in the number type of x (exactly 0, so the filter knows it).
+inline interval zero_like(const interval&) { return interval(0); }
+inline filtered zero_like(const filtered&) { return {}; }
+inline element zero_like(const element& x) { return element(x.r, exact_int(0)); }
+inline exact_int zero_like(const exact_int&) { return exact_int(0); }
 /// The constant 1 in the number type of x (intervals or exact elements).
 inline interval one_like(const interval&) { return interval(1); }
 inline filtered one_like(const filtered&) { return {1, 1, 0}; }
