@@ -106,6 +106,8 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
     const auto& r = f.apex[h.apex];
     return dh.x * (p.y - p.w * r.y) - dh.y * (p.x - p.w * r.x);
   };
+  // Apexes judged so far: 1 a vertex, -1 not (0 not yet).
+  std::array<int, 3> apex_state{};
   // A vertex known to satisfy the non-edge lines: keep it if it satisfies the
   // edges too (see `inner`).
   if (inner)
@@ -132,6 +134,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       }
       pr.take_tie();
       pr.restore_tie(tie_before);
+      if (v.apex >= 0) apex_state[static_cast<std::size_t>(v.apex)] = feasible ? 1 : -1;
       if (feasible) {  // distinct already; its approximation kept
         out.vertices.push_back(v);
         kept_points.push_back(fp);
@@ -169,6 +172,9 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       // Two non-edge lines cross at a vertex of `inner` or nowhere useful: a
       // point of the inner set on two of its non-parallel lines is its vertex.
       if (inner && a.kind != hp_line::edge && b.kind != hp_line::edge) continue;
+      // An apex is the crossing of every two lines through it: judged once.
+      const int apex = shared_apex(a, b);
+      if (apex >= 0 && apex_state[static_cast<std::size_t>(apex)] != 0) continue;
       // Parallel and duplicate tests are about coincident structure, not the
       // kind: they do not count towards the tie level.
       const filtered wf = quick_ok ? cross(line_dir[ia], line_dir[ib]) : filtered{};
@@ -180,7 +186,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         pr.restore_tie(tie_before);
       }
       if (sw == 0) continue;
-      vertex c{a, b, shared_apex(a, b), {0, 0}};
+      vertex c{a, b, apex, {0, 0}};
       const int sign_w = c.apex >= 0 ? 1 : sw;
       // The sides of c against the other half-planes: the point once for all
       // of them (the same polynomials as side()) in the filter, then in
@@ -239,6 +245,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         if (s == 2) s = pr.sign([&](const auto& f) { return side_of(cached_point(c_cache, c, f), f, h); });
         feasible = sign_w * s >= 0;
       }
+      if (apex >= 0) apex_state[static_cast<std::size_t>(apex)] = feasible ? 1 : -1;
       if (!feasible) continue;
       const int tie_kept = pr.take_tie();
       bool seen = false;
