@@ -14,7 +14,10 @@ location from_signs(int s_minus, int s_plus) {
 
 /// Does apex r_p lie on the closed ray from r_q along d_q(sd)?  (p != q)
 bool apex_on_ray(const prepared& pr, int p, int q, int sd) {
-  if (pr.sign([&](const auto& f) { return cross(f.dir[q][sd], f.apex[p] - f.apex[q]); }) != 0) return false;
+  const frame<filtered>& ff = pr.filter_frame();
+  if (pr.sign(cross(ff.dir[q][sd], ff.apex[p] - ff.apex[q]),
+              [&](const auto& f) { return cross(f.dir[q][sd], f.apex[p] - f.apex[q]); }) != 0)
+    return false;
   return pr.sign([&](const auto& f) { return dot(f.dir[q][sd], f.apex[p] - f.apex[q]); }) > 0;
 }
 

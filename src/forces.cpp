@@ -145,7 +145,9 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
   // The witness, approximated.
   internal_force_witness wit;
   std::array<double, 3> a;
-  {
+  if (filter) {  // the filter's value of the same w (the interval frame's scale)
+    for (int t = 0; t < 3; ++t) a[t] = w_f[t].v();
+  } else {
     CGAL::Protect_FPU_rounding<true> guard;
     const auto w = witness(pr.interval_frame(), kept);
     for (int t = 0; t < 3; ++t) a[t] = midpoint(w[t]);
@@ -158,8 +160,7 @@ force_closure_result force_closure_of(const prepared& pr, const grasp& g) {
     }
   }
   std::array<std::array<double, 3>, 3> r;
-  for (int i = 0; i < 3; ++i)
-    for (int d = 0; d < 3; ++d) r[i][d] = g[i].position[d].get_d();
+  for (int i = 0; i < 3; ++i) r[i] = pr.approx_position(g, i);
   std::array<std::array<double, 3>, 3> f;
   double largest = 0;
   for (int d = 0; d < 3; ++d) {

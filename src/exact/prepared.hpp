@@ -273,6 +273,12 @@ class prepared {
     ensure_integers();
     return radicand_exponent_[static_cast<std::size_t>(i)];
   }
+  /// Contact i's position as doubles: the inputs themselves when they are
+  /// doubles, else nearest doubles of g's.  Exactness: approximation.
+  std::array<double, 3> approx_position(const grasp& g, int i) const {
+    if (doubles_) return doubles_->position[static_cast<std::size_t>(i)];
+    return {g[i].position[0].get_d(), g[i].position[1].get_d(), g[i].position[2].get_d()};
+  }
   /// Whether the setup came straight from double inputs (the integer data
   /// then follow on first use).
   bool from_doubles() const { return doubles_ != nullptr; }
