@@ -20,7 +20,7 @@ struct hp_line {
 };
 
 template <class F>
-vec2<F> direction(const frame<F>& f, const hp_line& l) {
+[[gnu::always_inline]] inline vec2<F> direction(const frame<F>& f, const hp_line& l) {
   switch (l.kind) {
     case hp_line::sector_minus: return f.dir[l.apex][minus];
     case hp_line::sector_plus: return -f.dir[l.apex][plus];

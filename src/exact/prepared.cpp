@@ -259,14 +259,15 @@ bool prepared::set_up_from_doubles(const grasp& g) {
   // Approximations in the integer setup's terms: u_int / (uu_int L 2^iso) and
   // so on, with the powers of L written out.
   const long double k_mid = midpoint(kk_i);
+  // Powers of two in long double (its exponent range holds them and their products).
+  const long double p_m = std::ldexp(1.0L, static_cast<int>(-4 * m)), p_iso = std::ldexp(1.0L, static_cast<int>(-iso_r));
   for (int d = 0; d < 3; ++d) {
     origin_d_[d] = in->position[0][d];
-    u_d_[d] = std::ldexp(static_cast<long double>(midpoint(u_i[d])) / midpoint(uu_i), static_cast<int>(-(iso_r + 4 * m)));
-    v_d_[d] = std::ldexp(static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i), static_cast<int>(-4 * m));
+    u_d_[d] = static_cast<long double>(midpoint(u_i[d])) / midpoint(uu_i) * (p_m * p_iso);
+    v_d_[d] = static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i) * p_m;
   }
-  area_factor_ = std::ldexp(1.0L / (static_cast<long double>(midpoint(uu_i)) * std::sqrt(k_mid)),
-                            static_cast<int>(-(8 * m + iso_r)));
-  stretch_ = static_cast<double>(std::ldexp(std::sqrt(k_mid), static_cast<int>(-iso_r)));
+  area_factor_ = 1.0L / (static_cast<long double>(midpoint(uu_i)) * std::sqrt(k_mid)) * (p_m * p_m * p_iso);
+  stretch_ = static_cast<double>(std::sqrt(k_mid) * p_iso);
   doubles_ = std::move(in);
   return true;
 }
