@@ -69,9 +69,9 @@ interval make_interval(const std::pair<double, double>& e) { return interval(e.f
 
 prepared::prepared(const grasp& g) : prepared(g, true) {}
 
-prepared::prepared(const grasp& g, bool from_doubles) {
+prepared::prepared(const grasp& g, bool from_doubles, bool filter) {
   if (!from_doubles || !set_up_from_doubles(g)) integers(g, true);
-  set_up_filter();
+  if (filter) set_up_filter();  // else filter_ok_ stays false
 }
 
 void prepared::set_up_filter() {

@@ -135,8 +135,9 @@ class per_frame {
 class prepared {
  public:
   explicit prepared(const grasp& g);
-  /// As above; `from_doubles = false` forces the integer setup (tests).
-  prepared(const grasp& g, bool from_doubles);
+  /// As above; `from_doubles = false` forces the integer setup, `filter =
+  /// false` leaves the filter out of every sign (tests).
+  prepared(const grasp& g, bool from_doubles, bool filter = true);
   prepared(const prepared&) = delete;
   prepared& operator=(const prepared&) = delete;
 

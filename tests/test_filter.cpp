@@ -1,0 +1,271 @@
+// The certified double filter (field.hpp `filtered`): every sign it claims is
+// the exact sign, in every rounding mode, for any real in its inputs'
+// intervals; and a judgment is the same with the filter as without it.
+#include <gtest/gtest.h>
+
+#include <CGAL/gmpxx.h>
+
+#include <array>
+#include <cfenv>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+#include <vector>
+
+#include <concur/generate.hpp>
+
+#include "exact/field.hpp"
+#include "exact/prepared.hpp"
+#include "internal.hpp"
+#include "polygon_detail.hpp"
+#include "support.hpp"
+
+using namespace concur::detail;
+
+namespace {
+
+int exact_sign(const mpq_class& x) { return sgn(x); }
+
+/// An input of the filter: an interval and the filter's view of it, built
+/// with rounding upward as prepared does.
+struct input {
+  double lo, hi;
+  filtered f;
+  bool ok = true;
+};
+
+input make_input(double lo, double hi) {
+  input in{lo, hi, {}};
+  CGAL::Protect_FPU_rounding<true> upward;
+  in.f = filter_input(interval(lo, hi), in.ok);
+  return in;
+}
+
+/// Random intervals of every sort the frames produce: points, widths from
+/// 2^-60 to 2^-40 of the value (so some exceed the inputs' 2^-44), values down
+/// to 2^-80 (below the filter's 2^-60 floor), zeros, intervals about zero.
+input random_input(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> mant(0.5, 1);
+  std::uniform_int_distribution<int> expo(-80, 2), pick(0, 9), wexp(-60, -40);
+  const int kind = pick(rng);
+  if (kind == 0) return make_input(0, 0);
+  double c = std::ldexp(mant(rng), expo(rng));
+  if (pick(rng) < 5) c = -c;
+  if (kind <= 3) return make_input(c, c);
+  const double w = std::ldexp(std::fabs(c), wexp(rng));
+  if (kind == 9) return make_input(-w, w);  // straddles zero
+  return make_input(std::nextafter(c - w, -HUGE_VAL), std::nextafter(c + w, HUGE_VAL));
+}
+
+/// The expression shapes of the library's predicates, over any number type:
+/// cross products, a 3x3 determinant, sums of products with cancellation,
+/// products of degree 12 (the deepest a judgment takes), exact zeros.
+template <class T>
+std::vector<std::function<T(const std::vector<T>&)>> shapes() {
+  using V = std::vector<T>;
+  return {
+      [](const V& x) -> T { return x[0] * x[1] - x[2] * x[3]; },
+      [](const V& x) -> T { return x[0] * x[1] - x[1] * x[0]; },  // exactly 0
+      [](const V& x) -> T { return (x[0] + x[1]) * (x[0] - x[1]) - (x[0] * x[0] - x[1] * x[1]); },  // exactly 0
+      [](const V& x) -> T {
+        return x[0] * (x[4] * x[8] - x[5] * x[7]) - x[1] * (x[3] * x[8] - x[5] * x[6]) + x[2] * (x[3] * x[7] - x[4] * x[6]);
+      },
+      [](const V& x) -> T {
+        T p = x[0], q = x[6];
+        for (int i = 1; i < 6; ++i) {
+          p = p * x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i)];
+          q = q * x[static_cast<std::size_t>(i + 6)] * x[static_cast<std::size_t>(i + 6)];
+        }
+        return p * x[11] - q * x[5];  // degree 12
+      },
+      [](const V& x) -> T {
+        T s = x[0] * x[1];
+        for (int i = 1; i < 11; ++i) s = s - x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i + 1)];
+        return s;
+      },
+      [](const V& x) -> T { return (x[0] * x[1] - x[2] * x[3]) * (x[4] * x[5] - x[6] * x[7]) + x[8] * x[9] * x[10] * x[11]; },
+  };
+}
+
+constexpr int rounding_modes[] = {FE_TONEAREST, FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO};
+
+}  // namespace
+
+TEST(filter, claimed_signs_are_exact_for_every_real_in_the_inputs) {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> coin(0, 1);
+  const auto fs = shapes<filtered>();
+  const auto qs = shapes<mpq_class>();
+  int decided = 0, zeros = 0, open = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    std::vector<input> in;
+    for (int i = 0; i < 12; ++i) in.push_back(random_input(rng));
+    // Near ties on purpose: x2 x3 = x0 x1 exactly for point inputs (a power
+    // of two moved between the factors), then perturbed by an ulp half the time.
+    if (trial % 3 == 0 && in[0].lo == in[0].hi && in[1].lo == in[1].hi) {
+      const double a = std::ldexp(in[0].lo, 3), b = std::ldexp(in[1].lo, -3);
+      in[2] = make_input(a, a);
+      in[3] = coin(rng) ? make_input(b, b) : make_input(std::nextafter(b, 1.0), std::nextafter(b, 1.0));
+    }
+    std::vector<filtered> f;
+    for (const input& x : in) {
+      ASSERT_TRUE(x.ok);
+      f.push_back(x.f);
+    }
+    // Exact values: both ends and the centre of every interval.
+    std::vector<std::vector<mpq_class>> reals(3);
+    for (const input& x : in) {
+      reals[0].push_back(mpq_class(x.lo));
+      reals[1].push_back(mpq_class(x.hi));
+      reals[2].push_back(coin(rng) ? mpq_class(x.lo) : mpq_class(x.hi));
+    }
+    for (std::size_t k = 0; k < fs.size(); ++k) {
+      const int mode = rounding_modes[trial % 4];
+      std::fesetround(mode);
+      const int s = filtered_sign(fs[k](f));
+      std::fesetround(FE_TONEAREST);
+      if (s == 2) {
+        ++open;
+        continue;
+      }
+      ++decided;
+      zeros += s == 0;
+      for (const auto& x : reals) ASSERT_EQ(exact_sign(qs[k](x)), s) << "trial " << trial << " shape " << k << " mode " << mode;
+    }
+  }
+  // The test means something: most signs are claimed, some are left open,
+  // and exact zeros are recognised.
+  EXPECT_GT(decided, 40000);
+  EXPECT_GT(open, 5000);
+  EXPECT_GT(zeros, 2500);
+  std::printf("claimed %d (%d zeros), left open %d\n", decided, zeros, open);
+}
+
+TEST(filter, inputs_bound_their_intervals) {
+  std::mt19937_64 rng(3);
+  const mpq_class eta = mpq_class(1) / (mpz_class(1) << 44);
+  for (int trial = 0; trial < 20000; ++trial) {
+    const input in = random_input(rng);
+    ASSERT_TRUE(in.ok);
+    const mpq_class v(in.f.v()), m(in.f.m());
+    ASSERT_GE(m, abs(v));
+    ASSERT_TRUE(in.f.m() == 0 || in.f.m() >= 0x1p-60) << in.f.m();
+    for (const double end : {in.lo, in.hi}) ASSERT_LE(abs(mpq_class(end) - v), eta * m) << in.lo << " " << in.hi;
+    if (in.lo == 0 && in.hi == 0) {
+      EXPECT_EQ(in.f.m(), 0);
+      EXPECT_EQ(in.f.e, 0);  // exact: no error to count
+    }
+  }
+  bool ok = true;
+  CGAL::Protect_FPU_rounding<true> upward;
+  filter_input(interval(1.0, HUGE_VAL), ok);
+  EXPECT_FALSE(ok);
+}
+
+TEST(filter, error_count_bounds_the_degree) {
+  // 1^n is exactly 1, but past degree 15 the filter's bound no longer holds
+  // (products could underflow), so it must not claim a sign.
+  const input one = make_input(1, 1);
+  filtered p = one.f;
+  for (int n = 2; n <= 15; ++n) p = p * one.f;
+  EXPECT_EQ(p.e, 15 * 64 + 2 * 14);
+  EXPECT_EQ(filtered_sign(p), 1);
+  p = p * one.f;
+  EXPECT_EQ(filtered_sign(p), 2);
+  // Exact constants count nothing.
+  const filtered c(3, 3, 0);
+  EXPECT_EQ((c * c - c * c).e, 3);
+  EXPECT_EQ(filtered_sign(c * c - c * c), 2);  // 9 - 9: exact, but m = 18 claims no zero
+  EXPECT_EQ(filtered_sign(filtered{} * c), 0);  // m = 0: exactly zero
+}
+
+TEST(filter, tiny_and_huge_values_decide_nothing_wrong) {
+  // Products of inputs near the 2^-60 floor stay above the normal range, and
+  // values below it become zero with a magnitude that covers them.
+  const input tiny = make_input(0x1p-70, 0x1p-70), small = make_input(0x1p-59, 0x1p-59);
+  EXPECT_EQ(tiny.f.v(), 0);
+  EXPECT_GE(tiny.f.m(), 0x1p-16);
+  EXPECT_EQ(filtered_sign(tiny.f), 2);  // 2^-70 is positive, but below what the filter resolves
+  filtered p = small.f;
+  for (int n = 2; n <= 15; ++n) p = p * small.f;  // 2^-885
+  EXPECT_EQ(filtered_sign(p), 1);
+  EXPECT_EQ(filtered_sign(p - p), 2);
+  const filtered huge(0x1p1000, 0x1p1000, 64);
+  EXPECT_EQ(filtered_sign(huge * huge), 2);  // m overflows: nothing is claimed
+}
+
+namespace {
+
+/// Grasps of every sort for judging: random doubles at many scales, the
+/// generator's exactly degenerate and near-degenerate ones (rationals: the
+/// integer setup), and planar ones with rational directions.
+std::vector<concur::grasp> judged_grasps() {
+  std::vector<concur::grasp> out;
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> x(-4, 4);
+  std::uniform_int_distribution<int> e(-30, 30);
+  while (out.size() < 300) {
+    double p[3][3], n[3][3];
+    const double s = std::ldexp(1.0, e(rng));
+    for (int i = 0; i < 3; ++i)
+      for (int d = 0; d < 3; ++d) {
+        p[i][d] = s * x(rng);
+        n[i][d] = x(rng);
+      }
+    try {
+      out.push_back(concur::make_grasp(p, n, std::fabs(x(rng)) / 2));
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  for (concur::generate_kind k : {concur::generate_kind::degenerate, concur::generate_kind::near})
+    for (const auto& g : concur::generate(k, 150, 9)) out.push_back(g);
+  concur::test::random_grasps gen(31);
+  for (int t = 0; t < 100; ++t) out.push_back(gen.planar_degenerate());
+  return out;
+}
+
+}  // namespace
+
+TEST(filter, judgments_are_the_same_without_it) {
+  int judged = 0, exact_ties = 0;
+  for (const auto& g : judged_grasps()) {
+    const prepared with(g), without(g, true, false);
+    ASSERT_TRUE(with.filter_ok() || !with.all_sectors_exist());
+    ASSERT_FALSE(without.filter_ok());
+    const auto ca = criterion_of(with), cb = criterion_of(without);
+    ASSERT_EQ(ca.verdict, cb.verdict);
+    ASSERT_EQ(ca.failed_step, cb.failed_step);
+    ASSERT_EQ(ca.permutations.size(), cb.permutations.size());
+    for (std::size_t t = 0; t < ca.permutations.size(); ++t) {
+      const auto &a = ca.permutations[t], &b = cb.permutations[t];
+      ASSERT_EQ(a.points.size(), b.points.size());
+      for (std::size_t q = 0; q < a.points.size(); ++q) EXPECT_EQ(a.points[q].against_k, b.points[q].against_k);
+      // Exact zeros are found whichever stage proves them.
+      EXPECT_EQ(a.tie == 2, b.tie == 2);
+      exact_ties += a.tie == 2;
+    }
+    const auto pa = polygons_of(with, ca, false), pb = polygons_of(without, cb, false);
+    for (const bool eq : {false, true}) {
+      const auto& a = eq ? pa.equilibrium : pa.concurrent;
+      const auto& b = eq ? pb.equilibrium : pb.concurrent;
+      ASSERT_EQ(a.kind, b.kind);
+      ASSERT_EQ(a.bounded, b.bounded);
+      ASSERT_EQ(a.vertices.size(), b.vertices.size());
+      for (std::size_t v = 0; v < a.vertices.size(); ++v)
+        for (int d = 0; d < 3; ++d) EXPECT_EQ(a.vertices[v][d], b.vertices[v][d]);  // the same exact vertices, the same approximations
+    }
+    EXPECT_EQ(pa.cross_check.agree, pb.cross_check.agree);
+    EXPECT_EQ(pa.cross_check.reason, pb.cross_check.reason);
+    const auto fa = force_closure_of(with, g), fb = force_closure_of(without, g);
+    ASSERT_EQ(fa.force_closure, fb.force_closure);
+    ASSERT_EQ(fa.witness.has_value(), fb.witness.has_value());
+    if (fa.witness) {
+      EXPECT_EQ(fa.witness->meet, fb.witness->meet);
+      EXPECT_EQ(fa.witness->point_in_triangle, fb.witness->point_in_triangle);
+    }
+    ++judged;
+  }
+  EXPECT_GE(judged, 700);
+  EXPECT_GT(exact_ties, 100);
+}
