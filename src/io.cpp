@@ -557,7 +557,7 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
   // lines from a shared counter), this thread writes block k-1 and reads block
   // k+1.  Output order is input order; memory is three blocks.
   const unsigned threads = std::max(1u, options.threads);
-  const std::size_t block = 1024 * threads;
+  const std::size_t block = 512 * threads;
   struct batch {
     std::vector<std::string> lines, results, ids;
     std::vector<char> failed;
