@@ -207,20 +207,22 @@ bool prepared::set_up_from_doubles(const grasp& g) {
     if (!(kk_i.inf() > 0)) ok = false;
     iso_r = exponent_of(kk_i.sup()) / 2;
     auto map = [&](const ivec3& x) { return vec2<interval>{iscale(idot(x, u_i), iso_r), idot(x, v_i)}; };
+    // M(r1 - r1) = 0 and M(u) = (2^iso |u|^2, 0) exactly (v = K x u is
+    // orthogonal to u).
+    apex[0] = {interval(0), interval(0)};
+    apex[1] = {iscale(uu_i, iso_r), interval(0)};
+    apex[2] = map(isub(r[2], r[0]));
     double big = 0;
-    for (int i = 0; i < 3; ++i) {
-      apex[i] = map(isub(r[i], r[0]));
-      big = std::max({big, magnitude(apex[i].x), magnitude(apex[i].y)});
-    }
+    for (int i = 1; i < 3; ++i) big = std::max({big, magnitude(apex[i].x), magnitude(apex[i].y)});
     const long a_r = big > 0 ? exponent_of(big) : 0;
     for (int i = 0; i < 3; ++i) interval_frame_.apex[i] = {iscale(apex[i].x, -a_r), iscale(apex[i].y, -a_r)};
     apex_exponent_ = 4 * m + a_r;
     for (int i = 0; i < 3 && ok; ++i) {
       const interval mu(in->mu[i]);
-      const interval c = idot(n[i], k3), nn = idot(n[i], n[i]);
-      perp_i[i] = nn * kk_i - c * c;
-      if (!(perp_i[i].inf() > 0)) ok = false;  // a normal (nearly) along K: the integer setup decides
+      const interval c = idot(n[i], k3), nn = idot(n[i], n[i]), nk = nn * kk_i;
       c2_i[i] = c * c;
+      perp_i[i] = nk - c2_i[i];
+      if (!(perp_i[i].inf() > 0)) ok = false;  // a normal (nearly) along K: the integer setup decides
       a2_i[i] = mu * mu * perp_i[i];
       num_i[i] = a2_i[i] - c2_i[i];
       if (!(num_i[i].inf() > 0 || num_i[i].sup() < 0)) ok = false;  // tangent or too close to call
@@ -229,8 +231,12 @@ bool prepared::set_up_from_doubles(const grasp& g) {
       auto loose = [](const interval& x) { return x.sup() - x.inf() > 0x1p-45 * magnitude(x); };
       if (loose(num_i[i]) || loose(perp_i[i])) ok = false;
       if (!ok || num_i[i].sup() < 0) continue;
-      const vec2<interval> mnv = map(n[i]), mkn = map(icross(k3, n[i]));
-      const interval f = nn * kk_i, root = CGAL::sqrt(num_i[i] * nn);
+      // M(n) = (2^iso n.u, n.v) and M(K x n) = (-2^iso n.v, |K|^2 n.u): the
+      // triple product (K x n).u = -n.(K x u), and Binet-Cauchy with K.u = 0.
+      const interval nu = idot(n[i], u_i), nv = idot(n[i], v_i);
+      const vec2<interval> mnv{iscale(nu, iso_r), nv}, mkn{-iscale(nv, iso_r), kk_i * nu};
+      const interval& f = nk;
+      const interval root = CGAL::sqrt(num_i[i] * nn);
       const vec2<interval> sv{f * mnv.x, f * mnv.y}, rw{root * mkn.x, root * mkn.y};
       dir[i] = {sv - rw, sv + rw};
       double b = 0;
@@ -349,12 +355,14 @@ void prepared::integers(const grasp& g, bool full) const {
     }
     assert(se.exists == (sd > 0) && se.tangent == (sd == 0));  // the double setup's intervals decided alike
     if (!se.exists && !se.tangent) continue;
-    const auto mn = map(n);
+    const mpz_class nu = dot3(n, u), nv = dot3(n, v);
+    const std::array<mpz_class, 2> mn = {mpz_class(nu << iso), nv};  // M(n)
     const mpz_class f = q * nn * kk;
     se.s = {f * mn[0], f * mn[1]};  // a tangent plane touches the cone along s
     if (!se.exists) continue;
-    const auto mkn = map(cross3(k, n));
-    se.w = {mkn[0], mkn[1]};
+    // M(K x n) = (-2^iso n.v, |K|^2 n.u): (K x n).u = -n.(K x u), and
+    // (K x n).(K x u) = |K|^2 n.u - (K.u)(n.K) with K.u = 0.
+    se.w = {mpz_class(-(nv << iso)), mpz_class(kk * nu)};
     se.d = num * nn;
     // sqrt(4^t d) W = sqrt(d) (2^t W): keep the radicand small.
     const unsigned long t = mpz_scan1(se.d.get_mpz_t(), 0) / 2;
