@@ -115,8 +115,9 @@ void run(benchmark::State& state, F&& method) {
     }
   }
   std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
-  state.counters["median_us"] = times[times.size() / 2];
-  state.counters["grasps"] = static_cast<double>(in.size());
+  // Per thread, averaged over the threads of a ->Threads(n) run.
+  state.counters["median_us"] = benchmark::Counter(times[times.size() / 2], benchmark::Counter::kAvgThreads);
+  state.counters["grasps"] = benchmark::Counter(static_cast<double>(in.size()), benchmark::Counter::kAvgThreads);
   state.SetLabel(set_name(static_cast<int>(state.range(0))));
 }
 
@@ -147,5 +148,9 @@ BENCHMARK(float_reference)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(exact_criterion)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(judge_fast)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(judge_default)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+// Two threads judging in memory at once (no JSON, no stream): each thread's
+// per-grasp median against the one-thread rows above.
+BENCHMARK(float_reference)->Arg(0)->Threads(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(judge_fast)->Arg(0)->Threads(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(plain_cgal_criterion)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();
