@@ -73,8 +73,6 @@ struct scene {
   std::optional<pt> meet;
 };
 
-double mid(const detail::interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
-
 /// An integer 2-vector as doubles with one common power-of-two scale.
 pt scaled_pair(const std::array<mpz_class, 2>& z) {
   long e0 = 0, e1 = 0;
@@ -102,12 +100,12 @@ scene build_scene(const detail::prepared& pr, const judge_result& r) {
   }
   auto rotate = [turn](pt p) { return pt{p.x * turn.x + p.y * turn.y, p.y * turn.x - p.x * turn.y}; };
   auto to_pic = [&](double x, double y) { return rotate(pt{x * c, y}); };
-  for (int i = 0; i < 3; ++i) s.apex[i] = to_pic(mid(f.apex[i].x), mid(f.apex[i].y));
+  for (int i = 0; i < 3; ++i) s.apex[i] = to_pic(detail::midpoint(f.apex[i].x), detail::midpoint(f.apex[i].y));
   for (int i = 0; i < 3; ++i) {
     const auto& se = pr.sector(i);
     if (se.exists) {
       std::array<pt, 2> d;
-      for (int sd = 0; sd < 2; ++sd) d[sd] = unit(to_pic(mid(f.dir[i][sd].x), mid(f.dir[i][sd].y)));
+      for (int sd = 0; sd < 2; ++sd) d[sd] = unit(to_pic(detail::midpoint(f.dir[i][sd].x), detail::midpoint(f.dir[i][sd].y)));
       s.dir[i] = d;
     } else if (se.tangent) {
       const pt d = scaled_pair(pr.exact_sector(i).s);  // the one ray of a tangent plane

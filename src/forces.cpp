@@ -67,7 +67,6 @@ vec2<F> force(const frame<F>& f, const row<F>& a, int i) {
   return -(mul(a[1], e13) + mul(a[2], e23));
 }
 
-double midpoint(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
 
 template <class F>
 using six_rows = std::array<row<F>, 6>;

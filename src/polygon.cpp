@@ -25,7 +25,6 @@ const char* to_string(polygon_kind k) {
 namespace detail {
 namespace {
 
-double mid(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
 
 }  // namespace
 
@@ -44,7 +43,7 @@ std::array<double, 2> approximate(const prepared& pr, const vertex& v, const hom
   {
     const upward_rounding guard;  // no switch inside intersect's scope
     const interval x = p.x / p.w, y = p.y / p.w;
-    r = {mid(x), mid(y)};
+    r = {midpoint(x), midpoint(y)};
     // Nearly parallel lines make the quotient's interval wide: then evaluate
     // the exact construction in high precision instead.
     tight = std::isfinite(r[0]) && std::isfinite(r[1]) &&
@@ -100,12 +99,6 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
     if (!cache) cache = std::make_unique<per_frame<homogeneous_point>>();
     return cache->template get<F>([&] { return point_of(f, v); });
   };
-  // side(f, v, h) from v's point P / W: W cross(d_h, P / W - r_h).
-  auto side_of = [](const auto& p, const auto& f, const hp_line& h) {
-    const auto dh = direction(f, h);
-    const auto& r = f.apex[h.apex];
-    return dh.x * (p.y - p.w * r.y) - dh.y * (p.x - p.w * r.x);
-  };
   // Apexes judged so far: 1 a vertex, -1 not (0 not yet).
   std::array<int, 3> apex_state{};
   // A vertex known to satisfy the non-edge lines: keep it if it satisfies the
@@ -129,7 +122,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
           if (s != 1 && s != -1) s = 2;  // exact zeros: the full sign reports the tie
           else if (v.apex < 0) s *= sign_w;
         }
-        if (s == 2) s = sign_w * pr.sign([&](const auto& f) { return side_of(cached_point(v_cache, v, f), f, h); });
+        if (s == 2) s = sign_w * pr.sign([&](const auto& f) { return side(f, cached_point(v_cache, v, f), h); });
         feasible = s >= 0;
       }
       pr.take_tie();
@@ -177,8 +170,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       if (apex >= 0 && apex_state[static_cast<std::size_t>(apex)] != 0) continue;
       // Parallel and duplicate tests are about coincident structure, not the
       // kind: they do not count towards the tie level.
-      const filtered wf = quick_ok ? cross(line_dir[ia], line_dir[ib]) : filtered{};
-      int sw = quick_ok ? filtered_sign(wf) : 2;
+      int sw = quick_ok ? filtered_sign(cross(line_dir[ia], line_dir[ib])) : 2;
       if (sw != 1 && sw != -1) {
         const int tie_before = pr.take_tie();
         sw = pr.sign([&](const auto& f) { return cross(direction(f, a), direction(f, b)); });
@@ -197,10 +189,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       if (quick_ok && c.apex >= 0) {
         fp = {ff.apex[c.apex].x, ff.apex[c.apex].y, filtered{1, 1, 0}};
       } else if (quick_ok) {
-        const vec2<filtered>& ra = ff.apex[a.apex];
-        const vec2<filtered>& da = line_dir[ia];
-        const filtered nf = cross(ff.apex[b.apex] - ra, line_dir[ib]);
-        fp = {wf * ra.x + nf * da.x, wf * ra.y + nf * da.y, wf};
+        fp = crossing(ff.apex[a.apex], line_dir[ia], ff.apex[b.apex], line_dir[ib]);
       }
       std::optional<homogeneous_point<interval>> ip;
       auto interval_point = [&]() -> const homogeneous_point<interval>& {  // point_of in intervals, once
@@ -210,10 +199,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
           if (c.apex >= 0) {
             ip = homogeneous_point<interval>{fi.apex[c.apex].x, fi.apex[c.apex].y, interval(1)};
           } else {
-            const vec2<interval>& ra = fi.apex[a.apex];
-            const vec2<interval> da = direction(fi, a), db = direction(fi, b);
-            const interval w = cross(da, db), nn = cross(fi.apex[b.apex] - ra, db);
-            ip = homogeneous_point<interval>{w * ra.x + nn * da.x, w * ra.y + nn * da.y, w};
+            ip = crossing(fi.apex[a.apex], direction(fi, a), fi.apex[b.apex], direction(fi, b));
           }
         }
         return *ip;
@@ -242,7 +228,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
             }
           }
         }
-        if (s == 2) s = pr.sign([&](const auto& f) { return side_of(cached_point(c_cache, c, f), f, h); });
+        if (s == 2) s = pr.sign([&](const auto& f) { return side(f, cached_point(c_cache, c, f), h); });
         feasible = sign_w * s >= 0;
       }
       if (apex >= 0) apex_state[static_cast<std::size_t>(apex)] = feasible ? 1 : -1;
@@ -419,9 +405,9 @@ std::vector<std::array<double, 2>> drop_clipping(const prepared& pr, const std::
   for (const auto& v : vs) {
     bool clipped = false;
     for (int i = 0; i < 3 && !clipped; ++i) {
-      const double rx = v[0] - mid(f.apex[i].x), ry = v[1] - mid(f.apex[i].y);
-      const double mx = mid(f.dir[i][minus].x), my = mid(f.dir[i][minus].y);
-      const double px = mid(f.dir[i][plus].x), py = mid(f.dir[i][plus].y);
+      const double rx = v[0] - midpoint(f.apex[i].x), ry = v[1] - midpoint(f.apex[i].y);
+      const double mx = midpoint(f.dir[i][minus].x), my = midpoint(f.dir[i][minus].y);
+      const double px = midpoint(f.dir[i][plus].x), py = midpoint(f.dir[i][plus].y);
       const double reach = ((rx * py - ry * px) + (mx * ry - my * rx)) / (mx * py - my * px);
       clipped = reach > 0.75 * lambda[i];
     }

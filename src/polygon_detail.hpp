@@ -55,28 +55,31 @@ struct homogeneous_point {
   F x, y, w;
 };
 
+/// The crossing of the lines r_a + t d_a and r_b + s d_b: P / W with
+/// W = cross(d_a, d_b), P = W r_a + cross(r_b - r_a, d_b) d_a.
+template <class F>
+homogeneous_point<F> crossing(const vec2<F>& ra, const vec2<F>& da, const vec2<F>& rb, const vec2<F>& db) {
+  const F w = cross(da, db);
+  const F n = cross(rb - ra, db);
+  return {w * ra.x + n * da.x, w * ra.y + n * da.y, w};
+}
+
 template <class F>
 homogeneous_point<F> point_of(const frame<F>& f, const vertex& v) {
   if (v.apex >= 0) {
     const F& x = f.apex[v.apex].x;
     return {x, f.apex[v.apex].y, one_like(x)};
   }
-  const vec2<F> da = direction(f, v.a), db = direction(f, v.b);
-  const F w = cross(da, db);
-  const F n = cross(f.apex[v.b.apex] - f.apex[v.a.apex], db);  // p = r_a + (n / w) d_a
-  return {w * f.apex[v.a.apex].x + n * da.x, w * f.apex[v.a.apex].y + n * da.y, w};
+  return crossing(f.apex[v.a.apex], direction(f, v.a), f.apex[v.b.apex], direction(f, v.b));
 }
 
-/// W * cross(d_h, p - r_h): the side of half-plane h that vertex v is on,
-/// times the sign of v's W.
+/// W cross(d_h, P / W - r_h) for a vertex at P / W (point_of): the side of
+/// half-plane h the vertex is on, times the sign of its W.
 template <class F>
-F side(const frame<F>& f, const vertex& v, const hp_line& h) {
+F side(const frame<F>& f, const homogeneous_point<F>& p, const hp_line& h) {
   const vec2<F> dh = direction(f, h);
-  if (v.apex >= 0) return cross(dh, f.apex[v.apex] - f.apex[h.apex]);
-  const vec2<F> da = direction(f, v.a), db = direction(f, v.b);
-  const F w = cross(da, db);
-  const F n = cross(f.apex[v.b.apex] - f.apex[v.a.apex], db);
-  return w * cross(dh, f.apex[v.a.apex] - f.apex[h.apex]) + n * cross(dh, da);
+  const vec2<F>& r = f.apex[h.apex];
+  return dh.x * (p.y - p.w * r.y) - dh.y * (p.x - p.w * r.x);
 }
 
 /// Approximate coordinates of a vertex, in the interval frame's scale (the

@@ -209,8 +209,9 @@ filtered filter_input(const interval& x, bool& ok) {
     ok = false;
     return {};
   }
-  if (lo == hi) {  // an exact double: no input error
-    if (lo == 0) return {0, 0, 0};
+  if (lo == hi) {  // an exact double
+    if (lo == 0) return {0, 0, 0};  // exactly zero: no error to count
+    // What the general case below gives (r = 0), without its interval arithmetic.
     if (std::fabs(lo) >= 0x1p-60) return {lo, std::fabs(lo), 64};
   }
   double mid = 0.5 * lo + 0.5 * hi;  // any double will do as the centre

@@ -161,6 +161,9 @@ class upward_rounding {
   bool set_;
 };
 
+/// The centre of an interval (an approximation of what it encloses).
+inline double midpoint(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
+
 /// Sign of an interval if it is finite and excludes zero or is exactly {0};
 /// else 2 (undecided).
 inline int interval_sign(const interval& v) {

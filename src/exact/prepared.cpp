@@ -154,7 +154,6 @@ interval iscale(const interval& x, long e) {
   return (x * pow2(half)) * pow2(e - half);
 }
 double magnitude(const interval& x) { return std::max(std::fabs(x.inf()), std::fabs(x.sup())); }
-double midpoint(const interval& x) { return 0.5 * x.inf() + 0.5 * x.sup(); }
 
 }  // namespace
 

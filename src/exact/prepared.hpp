@@ -231,15 +231,6 @@ class prepared {
     }
   }
 
-  /// Books a sign the caller computed exactly itself (from exact_frame() or
-  /// rational_frame()) after the interval frame could not settle it, as
-  /// sign() books its fallbacks.
-  int book_exact(int s) const {
-    ++fallbacks_;
-    tie_ = std::max(tie_, s == 0 ? 2 : 1);
-    return s;
-  }
-
   /// The closest call among the signs taken since the last take_tie():
   /// 0 all settled by the filter or the double interval, 1 some needed the exact fallback
   /// (a near tie), 2 some were exactly zero (an exact tie).
