@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -212,57 +214,141 @@ struct reader {
   }
 };
 
-ojson polygon_json(const polygon_result& p) {
-  ojson o = ojson::object();
-  o["kind"] = to_string(p.kind);
-  o["bounded"] = p.bounded;
-  o["area"] = p.area ? ojson(*p.area) : ojson(nullptr);
-  o["vertices"] = p.vertices;
-  return o;
+/// JSON text written straight into a string, byte for byte what
+/// `ordered_json::dump()` gives for the same tree (the contract's format): no
+/// intermediate tree, one buffer per line.
+class json_text {
+ public:
+  explicit json_text(std::string& out) : out_(out) {}
+  json_text& key(std::string_view k) {  // keys are this file's own ASCII names
+    comma();
+    out_ += '"';
+    out_ += k;
+    out_ += "\":";
+    fresh_ = true;
+    return *this;
+  }
+  void open(char c) {
+    comma();
+    out_ += c;
+    fresh_ = true;
+  }
+  void close(char c) {
+    out_ += c;
+    fresh_ = false;
+  }
+  void null() { raw("null"); }
+  void boolean(bool b) { raw(b ? "true" : "false"); }
+  void integer(int v) {
+    char buf[16];
+    const int n = std::snprintf(buf, sizeof buf, "%d", v);
+    raw(std::string_view(buf, static_cast<std::size_t>(n)));
+  }
+  void number(double x) {
+    if (!std::isfinite(x)) return null();  // as dump(): NaN and infinities are null
+    std::array<char, 64> buf;
+    char* end = nlohmann::detail::to_chars(buf.data(), buf.data() + buf.size(), x);  // dump()'s own formatting
+    raw(std::string_view(buf.data(), static_cast<std::size_t>(end - buf.data())));
+  }
+  void number(const std::optional<double>& x) { x ? number(*x) : null(); }
+  void string(std::string_view s) {
+    const bool plain = std::all_of(s.begin(), s.end(), [](char c) {
+      return static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x80 && c != '"' && c != '\\';
+    });
+    if (!plain) return raw(ojson(std::string(s)).dump());  // escapes and UTF-8 checks as dump() does them
+    comma();
+    out_ += '"';
+    out_ += s;
+    out_ += '"';
+    fresh_ = false;
+  }
+  void point(const std::array<double, 3>& p) {
+    open('[');
+    for (double x : p) number(x);
+    close(']');
+  }
+  /// Already serialised JSON.
+  void raw(std::string_view text) {
+    comma();
+    out_ += text;
+    fresh_ = false;
+  }
+
+ private:
+  void comma() {
+    if (!fresh_) out_ += ',';
+    fresh_ = false;
+  }
+  std::string& out_;
+  bool fresh_ = true;  // nothing written yet at this level (or right after a key)
+};
+
+void write_polygon(json_text& o, const polygon_result& p) {
+  o.open('{');
+  o.key("kind").string(to_string(p.kind));
+  o.key("bounded").boolean(p.bounded);
+  o.key("area").number(p.area);
+  o.key("vertices").open('[');
+  for (const auto& v : p.vertices) o.point(v);
+  o.close(']');
+  o.close('}');
 }
 
-void fill(ojson& out, const judge_result& r) {
-  out["exists"] = r.exists();
-  ojson sectors = ojson::array();
+/// The judgment's fields, after whatever the caller has written into the
+/// open object `o`.
+void write_judgment(json_text& o, const judge_result& r) {
+  o.key("exists").boolean(r.exists());
+  o.key("sectors").open('[');
   for (const sector_info& s : r.sectors) {
-    ojson o = ojson::object();
-    o["exists"] = s.exists;
-    o["tangent"] = s.tangent;
-    o["delta_deg"] = s.delta_deg;
-    o["half_angle_deg"] = s.half_angle_deg ? ojson(*s.half_angle_deg) : ojson(nullptr);
-    sectors.push_back(std::move(o));
+    o.open('{');
+    o.key("exists").boolean(s.exists);
+    o.key("tangent").boolean(s.tangent);
+    o.key("delta_deg").number(s.delta_deg);
+    o.key("half_angle_deg").number(s.half_angle_deg);
+    o.close('}');
   }
-  out["sectors"] = std::move(sectors);
-  ojson crit = ojson::object();
-  crit["verdict"] = r.criterion.verdict;
-  crit["failed_step"] = r.criterion.failed_step ? ojson(*r.criterion.failed_step) : ojson(nullptr);
-  ojson perms = ojson::array();
+  o.close(']');
+  o.key("criterion").open('{');
+  o.key("verdict").boolean(r.criterion.verdict);
+  o.key("failed_step");
+  r.criterion.failed_step ? o.integer(*r.criterion.failed_step) : o.null();
+  o.key("permutations").open('[');
   for (const permutation_result& p : r.criterion.permutations) {
-    ojson o = ojson::object();
-    o["i"] = p.i;
-    o["j"] = p.j;
-    o["k"] = p.k;
-    o["inside"] = p.inside;
-    o["boundary"] = p.boundary;
-    o["outside"] = p.outside;
-    o["satisfied"] = p.satisfied;
-    perms.push_back(std::move(o));
+    o.open('{');
+    o.key("i").integer(p.i);
+    o.key("j").integer(p.j);
+    o.key("k").integer(p.k);
+    o.key("inside").integer(p.inside);
+    o.key("boundary").integer(p.boundary);
+    o.key("outside").integer(p.outside);
+    o.key("satisfied").boolean(p.satisfied);
+    o.close('}');
   }
-  crit["permutations"] = std::move(perms);
-  out["criterion"] = std::move(crit);
-  out["polygon"] = polygon_json(r.polygons.concurrent);
-  out["cross_check"] = {{"agree", r.polygons.cross_check.agree}, {"reason", r.polygons.cross_check.reason}};
-  out["equilibrium_polygon"] = polygon_json(r.polygons.equilibrium);
-  out["force_closure"] = r.forces.force_closure;
+  o.close(']');
+  o.close('}');
+  o.key("polygon");
+  write_polygon(o, r.polygons.concurrent);
+  o.key("cross_check").open('{');
+  o.key("agree").boolean(r.polygons.cross_check.agree);
+  o.key("reason").string(r.polygons.cross_check.reason);
+  o.close('}');
+  o.key("equilibrium_polygon");
+  write_polygon(o, r.polygons.equilibrium);
+  o.key("force_closure").boolean(r.forces.force_closure);
+  o.key("internal_force");
   if (const auto& w = r.forces.witness) {
-    ojson wj = ojson::object();
-    wj["forces"] = w->forces;
-    wj["lines_meet"] = w->meet == lines_meet::point ? "point" : "parallel";
-    wj["point"] = w->point ? ojson(*w->point) : ojson(nullptr);
-    wj["point_in_triangle"] = w->point_in_triangle ? ojson(*w->point_in_triangle) : ojson(nullptr);
-    out["internal_force"] = std::move(wj);
+    o.open('{');
+    o.key("forces").open('[');
+    for (const auto& f : w->forces) o.point(f);
+    o.close(']');
+    o.key("lines_meet").string(w->meet == lines_meet::point ? "point" : "parallel");
+    o.key("point");
+    w->point ? o.point(*w->point) : o.null();
+    o.key("point_in_triangle");
+    w->point_in_triangle ? o.boolean(*w->point_in_triangle) : o.null();
+    o.close('}');
   } else {
-    out["internal_force"] = nullptr;
+    o.null();
   }
 }
 
@@ -284,9 +370,12 @@ record read_record(std::string_view line, const read_options& options) {
 }
 
 std::string judgment_json(const judge_result& r) {
-  ojson out = ojson::object();
-  fill(out, r);
-  return out.dump();
+  std::string text;
+  json_text o(text);
+  o.open('{');
+  write_judgment(o, r);
+  o.close('}');
+  return text;
 }
 
 grasp parse_grasp(std::string_view line, const read_options& options) {
@@ -370,12 +459,18 @@ std::string judge_line_id(std::string_view line, const judge_options& options, b
         if (id_text && !id.is_null()) *id_text = id.dump(-1, ' ', false, ojson::error_handler_t::replace);
       }
     const grasp g = rd.record();
-    ojson out = ojson::object();
-    out["id"] = id;
-    if (options.engine == engine::exact) fill(out, judge(g, options.settings));
-    else fill(out, as_judgment(float_reference::judge(to_doubles(g), options.float_options)));
+    const judge_result r = options.engine == engine::exact
+                               ? judge(g, options.settings)
+                               : as_judgment(float_reference::judge(to_doubles(g), options.float_options));
+    std::string text;
+    text.reserve(1536);
+    json_text o(text);
+    o.open('{');
+    o.key("id").raw(id.dump());
+    write_judgment(o, r);
+    o.close('}');
     failed = false;
-    return out.dump();
+    return text;
   } catch (const std::exception& e) {
     // Bad input is std::invalid_argument; anything else (e.g. bad_alloc on a
     // huge exact number) still yields an error line: nothing is dropped.
