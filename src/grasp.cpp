@@ -2,7 +2,11 @@
 
 #include <mpfr.h>
 
+#include "exact/field.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 
@@ -25,6 +29,34 @@ bool is_zero(const vector_3& v) { return sgn(v[0]) == 0 && sgn(v[1]) == 0 && sgn
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
+/// True when a certified double evaluation shows K = (r2 - r1) x (r3 - r2)
+/// non-zero; false means "not shown" (the exact test decides).  mpq_get_d
+/// truncates, so |x - x~| < 2^-52 |x~| for x~ of normal size: the filter's
+/// input condition with m = |x~| (docs/math.md section 3).
+bool surely_not_collinear(const std::array<contact, 3>& cs) {
+  using detail::filtered;
+  std::array<std::array<filtered, 3>, 3> r;
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) {
+      const rational& x = cs[static_cast<std::size_t>(i)].position[static_cast<std::size_t>(d)];
+      const double v = mpq_get_d(x.get_mpq_t()), m = std::fabs(v);
+      if (sgn(x) == 0) r[i][d] = filtered(0, 0, 0);
+      else if (m >= 0x1p-60 && m <= 0x1p60) r[i][d] = filtered(v, m, 64);
+      else return false;
+    }
+  std::array<filtered, 3> a, b;
+  for (int d = 0; d < 3; ++d) {
+    a[d] = r[1][d] - r[0][d];
+    b[d] = r[2][d] - r[1][d];
+  }
+  for (int d = 0; d < 3; ++d) {
+    const int e = (d + 1) % 3, f = (d + 2) % 3;
+    const int s = detail::filtered_sign(a[e] * b[f] - a[f] * b[e]);
+    if (s == 1 || s == -1) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string to_string(const rational& value) { return value.get_str(); }
@@ -46,6 +78,10 @@ grasp::grasp(std::array<contact, 3> contacts, rational friction_coefficient)
         fail(at + ".mu", "friction coefficient must be >= 0, got " + to_string(*c.friction_coefficient));
     }
   }
+  if (!surely_not_collinear(contacts_)) check_not_collinear();
+}
+
+void grasp::check_not_collinear() const {
   const vector_3 a = sub(contacts_[1].position, contacts_[0].position);
   const vector_3 b = sub(contacts_[2].position, contacts_[1].position);
   const vector_3 k = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
@@ -130,6 +166,40 @@ rational parse_rational(std::string_view text, std::string_view field) {
     scale += exp_negative ? -e : e;
   }
   if (p != n) return bad("unexpected character '" + std::string(1, text[p]) + "'");
+  // Zeros at either end of the digits change nothing (those at the end move
+  // into the scale), and then up to 19 digits (a double's shortest text has
+  // 17) fit in 64 bits, where lowest terms need no gcd: the only factors the
+  // numerator can share with 10^-scale are 2s and 5s.
+  const std::size_t first = digits.find_first_not_of('0');
+  if (first == std::string::npos) return rational(0);
+  const std::size_t last = digits.find_last_not_of('0');
+  scale += static_cast<long>(digits.size() - 1 - last);
+  if (last - first < 19 && sizeof(unsigned long) >= sizeof(std::uint64_t)) {
+    std::uint64_t m = 0;
+    for (std::size_t k = first; k <= last; ++k) m = m * 10 + static_cast<std::uint64_t>(digits[k] - '0');
+    rational q;
+    mpz_ptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
+    if (scale >= 0) {
+      mpz_ui_pow_ui(num, 10, static_cast<unsigned long>(scale));
+      mpz_mul_ui(num, num, m);
+    } else {
+      // m / (2^a 5^b) with a = b = -scale, then common 2s and 5s cancelled.
+      unsigned long a = static_cast<unsigned long>(-scale), b = a;
+      const unsigned long twos = std::min<unsigned long>(static_cast<unsigned long>(__builtin_ctzll(m)), a);
+      m >>= twos;
+      a -= twos;
+      while (b > 0 && m % 5 == 0) {
+        m /= 5;
+        --b;
+      }
+      mpz_set_ui(num, m);
+      mpz_ui_pow_ui(den, 5, b);
+      mpz_mul_2exp(den, den, a);
+    }
+    if (negative) mpz_neg(num, num);
+    return q;
+  }
+  digits = digits.substr(first, last + 1 - first);
   mpz_class m(digits, 10), ten_pow;
   mpz_ui_pow_ui(ten_pow.get_mpz_t(), 10, static_cast<unsigned long>(scale < 0 ? -scale : scale));
   rational q = scale >= 0 ? rational(m * ten_pow) : rational(m, ten_pow);

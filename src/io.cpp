@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -241,8 +242,8 @@ class json_text {
   void boolean(bool b) { raw(b ? "true" : "false"); }
   void integer(int v) {
     char buf[16];
-    const int n = std::snprintf(buf, sizeof buf, "%d", v);
-    raw(std::string_view(buf, static_cast<std::size_t>(n)));
+    const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+    raw(std::string_view(buf, static_cast<std::size_t>(end - buf)));
   }
   void number(double x) {
     if (!std::isfinite(x)) return null();  // as dump(): NaN and infinities are null
@@ -352,11 +353,126 @@ void write_judgment(json_text& o, const judge_result& r) {
   }
 }
 
+/// A reader for the usual shape of a line, with no DOM: one object with
+/// "id" (a string without escapes), "mu" and "contacts" (three objects with
+/// "position", "normal" and optionally "mu"), numbers as JSON numbers or
+/// strings without escapes, printable ASCII.  Anything else (unknown or
+/// repeated keys, escapes, other bytes, any invalid value) makes it give up,
+/// and the full reader, which names the field in its messages, reads the line
+/// instead: what this one accepts, the full reader reads to the same grasp.
+class plain_reader {
+ public:
+  plain_reader(std::string_view line, const read_options& opt) : s_(line), opt_(opt) {}
+
+  /// The grasp and the id's JSON text, or false.
+  bool read(std::optional<grasp>& out, std::string& id_json) {
+    try {
+      std::array<contact, 3> contacts;
+      rational mu;
+      std::string_view id;
+      bool has_id = false;
+      if (!object([&](std::string_view k) {
+            if (k == "id" && !has_id) return has_id = plain_string(id);
+            if (k == "mu" && !mu_seen_) return mu_seen_ = number(mu);
+            if (k == "contacts" && !contacts_seen_) return contacts_seen_ = read_contacts(contacts);
+            return false;
+          }))
+        return false;
+      skip_space();
+      if (p_ != s_.size() || !has_id || !mu_seen_ || !contacts_seen_) return false;
+      out.emplace(std::move(contacts), std::move(mu));  // may throw: the full reader says why
+      id_json = "\"" + std::string(id) + "\"";
+      return true;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+
+ private:
+  void skip_space() {
+    while (p_ < s_.size() && (s_[p_] == ' ' || s_[p_] == '\t' || s_[p_] == '\n' || s_[p_] == '\r')) ++p_;
+  }
+  bool eat(char c) {
+    skip_space();
+    if (p_ >= s_.size() || s_[p_] != c) return false;
+    ++p_;
+    return true;
+  }
+  /// A string of printable ASCII without escapes.
+  bool plain_string(std::string_view& out) {
+    if (!eat('"')) return false;
+    const std::size_t b = p_;
+    for (; p_ < s_.size() && s_[p_] != '"'; ++p_) {
+      const auto c = static_cast<unsigned char>(s_[p_]);
+      if (c < 0x20 || c >= 0x7f || c == '\\') return false;
+    }
+    if (p_ >= s_.size()) return false;
+    out = s_.substr(b, p_++ - b);
+    return true;
+  }
+  /// `{ key : value, ... }`, `member(key)` reading each value.
+  template <class Member>
+  bool object(Member&& member) {
+    if (!eat('{')) return false;
+    if (eat('}')) return true;
+    do {
+      std::string_view k;
+      if (!plain_string(k) || !eat(':') || !member(k)) return false;
+    } while (eat(','));
+    return eat('}');
+  }
+  bool number(rational& q) {
+    skip_space();
+    std::string_view text;
+    if (p_ < s_.size() && s_[p_] == '"') {
+      if (!plain_string(text)) return false;
+    } else {
+      const std::size_t len = json_number_length(s_, p_);
+      if (len == 0) return false;
+      text = s_.substr(p_, len);
+      p_ += len;
+    }
+    q = parse_rational(text, "");  // throws on what it cannot read
+    if (opt_.as_double) q = rational(nearest_double(q, ""));
+    return true;
+  }
+  bool vector(vector_3& v) {
+    return eat('[') && number(v[0]) && eat(',') && number(v[1]) && eat(',') && number(v[2]) && eat(']');
+  }
+  bool read_contacts(std::array<contact, 3>& cs) {
+    if (!eat('[')) return false;
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (i > 0 && !eat(',')) return false;
+      bool position = false, normal = false, mu = false;
+      contact& c = cs[i];
+      if (!object([&](std::string_view k) {
+            if (k == "position" && !position) return position = vector(c.position);
+            if (k == "normal" && !normal) return normal = vector(c.inward_normal);
+            if (k == "mu" && !mu) return mu = number(c.friction_coefficient.emplace());
+            return false;
+          }))
+        return false;
+      if (!position || !normal) return false;
+    }
+    return eat(']');
+  }
+
+  std::string_view s_;
+  const read_options& opt_;
+  std::size_t p_ = 0;
+  bool mu_seen_ = false, contacts_seen_ = false;
+};
+
 }  // namespace
 
 record read_record(std::string_view line, const read_options& options) {
   record out;
   out.id = "null";
+  std::optional<grasp> g;
+  if (plain_reader(line, options).read(g, out.id)) {
+    out.value = std::move(g);
+    return out;
+  }
   try {
     const document doc = parse_json(line);
     const reader rd{doc, options};
@@ -379,6 +495,9 @@ std::string judgment_json(const judge_result& r) {
 }
 
 grasp parse_grasp(std::string_view line, const read_options& options) {
+  std::optional<grasp> g;
+  std::string id;
+  if (plain_reader(line, options).read(g, id)) return std::move(*g);
   const document doc = parse_json(line);
   return reader{doc, options}.record();
 }
@@ -448,25 +567,31 @@ namespace {
 
 /// judge_line, also giving the id's compact JSON text ("" when unreadable).
 std::string judge_line_id(std::string_view line, const judge_options& options, bool& failed, std::string* id_text) {
-  ojson id = nullptr;
+  std::string id = "null";  // the id's JSON text, echoed
   if (id_text) id_text->clear();
   try {
-    const document doc = parse_json(line);
-    const reader rd{doc, options.read};
-    if (doc.dom.is_object())
-      if (auto it = doc.dom.find("id"); it != doc.dom.end()) {
-        id = rd.echo(*it);
-        if (id_text && !id.is_null()) *id_text = id.dump(-1, ' ', false, ojson::error_handler_t::replace);
-      }
-    const grasp g = rd.record();
+    std::optional<grasp> g;
+    if (plain_reader(line, options.read).read(g, id)) {
+      if (id_text) *id_text = id;
+    } else {
+      const document doc = parse_json(line);
+      const reader rd{doc, options.read};
+      if (doc.dom.is_object())
+        if (auto it = doc.dom.find("id"); it != doc.dom.end()) {
+          const ojson echoed = rd.echo(*it);
+          id = echoed.dump(-1, ' ', false, ojson::error_handler_t::replace);
+          if (id_text && !echoed.is_null()) *id_text = id;
+        }
+      g.emplace(rd.record());
+    }
     const judge_result r = options.engine == engine::exact
-                               ? judge(g, options.settings)
-                               : as_judgment(float_reference::judge(to_doubles(g), options.float_options));
+                               ? judge(*g, options.settings)
+                               : as_judgment(float_reference::judge(to_doubles(*g), options.float_options));
     std::string text;
     text.reserve(1536);
     json_text o(text);
     o.open('{');
-    o.key("id").raw(id.dump());
+    o.key("id").raw(id);
     write_judgment(o, r);
     o.close('}');
     failed = false;
@@ -474,12 +599,10 @@ std::string judge_line_id(std::string_view line, const judge_options& options, b
   } catch (const std::exception& e) {
     // Bad input is std::invalid_argument; anything else (e.g. bad_alloc on a
     // huge exact number) still yields an error line: nothing is dropped.
-    ojson out = ojson::object();
-    out["id"] = id;
-    out["error"] = dynamic_cast<const std::invalid_argument*>(&e) ? std::string(e.what())
-                                                                  : std::string("internal error: ") + e.what();
+    const ojson message = dynamic_cast<const std::invalid_argument*>(&e) ? std::string(e.what())
+                                                                         : std::string("internal error: ") + e.what();
     failed = true;
-    return out.dump(-1, ' ', false, ojson::error_handler_t::replace);
+    return "{\"id\":" + id + ",\"error\":" + message.dump(-1, ' ', false, ojson::error_handler_t::replace) + "}";
   }
 }
 

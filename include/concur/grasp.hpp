@@ -47,6 +47,7 @@ class grasp {
   const rational& friction_coefficient(int i) const;
 
  private:
+  void check_not_collinear() const;  // throws std::invalid_argument naming "contacts"
   std::array<contact, 3> contacts_;
   rational mu_;
 };
