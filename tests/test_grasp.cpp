@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "support.hpp"
 
@@ -111,4 +112,74 @@ TEST(grasp, per_contact_friction_overrides_the_grasp) {
   EXPECT_EQ(g.friction_coefficient(0), q(1, 2));
   EXPECT_EQ(g.friction_coefficient(1), q(3, 4));
   EXPECT_EQ(g.friction_coefficient(), q(1, 2));
+}
+
+// Up to 19 significant digits the numerator is read in 64 bits and only 2s
+// and 5s are cancelled; beyond, GMP's general path.  Either way the result is
+// in lowest terms and equal to digits / 10^k reduced by GMP's gcd.
+TEST(parse_rational, lowest_terms_at_the_64_bit_boundary_and_beyond) {
+  const std::pair<const char*, rational> hand[] = {
+      {"3.90625e-3", q(1, 256)},                 // 5^8 / 10^8: every 5 cancels
+      {"1.024e-7", q(1, 9765625)},               // 2^10 / 10^10 = 1 / 5^10
+      {"0.0000000000000000000000125", rational(mpz_class(1), mpz_class("80000000000000000000000"))},
+      {"9999999999999999999", rational(mpz_class("9999999999999999999"))},    // 19 digits, 64 bits
+      {"18446744073709551617", rational(mpz_class("18446744073709551617"))},  // 2^64 + 1: 20 digits
+      {"-1500e-3", q(-3, 2)},                    // zeros at the end move into the scale
+      {"000.000250", q(1, 4000)},                // and at the front change nothing
+      {"12e18", rational(mpz_class("12000000000000000000"))},
+  };
+  for (const auto& [text, expected] : hand) EXPECT_EQ(concur::parse_rational(text, "f"), expected) << text;
+
+  std::mt19937 rng(3);
+  for (int n = 0; n < 20000; ++n) {
+    const int len = 1 + static_cast<int>(rng() % 40), point = static_cast<int>(rng() % (len + 1));
+    std::string digits;
+    for (int k = 0; k < len; ++k) digits += static_cast<char>('0' + (rng() % 4 == 0 ? 0 : rng() % 10));
+    const long exponent = static_cast<long>(rng() % 61) - 30;
+    std::string text = (rng() % 2 ? "-" : "") + digits.substr(0, static_cast<std::size_t>(point)) + "." +
+                       digits.substr(static_cast<std::size_t>(point));
+    text += "e" + std::to_string(exponent);
+    // Independently: digits / 10^(len - point - exponent), reduced by gcd.
+    const long k = len - point - exponent;
+    mpz_class num(digits, 10), p10;
+    mpz_ui_pow_ui(p10.get_mpz_t(), 10, static_cast<unsigned long>(k < 0 ? -k : k));
+    rational expected = k >= 0 ? rational(num, p10) : rational(num * p10);
+    expected.canonicalize();
+    if (text[0] == '-') expected = -expected;
+    const rational got = concur::parse_rational(text, "f");
+    ASSERT_EQ(got, expected) << text;
+    ASSERT_GT(sgn(got.get_den()), 0) << text;
+    mpz_class g;
+    mpz_gcd(g.get_mpz_t(), got.get_num_mpz_t(), got.get_den_mpz_t());
+    ASSERT_EQ(g, 1) << text;
+  }
+}
+
+// Collinearity is first asked of a double filter; exactly collinear decimals
+// (whose doubles are not collinear) must still be rejected, and nearly
+// collinear ones accepted, at every magnitude.
+TEST(grasp, collinear_positions_are_decided_exactly) {
+  auto make = [](const std::array<std::array<rational, 3>, 3>& r) {
+    std::array<concur::contact, 3> cs;
+    for (int i = 0; i < 3; ++i) {
+      for (int d = 0; d < 3; ++d) cs[i].position[d] = r[i][d];
+      cs[i].inward_normal = {q(0), q(0), q(1)};
+    }
+    return concur::grasp(cs, q(1));
+  };
+  for (const long e : {-90L, -20L, -5L, 0L, 5L, 10L, 20L, 90L}) {
+    mpz_class p;
+    mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(e < 0 ? -e : e));
+    const rational s = e < 0 ? rational(mpz_class(1), p) : rational(p);
+    // (0.1, 0.2, 0.3) t for t = 1, 2, 3: collinear; in doubles 0.1 + 0.2 != 0.3.
+    const std::array<std::array<rational, 3>, 3> line = {
+        {{q(1, 10) * s, q(2, 10) * s, q(3, 10) * s},
+         {q(2, 10) * s, q(4, 10) * s, q(6, 10) * s},
+         {q(3, 10) * s, q(6, 10) * s, q(9, 10) * s}}};
+    EXPECT_NE(error_of([&] { make(line); }).find("collinear"), std::string::npos) << e;
+    // Off the line by 10^-30 of the scale: a grasp.
+    auto off = line;
+    off[2][0] += q(1) * s / rational(mpz_class("1000000000000000000000000000000"));
+    EXPECT_EQ(error_of([&] { make(off); }), "") << e;
+  }
 }

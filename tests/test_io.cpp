@@ -1,3 +1,4 @@
+#include <concur/generate.hpp>
 #include <concur/io.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -182,4 +183,81 @@ TEST(io, a_100_megabyte_line_is_one_clear_error_and_the_batch_goes_on) {
   EXPECT_LT(first.size(), 1000u);  // the message quotes a prefix, not the line
   EXPECT_EQ(b["id"], 7);
   EXPECT_FALSE(b.contains("error"));
+}
+
+// The usual line shape is read without a DOM; any other shape goes to the
+// full reader.  The same grasp written both ways must read and judge alike:
+// the variants below carry an unknown key or an escaped id, which only the
+// full reader takes.
+TEST(io, the_same_grasp_reads_the_same_whichever_reader_takes_it) {
+  std::vector<std::string> lines = {
+      good,
+      with(R"("mu": 1)", R"("mu": 0.275087669419387950)"),
+      with(R"("mu": 1)", R"("mu": "3/7")"),
+      with(R"("position": [4,0,0])", R"("position": ["8/2", -0.0, 4.000e0])"),
+      with(R"("position": [2,4,0])", R"("position": [2.5e-3, 18446744073709551617, 0.1000000000000000055511151231257827])"),
+      with(R"("normal": [0,-1,0]})", R"("normal": [0,-1,0], "mu": 0.5})"),
+      with(R"("position": [0,0,0])", "\"position\"\t:\t[ 0 , 0 ,0 ]"),
+  };
+  for (const concur::grasp& g : concur::generate(concur::generate_kind::near, 20, 5)) {
+    auto rec = nlohmann::json::parse(concur::certified_record("near", g));
+    rec.erase("certified");
+    lines.push_back(rec.dump());
+  }
+  for (std::string& line : lines) {
+    // A string id (the plain reader's kind); escaping its first letter sends
+    // the line to the full reader.
+    const std::string numeric = "\"id\": 7";
+    if (const auto p = line.find(numeric); p != std::string::npos) line.replace(p, numeric.size(), R"("id": "near")");
+    const std::string id_key = line.find(R"("id": "near")") != std::string::npos ? R"("id": "near")" : R"("id":"near")";
+    ASSERT_NE(line.find(id_key), std::string::npos) << line;
+    std::string noted = line;
+    noted.insert(1, R"("note": null, )");
+    std::string escaped = line;
+    escaped.replace(line.find(id_key), id_key.size(), R"("id":"\u006eear")");
+    for (const std::string& other : {noted, escaped}) {
+      const concur::grasp a = concur::parse_grasp(line), b = concur::parse_grasp(other);
+      for (int i = 0; i < 3; ++i) {
+        EXPECT_EQ(a[i].position, b[i].position) << line;
+        EXPECT_EQ(a[i].inward_normal, b[i].inward_normal) << line;
+        EXPECT_EQ(a.friction_coefficient(i), b.friction_coefficient(i)) << line;
+      }
+      EXPECT_EQ(concur::read_record(line).id, concur::read_record(other).id);
+      bool fa = true, fb = true;
+      EXPECT_EQ(concur::judge_line(line, concur::read_options{}, fa), concur::judge_line(other, concur::read_options{}, fb));
+      EXPECT_FALSE(fa || fb) << line;
+      const concur::read_options as_double{true};
+      EXPECT_EQ(concur::judge_line(line, as_double, fa), concur::judge_line(other, as_double, fb));
+    }
+  }
+  // Repeated keys and bad values stay errors that name them, whatever the shape.
+  EXPECT_NE(error_of(with(R"("mu": 1)", R"("mu": 1, "mu": 2)")).find("duplicate key \"mu\""), std::string::npos);
+  EXPECT_NE(error_of(with(R"("normal": [1,1,0])", R"("normal": [1,1,0], "normal": [1,1,0])")).find("duplicate key"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(R"("normal": [1,1,0])", R"("normal": [0,0,0])")).find("contacts[0].normal: inward normal"),
+            std::string::npos);
+  EXPECT_NE(error_of(with(R"("mu": 1)", R"("mu": "1/0")")).find("mu: not a number"), std::string::npos);
+  EXPECT_NE(error_of(with(R"("position": [4,0,0])", R"("position": [4,0])")).find("contacts[1].position: expected"),
+            std::string::npos);
+}
+
+// The lines are written without a JSON tree; their text must be exactly what
+// dump() gives for the same values (which a parse and a dump reproduce).
+TEST(io, output_lines_are_dumps_own_text) {
+  std::vector<std::string> lines = {good, "not json", with(R"("id": 7)", R"("id": "\u00e9\"\\\t")")};
+  for (const auto kind : {concur::generate_kind::random, concur::generate_kind::degenerate,
+                          concur::generate_kind::near, concur::generate_kind::tangent})
+    for (const concur::grasp& g : concur::generate(kind, 10, 3)) {
+      auto rec = nlohmann::json::parse(concur::certified_record("g", g));
+      rec.erase("certified");
+      lines.push_back(rec.dump());
+    }
+  for (const std::string& line : lines)
+    for (const concur::engine e : {concur::engine::exact, concur::engine::float_reference}) {
+      concur::judge_options opt;
+      opt.engine = e;
+      bool failed = false;
+      const std::string out = concur::judge_line(line, opt, failed);
+      EXPECT_EQ(nlohmann::ordered_json::parse(out).dump(), out);
+    }
 }
