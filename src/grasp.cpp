@@ -3,6 +3,7 @@
 #include <mpfr.h>
 
 #include "exact/field.hpp"
+#include "internal.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -63,6 +64,10 @@ std::string to_string(const rational& value) { return value.get_str(); }
 
 grasp::grasp(std::array<contact, 3> contacts, rational friction_coefficient)
     : contacts_(std::move(contacts)), mu_(std::move(friction_coefficient)) {
+  validate();
+}
+
+void grasp::validate() {
   mu_.canonicalize();
   if (sgn(mu_) < 0) fail("mu", "friction coefficient must be >= 0, got " + to_string(mu_));
   for (int i = 0; i < 3; ++i) {
@@ -120,7 +125,13 @@ grasp make_grasp(const double (&positions)[3][3], const double (&inward_normals)
 }
 
 rational parse_rational(std::string_view text, std::string_view field) {
-  auto bad = [&](const std::string& why) -> rational {
+  rational q;
+  detail::read_rational(text, field, q);
+  return q;
+}
+
+void detail::read_rational(std::string_view text, std::string_view field, rational& out) {
+  auto bad = [&](const std::string& why) {
     fail(field, "not a number: \"" + std::string(text.substr(0, 64)) + (text.size() > 64 ? "...\"" : "\"") +
                     " (" + why + ")");
   };
@@ -139,9 +150,10 @@ rational parse_rational(std::string_view text, std::string_view field) {
     if (p != n || p == den_begin) return bad("expected digits after '/'");
     mpz_class num(digits, 10), den(std::string(text.substr(den_begin)), 10);
     if (sgn(den) == 0) return bad("zero denominator");
-    rational q(num, den);
-    q.canonicalize();
-    return negative ? rational(-q) : q;
+    out = rational(num, den);
+    out.canonicalize();
+    if (negative) mpq_neg(out.get_mpq_t(), out.get_mpq_t());
+    return;
   }
   long scale = 0;  // value = digits * 10^scale
   if (p < n && text[p] == '.') {
@@ -171,17 +183,18 @@ rational parse_rational(std::string_view text, std::string_view field) {
   // 17) fit in 64 bits, where lowest terms need no gcd: the only factors the
   // numerator can share with 10^-scale are 2s and 5s.
   const std::size_t first = digits.find_first_not_of('0');
-  if (first == std::string::npos) return rational(0);
+  if (first == std::string::npos) return mpq_set_ui(out.get_mpq_t(), 0, 1);
   const std::size_t last = digits.find_last_not_of('0');
   scale += static_cast<long>(digits.size() - 1 - last);
   if (last - first < 19 && sizeof(unsigned long) >= sizeof(std::uint64_t)) {
     std::uint64_t m = 0;
     for (std::size_t k = first; k <= last; ++k) m = m * 10 + static_cast<std::uint64_t>(digits[k] - '0');
-    rational q;
-    mpz_ptr num = q.get_num_mpz_t(), den = q.get_den_mpz_t();
+    // In place: a one-limb numerator and denominator allocate nothing.
+    mpz_ptr num = out.get_num_mpz_t(), den = out.get_den_mpz_t();
     if (scale >= 0) {
       mpz_ui_pow_ui(num, 10, static_cast<unsigned long>(scale));
       mpz_mul_ui(num, num, m);
+      mpz_set_ui(den, 1);
     } else {
       // m / (2^a 5^b) with a = b = -scale, then common 2s and 5s cancelled.
       unsigned long a = static_cast<unsigned long>(-scale), b = a;
@@ -193,18 +206,24 @@ rational parse_rational(std::string_view text, std::string_view field) {
         --b;
       }
       mpz_set_ui(num, m);
-      mpz_ui_pow_ui(den, 5, b);
-      mpz_mul_2exp(den, den, a);
+      std::uint64_t five = 1;  // 5^b, when below 2^64 (b <= 27)
+      for (unsigned long k = 0; k < b && b <= 27; ++k) five *= 5;
+      if (b <= 27 && a < 64 && (five >> (63 - a)) == 0) {
+        mpz_set_ui(den, five << a);  // one limb, as the denominator has already
+      } else {
+        mpz_ui_pow_ui(den, 5, b);
+        mpz_mul_2exp(den, den, a);
+      }
     }
     if (negative) mpz_neg(num, num);
-    return q;
+    return;
   }
   digits = digits.substr(first, last + 1 - first);
   mpz_class m(digits, 10), ten_pow;
   mpz_ui_pow_ui(ten_pow.get_mpz_t(), 10, static_cast<unsigned long>(scale < 0 ? -scale : scale));
-  rational q = scale >= 0 ? rational(m * ten_pow) : rational(m, ten_pow);
-  q.canonicalize();
-  return negative ? rational(-q) : q;
+  out = scale >= 0 ? rational(m * ten_pow) : rational(m, ten_pow);
+  out.canonicalize();
+  if (negative) mpq_neg(out.get_mpq_t(), out.get_mpq_t());
 }
 
 double nearest_double(const rational& value, std::string_view field) {

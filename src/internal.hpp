@@ -15,4 +15,17 @@ force_closure_result force_closure_of(const prepared& p, const grasp& g);
 /// Location of apex r_p against the closed sector S_k (p != k).
 location locate_apex(const prepared& pr, int p, int k);
 
+/// Builds a grasp in place (a reader fills the members, then validates):
+/// each rational is allocated once, not moved through temporaries.
+struct grasp_access {
+  static grasp blank() { return grasp(); }
+  static std::array<contact, 3>& contacts(grasp& g) { return g.contacts_; }
+  static rational& mu(grasp& g) { return g.mu_; }
+  /// The constructor's checks; throws as it does.
+  static void validate(grasp& g) { g.validate(); }
+};
+
+/// parse_rational into `out`, reusing its storage.
+void read_rational(std::string_view text, std::string_view field, rational& out);
+
 }  // namespace concur::detail

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "internal.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -364,24 +366,24 @@ class plain_reader {
  public:
   plain_reader(std::string_view line, const read_options& opt) : s_(line), opt_(opt) {}
 
-  /// The grasp and the id's JSON text, or false.
-  bool read(std::optional<grasp>& out, std::string& id_json) {
+  /// Fills `g` (a blank grasp, see grasp_access) and the id's JSON text, or
+  /// returns false, leaving `g` to be overwritten.
+  bool read(grasp& g, std::string& id_json) {
     try {
-      std::array<contact, 3> contacts;
-      rational mu;
+      std::array<contact, 3>& contacts = detail::grasp_access::contacts(g);
       std::string_view id;
       bool has_id = false;
       if (!object([&](std::string_view k) {
             if (k == "id" && !has_id) return has_id = plain_string(id);
-            if (k == "mu" && !mu_seen_) return mu_seen_ = number(mu);
+            if (k == "mu" && !mu_seen_) return mu_seen_ = number(detail::grasp_access::mu(g));
             if (k == "contacts" && !contacts_seen_) return contacts_seen_ = read_contacts(contacts);
             return false;
           }))
         return false;
       skip_space();
       if (p_ != s_.size() || !has_id || !mu_seen_ || !contacts_seen_) return false;
-      out.emplace(std::move(contacts), std::move(mu));  // may throw: the full reader says why
-      id_json = "\"" + std::string(id) + "\"";
+      detail::grasp_access::validate(g);  // may throw: the full reader says why
+      id_json.assign(1, '"').append(id).push_back('"');
       return true;
     } catch (const std::exception&) {
       return false;
@@ -432,8 +434,8 @@ class plain_reader {
       text = s_.substr(p_, len);
       p_ += len;
     }
-    q = parse_rational(text, "");  // throws on what it cannot read
-    if (opt_.as_double) q = rational(nearest_double(q, ""));
+    detail::read_rational(text, "", q);  // throws on what it cannot read
+    if (opt_.as_double) mpq_set_d(q.get_mpq_t(), nearest_double(q, ""));  // exact
     return true;
   }
   bool vector(vector_3& v) {
@@ -468,7 +470,7 @@ class plain_reader {
 record read_record(std::string_view line, const read_options& options) {
   record out;
   out.id = "null";
-  std::optional<grasp> g;
+  grasp g = detail::grasp_access::blank();
   if (plain_reader(line, options).read(g, out.id)) {
     out.value = std::move(g);
     return out;
@@ -495,9 +497,9 @@ std::string judgment_json(const judge_result& r) {
 }
 
 grasp parse_grasp(std::string_view line, const read_options& options) {
-  std::optional<grasp> g;
+  grasp g = detail::grasp_access::blank();
   std::string id;
-  if (plain_reader(line, options).read(g, id)) return std::move(*g);
+  if (plain_reader(line, options).read(g, id)) return g;
   const document doc = parse_json(line);
   return reader{doc, options}.record();
 }
@@ -570,7 +572,7 @@ std::string judge_line_id(std::string_view line, const judge_options& options, b
   std::string id = "null";  // the id's JSON text, echoed
   if (id_text) id_text->clear();
   try {
-    std::optional<grasp> g;
+    grasp g = detail::grasp_access::blank();
     if (plain_reader(line, options.read).read(g, id)) {
       if (id_text) *id_text = id;
     } else {
@@ -582,11 +584,11 @@ std::string judge_line_id(std::string_view line, const judge_options& options, b
           id = echoed.dump(-1, ' ', false, ojson::error_handler_t::replace);
           if (id_text && !echoed.is_null()) *id_text = id;
         }
-      g.emplace(rd.record());
+      g = rd.record();
     }
     const judge_result r = options.engine == engine::exact
-                               ? judge(*g, options.settings)
-                               : as_judgment(float_reference::judge(to_doubles(*g), options.float_options));
+                               ? judge(g, options.settings)
+                               : as_judgment(float_reference::judge(to_doubles(g), options.float_options));
     std::string text;
     text.reserve(1536);
     json_text o(text);

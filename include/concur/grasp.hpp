@@ -25,6 +25,10 @@ struct contact {
   std::optional<rational> friction_coefficient;
 };
 
+namespace detail {
+struct grasp_access;
+}
+
 /// A validated three-finger grasp.
 ///
 /// Sign conventions: the contact plane normal is K = (r2 - r1) x (r3 - r2)
@@ -47,6 +51,9 @@ class grasp {
   const rational& friction_coefficient(int i) const;
 
  private:
+  friend struct detail::grasp_access;
+  grasp() = default;  // for the library's readers, which fill a grasp in place and validate() it
+  void validate();    // the constructor's checks, canonicalising the rationals
   void check_not_collinear() const;  // throws std::invalid_argument naming "contacts"
   std::array<contact, 3> contacts_;
   rational mu_;
