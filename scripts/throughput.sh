@@ -2,28 +2,40 @@
 # Throughput and memory of `concur judge --fast` on ellipsoid grasps (the
 # second table of docs/performance.md).  Run after ./scripts/test.sh (it uses
 # ./build/concur); the inputs go to ${TMPDIR:-/tmp}.
-#   ./scripts/throughput.sh          # 100,000 lines, 1 and 2 threads; 1,000,000 lines, 2 threads
+#   ./scripts/throughput.sh [ROUNDS]   # 100,000 lines, 1 and 2 threads alternated
+#                                      # ROUNDS times (default 9); then 1,000,000 lines
 set -eu
 cd "$(dirname "$0")/.."
+rounds=${1:-9}
 dir=${TMPDIR:-/tmp}
 small=$dir/concur-ellipsoid-100k.jsonl
 large=$dir/concur-ellipsoid-1m.jsonl
+out=$dir/concur-throughput.out
 [ -s "$small" ] || python3 scripts/ellipsoid_lines.py 100000 1 > "$small"
 [ -s "$large" ] || python3 scripts/ellipsoid_lines.py 1000000 2 > "$large"
-run() {  # label, then the judge arguments
-  label=$1
-  shift
-  /usr/bin/time -f "$label: %e s elapsed, %U s user, peak RSS %M KB" ./build/concur judge --fast "$@" > "$dir/concur-throughput.out"
+seconds() {  # elapsed seconds of one run; the judge arguments follow
+  /usr/bin/time -f "%e" -o "$dir/concur-throughput.time" ./build/concur judge --fast "$@" > "$out"
+  cat "$dir/concur-throughput.time"
 }
-# One thread and two, alternated three times: this machine's speed drifts
-# between runs, so compare each pair, not the best of each.
-for round in 1 2 3; do
-  run "100,000 lines, --threads 1 (round $round)" --threads 1 "$small"
-  cp "$dir/concur-throughput.out" "$dir/concur-throughput.1"
-  run "100,000 lines, --threads 2 (round $round)" --threads 2 "$small"
-  cmp -s "$dir/concur-throughput.1" "$dir/concur-throughput.out" && echo "same output, same order"
+# This machine's speed drifts between runs (by up to half): compare each
+# one-thread run with the two-thread run right after it, not the best of each.
+ratios=""
+round=1
+while [ "$round" -le "$rounds" ]; do
+  one=$(seconds --threads 1 "$small")
+  cp "$out" "$dir/concur-throughput.1"
+  two=$(seconds --threads 2 "$small")
+  cmp -s "$dir/concur-throughput.1" "$out" || { echo "round $round: outputs differ" >&2; exit 1; }
+  ratio=$(awk -v a="$one" -v b="$two" 'BEGIN { printf "%.2f", a / b }')
+  echo "100,000 lines, round $round: 1 thread $one s, 2 threads $two s: ${ratio}x (same output, same order)"
+  ratios="$ratios $ratio"
+  round=$((round + 1))
 done
-run "1,000,000 lines, --threads 2" --threads 2 "$large"
-echo "$(wc -l < "$dir/concur-throughput.out") lines out"
-run "1,000,000 lines, --threads 2 --allow-duplicate-ids" --threads 2 --allow-duplicate-ids "$large"
-rm -f "$dir/concur-throughput.out" "$dir/concur-throughput.1"
+echo "$ratios" | tr ' ' '\n' | sed '/^$/d' | sort -n |
+  awk '{ r[NR] = $1 } END { m = (NR % 2) ? r[(NR + 1) / 2] : (r[NR / 2] + r[NR / 2 + 1]) / 2;
+                           printf "2 threads / 1 thread: median %.2fx, range %.2f-%.2fx over %d rounds\n", m, r[1], r[NR], NR }'
+/usr/bin/time -f "1,000,000 lines, --threads 2: %e s elapsed, peak RSS %M KB" ./build/concur judge --fast --threads 2 "$large" > "$out"
+echo "$(wc -l < "$out") lines out"
+/usr/bin/time -f "1,000,000 lines, --threads 2 --allow-duplicate-ids: %e s elapsed, peak RSS %M KB" \
+  ./build/concur judge --fast --threads 2 --allow-duplicate-ids "$large" > "$out"
+rm -f "$out" "$dir/concur-throughput.1" "$dir/concur-throughput.time"

@@ -567,8 +567,10 @@ std::string judge_line(std::string_view line, const read_options& options, bool&
 
 namespace {
 
-/// judge_line, also giving the id's compact JSON text ("" when unreadable).
-std::string judge_line_id(std::string_view line, const judge_options& options, bool& failed, std::string* id_text) {
+/// judge_line appended to `out` (no newline), also giving the id's compact
+/// JSON text ("" when unreadable); returns whether it is an error line.
+bool judge_line_into(std::string_view line, const judge_options& options, std::string* id_text, std::string& out) {
+  const std::size_t start = out.size();
   std::string id = "null";  // the id's JSON text, echoed
   if (id_text) id_text->clear();
   try {
@@ -589,22 +591,22 @@ std::string judge_line_id(std::string_view line, const judge_options& options, b
     const judge_result r = options.engine == engine::exact
                                ? judge(g, options.settings)
                                : as_judgment(float_reference::judge(to_doubles(g), options.float_options));
-    std::string text;
-    text.reserve(1536);
-    json_text o(text);
+    json_text o(out);
     o.open('{');
     o.key("id").raw(id);
     write_judgment(o, r);
     o.close('}');
-    failed = false;
-    return text;
+    return false;
   } catch (const std::exception& e) {
     // Bad input is std::invalid_argument; anything else (e.g. bad_alloc on a
     // huge exact number) still yields an error line: nothing is dropped.
     const ojson message = dynamic_cast<const std::invalid_argument*>(&e) ? std::string(e.what())
                                                                          : std::string("internal error: ") + e.what();
-    failed = true;
-    return "{\"id\":" + id + ",\"error\":" + message.dump(-1, ' ', false, ojson::error_handler_t::replace) + "}";
+    out.resize(start);
+    out.append("{\"id\":").append(id).append(",\"error\":");
+    out += message.dump(-1, ' ', false, ojson::error_handler_t::replace);
+    out += '}';
+    return true;
   }
 }
 
@@ -763,7 +765,10 @@ class worker_pool {
 }  // namespace
 
 std::string judge_line(std::string_view line, const judge_options& options, bool& failed) {
-  return judge_line_id(line, options, failed, nullptr);
+  std::string out;
+  out.reserve(1536);
+  failed = judge_line_into(line, options, nullptr, out);
+  return out;
 }
 
 std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options) {
@@ -774,13 +779,26 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options
 
 std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_options& options) {
   // Blocks of lines, pipelined: while `threads` workers judge block k (taking
-  // lines from a shared counter), this thread writes block k-1 and reads block
-  // k+1.  Output order is input order; memory is three blocks.
+  // chunks of lines from a shared counter), this thread writes block k-1 and
+  // reads block k+1.  Output order is input order; memory is three blocks.
+  // Each chunk's output goes into one buffer that lives as long as the stream
+  // (cleared, never freed), so no line's text is allocated in one thread and
+  // freed in another.
   const unsigned threads = std::max(1u, options.threads);
+  constexpr std::size_t chunk = 16;
+  // A chunk's results, in cache lines of their own: two workers judging
+  // neighbouring chunks must never write the same line.
+  struct alignas(64) chunk_out {
+    std::string text;                     // the chunk's output lines, each ending in '\n'
+    std::array<std::size_t, chunk> ends;  // line k's end in text
+    std::array<std::string, chunk> ids;   // line k's id text, for the uniqueness check
+    std::array<char, chunk> failed;
+  };
   const std::size_t block = 512 * threads;
   struct batch {
-    std::vector<std::string> lines, results, ids;
-    std::vector<char> failed;
+    std::vector<std::string> lines;
+    std::vector<chunk_out> out;  // reused from block to block: its buffers keep their capacity
+    std::size_t judged = 0;      // lines judged and not yet written
     double end_bytes = 0;  // input bytes read up to the end of this block
   };
   id_registry seen;
@@ -811,23 +829,28 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
     b.end_bytes = read_bytes;
   };
   auto write = [&](batch& b) {
-    for (std::size_t k = 0; k < b.results.size(); ++k) {
+    const std::size_t n = b.judged;
+    for (std::size_t k = 0; k < n; ++k) {
       ++written;
-      if (options.unique_ids && !b.ids[k].empty())
-        if (const auto first = seen.insert(b.ids[k], written)) {
+      const chunk_out& c = b.out[k / chunk];
+      const std::size_t j = k % chunk, from = j == 0 ? 0 : c.ends[j - 1];
+      const std::string& id = c.ids[j];
+      if (options.unique_ids && !id.empty())
+        if (const auto first = seen.insert(id, written)) {
           // In input order, so "first" is the same whatever the threads do.
           // The id exactly as the line's own output would echo it.
-          const ojson message = "id: " + b.ids[k] + " repeats the id of line " + std::to_string(*first) +
-                                " (ids must be unique in a stream)";
-          b.results[k] = "{\"id\":" + b.ids[k] + ",\"error\":" +
-                         message.dump(-1, ' ', false, ojson::error_handler_t::replace) + "}";
-          b.failed[k] = 1;
+          const ojson message =
+              "id: " + id + " repeats the id of line " + std::to_string(*first) + " (ids must be unique in a stream)";
+          out << "{\"id\":" << id << ",\"error\":" << message.dump(-1, ' ', false, ojson::error_handler_t::replace)
+              << "}\n";
+          failures += 1;
+          continue;
         }
-      out << b.results[k] << '\n';
-      failures += static_cast<std::size_t>(b.failed[k]);
+      out.write(c.text.data() + from, static_cast<std::streamsize>(c.ends[j] - from));
+      failures += static_cast<std::size_t>(c.failed[j]);
     }
-    done += b.results.size();
-    b.results.clear();
+    done += n;
+    b.judged = 0;
     if (options.progress) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_report > std::chrono::milliseconds(500)) {
@@ -845,18 +868,23 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
   if (threads > 1) pool.emplace(threads);
   read(cur);
   while (!cur.lines.empty()) {
-    cur.results.assign(cur.lines.size(), std::string());
-    cur.ids.resize(cur.lines.size());
-    cur.failed.assign(cur.lines.size(), 0);
-    std::atomic<std::size_t> next_line{0};
-    auto work = [&] {
-      for (std::size_t k; (k = next_line.fetch_add(16)) < cur.lines.size();)
-        for (std::size_t e = std::min(k + 16, cur.lines.size()); k < e; ++k) {
-          bool f = false;
-          cur.results[k] = judge_line_id(cur.lines[k], options, f, options.unique_ids ? &cur.ids[k] : nullptr);
-          cur.failed[k] = f;
+    const std::size_t n = cur.lines.size(), chunks = (n + chunk - 1) / chunk;
+    if (cur.out.size() < chunks) cur.out.resize(chunks);
+    // The workers see only these (by value), not this thread's variables,
+    // which it writes meanwhile.
+    alignas(64) std::atomic<std::size_t> next_chunk{0};
+    auto work = [&next_chunk, &options, n, chunks, lines = cur.lines.data(), outs = cur.out.data()] {
+      for (std::size_t c; (c = next_chunk.fetch_add(1)) < chunks;) {
+        chunk_out& o = outs[c];
+        o.text.clear();
+        for (std::size_t j = 0, k = c * chunk; j < chunk && k < n; ++j, ++k) {
+          o.failed[j] = judge_line_into(lines[k], options, options.unique_ids ? &o.ids[j] : nullptr, o.text);
+          o.text += '\n';
+          o.ends[j] = o.text.size();
         }
+      }
     };
+    cur.judged = n;
     if (threads == 1) {
       work();
       write(cur);

@@ -261,3 +261,39 @@ TEST(io, output_lines_are_dumps_own_text) {
       EXPECT_EQ(nlohmann::ordered_json::parse(out).dump(), out);
     }
 }
+
+// A stream is its lines judged one by one, in order, whatever the threads:
+// over several blocks and a ragged last chunk, with error and empty lines
+// between certified grasps of every kind.
+TEST(io, a_stream_is_its_lines_judged_one_by_one_in_any_thread_count) {
+  std::vector<std::string> lines;
+  int n = 0;
+  for (const auto kind : {concur::generate_kind::random, concur::generate_kind::degenerate,
+                          concur::generate_kind::near, concur::generate_kind::tangent})
+    for (const concur::grasp& g : concur::generate(kind, 400, 9)) {
+      auto rec = nlohmann::json::parse(concur::certified_record("g" + std::to_string(n++), g));
+      rec.erase("certified");
+      lines.push_back(rec.dump());
+      if (n % 97 == 0) lines.push_back("{\"id\": " + std::to_string(n) + ", \"mu\": 1}");
+      if (n % 211 == 0) lines.push_back("");
+    }
+  while (lines.size() % 16 == 0 || lines.size() < 3 * 1024 + 1) lines.push_back(lines[lines.size() % 1000]);
+  concur::judge_options o;
+  o.settings.boolean_polygon = false;
+  o.unique_ids = false;
+  std::string input, expected;
+  std::size_t errors = 0;
+  for (const std::string& l : lines) {
+    bool failed = false;
+    input += l + "\n";
+    expected += concur::judge_line(l, o, failed) + "\n";
+    errors += failed;
+  }
+  ASSERT_GT(errors, 10u);
+  for (const unsigned threads : {1u, 2u, 3u}) {
+    o.threads = threads;
+    std::stringstream in(input), out;
+    EXPECT_EQ(concur::judge_stream(in, out, o), errors) << threads;
+    EXPECT_EQ(out.str(), expected) << threads;
+  }
+}
