@@ -6,6 +6,7 @@
 #include "internal.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -67,20 +68,25 @@ grasp::grasp(std::array<contact, 3> contacts, rational friction_coefficient)
   validate();
 }
 
-void grasp::validate() {
-  mu_.canonicalize();
+void grasp::validate(bool canonical) {
+  // Lowest terms (a reader that made them so says canonical: gcds saved).
+  auto lowest = [canonical](rational& x) {
+    if (!canonical) x.canonicalize();
+    assert(sgn(x.get_den()) > 0 && mpz_class(gcd(x.get_num(), x.get_den())) == 1);
+  };
+  lowest(mu_);
   if (sgn(mu_) < 0) fail("mu", "friction coefficient must be >= 0, got " + to_string(mu_));
   for (int i = 0; i < 3; ++i) {
     contact& c = contacts_[static_cast<std::size_t>(i)];
-    const std::string at = "contacts[" + std::to_string(i) + "]";
-    for (auto& x : c.position) x.canonicalize();
-    for (auto& x : c.inward_normal) x.canonicalize();
+    for (auto& x : c.position) lowest(x);
+    for (auto& x : c.inward_normal) lowest(x);
     if (is_zero(c.inward_normal))
-      fail(at + ".normal", "inward normal must be non-zero, got " + show(c.inward_normal));
+      fail("contacts[" + std::to_string(i) + "].normal", "inward normal must be non-zero, got " + show(c.inward_normal));
     if (c.friction_coefficient) {
-      c.friction_coefficient->canonicalize();
+      lowest(*c.friction_coefficient);
       if (sgn(*c.friction_coefficient) < 0)
-        fail(at + ".mu", "friction coefficient must be >= 0, got " + to_string(*c.friction_coefficient));
+        fail("contacts[" + std::to_string(i) + "].mu",
+             "friction coefficient must be >= 0, got " + to_string(*c.friction_coefficient));
     }
   }
   if (!surely_not_collinear(contacts_)) check_not_collinear();

@@ -21,11 +21,12 @@ struct grasp_access {
   static grasp blank() { return grasp(); }
   static std::array<contact, 3>& contacts(grasp& g) { return g.contacts_; }
   static rational& mu(grasp& g) { return g.mu_; }
-  /// The constructor's checks; throws as it does.
-  static void validate(grasp& g) { g.validate(); }
+  /// The constructor's checks; throws as it does.  `canonical`: every
+  /// rational is in lowest terms already (read_rational's are).
+  static void validate(grasp& g, bool canonical) { g.validate(canonical); }
 };
 
-/// parse_rational into `out`, reusing its storage.
+/// parse_rational into `out`, reusing its storage; `out` is in lowest terms.
 void read_rational(std::string_view text, std::string_view field, rational& out);
 
 }  // namespace concur::detail

@@ -382,7 +382,7 @@ class plain_reader {
         return false;
       skip_space();
       if (p_ != s_.size() || !has_id || !mu_seen_ || !contacts_seen_) return false;
-      detail::grasp_access::validate(g);  // may throw: the full reader says why
+      detail::grasp_access::validate(g, true);  // may throw: the full reader says why
       id_json.assign(1, '"').append(id).push_back('"');
       return true;
     } catch (const std::exception&) {

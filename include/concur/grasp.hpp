@@ -53,7 +53,8 @@ class grasp {
  private:
   friend struct detail::grasp_access;
   grasp() = default;  // for the library's readers, which fill a grasp in place and validate() it
-  void validate();    // the constructor's checks, canonicalising the rationals
+  /// The constructor's checks; `canonical`: the rationals are in lowest terms already.
+  void validate(bool canonical = false);
   void check_not_collinear() const;  // throws std::invalid_argument naming "contacts"
   std::array<contact, 3> contacts_;
   rational mu_;

@@ -12,29 +12,6 @@ namespace {
 
 using z3 = std::array<mpz_class, 3>;
 
-// Straight GMP calls, no expression temporaries (the setup is on every path).
-z3 sub(const z3& a, const z3& b) {
-  z3 r;
-  for (int d = 0; d < 3; ++d) mpz_sub(r[d].get_mpz_t(), a[d].get_mpz_t(), b[d].get_mpz_t());
-  return r;
-}
-mpz_class dot3(const z3& a, const z3& b) {
-  mpz_class r;
-  mpz_mul(r.get_mpz_t(), a[0].get_mpz_t(), b[0].get_mpz_t());
-  mpz_addmul(r.get_mpz_t(), a[1].get_mpz_t(), b[1].get_mpz_t());
-  mpz_addmul(r.get_mpz_t(), a[2].get_mpz_t(), b[2].get_mpz_t());
-  return r;
-}
-z3 cross3(const z3& a, const z3& b) {
-  z3 r;
-  for (int d = 0; d < 3; ++d) {
-    const int p = (d + 1) % 3, q = (d + 2) % 3;  // r_d = a_p b_q - a_q b_p
-    mpz_mul(r[d].get_mpz_t(), a[p].get_mpz_t(), b[q].get_mpz_t());
-    mpz_submul(r[d].get_mpz_t(), a[q].get_mpz_t(), b[p].get_mpz_t());
-  }
-  return r;
-}
-
 /// Approximation of z / d (saturates to inf or 0), from the leading 53 bits
 /// of each: an approximation only, never a decision.
 long double approx_ld(const mpz_class& z, const mpz_class& d = 1) {
@@ -46,20 +23,6 @@ long double approx_ld(const mpz_class& z, const mpz_class& d = 1) {
   return std::ldexp(mz / md, static_cast<int>(std::max(k, -20000L)));
 }
 double approx(const mpz_class& z, const mpz_class& d = 1) { return static_cast<double>(approx_ld(z, d)); }
-
-/// Integers proportional (by a positive factor) to the rationals of `q`.
-template <std::size_t N>
-std::array<mpz_class, N> cleared(const std::array<const rational*, N>& q, mpz_class* lcm = nullptr) {
-  mpz_class l = 1;
-  for (const rational* x : q) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x->get_den_mpz_t());
-  std::array<mpz_class, N> z;
-  for (std::size_t i = 0; i < N; ++i) {
-    mpz_divexact(z[i].get_mpz_t(), l.get_mpz_t(), q[i]->get_den_mpz_t());
-    z[i] *= q[i]->get_num();
-  }
-  if (lcm) *lcm = l;
-  return z;
-}
 
 long bits(const mpz_class& z) { return sgn(z) == 0 ? 0 : static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2)); }
 
@@ -290,23 +253,77 @@ void prepared::build_integers() const {
   integers(grasp(cs, rational(doubles_->mu[0])), false);
 }
 
+namespace {
+
+/// integers()'s temporaries, one set per thread: their limbs are reused from
+/// one grasp to the next instead of allocated for each.
+struct setup_scratch {
+  std::array<z3, 3> r;
+  z3 u, k, v, t, n;
+  mpz_class scale, l, kk, uu, vv, c, nn, perp, a2, b2, num, nu, nv, f, tmp;
+};
+setup_scratch& scratch() {
+  thread_local setup_scratch s;
+  return s;
+}
+// Straight GMP calls into existing integers, no expression temporaries.
+void sub_into(z3& r, const z3& a, const z3& b) {
+  for (int d = 0; d < 3; ++d) mpz_sub(r[d].get_mpz_t(), a[d].get_mpz_t(), b[d].get_mpz_t());
+}
+void dot_into(mpz_class& r, const z3& a, const z3& b) {
+  mpz_mul(r.get_mpz_t(), a[0].get_mpz_t(), b[0].get_mpz_t());
+  mpz_addmul(r.get_mpz_t(), a[1].get_mpz_t(), b[1].get_mpz_t());
+  mpz_addmul(r.get_mpz_t(), a[2].get_mpz_t(), b[2].get_mpz_t());
+}
+void cross_into(z3& r, const z3& a, const z3& b) {  // r is neither a nor b
+  for (int d = 0; d < 3; ++d) {
+    const int p = (d + 1) % 3, q = (d + 2) % 3;  // r_d = a_p b_q - a_q b_p
+    mpz_mul(r[d].get_mpz_t(), a[p].get_mpz_t(), b[q].get_mpz_t());
+    mpz_submul(r[d].get_mpz_t(), a[q].get_mpz_t(), b[p].get_mpz_t());
+  }
+}
+/// z = l x / den(x) num(x) for l = lcm of the denominators (integers
+/// proportional to the rationals by the positive factor l).
+void clear_into(z3& z, mpz_class& l, const vector_3& x) {
+  mpz_set(l.get_mpz_t(), x[0].get_den_mpz_t());
+  for (int d = 1; d < 3; ++d) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x[d].get_den_mpz_t());
+  for (int d = 0; d < 3; ++d) {
+    mpz_divexact(z[d].get_mpz_t(), l.get_mpz_t(), x[d].get_den_mpz_t());
+    mpz_mul(z[d].get_mpz_t(), z[d].get_mpz_t(), x[d].get_num_mpz_t());
+  }
+}
+
+}  // namespace
+
 void prepared::integers(const grasp& g, bool full) const {
-  // Positions: R_i = L r_i, one positive scale for all.
-  mpz_class scale;
-  const auto rz = cleared<9>({&g[0].position[0], &g[0].position[1], &g[0].position[2], &g[1].position[0],
-                              &g[1].position[1], &g[1].position[2], &g[2].position[0], &g[2].position[1],
-                              &g[2].position[2]},
-                             &scale);
-  const std::array<z3, 3> r = {z3{rz[0], rz[1], rz[2]}, z3{rz[3], rz[4], rz[5]}, z3{rz[6], rz[7], rz[8]}};
-  const z3 u = sub(r[1], r[0]);
-  const z3 k = cross3(u, sub(r[2], r[1]));
-  const z3 v = cross3(k, u);
-  const mpz_class kk = dot3(k, k), uu = dot3(u, u), vv = dot3(v, v);
+  setup_scratch& sc = scratch();
+  // Positions: R_i = L r_i, one positive scale L for all.
+  mpz_class& scale = sc.scale;
+  mpz_set_ui(scale.get_mpz_t(), 1);
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), g[i].position[d].get_den_mpz_t());
+  std::array<z3, 3>& r = sc.r;
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) {
+      mpz_divexact(r[i][d].get_mpz_t(), scale.get_mpz_t(), g[i].position[d].get_den_mpz_t());
+      mpz_mul(r[i][d].get_mpz_t(), r[i][d].get_mpz_t(), g[i].position[d].get_num_mpz_t());
+    }
+  const z3 &u = sc.u, &k = sc.k, &v = sc.v;
+  sub_into(sc.u, r[1], r[0]);
+  sub_into(sc.t, r[2], r[1]);
+  cross_into(sc.k, u, sc.t);
+  cross_into(sc.v, k, u);
+  const mpz_class &kk = sc.kk, &uu = sc.uu, &vv = sc.vv;
+  dot_into(sc.kk, k, k);
+  dot_into(sc.uu, u, u);
+  dot_into(sc.vv, v, v);
   // |v| = |K| |u|: scale the first axis by 2^iso ~ |K| so that both coordinates
   // have the same magnitude (a positive diagonal map: no sign changes), or the
   // intervals of the second would swamp the first.
   // (The double setup chose iso_ already, consistently with its interval frame.)
   const long iso = full ? bits(kk) / 2 : iso_;
+  assert(iso >= 0);
+  const auto iso_bits = static_cast<mp_bitcnt_t>(iso);
   auto& self = const_cast<prepared&>(*this);  // full runs from the constructor only
   if (full) {
     self.iso_ = iso;
@@ -314,35 +331,57 @@ void prepared::integers(const grasp& g, bool full) const {
     const double m = mpz_get_d_2exp(&e, kk.get_mpz_t());  // kk = m 2^e, e - 2 iso in {0, 1}
     self.stretch_ = std::sqrt(std::ldexp(m, static_cast<int>(e - 2 * iso)));
   }
-  auto map = [&](const z3& x) { return std::array<mpz_class, 2>{mpz_class(dot3(x, u) << iso), dot3(x, v)}; };
-  for (int i = 0; i < 3; ++i) apex_[i] = map(sub(r[i], r[0]));
+  // M(x) = (2^iso x.u, x.v) of r_i - r_1.
+  for (int i = 0; i < 3; ++i) {
+    sub_into(sc.t, r[i], r[0]);
+    dot_into(apex_[i][0], sc.t, u);
+    mpz_mul_2exp(apex_[i][0].get_mpz_t(), apex_[i][0].get_mpz_t(), iso_bits);
+    dot_into(apex_[i][1], sc.t, v);
+  }
+  mpz_class& tmp = sc.tmp;
   if (full) {
+    mpz_class &u_den = tmp, &v_den = sc.f;
+    mpz_mul(u_den.get_mpz_t(), uu.get_mpz_t(), scale.get_mpz_t());
+    mpz_mul_2exp(u_den.get_mpz_t(), u_den.get_mpz_t(), iso_bits);  // |u|^2 L 2^iso
+    mpz_mul(v_den.get_mpz_t(), vv.get_mpz_t(), scale.get_mpz_t());  // |v|^2 L
     for (int d = 0; d < 3; ++d) {
       self.origin_d_[d] = static_cast<long double>(g[0].position[d].get_d());
-      self.u_d_[d] = approx_ld(u[d], mpz_class(uu * scale << iso));
-      self.v_d_[d] = approx_ld(v[d], vv * scale);
+      self.u_d_[d] = approx_ld(u[d], u_den);
+      self.v_d_[d] = approx_ld(v[d], v_den);
     }
     // frame area = |u|^2 |v|^2 (alpha, beta)-area, integer-space area = |u| |v|
     // (alpha, beta)-area, object area = integer-space area / L^2, |v| = |K| |u|:
     // an approximation only.
-    self.area_factor_ = 1.0L / (approx_ld(mpz_class(scale * scale * uu << iso)) * std::sqrt(approx_ld(kk)));
+    mpz_mul(tmp.get_mpz_t(), scale.get_mpz_t(), scale.get_mpz_t());
+    mpz_mul(tmp.get_mpz_t(), tmp.get_mpz_t(), uu.get_mpz_t());
+    mpz_mul_2exp(tmp.get_mpz_t(), tmp.get_mpz_t(), iso_bits);
+    self.area_factor_ = 1.0L / (approx_ld(tmp) * std::sqrt(approx_ld(kk)));
   }
 
   for (int i = 0; i < 3; ++i) {
     sector_exact& se = sectors_[i];
-    const z3 n = [&] {
-      const auto z = cleared<3>({&g[i].inward_normal[0], &g[i].inward_normal[1], &g[i].inward_normal[2]});
-      return z3{z[0], z[1], z[2]};
-    }();
+    const z3& n = sc.n;
+    clear_into(sc.n, sc.l, g[i].inward_normal);
     const rational& mu = g.friction_coefficient(i);
     const mpz_class& p = mu.get_num();
     const mpz_class& q = mu.get_den();
-    const mpz_class c = dot3(n, k), nn = dot3(n, n);
-    const mpz_class perp = nn * kk - c * c;  // |K|^2 |n_proj|^2 |n|-scaled, >= 0; 0 iff s = 0
-    if (full) se.tan2_delta = sgn(perp) == 0 ? HUGE_VAL : approx(c * c, perp);
+    mpz_class &c = sc.c, &nn = sc.nn, &perp = sc.perp;
+    dot_into(c, n, k);
+    dot_into(nn, n, n);
+    mpz_mul(perp.get_mpz_t(), nn.get_mpz_t(), kk.get_mpz_t());
+    mpz_submul(perp.get_mpz_t(), c.get_mpz_t(), c.get_mpz_t());  // |K|^2 |n_proj|^2 |n|-scaled, >= 0; 0 iff s = 0
+    if (full) {
+      mpz_mul(tmp.get_mpz_t(), c.get_mpz_t(), c.get_mpz_t());
+      se.tan2_delta = sgn(perp) == 0 ? HUGE_VAL : approx(tmp, perp);
+    }
     if (sgn(perp) == 0) continue;  // normal along K: the plane meets the cone at the apex only
     // D_spec = (mu^2 (N k - c^2) - c^2) / (N k^2) = num / (q^2 N k^2).
-    const mpz_class a2 = p * p * perp, b2 = q * q * c * c, num = a2 - b2;
+    mpz_class &a2 = sc.a2, &b2 = sc.b2, &num = sc.num;
+    mpz_mul(a2.get_mpz_t(), p.get_mpz_t(), p.get_mpz_t());
+    mpz_mul(a2.get_mpz_t(), a2.get_mpz_t(), perp.get_mpz_t());  // p^2 perp
+    mpz_mul(b2.get_mpz_t(), q.get_mpz_t(), c.get_mpz_t());
+    mpz_mul(b2.get_mpz_t(), b2.get_mpz_t(), b2.get_mpz_t());  // (q c)^2
+    mpz_sub(num.get_mpz_t(), a2.get_mpz_t(), b2.get_mpz_t());
     const int sd = sgn(num);
     if (full) {
       se.tangent = sd == 0;
@@ -350,19 +389,29 @@ void prepared::integers(const grasp& g, bool full) const {
       // that, float code cannot know the sign.
       se.tie = sd == 0 ? 2 : (bits(num) + 50 < std::max(bits(a2), bits(b2)) ? 1 : 0);
       se.exists = sd > 0;
-      se.tan2_half_angle = approx(num, q * q * nn * kk);  // D_spec |K|^2
+      mpz_mul(tmp.get_mpz_t(), q.get_mpz_t(), q.get_mpz_t());
+      mpz_mul(tmp.get_mpz_t(), tmp.get_mpz_t(), nn.get_mpz_t());
+      mpz_mul(tmp.get_mpz_t(), tmp.get_mpz_t(), kk.get_mpz_t());
+      se.tan2_half_angle = approx(num, tmp);  // D_spec |K|^2
     }
     assert(se.exists == (sd > 0) && se.tangent == (sd == 0));  // the double setup's intervals decided alike
     if (!se.exists && !se.tangent) continue;
-    const mpz_class nu = dot3(n, u), nv = dot3(n, v);
-    const std::array<mpz_class, 2> mn = {mpz_class(nu << iso), nv};  // M(n)
-    const mpz_class f = q * nn * kk;
-    se.s = {f * mn[0], f * mn[1]};  // a tangent plane touches the cone along s
+    mpz_class &nu = sc.nu, &nv = sc.nv, &f = sc.f;
+    dot_into(nu, n, u);
+    dot_into(nv, n, v);
+    mpz_mul(f.get_mpz_t(), q.get_mpz_t(), nn.get_mpz_t());
+    mpz_mul(f.get_mpz_t(), f.get_mpz_t(), kk.get_mpz_t());  // q N k
+    // s = f M(n), M(n) = (2^iso n.u, n.v): a tangent plane touches the cone along s.
+    mpz_mul(se.s[0].get_mpz_t(), f.get_mpz_t(), nu.get_mpz_t());
+    mpz_mul_2exp(se.s[0].get_mpz_t(), se.s[0].get_mpz_t(), iso_bits);
+    mpz_mul(se.s[1].get_mpz_t(), f.get_mpz_t(), nv.get_mpz_t());
     if (!se.exists) continue;
     // M(K x n) = (-2^iso n.v, |K|^2 n.u): (K x n).u = -n.(K x u), and
     // (K x n).(K x u) = |K|^2 n.u - (K.u)(n.K) with K.u = 0.
-    se.w = {mpz_class(-(nv << iso)), mpz_class(kk * nu)};
-    se.d = num * nn;
+    mpz_mul_2exp(se.w[0].get_mpz_t(), nv.get_mpz_t(), iso_bits);
+    mpz_neg(se.w[0].get_mpz_t(), se.w[0].get_mpz_t());
+    mpz_mul(se.w[1].get_mpz_t(), kk.get_mpz_t(), nu.get_mpz_t());
+    mpz_mul(se.d.get_mpz_t(), num.get_mpz_t(), nn.get_mpz_t());
     // sqrt(4^t d) W = sqrt(d) (2^t W): keep the radicand small.
     const unsigned long t = mpz_scan1(se.d.get_mpz_t(), 0) / 2;
     if (t > 0) {
