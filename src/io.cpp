@@ -796,8 +796,9 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
   };
   const std::size_t block = 512 * threads;
   struct batch {
-    std::vector<std::string> lines;
-    std::vector<chunk_out> out;  // reused from block to block: its buffers keep their capacity
+    std::string input;               // the block's lines, back to back
+    std::vector<std::size_t> ends;   // line k is input[ends[k-1], ends[k])
+    std::vector<chunk_out> out;      // reused from block to block: its buffers keep their capacity
     std::size_t judged = 0;      // lines judged and not yet written
     double end_bytes = 0;  // input bytes read up to the end of this block
   };
@@ -818,36 +819,49 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
     }
     in.clear();
   }
+  std::string line;
   auto read = [&](batch& b) {
-    b.lines.clear();
-    std::string line;
-    while (b.lines.size() < block && (more = static_cast<bool>(std::getline(in, line)))) {
+    // After a huge line, give its memory back rather than keep it for the stream.
+    constexpr std::size_t keep = 16u << 20;
+    if (b.input.capacity() > keep) std::string().swap(b.input);
+    if (line.capacity() > keep) std::string().swap(line);
+    b.input.clear();
+    b.ends.clear();
+    while (b.ends.size() < block && (more = static_cast<bool>(std::getline(in, line)))) {
       read_bytes += static_cast<double>(line.size() + 1);
       if (!line.empty() && line.back() == '\r') line.pop_back();
-      b.lines.push_back(std::move(line));
+      b.input += line;
+      b.ends.push_back(b.input.size());
     }
     b.end_bytes = read_bytes;
   };
   auto write = [&](batch& b) {
+    // A chunk's text goes out in one write, unless a line in it repeats an
+    // earlier id: that line's text is replaced by an error line.
     const std::size_t n = b.judged;
-    for (std::size_t k = 0; k < n; ++k) {
-      ++written;
-      const chunk_out& c = b.out[k / chunk];
-      const std::size_t j = k % chunk, from = j == 0 ? 0 : c.ends[j - 1];
-      const std::string& id = c.ids[j];
-      if (options.unique_ids && !id.empty())
-        if (const auto first = seen.insert(id, written)) {
-          // In input order, so "first" is the same whatever the threads do.
-          // The id exactly as the line's own output would echo it.
-          const ojson message =
-              "id: " + id + " repeats the id of line " + std::to_string(*first) + " (ids must be unique in a stream)";
-          out << "{\"id\":" << id << ",\"error\":" << message.dump(-1, ' ', false, ojson::error_handler_t::replace)
-              << "}\n";
-          failures += 1;
-          continue;
-        }
-      out.write(c.text.data() + from, static_cast<std::streamsize>(c.ends[j] - from));
-      failures += static_cast<std::size_t>(c.failed[j]);
+    for (std::size_t c0 = 0; c0 < n; c0 += chunk) {
+      const chunk_out& c = b.out[c0 / chunk];
+      const std::size_t lines_here = std::min(chunk, n - c0);
+      std::size_t run = 0;  // start of the text not written yet
+      for (std::size_t j = 0; j < lines_here; ++j) {
+        ++written;
+        failures += static_cast<std::size_t>(c.failed[j]);
+        const std::string& id = c.ids[j];
+        if (!options.unique_ids || id.empty()) continue;
+        const auto first = seen.insert(id, written);
+        if (!first) continue;
+        // In input order, so "first" is the same whatever the threads do.
+        // The id exactly as the line's own output would echo it.
+        const std::size_t from = j == 0 ? 0 : c.ends[j - 1];
+        out.write(c.text.data() + run, static_cast<std::streamsize>(from - run));
+        run = c.ends[j];
+        const ojson message =
+            "id: " + id + " repeats the id of line " + std::to_string(*first) + " (ids must be unique in a stream)";
+        out << "{\"id\":" << id << ",\"error\":" << message.dump(-1, ' ', false, ojson::error_handler_t::replace)
+            << "}\n";
+        failures += 1 - static_cast<std::size_t>(c.failed[j]);  // an error line either way
+      }
+      out.write(c.text.data() + run, static_cast<std::streamsize>(c.ends[lines_here - 1] - run));
     }
     done += n;
     b.judged = 0;
@@ -867,18 +881,25 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
   std::optional<worker_pool> pool;
   if (threads > 1) pool.emplace(threads);
   read(cur);
-  while (!cur.lines.empty()) {
-    const std::size_t n = cur.lines.size(), chunks = (n + chunk - 1) / chunk;
+  while (!cur.ends.empty()) {
+    // Only two blocks' output is ever alive (the one judged, the one being
+    // written): `next`'s buffers were written out already; use them.
+    std::swap(cur.out, next.out);
+    const std::size_t n = cur.ends.size(), chunks = (n + chunk - 1) / chunk;
     if (cur.out.size() < chunks) cur.out.resize(chunks);
     // The workers see only these (by value), not this thread's variables,
     // which it writes meanwhile.
     alignas(64) std::atomic<std::size_t> next_chunk{0};
-    auto work = [&next_chunk, &options, n, chunks, lines = cur.lines.data(), outs = cur.out.data()] {
+    auto work = [&next_chunk, &options, n, chunks, input = std::string_view(cur.input), ends = cur.ends.data(),
+                 outs = cur.out.data()] {
       for (std::size_t c; (c = next_chunk.fetch_add(1)) < chunks;) {
         chunk_out& o = outs[c];
         o.text.clear();
+        if (o.text.capacity() == 0) o.text.reserve(chunk * 1400);  // a typical chunk, not twice it
         for (std::size_t j = 0, k = c * chunk; j < chunk && k < n; ++j, ++k) {
-          o.failed[j] = judge_line_into(lines[k], options, options.unique_ids ? &o.ids[j] : nullptr, o.text);
+          const std::size_t from = k == 0 ? 0 : ends[k - 1];
+          o.failed[j] = judge_line_into(input.substr(from, ends[k] - from), options,
+                                        options.unique_ids ? &o.ids[j] : nullptr, o.text);
           o.text += '\n';
           o.ends[j] = o.text.size();
         }
@@ -889,12 +910,12 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
       work();
       write(cur);
       if (more) read(next);
-      else next.lines.clear();
+      else next.ends.clear();
     } else {
       pool->start(work);
       write(prev);  // overlapped with the workers
       if (more) read(next);
-      else next.lines.clear();
+      else next.ends.clear();
       pool->wait();
       std::swap(prev, cur);
     }

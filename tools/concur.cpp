@@ -189,7 +189,11 @@ int main(int argc, char** argv) {
     if (input == "-") {
       failures = concur::judge_stream(std::cin, std::cout, options);
     } else {
-      std::ifstream in(input);
+      // 256 KiB reads instead of the default buffer's 8 KiB (fewer system calls).
+      std::vector<char> buffer(1u << 18);
+      std::ifstream in;
+      in.rdbuf()->pubsetbuf(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      in.open(input);
       if (!in) {
         std::cerr << "concur judge: cannot open " << input << "\n";
         return 2;
