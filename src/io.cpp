@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <thread>
 #include <cstdlib>
+#include <exception>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -703,65 +704,6 @@ class id_registry {
   bool full_ = false;
 };
 
-/// Worker threads that live for a whole stream (a thread per block would
-/// rebuild every thread-local cache, the allocator's included, each block).
-class worker_pool {
- public:
-  explicit worker_pool(unsigned n) {
-    for (unsigned t = 0; t < n; ++t) threads_.emplace_back([this] { loop(); });
-  }
-  ~worker_pool() {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      stop_ = true;
-    }
-    start_.notify_all();
-    for (auto& t : threads_) t.join();
-  }
-  worker_pool(const worker_pool&) = delete;
-  worker_pool& operator=(const worker_pool&) = delete;
-
-  /// Runs `job` once on every worker; returns at once.
-  void start(std::function<void()> job) {
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      job_ = std::move(job);
-      running_ = threads_.size();
-      ++generation_;
-    }
-    start_.notify_all();
-  }
-  /// Waits until every worker has finished the job started last.
-  void wait() {
-    std::unique_lock<std::mutex> lock(m_);
-    done_.wait(lock, [&] { return running_ == 0; });
-  }
-
- private:
-  void loop() {
-    std::size_t seen = 0;
-    for (;;) {
-      std::function<void()> job;
-      {
-        std::unique_lock<std::mutex> lock(m_);
-        start_.wait(lock, [&] { return stop_ || generation_ != seen; });
-        if (stop_) return;
-        seen = generation_;
-        job = job_;
-      }
-      job();
-      std::lock_guard<std::mutex> lock(m_);
-      if (--running_ == 0) done_.notify_one();
-    }
-  }
-  std::vector<std::thread> threads_;
-  std::mutex m_;
-  std::condition_variable start_, done_;
-  std::function<void()> job_;
-  std::size_t running_ = 0, generation_ = 0;
-  bool stop_ = false;
-};
-
 }  // namespace
 
 std::string judge_line(std::string_view line, const judge_options& options, bool& failed) {
@@ -778,39 +720,48 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options
 }
 
 std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_options& options) {
-  // Blocks of lines, pipelined: while `threads` workers judge block k (taking
-  // chunks of lines from a shared counter), this thread writes block k-1 and
-  // reads block k+1.  Output order is input order; memory is three blocks.
-  // Each chunk's output goes into one buffer that lives as long as the stream
-  // (cleared, never freed), so no line's text is allocated in one thread and
-  // freed in another.
+  // Every thread (the caller and threads - 1 more) takes the next chunk of
+  // lines from the input, judges it into a buffer of its own and commits it;
+  // committed chunks are written in input order, by whichever thread commits
+  // the one next in line.  A line's text so stays in the cache of the core
+  // that wrote it, and no thread waits for a block of others.  At most
+  // `window` chunks are read ahead of the one written next: memory is
+  // bounded whatever one slow line does.
   const unsigned threads = std::max(1u, options.threads);
   constexpr std::size_t chunk = 16;
-  // A chunk's results, in cache lines of their own: two workers judging
-  // neighbouring chunks must never write the same line.
-  struct alignas(64) chunk_out {
-    std::string text;                     // the chunk's output lines, each ending in '\n'
-    std::array<std::size_t, chunk> ends;  // line k's end in text
-    std::array<std::string, chunk> ids;   // line k's id text, for the uniqueness check
+  const std::size_t window = 64 * static_cast<std::size_t>(threads);
+  struct alignas(64) chunk_buffer {  // in cache lines of its own
+    std::string input;                    // the chunk's lines, back to back
+    std::array<std::size_t, chunk> line_ends;
+    std::string text;                     // their output lines, each ending in '\n'
+    std::array<std::size_t, chunk> ends;  // line j's end in text
+    std::array<std::string, chunk> ids;   // line j's id text, for the uniqueness check
     std::array<char, chunk> failed;
+    std::size_t lines = 0;
+    std::uint64_t ticket = 0;  // its place in the input
+    double end_bytes = 0;      // input bytes read up to its end (progress)
+    unsigned owner = 0;        // the thread that last filled it
   };
-  const std::size_t block = 512 * threads;
-  struct batch {
-    std::string input;               // the block's lines, back to back
-    std::vector<std::size_t> ends;   // line k is input[ends[k-1], ends[k])
-    std::vector<chunk_out> out;      // reused from block to block: its buffers keep their capacity
-    std::size_t judged = 0;      // lines judged and not yet written
-    double end_bytes = 0;  // input bytes read up to the end of this block
-  };
+
+  std::mutex in_mutex;  // the input, the tickets
+  bool more = true;
+  std::uint64_t next_ticket = 0;
+  double read_bytes = 0;
+  std::mutex mutex;  // everything below
+  std::condition_variable room;  // the window has moved
+  std::uint64_t next_write = 0;
+  std::vector<chunk_buffer*> ready(window, nullptr);  // committed, by ticket % window
+  std::vector<std::unique_ptr<chunk_buffer>> buffers;
+  std::vector<chunk_buffer*> spare;
   id_registry seen;
-  std::size_t written = 0;  // lines written so far
-  batch cur, prev, next;
-  std::size_t failures = 0, done = 0;
+  std::size_t written = 0, failures = 0;
+  std::exception_ptr error;
+  bool stop = false;
+
   const auto start = std::chrono::steady_clock::now();
   auto last_report = start;
-  bool more = true;
   // The input's size, when it can be known (a file), for the progress ETA.
-  double total_bytes = 0, read_bytes = 0;
+  double total_bytes = 0;
   if (options.progress) {
     const auto here = in.tellg();
     if (here != std::istream::pos_type(-1) && in.seekg(0, std::ios::end)) {
@@ -819,58 +770,52 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
     }
     in.clear();
   }
-  std::string line;
-  auto read = [&](batch& b) {
-    // After a huge line, give its memory back rather than keep it for the stream.
-    constexpr std::size_t keep = 16u << 20;
-    if (b.input.capacity() > keep) std::string().swap(b.input);
-    if (line.capacity() > keep) std::string().swap(line);
-    b.input.clear();
-    b.ends.clear();
-    while (b.ends.size() < block && (more = static_cast<bool>(std::getline(in, line)))) {
-      read_bytes += static_cast<double>(line.size() + 1);
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      b.input += line;
-      b.ends.push_back(b.input.size());
-    }
-    b.end_bytes = read_bytes;
-  };
-  auto write = [&](batch& b) {
-    // A chunk's text goes out in one write, unless a line in it repeats an
-    // earlier id: that line's text is replaced by an error line.
-    const std::size_t n = b.judged;
-    for (std::size_t c0 = 0; c0 < n; c0 += chunk) {
-      const chunk_out& c = b.out[c0 / chunk];
-      const std::size_t lines_here = std::min(chunk, n - c0);
-      std::size_t run = 0;  // start of the text not written yet
-      for (std::size_t j = 0; j < lines_here; ++j) {
-        ++written;
-        failures += static_cast<std::size_t>(c.failed[j]);
-        const std::string& id = c.ids[j];
-        if (!options.unique_ids || id.empty()) continue;
-        const auto first = seen.insert(id, written);
-        if (!first) continue;
-        // In input order, so "first" is the same whatever the threads do.
-        // The id exactly as the line's own output would echo it.
-        const std::size_t from = j == 0 ? 0 : c.ends[j - 1];
-        out.write(c.text.data() + run, static_cast<std::streamsize>(from - run));
-        run = c.ends[j];
-        const ojson message =
-            "id: " + id + " repeats the id of line " + std::to_string(*first) + " (ids must be unique in a stream)";
-        out << "{\"id\":" << id << ",\"error\":" << message.dump(-1, ' ', false, ojson::error_handler_t::replace)
-            << "}\n";
-        failures += 1 - static_cast<std::size_t>(c.failed[j]);  // an error line either way
+
+  // Under `mutex`: a spare buffer, preferably one this thread filled last.
+  auto take = [&](unsigned me) {
+    for (std::size_t k = spare.size(); k-- > 0;)
+      if (spare[k]->owner == me) {
+        chunk_buffer* b = spare[k];
+        spare.erase(spare.begin() + static_cast<std::ptrdiff_t>(k));
+        return b;
       }
-      out.write(c.text.data() + run, static_cast<std::streamsize>(c.ends[lines_here - 1] - run));
+    if (!spare.empty()) {
+      chunk_buffer* b = spare.back();
+      spare.pop_back();
+      return b;
     }
-    done += n;
-    b.judged = 0;
+    buffers.push_back(std::make_unique<chunk_buffer>());
+    return buffers.back().get();
+  };
+  // Under `mutex`: writes chunk b, in order.
+  auto write = [&](const chunk_buffer& b) {
+    std::size_t run = 0;  // start of the text not written yet
+    for (std::size_t j = 0; j < b.lines; ++j) {
+      ++written;
+      failures += static_cast<std::size_t>(b.failed[j]);
+      const std::string& id = b.ids[j];
+      if (!options.unique_ids || id.empty()) continue;
+      const auto first = seen.insert(id, written);
+      if (!first) continue;
+      // In input order, so "first" is the same whatever the threads do.
+      // The line's text is replaced by an error line echoing the id exactly.
+      const std::size_t from = j == 0 ? 0 : b.ends[j - 1];
+      out.write(b.text.data() + run, static_cast<std::streamsize>(from - run));
+      run = b.ends[j];
+      const ojson message =
+          "id: " + id + " repeats the id of line " + std::to_string(*first) + " (ids must be unique in a stream)";
+      out << "{\"id\":" << id << ",\"error\":" << message.dump(-1, ' ', false, ojson::error_handler_t::replace)
+          << "}\n";
+      failures += 1 - static_cast<std::size_t>(b.failed[j]);  // an error line either way
+    }
+    out.write(b.text.data() + run, static_cast<std::streamsize>(b.ends[b.lines - 1] - run));
     if (options.progress) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_report > std::chrono::milliseconds(500)) {
         last_report = now;
         const double secs = std::chrono::duration<double>(now - start).count();
-        std::fprintf(stderr, "\rconcur: %zu lines, %.0f lines/s", done, secs > 0 ? static_cast<double>(done) / secs : 0.0);
+        std::fprintf(stderr, "\rconcur: %zu lines, %.0f lines/s", written,
+                     secs > 0 ? static_cast<double>(written) / secs : 0.0);
         // ETA from the share of the input's bytes written so far.
         const double share = total_bytes > 0 ? std::min(1.0, b.end_bytes / total_bytes) : 0;
         if (share > 0) std::fprintf(stderr, ", %.0f%%, ETA %.0f s  ", 100 * share, secs * (1 - share) / share);
@@ -878,51 +823,77 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
       }
     }
   };
-  std::optional<worker_pool> pool;
-  if (threads > 1) pool.emplace(threads);
-  read(cur);
-  while (!cur.ends.empty()) {
-    // Only two blocks' output is ever alive (the one judged, the one being
-    // written): `next`'s buffers were written out already; use them.
-    std::swap(cur.out, next.out);
-    const std::size_t n = cur.ends.size(), chunks = (n + chunk - 1) / chunk;
-    if (cur.out.size() < chunks) cur.out.resize(chunks);
-    // The workers see only these (by value), not this thread's variables,
-    // which it writes meanwhile.
-    alignas(64) std::atomic<std::size_t> next_chunk{0};
-    auto work = [&next_chunk, &options, n, chunks, input = std::string_view(cur.input), ends = cur.ends.data(),
-                 outs = cur.out.data()] {
-      for (std::size_t c; (c = next_chunk.fetch_add(1)) < chunks;) {
-        chunk_out& o = outs[c];
-        o.text.clear();
-        if (o.text.capacity() == 0) o.text.reserve(chunk * 1400);  // a typical chunk, not twice it
-        for (std::size_t j = 0, k = c * chunk; j < chunk && k < n; ++j, ++k) {
-          const std::size_t from = k == 0 ? 0 : ends[k - 1];
-          o.failed[j] = judge_line_into(input.substr(from, ends[k] - from), options,
-                                        options.unique_ids ? &o.ids[j] : nullptr, o.text);
-          o.text += '\n';
-          o.ends[j] = o.text.size();
+
+  auto run = [&](unsigned me) {
+    std::string line;
+    try {
+      for (;;) {
+        chunk_buffer* b = nullptr;
+        {
+          std::lock_guard<std::mutex> input_lock(in_mutex);
+          {
+            std::unique_lock<std::mutex> lock(mutex);
+            room.wait(lock, [&] { return stop || next_ticket < next_write + window; });
+            if (stop || !more) return;
+            b = take(me);
+          }
+          b->owner = me;
+          b->lines = 0;
+          b->input.clear();
+          // After a huge line, give its memory back rather than keep it.
+          constexpr std::size_t keep = 16u << 20;
+          if (b->input.capacity() > keep) std::string().swap(b->input);
+          if (line.capacity() > keep) std::string().swap(line);
+          while (b->lines < chunk && (more = static_cast<bool>(std::getline(in, line)))) {
+            read_bytes += static_cast<double>(line.size() + 1);
+            if (!line.empty() && line.back() == '\r') line.pop_back();
+            b->input += line;
+            b->line_ends[b->lines++] = b->input.size();
+          }
+          b->end_bytes = read_bytes;
+          b->ticket = next_ticket;
+          if (b->lines > 0) ++next_ticket;
         }
+        if (b->lines == 0) {  // the input ended exactly at a chunk's start
+          std::lock_guard<std::mutex> lock(mutex);
+          spare.push_back(b);
+          return;
+        }
+        b->text.clear();
+        if (b->text.capacity() == 0) b->text.reserve(chunk * 1400);  // a typical chunk, not twice it
+        for (std::size_t j = 0; j < b->lines; ++j) {
+          const std::size_t from = j == 0 ? 0 : b->line_ends[j - 1];
+          b->failed[j] = judge_line_into(std::string_view(b->input).substr(from, b->line_ends[j] - from), options,
+                                         options.unique_ids ? &b->ids[j] : nullptr, b->text);
+          b->text += '\n';
+          b->ends[j] = b->text.size();
+        }
+        std::lock_guard<std::mutex> lock(mutex);
+        ready[b->ticket % window] = b;
+        bool moved = false;
+        for (chunk_buffer* c; (c = ready[next_write % window]) != nullptr && c->ticket == next_write;) {
+          ready[next_write % window] = nullptr;
+          write(*c);
+          spare.push_back(c);
+          ++next_write;
+          moved = true;
+        }
+        if (moved) room.notify_all();
       }
-    };
-    cur.judged = n;
-    if (threads == 1) {
-      work();
-      write(cur);
-      if (more) read(next);
-      else next.ends.clear();
-    } else {
-      pool->start(work);
-      write(prev);  // overlapped with the workers
-      if (more) read(next);
-      else next.ends.clear();
-      pool->wait();
-      std::swap(prev, cur);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+      room.notify_all();
     }
-    std::swap(cur, next);
-  }
-  write(prev);
-  if (options.progress && done > 0) std::fprintf(stderr, "\rconcur: %zu lines\n", done);
+  };
+
+  std::vector<std::thread> helpers;
+  for (unsigned t = 1; t < threads; ++t) helpers.emplace_back(run, t);
+  run(0);
+  for (auto& t : helpers) t.join();
+  if (error) std::rethrow_exception(error);
+  if (options.progress && written > 0) std::fprintf(stderr, "\rconcur: %zu lines\n", written);
   out.flush();
   return failures;
 }

@@ -263,21 +263,22 @@ TEST(io, output_lines_are_dumps_own_text) {
 }
 
 // A stream is its lines judged one by one, in order, whatever the threads:
-// over several blocks and a ragged last chunk, with error and empty lines
-// between certified grasps of every kind.
+// past the read-ahead window (64 chunks of 16 lines per thread) and with a
+// ragged last chunk, with error and empty lines between certified grasps of
+// every kind.
 TEST(io, a_stream_is_its_lines_judged_one_by_one_in_any_thread_count) {
   std::vector<std::string> lines;
   int n = 0;
   for (const auto kind : {concur::generate_kind::random, concur::generate_kind::degenerate,
                           concur::generate_kind::near, concur::generate_kind::tangent})
-    for (const concur::grasp& g : concur::generate(kind, 400, 9)) {
+    for (const concur::grasp& g : concur::generate(kind, 250, 9)) {
       auto rec = nlohmann::json::parse(concur::certified_record("g" + std::to_string(n++), g));
       rec.erase("certified");
       lines.push_back(rec.dump());
       if (n % 97 == 0) lines.push_back("{\"id\": " + std::to_string(n) + ", \"mu\": 1}");
       if (n % 211 == 0) lines.push_back("");
     }
-  while (lines.size() % 16 == 0 || lines.size() < 3 * 1024 + 1) lines.push_back(lines[lines.size() % 1000]);
+  while (lines.size() % 16 == 0 || lines.size() < 3 * 64 * 16 + 300) lines.push_back(lines[lines.size() % 1000]);
   concur::judge_options o;
   o.settings.boolean_polygon = false;
   o.unique_ids = false;
@@ -295,5 +296,29 @@ TEST(io, a_stream_is_its_lines_judged_one_by_one_in_any_thread_count) {
     std::stringstream in(input), out;
     EXPECT_EQ(concur::judge_stream(in, out, o), errors) << threads;
     EXPECT_EQ(out.str(), expected) << threads;
+  }
+}
+
+// Progress goes to stderr only when asked for (the CLI asks when stderr is a
+// terminal), and ends with the count of lines written.
+TEST(io, progress_is_reported_only_when_asked_for) {
+  std::string input;
+  for (int n = 0; n < 40; ++n) input += with(R"("id": 7)", "\"id\": " + std::to_string(n)) + "\n";
+  for (const bool progress : {false, true}) {
+    concur::judge_options o;
+    o.settings.boolean_polygon = false;
+    o.threads = 2;
+    o.progress = progress;
+    std::stringstream in(input), out;
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(concur::judge_stream(in, out, o), 0u);
+    const std::string err = testing::internal::GetCapturedStderr();
+    if (!progress) {
+      EXPECT_EQ(err, "");
+    } else {
+      const std::string last = "\rconcur: 40 lines\n";
+      ASSERT_GE(err.size(), last.size());
+      EXPECT_EQ(err.substr(err.size() - last.size()), last);
+    }
   }
 }

@@ -32,7 +32,7 @@ struct judge_options {
   concur::engine engine = concur::engine::exact;
   float_reference::options float_options;
   judge_settings settings;  ///< settings.boolean_polygon = false is `--fast`
-  unsigned threads = 1;     ///< judge_stream: worker threads (output order is kept)
+  unsigned threads = 1;     ///< judge_stream: threads judging, the caller's among them (output order is kept)
   bool progress = false;    ///< judge_stream: count, rate and ETA on stderr
   /// judge_stream: a line repeating an earlier line's id gets an error line
   /// (`--allow-duplicate-ids` turns this off).  Costs about (id length + 10)
@@ -73,9 +73,14 @@ judge_result as_judgment(const float_reference::result& r);
 /// The contract's JSON object for a judgment, without the "id" field.
 std::string judgment_json(const judge_result& r);
 
-/// Judges a JSON Lines stream: one output line per input line, in order,
-/// reading and writing in blocks so that memory stays flat in the input size.
-/// Returns the number of lines that could not be judged.
+/// Judges a JSON Lines stream: one output line per input line, in order.
+/// Each of the `threads` threads (the caller and threads - 1 more) reads the
+/// next chunk of 16 lines, judges it and writes it when its turn comes; at
+/// most 64 chunks per thread are read ahead of the one written next, so that
+/// memory stays flat in the input size.  Returns the number of lines that
+/// could not be judged (error lines).
+/// @throws what a thread met outside a line's judgment (e.g. std::bad_alloc
+///         growing a buffer), after every thread has stopped.
 std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options);
 std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_options& options);
 
