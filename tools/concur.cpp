@@ -3,7 +3,11 @@
 
 #include <unistd.h>
 
+#include <gmp.h>
+
+#include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -78,7 +82,37 @@ std::size_t draw_stream(std::istream& in, const std::filesystem::path& dir, cons
 
 }  // namespace
 
+namespace {
+
+// GMP's limbs in whole cache lines of their own.  tcmalloc's small objects of
+// different threads can share a cache line; GMP writes its limbs constantly,
+// and with two threads judging, a line written by both cores made GMP's
+// routines 3-4 times slower (docs/performance.md).  Blocks of a multiple of
+// 64 bytes come from size classes whose objects are 64-byte aligned.  A
+// program's choice, like linking tcmalloc: the library leaves GMP's
+// allocator alone.
+std::size_t line_multiple(std::size_t n) { return (std::max<std::size_t>(n, 1) + 63) & ~std::size_t{63}; }
+[[noreturn]] void out_of_memory(std::size_t n) {  // as GMP's own allocator does
+  std::fprintf(stderr, "GNU MP: Cannot allocate memory (size=%zu)\n", n);
+  std::abort();
+}
+void* gmp_allocate(std::size_t n) {
+  void* p = std::malloc(line_multiple(n));
+  if (!p) out_of_memory(n);
+  return p;
+}
+void* gmp_reallocate(void* p, std::size_t old_size, std::size_t n) {
+  if (line_multiple(old_size) == line_multiple(n)) return p;
+  void* q = std::realloc(p, line_multiple(n));
+  if (!q) out_of_memory(n);
+  return q;
+}
+void gmp_free(void* p, std::size_t) { std::free(p); }
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  mp_set_memory_functions(gmp_allocate, gmp_reallocate, gmp_free);
   CLI::App app{"concur: exact judgments of three-finger frictional grasps"};
   app.require_subcommand(1);
 
