@@ -3,7 +3,8 @@
 # second table of docs/performance.md).  Run after ./scripts/test.sh (it uses
 # ./build/concur); the inputs go to ${TMPDIR:-/tmp}.
 #   ./scripts/throughput.sh [ROUNDS]   # 100,000 lines, 1 and 2 threads alternated
-#                                      # ROUNDS times (default 9); then 1,000,000 lines
+#                                      # ROUNDS times (default 9); the machine's
+#                                      # two-core capacity; then 1,000,000 lines
 set -eu
 cd "$(dirname "$0")/.."
 rounds=${1:-9}
@@ -34,6 +35,20 @@ done
 echo "$ratios" | tr ' ' '\n' | sed '/^$/d' | sort -n |
   awk '{ r[NR] = $1 } END { m = (NR % 2) ? r[(NR + 1) / 2] : (r[NR / 2] + r[NR / 2 + 1]) / 2;
                            printf "2 threads / 1 thread: median %.2fx, range %.2f-%.2fx over %d rounds\n", m, r[1], r[NR], NR }'
+# The machine's own two-core capacity, for scale: two independent one-thread
+# processes side by side against one alone, then --threads 2 against it.
+for round in 1 2 3; do
+  one=$(seconds --threads 1 "$small")
+  /usr/bin/time -f "%e" -o "$dir/concur-throughput.a" ./build/concur judge --fast --threads 1 "$small" > "$dir/concur-throughput.oa" &
+  /usr/bin/time -f "%e" -o "$dir/concur-throughput.b" ./build/concur judge --fast --threads 1 "$small" > "$dir/concur-throughput.ob"
+  wait
+  two=$(seconds --threads 2 "$small")
+  awk -v t1="$one" -v a="$(cat "$dir/concur-throughput.a")" -v b="$(cat "$dir/concur-throughput.b")" -v t2="$two" 'BEGIN {
+    cap = (1 / a + 1 / b) * t1
+    printf "capacity round %d: one alone %.2f s, two side by side %.2f and %.2f s: %.2fx; --threads 2 %.2f s: %.2fx, %.0f%% of it\n",
+           '"$round"', t1, a, b, cap, t2, t1 / t2, 100 * t1 / t2 / cap }'
+done
+rm -f "$dir/concur-throughput.a" "$dir/concur-throughput.b" "$dir/concur-throughput.oa" "$dir/concur-throughput.ob"
 /usr/bin/time -f "1,000,000 lines, --threads 2: %e s elapsed, peak RSS %M KB" ./build/concur judge --fast --threads 2 "$large" > "$out"
 echo "$(wc -l < "$out") lines out"
 /usr/bin/time -f "1,000,000 lines, --threads 2 --allow-duplicate-ids: %e s elapsed, peak RSS %M KB" \
