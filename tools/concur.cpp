@@ -86,11 +86,12 @@ namespace {
 
 // GMP's limbs in whole cache lines of their own.  tcmalloc's small objects of
 // different threads can share a cache line; GMP writes its limbs constantly,
-// and with two threads judging, a line written by both cores made GMP's
-// routines 3-4 times slower (docs/performance.md).  Blocks of a multiple of
-// 64 bytes come from size classes whose objects are 64-byte aligned.  A
-// program's choice, like linking tcmalloc: the library leaves GMP's
-// allocator alone.
+// and with two threads judging, lines written by both cores made GMP's
+// routines 3-4 times slower (docs/performance.md).  tcmalloc, which the
+// programs link, returns blocks of a multiple of 64 bytes 64-byte aligned
+// (checked from 64 to 1024 bytes), so rounding GMP's blocks up to whole lines
+// keeps them apart.  A program's choice, like linking tcmalloc: the library
+// leaves GMP's allocator alone.
 std::size_t line_multiple(std::size_t n) { return (std::max<std::size_t>(n, 1) + 63) & ~std::size_t{63}; }
 [[noreturn]] void out_of_memory(std::size_t n) {  // as GMP's own allocator does
   std::fprintf(stderr, "GNU MP: Cannot allocate memory (size=%zu)\n", n);
@@ -101,8 +102,9 @@ void* gmp_allocate(std::size_t n) {
   if (!p) out_of_memory(n);
   return p;
 }
-void* gmp_reallocate(void* p, std::size_t old_size, std::size_t n) {
-  if (line_multiple(old_size) == line_multiple(n)) return p;
+void* gmp_reallocate(void* p, std::size_t, std::size_t n) {
+  // Always through realloc (which keeps a block that fits): a block GMP
+  // allocated before main() came from its default allocator, unrounded.
   void* q = std::realloc(p, line_multiple(n));
   if (!q) out_of_memory(n);
   return q;
