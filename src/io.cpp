@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <atomic>
 #include <charconv>
 #include <chrono>
 #include <cstdint>
@@ -16,7 +15,6 @@
 #include <cstdlib>
 #include <exception>
 #include <condition_variable>
-#include <functional>
 #include <mutex>
 #include <istream>
 #include <memory>
