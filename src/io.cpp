@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 #include <cstdlib>
 #include <exception>
@@ -718,36 +719,40 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options
 }
 
 std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_options& options) {
-  // Every thread (the caller and threads - 1 more) takes the next chunk of
-  // lines from the input, judges it into a buffer of its own and commits it;
-  // committed chunks are written in input order, by whichever thread commits
-  // the one next in line.  A line's text so stays in the cache of the core
-  // that wrote it, and no thread waits for a block of others.  At most
-  // `window` chunks are read ahead of the one written next: memory is
-  // bounded whatever one slow line does.
+  // Every thread (the caller and threads - 1 more) takes the next block of
+  // the input (whole lines, about `block` bytes), splits and judges it into a
+  // buffer of its own and commits it; committed chunks are written in input
+  // order by one thread at a time, whichever commits the one next in line,
+  // outside the lock.  Under the locks a thread only copies bytes or moves
+  // pointers, so the threads seldom wait for each other, and a line's text
+  // stays in the cache of the core that judged it.  At most `window` chunks
+  // are read ahead of the one written next: memory is bounded whatever one
+  // slow line does.
   const unsigned threads = std::max(1u, options.threads);
-  constexpr std::size_t chunk = 16;
-  const std::size_t window = 64 * static_cast<std::size_t>(threads);
+  constexpr std::size_t block = 32u << 10;
+  const std::size_t window = 8 * static_cast<std::size_t>(threads);
   struct alignas(64) chunk_buffer {  // in cache lines of its own
-    std::string input;                    // the chunk's lines, back to back
-    std::array<std::size_t, chunk> line_ends;
-    std::string text;                     // their output lines, each ending in '\n'
-    std::array<std::size_t, chunk> ends;  // line j's end in text
-    std::array<std::string, chunk> ids;   // line j's id text, for the uniqueness check
-    std::array<char, chunk> failed;
-    std::size_t lines = 0;
+    std::string input;  // whole lines, each ending in '\n' but perhaps the input's last
+    std::vector<std::pair<std::size_t, std::size_t>> lines;  // line j's [begin, end) in input, without '\r\n'
+    std::string text;                    // their output lines, each ending in '\n'
+    std::vector<std::size_t> ends;       // line j's end in text
+    std::vector<std::string> ids;        // line j's id text, for the uniqueness check
+    std::vector<char> failed;
     std::uint64_t ticket = 0;  // its place in the input
     double end_bytes = 0;      // input bytes read up to its end (progress)
     unsigned owner = 0;        // the thread that last filled it
   };
 
-  std::mutex in_mutex;  // the input, the tickets
+  std::mutex in_mutex;  // the input and everything up to `mutex`
   bool more = true;
+  std::string carry;  // the start of a line the last block cut
+  std::exception_ptr read_error;
   std::uint64_t next_ticket = 0;
   double read_bytes = 0;
   std::mutex mutex;  // everything below
   std::condition_variable room;  // the window has moved
   std::uint64_t next_write = 0;
+  bool writing = false;  // a thread is writing chunks (then it alone touches `seen` and the counts)
   std::vector<chunk_buffer*> ready(window, nullptr);  // committed, by ticket % window
   std::vector<std::unique_ptr<chunk_buffer>> buffers;
   std::vector<chunk_buffer*> spare;
@@ -785,10 +790,49 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
     buffers.push_back(std::make_unique<chunk_buffer>());
     return buffers.back().get();
   };
-  // Under `mutex`: writes chunk b, in order.
+  // Under `in_mutex`: fills b->input with the next whole lines, about `block`
+  // bytes (more when one line is longer); empty at the end of the input.
+  auto read_block = [&](chunk_buffer& b) {
+    b.input.swap(carry);  // the cut line's start first
+    carry.clear();
+    while (more) {
+      const std::size_t old = b.input.size();
+      b.input.resize(old + block);
+      std::streamsize got = 0;
+      try {
+        got = in.rdbuf() ? in.rdbuf()->sgetn(&b.input[old], static_cast<std::streamsize>(block)) : 0;
+      } catch (const std::exception& e) {
+        // The stream ends here: the lines before this block are still judged
+        // and written, then judge_stream throws this.  The block is dropped
+        // (what of it was read is not returned, and its start is a cut line).
+        in.setstate(std::ios::badbit);
+        read_error = std::make_exception_ptr(std::runtime_error(std::string("error reading the input: ") + e.what()));
+        more = false;
+        b.input.clear();
+        break;
+      }
+      b.input.resize(old + static_cast<std::size_t>(got));
+      if (static_cast<std::size_t>(got) < block) {  // a short read is the end (streambuf's contract)
+        more = false;
+        in.setstate(std::ios::eofbit);
+        break;
+      }
+      const void* nl = memrchr(b.input.data() + old, '\n', block);
+      if (nl) {
+        const std::size_t cut = static_cast<std::size_t>(static_cast<const char*>(nl) - b.input.data()) + 1;
+        carry.assign(b.input, cut, std::string::npos);
+        b.input.resize(cut);
+        break;
+      }
+    }
+    read_bytes += static_cast<double>(b.input.size());
+    b.end_bytes = read_bytes;
+  };
+  // Writes chunk b (the next in order); only the thread that is `writing`.
   auto write = [&](const chunk_buffer& b) {
+    const std::size_t lines = b.ends.size();
     std::size_t run = 0;  // start of the text not written yet
-    for (std::size_t j = 0; j < b.lines; ++j) {
+    for (std::size_t j = 0; j < lines; ++j) {
       ++written;
       failures += static_cast<std::size_t>(b.failed[j]);
       const std::string& id = b.ids[j];
@@ -806,7 +850,7 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
           << "}\n";
       failures += 1 - static_cast<std::size_t>(b.failed[j]);  // an error line either way
     }
-    out.write(b.text.data() + run, static_cast<std::streamsize>(b.ends[b.lines - 1] - run));
+    out.write(b.text.data() + run, static_cast<std::streamsize>(b.ends[lines - 1] - run));
     if (options.progress) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_report > std::chrono::milliseconds(500)) {
@@ -823,7 +867,7 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
   };
 
   auto run = [&](unsigned me) {
-    std::string line;
+    std::vector<chunk_buffer*> batch;  // chunks this thread writes in one go
     try {
       for (;;) {
         chunk_buffer* b = nullptr;
@@ -836,47 +880,61 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
             b = take(me);
           }
           b->owner = me;
-          b->lines = 0;
-          b->input.clear();
           // After a huge line, give its memory back rather than keep it.
           constexpr std::size_t keep = 16u << 20;
           if (b->input.capacity() > keep) std::string().swap(b->input);
-          if (line.capacity() > keep) std::string().swap(line);
-          while (b->lines < chunk && (more = static_cast<bool>(std::getline(in, line)))) {
-            read_bytes += static_cast<double>(line.size() + 1);
-            if (!line.empty() && line.back() == '\r') line.pop_back();
-            b->input += line;
-            b->line_ends[b->lines++] = b->input.size();
-          }
-          b->end_bytes = read_bytes;
+          if (carry.capacity() > keep && carry.size() < block) std::string(carry).swap(carry);
+          read_block(*b);
           b->ticket = next_ticket;
-          if (b->lines > 0) ++next_ticket;
+          if (!b->input.empty()) ++next_ticket;
         }
-        if (b->lines == 0) {  // the input ended exactly at a chunk's start
+        if (b->input.empty()) {  // the input ended exactly at a block's start
           std::lock_guard<std::mutex> lock(mutex);
           spare.push_back(b);
           return;
         }
+        // Its lines, as std::getline reads them (a last line without '\n' too).
+        b->lines.clear();
+        for (std::size_t from = 0; from < b->input.size();) {
+          const void* nl = std::memchr(b->input.data() + from, '\n', b->input.size() - from);
+          const std::size_t to = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - b->input.data())
+                                    : b->input.size();
+          b->lines.emplace_back(from, to > from && b->input[to - 1] == '\r' ? to - 1 : to);
+          from = to + 1;
+        }
+        const std::size_t lines = b->lines.size();
         b->text.clear();
-        if (b->text.capacity() == 0) b->text.reserve(chunk * 1400);  // a typical chunk, not twice it
-        for (std::size_t j = 0; j < b->lines; ++j) {
-          const std::size_t from = j == 0 ? 0 : b->line_ends[j - 1];
-          b->failed[j] = judge_line_into(std::string_view(b->input).substr(from, b->line_ends[j] - from), options,
+        if (b->text.capacity() == 0) b->text.reserve(3 * block);  // a typical chunk's output
+        b->ends.resize(lines);
+        b->ids.resize(lines);
+        b->failed.resize(lines);
+        for (std::size_t j = 0; j < lines; ++j) {
+          const auto [from, to] = b->lines[j];
+          b->failed[j] = judge_line_into(std::string_view(b->input.data() + from, to - from), options,
                                          options.unique_ids ? &b->ids[j] : nullptr, b->text);
           b->text += '\n';
           b->ends[j] = b->text.size();
         }
-        std::lock_guard<std::mutex> lock(mutex);
+        std::unique_lock<std::mutex> lock(mutex);
         ready[b->ticket % window] = b;
-        bool moved = false;
-        for (chunk_buffer* c; (c = ready[next_write % window]) != nullptr && c->ticket == next_write;) {
-          ready[next_write % window] = nullptr;
-          write(*c);
-          spare.push_back(c);
-          ++next_write;
-          moved = true;
+        if (writing) continue;  // the writing thread takes it
+        writing = true;
+        for (;;) {
+          batch.clear();
+          for (chunk_buffer* c; (c = ready[(next_write + batch.size()) % window]) != nullptr &&
+                                c->ticket == next_write + batch.size();) {
+            ready[(next_write + batch.size()) % window] = nullptr;
+            batch.push_back(c);
+          }
+          if (batch.empty()) break;
+          lock.unlock();
+          for (const chunk_buffer* c : batch) write(*c);
+          lock.lock();
+          spare.insert(spare.end(), batch.begin(), batch.end());
+          next_write += batch.size();
+          room.notify_all();
         }
-        if (moved) room.notify_all();
+        writing = false;
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex);
@@ -893,6 +951,7 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
   if (error) std::rethrow_exception(error);
   if (options.progress && written > 0) std::fprintf(stderr, "\rconcur: %zu lines\n", written);
   out.flush();
+  if (read_error) std::rethrow_exception(read_error);
   return failures;
 }
 

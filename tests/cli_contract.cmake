@@ -5,6 +5,7 @@ function(run expected_rc)
     message(FATAL_ERROR "concur ${ARGN}: exit ${rc}, expected ${expected_rc}\n${out}\n${err}")
   endif()
   set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
 endfunction()
 
 run(1 judge ${DATA}/mixed.jsonl)
@@ -22,6 +23,12 @@ endforeach()
 run(0 judge ${DATA}/good.jsonl)
 run(2 judge --no-such-flag)
 run(2 judge ${DATA}/does-not-exist.jsonl)
+# A directory opens on Linux and fails only when read: refused up front, by name.
+run(2 judge ${DATA})
+if(NOT err MATCHES "cannot open [^\n]*data \\(a directory\\)")
+  message(FATAL_ERROR "a directory as input not named:\n${err}")
+endif()
+run(2 validate ${DATA} ${DATA}/good.jsonl)
 run(2)
 
 # Found by fuzzing: mu = 1e300 (sectors of nearly 180 degrees) with extreme

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <sstream>
 
 #include "support.hpp"
@@ -263,9 +264,9 @@ TEST(io, output_lines_are_dumps_own_text) {
 }
 
 // A stream is its lines judged one by one, in order, whatever the threads:
-// past the read-ahead window (64 chunks of 16 lines per thread) and with a
-// ragged last chunk, with error and empty lines between certified grasps of
-// every kind.
+// past the read-ahead window (8 blocks of 32 KiB per thread), with lines cut
+// by every block boundary, CRLF and LF line ends, a last line without a line
+// end, error and empty lines between certified grasps of every kind.
 TEST(io, a_stream_is_its_lines_judged_one_by_one_in_any_thread_count) {
   std::vector<std::string> lines;
   int n = 0;
@@ -278,24 +279,105 @@ TEST(io, a_stream_is_its_lines_judged_one_by_one_in_any_thread_count) {
       if (n % 97 == 0) lines.push_back("{\"id\": " + std::to_string(n) + ", \"mu\": 1}");
       if (n % 211 == 0) lines.push_back("");
     }
-  while (lines.size() % 16 == 0 || lines.size() < 3 * 64 * 16 + 300) lines.push_back(lines[lines.size() % 1000]);
+  // A line longer than three blocks (a grasp with spaces inside).
+  lines.push_back("{" + std::string(100000, ' ') + lines[5].substr(1));
+  bool long_failed = true;
+  concur::judge_line(lines.back(), concur::judge_options{}, long_failed);
+  ASSERT_FALSE(long_failed);
+  constexpr std::size_t block = 32u << 10, past_window = 3 * 8 * block + 50000;
+  std::size_t bytes = 0;
+  for (const std::string& l : lines) bytes += l.size() + 1;
+  while (bytes < past_window) {
+    lines.push_back(lines[lines.size() % 1000]);
+    bytes += lines.back().size() + 1;
+  }
   concur::judge_options o;
   o.settings.boolean_polygon = false;
   o.unique_ids = false;
   std::string input, expected;
   std::size_t errors = 0;
+  for (std::size_t n = 0; n < lines.size(); ++n) {
+    bool failed = false;
+    input += lines[n] + (n % 5 == 0 ? "\r\n" : "\n");
+    expected += concur::judge_line(lines[n], o, failed) + "\n";
+    errors += failed;
+  }
+  ASSERT_GT(errors, 10u);
+  // The input ending without a line end, and ending exactly at a block's end.
+  const std::string unended = input.substr(0, input.size() - 1);
+  std::string padded_text = input;
+  padded_text.insert(padded_text.size() - 1, block - padded_text.size() % block, ' ');
+  const std::string& padded = padded_text;
+  ASSERT_EQ(padded.size() % block, 0u);
+  const std::string& whole = input;
+  for (const std::string* text : {&whole, &unended, &padded})
+    for (const unsigned threads : {1u, 2u, 3u}) {
+      o.threads = threads;
+      std::stringstream in(*text), out;
+      EXPECT_EQ(concur::judge_stream(in, out, o), errors) << threads;
+      EXPECT_EQ(out.str(), expected) << threads;
+    }
+}
+
+// A stream buffer over a text that fails (as a disk read does) once `fail_at`
+// bytes have been handed out.
+class failing_buffer : public std::streambuf {
+ public:
+  failing_buffer(std::string text, std::size_t fail_at) : text_(std::move(text)), fail_at_(fail_at) {}
+
+ protected:
+  int_type underflow() override {
+    if (at_ >= fail_at_) throw std::ios_base::failure("device error");
+    const std::size_t n = std::min<std::size_t>(4096, fail_at_ - at_);
+    setg(&text_[at_], &text_[at_], &text_[at_] + n);
+    at_ += n;
+    return traits_type::to_int_type(text_[at_ - n]);
+  }
+
+ private:
+  std::string text_;
+  std::size_t fail_at_, at_ = 0;
+};
+
+// An input that fails while being read: the lines before the failing read
+// are judged and written, whole and in order, then judge_stream says why.
+TEST(io, a_read_error_ends_the_stream_after_the_lines_before_it) {
+  std::vector<std::string> lines;
+  int n = 0;
+  for (const concur::grasp& g : concur::generate(concur::generate_kind::random, 600, 3))
+    lines.push_back(concur::certified_record("r" + std::to_string(n++), g));
+  concur::judge_options o;
+  o.settings.boolean_polygon = false;
+  std::string input, expected;
   for (const std::string& l : lines) {
     bool failed = false;
     input += l + "\n";
     expected += concur::judge_line(l, o, failed) + "\n";
-    errors += failed;
   }
-  ASSERT_GT(errors, 10u);
-  for (const unsigned threads : {1u, 2u, 3u}) {
+  const std::size_t fail_at = input.size() * 3 / 4;
+  ASSERT_GT(fail_at, std::size_t{100000});  // several blocks of 32 KiB before it
+  for (const unsigned threads : {1u, 2u}) {
     o.threads = threads;
-    std::stringstream in(input), out;
-    EXPECT_EQ(concur::judge_stream(in, out, o), errors) << threads;
-    EXPECT_EQ(out.str(), expected) << threads;
+    failing_buffer buffer(input, fail_at);
+    std::istream in(&buffer);
+    std::stringstream out;
+    try {
+      concur::judge_stream(in, out, o);
+      ADD_FAILURE() << "no error for a failing read";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("error reading the input: device error"), std::string::npos) << e.what();
+    }
+    const std::string got = out.str();
+    // Blocks of 32 KiB are read from the input's start: the read that fails
+    // starts at `cut`, and every line ending by then was judged and written.
+    const std::size_t cut = fail_at / (32u << 10) * (32u << 10);
+    std::size_t whole = 0;
+    for (std::size_t end = 0, k = 0; k < lines.size() && (end += lines[k].size() + 1) <= cut; ++k) ++whole;
+    EXPECT_EQ(static_cast<std::size_t>(std::count(got.begin(), got.end(), '\n')), whole) << threads;
+    EXPECT_GT(whole, lines.size() / 2);
+    EXPECT_TRUE(got == expected.substr(0, got.size())) << threads;  // whole lines, in order
+    EXPECT_TRUE(got.empty() || got.back() == '\n') << threads;
+    EXPECT_TRUE(in.bad());
   }
 }
 

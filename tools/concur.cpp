@@ -113,6 +113,21 @@ void gmp_free(void* p, std::size_t) { std::free(p); }
 
 }  // namespace
 
+namespace {
+
+// Whether the CLI can read `path`: it opens and is not a directory (which
+// opens on Linux and fails only at the first read).
+bool readable(const std::string& path) {
+  std::error_code ec;
+  return !std::filesystem::is_directory(path, ec) && std::ifstream(path).good();
+}
+std::string unreadable_reason(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_directory(path, ec) ? " (a directory)" : "";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   mp_set_memory_functions(gmp_allocate, gmp_reallocate, gmp_free);
   CLI::App app{"concur: exact judgments of three-finger frictional grasps"};
@@ -194,10 +209,11 @@ int main(int argc, char** argv) {
   }
   if (val->parsed()) {
     std::ifstream g(grasps_file), v(verdicts_file);
-    if (!g || !v) {
-      std::cerr << "concur validate: cannot open " << (!g ? grasps_file : verdicts_file) << "\n";
-      return 2;
-    }
+    for (const std::string& f : {grasps_file, verdicts_file})
+      if (!readable(f)) {
+        std::cerr << "concur validate: cannot open " << f << unreadable_reason(f) << "\n";
+        return 2;
+      }
     const concur::validation_report r = concur::validate_streams(g, v, options.read);
     std::cout << (as_json ? concur::to_json(r) + "\n" : concur::to_text(r));
     return r.clean() ? 0 : 1;
@@ -214,8 +230,8 @@ int main(int argc, char** argv) {
       failures = draw_stream(std::cin, out_dir, options.read, options.settings);
     } else {
       std::ifstream in(draw_input);
-      if (!in) {
-        std::cerr << "concur draw: cannot open " << draw_input << "\n";
+      if (!in || !readable(draw_input)) {
+        std::cerr << "concur draw: cannot open " << draw_input << unreadable_reason(draw_input) << "\n";
         return 2;
       }
       failures = draw_stream(in, out_dir, options.read, options.settings);
@@ -223,18 +239,30 @@ int main(int argc, char** argv) {
   }
   if (judge->parsed()) {
     if (input == "-") {
-      failures = concur::judge_stream(std::cin, std::cout, options);
+      try {
+        failures = concur::judge_stream(std::cin, std::cout, options);
+      } catch (const std::exception& e) {
+        std::cout.flush();
+        std::cerr << "concur judge: standard input: " << e.what() << "\n";
+        return 2;
+      }
     } else {
       // 256 KiB reads instead of the default buffer's 8 KiB (fewer system calls).
       std::vector<char> buffer(1u << 18);
       std::ifstream in;
       in.rdbuf()->pubsetbuf(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       in.open(input);
-      if (!in) {
-        std::cerr << "concur judge: cannot open " << input << "\n";
+      if (!in || !readable(input)) {
+        std::cerr << "concur judge: cannot open " << input << unreadable_reason(input) << "\n";
         return 2;
       }
-      failures = concur::judge_stream(in, std::cout, options);
+      try {
+        failures = concur::judge_stream(in, std::cout, options);
+      } catch (const std::exception& e) {  // the input failed mid-stream; what was judged is out
+        std::cout.flush();
+        std::cerr << "concur judge: " << input << ": " << e.what() << "\n";
+        return 2;
+      }
     }
   }
   if (!std::cout) {

@@ -74,13 +74,18 @@ judge_result as_judgment(const float_reference::result& r);
 std::string judgment_json(const judge_result& r);
 
 /// Judges a JSON Lines stream: one output line per input line, in order.
-/// Each of the `threads` threads (the caller and threads - 1 more) reads the
-/// next chunk of 16 lines, judges it and writes it when its turn comes; at
-/// most 64 chunks per thread are read ahead of the one written next, so that
-/// memory stays flat in the input size.  Returns the number of lines that
-/// could not be judged (error lines).
-/// @throws what a thread met outside a line's judgment (e.g. std::bad_alloc
-///         growing a buffer), after every thread has stopped.
+/// Lines are split as std::getline splits them (a last line without '\n'
+/// counts; one '\r' before the '\n' is dropped).  Each of the `threads`
+/// threads (the caller and threads - 1 more) reads the next block of whole
+/// lines (about 32 KiB), judges it and hands it back; blocks are written in
+/// input order by one thread at a time.  At most 8 blocks per thread are read
+/// ahead of the one written next, so that memory stays flat in the input
+/// size.  Returns the number of lines that could not be judged (error lines).
+/// @throws std::runtime_error when reading `in` fails (an I/O error, `in` a
+///         directory), after the lines of every block read before the failing
+///         one are judged and written; and what a thread met outside a line's
+///         judgment (e.g. std::bad_alloc growing a buffer), after every thread
+///         has stopped.
 std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options);
 std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_options& options);
 
