@@ -148,27 +148,29 @@ void detail::read_rational(std::string_view text, std::string_view field, ration
   if (p < n && (text[p] == '+' || text[p] == '-')) negative = text[p++] == '-';
   const std::size_t int_begin = p;
   while (p < n && is_digit(text[p])) ++p;
-  std::string digits(text.substr(int_begin, p - int_begin));
+  const std::string_view int_digits = text.substr(int_begin, p - int_begin);
   if (p < n && text[p] == '/') {  // p/q
-    if (digits.empty()) return bad("expected digits before '/'");
+    if (int_digits.empty()) return bad("expected digits before '/'");
     const std::size_t den_begin = ++p;
     while (p < n && is_digit(text[p])) ++p;
     if (p != n || p == den_begin) return bad("expected digits after '/'");
-    mpz_class num(digits, 10), den(std::string(text.substr(den_begin)), 10);
+    mpz_class num(std::string(int_digits), 10), den(std::string(text.substr(den_begin)), 10);
     if (sgn(den) == 0) return bad("zero denominator");
     out = rational(num, den);
     out.canonicalize();
     if (negative) mpq_neg(out.get_mpq_t(), out.get_mpq_t());
     return;
   }
-  long scale = 0;  // value = digits * 10^scale
+  long scale = 0;  // value = digits * 10^scale, digits = int_digits frac_digits
+  std::string_view frac_digits;
   if (p < n && text[p] == '.') {
     const std::size_t frac_begin = ++p;
     while (p < n && is_digit(text[p])) ++p;
-    digits += text.substr(frac_begin, p - frac_begin);
+    frac_digits = text.substr(frac_begin, p - frac_begin);
     scale = -static_cast<long>(p - frac_begin);
   }
-  if (digits.empty()) return bad("expected digits");
+  const std::size_t size = int_digits.size() + frac_digits.size();
+  if (size == 0) return bad("expected digits");
   if (p < n && (text[p] == 'e' || text[p] == 'E')) {
     ++p;
     bool exp_negative = false;
@@ -188,13 +190,20 @@ void detail::read_rational(std::string_view text, std::string_view field, ration
   // into the scale), and then up to 19 digits (a double's shortest text has
   // 17) fit in 64 bits, where lowest terms need no gcd: the only factors the
   // numerator can share with 10^-scale are 2s and 5s.
-  const std::size_t first = digits.find_first_not_of('0');
-  if (first == std::string::npos) return mpq_set_ui(out.get_mpq_t(), 0, 1);
-  const std::size_t last = digits.find_last_not_of('0');
-  scale += static_cast<long>(digits.size() - 1 - last);
+  // The digits' text is not put together (no string to allocate): digit k of
+  // the concatenation is read from whichever part holds it.
+  const auto digit = [&](std::size_t k) {
+    return k < int_digits.size() ? int_digits[k] : frac_digits[k - int_digits.size()];
+  };
+  std::size_t first = 0;
+  while (first < size && digit(first) == '0') ++first;
+  if (first == size) return mpq_set_ui(out.get_mpq_t(), 0, 1);
+  std::size_t last = size - 1;
+  while (digit(last) == '0') --last;
+  scale += static_cast<long>(size - 1 - last);
   if (last - first < 19 && sizeof(unsigned long) >= sizeof(std::uint64_t)) {
     std::uint64_t m = 0;
-    for (std::size_t k = first; k <= last; ++k) m = m * 10 + static_cast<std::uint64_t>(digits[k] - '0');
+    for (std::size_t k = first; k <= last; ++k) m = m * 10 + static_cast<std::uint64_t>(digit(k) - '0');
     // In place: a one-limb numerator and denominator allocate nothing.
     mpz_ptr num = out.get_num_mpz_t(), den = out.get_den_mpz_t();
     if (scale >= 0) {
@@ -224,7 +233,9 @@ void detail::read_rational(std::string_view text, std::string_view field, ration
     if (negative) mpz_neg(num, num);
     return;
   }
-  digits = digits.substr(first, last + 1 - first);
+  std::string digits;
+  digits.reserve(last + 1 - first);
+  for (std::size_t k = first; k <= last; ++k) digits += digit(k);
   mpz_class m(digits, 10), ten_pow;
   mpz_ui_pow_ui(ten_pow.get_mpz_t(), 10, static_cast<unsigned long>(scale < 0 ? -scale : scale));
   out = scale >= 0 ? rational(m * ten_pow) : rational(m, ten_pow);

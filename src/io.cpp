@@ -366,8 +366,9 @@ class plain_reader {
  public:
   plain_reader(std::string_view line, const read_options& opt) : s_(line), opt_(opt) {}
 
-  /// Fills `g` (a blank grasp, see grasp_access) and the id's JSON text, or
-  /// returns false, leaving `g` to be overwritten.
+  /// Fills `g` (a blank grasp, see grasp_access, or one this reader filled
+  /// before: every field is set anew) and the id's JSON text, or returns
+  /// false, leaving `g` to be overwritten.
   bool read(grasp& g, std::string& id_json) {
     try {
       std::array<contact, 3>& contacts = detail::grasp_access::contacts(g);
@@ -450,11 +451,15 @@ class plain_reader {
       if (!object([&](std::string_view k) {
             if (k == "position" && !position) return position = vector(c.position);
             if (k == "normal" && !normal) return normal = vector(c.inward_normal);
-            if (k == "mu" && !mu) return mu = number(c.friction_coefficient.emplace());
+            if (k == "mu" && !mu) {
+              if (!c.friction_coefficient) c.friction_coefficient.emplace();  // else its limbs are reused
+              return mu = number(*c.friction_coefficient);
+            }
             return false;
           }))
         return false;
       if (!position || !normal) return false;
+      if (!mu) c.friction_coefficient.reset();  // a grasp used before may have had one
     }
     return eat(']');
   }
@@ -574,7 +579,9 @@ bool judge_line_into(std::string_view line, const judge_options& options, std::s
   std::string id = "null";  // the id's JSON text, echoed
   if (id_text) id_text->clear();
   try {
-    grasp g = detail::grasp_access::blank();
+    // One grasp per thread, refilled line after line: its rationals keep
+    // their limbs, so reading a line allocates nothing in the usual case.
+    thread_local grasp g = detail::grasp_access::blank();
     if (plain_reader(line, options.read).read(g, id)) {
       if (id_text) *id_text = id;
     } else {

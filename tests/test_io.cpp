@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <thread>
 
 #include "support.hpp"
 
@@ -260,6 +261,48 @@ TEST(io, output_lines_are_dumps_own_text) {
       bool failed = false;
       const std::string out = concur::judge_line(line, opt, failed);
       EXPECT_EQ(nlohmann::ordered_json::parse(out).dump(), out);
+    }
+}
+
+// A thread reads line after line into one grasp (its rationals keep their
+// limbs): nothing of a line, read in full or in part, carries over to the
+// next.  Each line judged alone in a fresh thread is the reference.
+TEST(io, nothing_of_a_line_carries_over_to_the_next) {
+  // String ids: the lines the plain reader takes (a numeric id goes to the full reader).
+  const auto line = [](const std::string& from, const std::string& to) {
+    const std::string l = with(from, to);
+    return l.substr(0, l.find("7")) + "\"g\"" + l.substr(l.find("7") + 1);
+  };
+  const std::string plain = line("\"id\"", "\"id\"");
+  const std::string per = line(R"("normal": [1,1,0]})", R"("normal": [1,1,0], "mu": "3/4"})");
+  const std::string half = line(R"("mu": 1)", R"("mu": 0.5)");
+  // The plain reader fills the grasp, then meets an unknown key at the end
+  // and leaves the line to the full reader.
+  const std::string unknown = per.substr(0, per.size() - 1) + R"(, "extra": 1})";
+  const std::string refused = line(R"("mu": 1)", R"("mu": -1)");  // read whole, refused by the checks
+  const std::string big = line(R"("position": [4,0,0])", R"("position": [4.00000000000000000000000000001,0,0])");
+  const std::vector<std::string> lines{per,   half, unknown, plain, refused, half,
+                                       big,   per,  per,     plain, big,     plain};
+  ASSERT_EQ(plain.find("{\"id\": \"g\", "), 0u) << plain;
+  concur::judge_options o;
+  o.settings.boolean_polygon = false;
+  std::vector<std::string> alone;
+  for (const std::string& l : lines) {
+    std::string r;
+    std::thread([&] {
+      bool failed = false;
+      r = concur::judge_line(l, o, failed);
+    }).join();
+    alone.push_back(r);
+  }
+  ASSERT_NE(alone[0], alone[3]);  // the per-contact mu shows in the output
+  ASSERT_NE(alone[1], alone[3]);
+  ASSERT_NE(alone[6], alone[3]);
+  EXPECT_NE(alone[4].find("\"error\":\"mu: "), std::string::npos) << alone[4];
+  for (int round = 0; round < 2; ++round)
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+      bool failed = false;
+      EXPECT_EQ(concur::judge_line(lines[k], o, failed), alone[k]) << k;
     }
 }
 
