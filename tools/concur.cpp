@@ -111,10 +111,6 @@ void* gmp_reallocate(void* p, std::size_t, std::size_t n) {
 }
 void gmp_free(void* p, std::size_t) { std::free(p); }
 
-}  // namespace
-
-namespace {
-
 // Whether the CLI can read `path`: it opens and is not a directory (which
 // opens on Linux and fails only at the first read).
 bool readable(const std::string& path) {
