@@ -580,7 +580,7 @@ bool judge_line_into(std::string_view line, const judge_options& options, std::s
   if (id_text) id_text->clear();
   try {
     // One grasp per thread, refilled line after line: its rationals keep
-    // their limbs, so reading a line allocates nothing in the usual case.
+    // their limbs, so reading a usual line makes no GMP allocation.
     thread_local grasp g = detail::grasp_access::blank();
     if (plain_reader(line, options.read).read(g, id)) {
       if (id_text) *id_text = id;
