@@ -339,10 +339,10 @@ TEST(io, a_stream_is_its_lines_judged_one_by_one_in_any_thread_count) {
   o.unique_ids = false;
   std::string input, expected;
   std::size_t errors = 0;
-  for (std::size_t n = 0; n < lines.size(); ++n) {
+  for (std::size_t k = 0; k < lines.size(); ++k) {
     bool failed = false;
-    input += lines[n] + (n % 5 == 0 ? "\r\n" : "\n");
-    expected += concur::judge_line(lines[n], o, failed) + "\n";
+    input += lines[k] + (k % 5 == 0 ? "\r\n" : "\n");  // CRLF on every fifth line
+    expected += concur::judge_line(lines[k], o, failed) + "\n";
     errors += failed;
   }
   ASSERT_GT(errors, 10u);
