@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The whole GoogleTest suite under ASan + UBSan (build-asan), then a short
-# libFuzzer smoke run of both harnesses (build-fuzz, clang).  Called by
-# scripts/test.sh.
+# The whole GoogleTest suite under ASan + UBSan (build-asan), the threaded
+# stream's tests under TSan (build-tsan), then a short libFuzzer smoke run of
+# both harnesses (build-fuzz, clang).  Called by scripts/test.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCONCUR_SANITIZE=address,undefined -DCONCUR_BUILD_PYTHON=OFF
@@ -9,6 +9,14 @@ common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCONCUR_SANITIZE=address,undefined -D
 cmake -S . -B build-asan "${common[@]}"
 cmake --build build-asan -j2
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --test-dir build-asan --output-on-failure -j2
+
+# judge_stream's threads (the input lock, the commit lock, the one writing
+# thread) under ThreadSanitizer: the io tests, which run streams in 1, 2 and
+# 3 threads, on both paths, including a failing read.  One suppression, a
+# status flag inside CGAL CORE (tests/tsan.supp says why).
+cmake -S . -B build-tsan "${common[@]/address,undefined/thread}" -DCONCUR_BUILD_EXAMPLES=OFF -DCONCUR_BUILD_TOOLS=OFF
+cmake --build build-tsan -j2 --target test_io
+TSAN_OPTIONS="halt_on_error=1 suppressions=$PWD/tests/tsan.supp" ./build-tsan/tests/test_io --gtest_brief=1
 
 CXX=clang++ cmake -S . -B build-fuzz "${common[@]}" -DCONCUR_BUILD_FUZZERS=ON -DCONCUR_BUILD_TESTS=OFF \
   -DCONCUR_BUILD_EXAMPLES=OFF -DCONCUR_BUILD_TOOLS=OFF
