@@ -80,10 +80,6 @@ std::size_t draw_stream(std::istream& in, const std::filesystem::path& dir, cons
   return failures;
 }
 
-}  // namespace
-
-namespace {
-
 // GMP's limbs in whole cache lines of their own.  tcmalloc's small objects of
 // different threads can share a cache line; GMP writes its limbs constantly,
 // and with two threads judging, lines written by both cores made GMP's
@@ -111,15 +107,12 @@ void* gmp_reallocate(void* p, std::size_t, std::size_t n) {
 }
 void gmp_free(void* p, std::size_t) { std::free(p); }
 
-// Whether the CLI can read `path`: it opens and is not a directory (which
-// opens on Linux and fails only at the first read).
-bool readable(const std::string& path) {
+// Why the CLI cannot read `path`, opened as `in` ("" when it can): a
+// directory opens on Linux and fails only at the first read.
+std::string cannot_read(const std::string& path, const std::istream& in) {
   std::error_code ec;
-  return !std::filesystem::is_directory(path, ec) && std::ifstream(path).good();
-}
-std::string unreadable_reason(const std::string& path) {
-  std::error_code ec;
-  return std::filesystem::is_directory(path, ec) ? " (a directory)" : "";
+  if (std::filesystem::is_directory(path, ec)) return "cannot open " + path + " (a directory)";
+  return in ? "" : "cannot open " + path;
 }
 
 }  // namespace
@@ -205,9 +198,9 @@ int main(int argc, char** argv) {
   }
   if (val->parsed()) {
     std::ifstream g(grasps_file), v(verdicts_file);
-    for (const std::string& f : {grasps_file, verdicts_file})
-      if (!readable(f)) {
-        std::cerr << "concur validate: cannot open " << f << unreadable_reason(f) << "\n";
+    for (const std::string& why : {cannot_read(grasps_file, g), cannot_read(verdicts_file, v)})
+      if (!why.empty()) {
+        std::cerr << "concur validate: " << why << "\n";
         return 2;
       }
     const concur::validation_report r = concur::validate_streams(g, v, options.read);
@@ -226,8 +219,8 @@ int main(int argc, char** argv) {
       failures = draw_stream(std::cin, out_dir, options.read, options.settings);
     } else {
       std::ifstream in(draw_input);
-      if (!in || !readable(draw_input)) {
-        std::cerr << "concur draw: cannot open " << draw_input << unreadable_reason(draw_input) << "\n";
+      if (const std::string why = cannot_read(draw_input, in); !why.empty()) {
+        std::cerr << "concur draw: " << why << "\n";
         return 2;
       }
       failures = draw_stream(in, out_dir, options.read, options.settings);
@@ -248,8 +241,8 @@ int main(int argc, char** argv) {
       std::ifstream in;
       in.rdbuf()->pubsetbuf(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       in.open(input);
-      if (!in || !readable(input)) {
-        std::cerr << "concur judge: cannot open " << input << unreadable_reason(input) << "\n";
+      if (const std::string why = cannot_read(input, in); !why.empty()) {
+        std::cerr << "concur judge: " << why << "\n";
         return 2;
       }
       try {
