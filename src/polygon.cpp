@@ -7,6 +7,7 @@
 #include <string>
 #include <type_traits>
 
+#include "cgal_core_report.hpp"
 #include "internal.hpp"
 #include "polygon_detail.hpp"
 
@@ -570,11 +571,15 @@ polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit, b
       finite = finite && std::isfinite(lambda[i]) && lambda[i] <= 0x1p200;
     }
     if (finite) {
-      const cgal_region g = cgal_intersection(pr, lambda, false);
-      assert(g.nonempty);  // T is 2-dimensional: a regularised intersection keeps it
-      boundary = drop_clipping(pr, g.vertices, lambda);
-      assert(boundary->size() == t.vertices.size());
-      if (boundary->size() != t.vertices.size()) boundary.reset();  // never expected: use the exact vertices
+      try {
+        const cgal_region g = cgal_intersection(pr, lambda, false);
+        assert(g.nonempty);  // T is 2-dimensional: a regularised intersection keeps it
+        boundary = drop_clipping(pr, g.vertices, lambda);
+        assert(boundary->size() == t.vertices.size());
+        if (boundary->size() != t.vertices.size()) boundary.reset();  // never expected: use the exact vertices
+      } catch (const cgal_core_failure&) {
+        boundary.reset();  // CORE could not go on (src/cgal_core_quiet.hpp): the exact vertices
+      }
     }
   }
   out.concurrent = to_result(pr, t, boundary ? &*boundary : nullptr);

@@ -1,6 +1,8 @@
 // The one translation unit with CGAL's Boolean set operations (slow to
 // compile): the concurrent polygon by Boolean intersection over the sqrt
 // kernel, and the criterion recomputed with CGAL predicates for the tests.
+#include "cgal_core_quiet.hpp"  // first: CORE writes no file and ends no process
+
 #include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel_with_sqrt.h>
 #include <CGAL/Lazy_kernel.h>

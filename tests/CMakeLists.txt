@@ -41,6 +41,13 @@ if(CONCUR_BUILD_EXAMPLES)
   set_tests_properties(example_validate_float PROPERTIES PASS_REGULAR_EXPRESSION "force_closure +[0-9.]+%")
 endif()
 
+if(CONCUR_BUILD_TOOLS AND CONCUR_BUILD_PYTHON)
+  # The reliability issue's probes against the program and the module.
+  add_test(NAME cli_reliability
+           COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/reliability)
+  set_tests_properties(cli_reliability PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 900)
+endif()
 if(CONCUR_BUILD_TOOLS)
   # The pictures of `concur draw`: XML, librsvg rendering, geometry.
   add_test(NAME draw_pictures

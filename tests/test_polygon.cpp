@@ -7,11 +7,13 @@
 #include <concur/polygon.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
 #include "exact/prepared.hpp"
 #include "internal.hpp"
+#include "cgal_core_report.hpp"
 #include "polygon_detail.hpp"
 #include "support.hpp"
 
@@ -281,4 +283,36 @@ TEST(polygon_property, equilibrium_from_the_vertices_of_t_is_the_full_enumeratio
   }
   EXPECT_GT(compared, 300);
   EXPECT_GT(nonempty, 200);
+}
+
+// Reliability issue, item 1: CGAL CORE's double filter meets a divisor whose
+// double approximation is 0.0 (magnitudes 1e100..1e303 in one grasp).  CORE
+// used to append "possible zero divisor!" to ./Core_Diagnostics, and to exit(1)
+// where it could not.  Now the warning is counted, nothing is written, and the
+// Boolean polygon (which met it) agrees with the exact vertex enumeration.
+TEST(polygon, cgal_core_zero_divisor_warning_is_counted_and_changes_nothing) {
+  const concur::grasp g = concur::parse_grasp(
+      R"({"id":"cw","mu":1,"contacts":[{"position":[0,0,0],"normal":[0,1,1e303]},)"
+      R"({"position":[0,0,1e300],"normal":[0,1,0]},{"position":[0,-1,0],"normal":[1,1,1e100]}]})");
+  const std::uint64_t before = concur::detail::cgal_core_filter_warning_count();
+  const concur::judge_result boolean = concur::judge(g);
+  EXPECT_GT(concur::detail::cgal_core_filter_warning_count(), before) << "the case no longer reaches CORE's warning";
+  concur::judge_settings fast;
+  fast.boolean_polygon = false;
+  const concur::judge_result exact = concur::judge(g, fast);
+  EXPECT_EQ(boolean.polygons.concurrent.kind, polygon_kind::polygon);
+  EXPECT_EQ(boolean.polygons.concurrent.kind, exact.polygons.concurrent.kind);
+  EXPECT_EQ(boolean.polygons.concurrent.bounded, exact.polygons.concurrent.bounded);
+  ASSERT_EQ(boolean.polygons.concurrent.vertices.size(), exact.polygons.concurrent.vertices.size());
+  for (const pt& v : boolean.polygons.concurrent.vertices) {
+    bool found = false;
+    for (const pt& w : exact.polygons.concurrent.vertices) {
+      bool near = true;  // both are approximations of one exact vertex
+      for (int c = 0; c < 3; ++c) near = near && std::abs(v[c] - w[c]) <= 1e-12 * std::max({std::abs(w[0]), std::abs(w[1]), std::abs(w[2])});
+      found = found || near;
+    }
+    EXPECT_TRUE(found) << "a Boolean vertex is not an exact one";
+  }
+  EXPECT_EQ(boolean.forces.force_closure, exact.forces.force_closure);
+  EXPECT_EQ(boolean.criterion.verdict, exact.criterion.verdict);
 }
