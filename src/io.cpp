@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "internal.hpp"
+#include "json_line.hpp"
 
 #include <algorithm>
 #include <array>
@@ -22,6 +23,7 @@
 #include <optional>
 #include <ostream>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace concur {
 namespace {
@@ -32,7 +34,7 @@ using ojson = nlohmann::ordered_json;
 /// A DOM builder that rejects duplicate keys.
 class strict_dom : public nlohmann::detail::json_sax_dom_parser<json> {
   using base = nlohmann::detail::json_sax_dom_parser<json>;
-  std::vector<std::vector<std::string>> keys_;
+  std::vector<std::unordered_set<std::string>> keys_;  // one set per open object: linear in the keys
 
  public:
   explicit strict_dom(json& root) : base(root, true) {}
@@ -45,10 +47,7 @@ class strict_dom : public nlohmann::detail::json_sax_dom_parser<json> {
     return base::end_object();
   }
   bool key(std::string& k) {
-    auto& seen = keys_.back();
-    if (std::find(seen.begin(), seen.end(), k) != seen.end())
-      throw std::invalid_argument("invalid JSON: duplicate key \"" + k + "\"");
-    seen.push_back(k);
+    if (!keys_.back().insert(k).second) throw std::invalid_argument("invalid JSON: duplicate key " + json(k).dump());
     return base::key(k);
   }
 };
@@ -74,18 +73,59 @@ std::size_t json_number_length(std::string_view s, std::size_t p) {
   return p - b;
 }
 
-/// A parsed record whose numbers are kept as their text: every JSON number
-/// in `dom` is an index into `numbers`, so that 0.1 can be read as 1/10 and
-/// 1e400 is not lost to double overflow.
-struct document {
-  json dom;
-  std::vector<std::string> numbers;
-};
+bool json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-document parse_json(std::string_view line) {
-  document doc;
+/// Does the JSON string token `token` (quotes included) spell "id"?
+bool spells_id(std::string_view token) {
+  if (token.find('\\') == std::string_view::npos) return token == "\"id\"";
+  try {
+    return json::parse(token) == "id";
+  } catch (const json::exception&) {
+    return false;  // malformed: the parser reports it
+  }
+}
+
+/// `text` (a valid JSON value) in concur's canonical form for ids: the
+/// whitespace between tokens dropped and strings with escapes written as the
+/// JSON library writes them ("\u006e" is "n"); numbers, key order and
+/// everything else as written.  JSON values that differ never meet in it.
+std::string canonical_text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t p = 0; p < text.size();) {
+    if (text[p] == '"') {
+      const std::size_t b = p++;
+      bool escapes = false;
+      while (p < text.size() && text[p] != '"') {
+        escapes = escapes || text[p] == '\\';
+        p += text[p] == '\\' ? 2 : 1;
+      }
+      p = std::min(p + 1, text.size());
+      const std::string_view token = text.substr(b, p - b);
+      if (escapes) out += json::parse(token).dump(-1, ' ', false, json::error_handler_t::replace);
+      else out.append(token);
+    } else {
+      if (!json_space(text[p])) out += text[p];
+      ++p;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+namespace detail {
+
+std::string canonical_id(std::string_view id_text) { return canonical_text(id_text); }
+
+json_line parse_json_line(std::string_view line) {
+  json_line doc;
   std::string text;
   text.reserve(line.size());
+  // The root object's "id" member is found on the way: its value's span in `line`.
+  std::size_t depth = 0;
+  bool root_object = false, expect_key = false, key_is_id = false;
+  std::size_t id_begin = std::string_view::npos, id_end = std::string_view::npos;
   for (std::size_t p = 0; p < line.size();) {
     const char c = line[p];
     if (c == '"') {  // copy a string verbatim, escapes included
@@ -93,7 +133,30 @@ document parse_json(std::string_view line) {
       while (p < line.size() && line[p] != '"') p += line[p] == '\\' ? 2 : 1;
       p = std::min(p + 1, line.size());
       text.append(line.substr(b, p - b));
-    } else if (c == '-' || digit(c)) {
+      if (root_object && depth == 1 && expect_key) {
+        key_is_id = spells_id(line.substr(b, p - b));
+        expect_key = false;
+      }
+      continue;
+    }
+    if (c == '{' || c == '[') {
+      if (++depth > detail::max_json_depth)
+        throw std::invalid_argument("invalid JSON: arrays and objects nested deeper than " +
+                                    std::to_string(detail::max_json_depth) + " levels (column " +
+                                    std::to_string(p + 1) + ")");
+      if (depth == 1 && c == '{') root_object = expect_key = true;
+    } else if (c == '}' || c == ']') {
+      if (depth == 1 && id_begin != std::string_view::npos && id_end == std::string_view::npos) id_end = p;
+      if (depth > 0) --depth;
+    } else if (depth == 1 && root_object) {
+      if (c == ':' && key_is_id && id_begin == std::string_view::npos) id_begin = p + 1;
+      if (c == ',') {
+        if (id_begin != std::string_view::npos && id_end == std::string_view::npos) id_end = p;
+        expect_key = true;
+        key_is_id = false;
+      }
+    }
+    if (c == '-' || digit(c)) {
       const std::size_t len = json_number_length(line, p);
       if (len == 0) {
         std::size_t e = p + 1;
@@ -105,6 +168,8 @@ document parse_json(std::string_view line) {
       doc.numbers.emplace_back(line.substr(p, len));
       p += len;
     } else {
+      if (c == '\0')  // the JSON library would take it for the end of the input
+        throw std::invalid_argument("invalid JSON: NUL byte at column " + std::to_string(p + 1));
       text += c;
       ++p;
     }
@@ -119,8 +184,17 @@ document parse_json(std::string_view line) {
     const auto q = what.find("] ");  // drop nlohmann's "[json.exception.parse_error.101] "
     throw std::invalid_argument("invalid JSON: " + (q == std::string::npos ? what : what.substr(q + 2)));
   }
+  if (id_begin != std::string_view::npos && id_end != std::string_view::npos)
+    doc.id = canonical_text(line.substr(id_begin, id_end - id_begin));
   return doc;
 }
+
+}  // namespace detail
+
+namespace {
+
+using document = detail::json_line;
+document parse_json(std::string_view line) { return detail::parse_json_line(line); }
 
 /// Reads the values of a document.
 struct reader {
@@ -146,28 +220,6 @@ struct reader {
       s += v.is_array() ? "]" : "}";
     } else s = v.dump();
     return s.size() > 64 ? s.substr(0, 64) + "..." : s;
-  }
-
-  /// The value for echoing (the id): numbers parsed as JSON numbers.
-  ojson echo(const json& v) const {
-    if (v.is_number()) {
-      try {
-        return ojson::parse(text_of(v));
-      } catch (const ojson::exception&) {
-        return ojson(std::strtod(text_of(v).c_str(), nullptr));  // beyond binary64: null
-      }
-    }
-    if (v.is_array()) {
-      ojson a = ojson::array();
-      for (const auto& x : v) a.push_back(echo(x));
-      return a;
-    }
-    if (v.is_object()) {
-      ojson o = ojson::object();
-      for (auto it = v.begin(); it != v.end(); ++it) o[it.key()] = echo(it.value());
-      return o;
-    }
-    return ojson::parse(v.dump());
   }
 
   rational number(const json& v, const std::string& field) const {
@@ -483,8 +535,7 @@ record read_record(std::string_view line, const read_options& options) {
   try {
     const document doc = parse_json(line);
     const reader rd{doc, options};
-    if (doc.dom.is_object())
-      if (auto it = doc.dom.find("id"); it != doc.dom.end()) out.id = rd.echo(*it).dump();
+    if (!doc.id.empty()) out.id = doc.id;
     out.value = rd.record();
   } catch (const std::exception& e) {
     out.error = e.what();
@@ -587,12 +638,10 @@ bool judge_line_into(std::string_view line, const judge_options& options, std::s
     } else {
       const document doc = parse_json(line);
       const reader rd{doc, options.read};
-      if (doc.dom.is_object())
-        if (auto it = doc.dom.find("id"); it != doc.dom.end()) {
-          const ojson echoed = rd.echo(*it);
-          id = echoed.dump(-1, ' ', false, ojson::error_handler_t::replace);
-          if (id_text && !echoed.is_null()) *id_text = id;
-        }
+      if (!doc.id.empty()) {
+        id = doc.id;  // as written (docs/cli.md): never merged with another id, never lost
+        if (id_text && id != "null") *id_text = id;
+      }
       g = rd.record();
     }
     const judge_result r = options.engine == engine::exact

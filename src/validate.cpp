@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "json_line.hpp"
+
 #include <istream>
 #include <map>
 #include <set>
@@ -59,10 +61,13 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
     ++n;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     try {
-      const auto j = nlohmann::json::parse(line);
-      if (!j.is_object() || !j.contains("id")) throw std::invalid_argument("id: missing");
+      // The grasps' reader: strict JSON (no duplicate keys, bounded nesting)
+      // and the id in the canonical form read_record gives it.
+      const detail::json_line parsed = detail::parse_json_line(line);
+      const nlohmann::json& j = parsed.dom;
+      if (!j.is_object() || parsed.id.empty()) throw std::invalid_argument("id: missing");
+      if (j.contains("error")) throw std::invalid_argument("id " + parsed.id + " carries an error, no verdicts");
       claimed_verdicts c;
-      if (j.contains("error")) throw std::invalid_argument("id " + j["id"].dump() + " carries an error, no verdicts");
       auto get = [&](const char* key, std::optional<bool>& slot) {
         if (!j.contains(key) || j[key].is_null()) return;
         // `concur judge` output works as a verdict file too: criterion.verdict.
@@ -73,8 +78,9 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
       get("criterion", c.criterion);
       get("exists", c.exists);
       get("force_closure", c.force_closure);
-      const std::string id = j["id"].dump();
-      if (!claims.emplace(id, c).second) duplicates.insert(id);
+      if (!c.criterion && !c.exists && !c.force_closure)
+        throw std::invalid_argument("id " + parsed.id + ": no verdict (criterion, exists or force_closure, true or false)");
+      if (!claims.emplace(parsed.id, c).second) duplicates.insert(parsed.id);
     } catch (const std::exception& e) {
       report.invalid.push_back("verdicts line " + std::to_string(n) + ": " + e.what());
     }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
@@ -49,12 +50,15 @@ std::size_t draw_stream(std::istream& in, const std::filesystem::path& dir, cons
   while (std::getline(in, line)) {
     ++line_no;
     const concur::record rec = concur::read_record(line, read);
-    nlohmann::ordered_json out;
-    out["id"] = nlohmann::json::parse(rec.id);
+    nlohmann::ordered_json out;  // the fields after the id, which is echoed as judge echoes it
+    auto print = [&] {
+      const std::string rest = out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+      std::cout << "{\"id\":" << rec.id << ',' << std::string_view(rest).substr(1) << '\n';
+    };
     if (!rec.value) {
       out["error"] = rec.error;
       ++failures;
-      std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+      print();
       continue;
     }
     std::string stem = file_stem(rec.id, line_no);
@@ -75,7 +79,7 @@ std::size_t draw_stream(std::istream& in, const std::filesystem::path& dir, cons
       out["error"] = e.what();
       ++failures;
     }
-    std::cout << out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+    print();
   }
   return failures;
 }
@@ -134,7 +138,15 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"exact", "float"}));
   judge->add_option("--epsilon", options.float_options.epsilon, "tolerance of the float engine")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (text.empty() || *end != '\0' || !std::isfinite(v) || v < 0)
+              return "--epsilon: expected a finite number >= 0, got " + text;
+            return "";
+          },
+          "FINITE >= 0"));
   judge->add_flag("--paper-eq4", paper_eq4, "float engine: the paper's printed Eq. (4) instead of the corrected one");
   bool fast = false;
   judge->add_flag("--fast", fast, "every field from the filtered exact layer alone (no CGAL Boolean polygon)");

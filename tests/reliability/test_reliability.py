@@ -72,3 +72,123 @@ def test_core_warning_in_a_python_host_keeps_the_process():
     r = subprocess.run([sys.executable, "-c", code], cwd=UNWRITABLE, capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     assert r.stdout.split("\n")[:2] == ["exists True", "finally ran"]
+
+
+def good_with(id_text):
+    """GOOD with its id replaced by the JSON text `id_text`."""
+    assert GOOD.count('"id": "a"') == 1
+    return GOOD.replace('"id": "a"', '"id": ' + id_text)
+
+
+# --- item 2: deep nesting overflowed the stack (id echo, error messages) ---
+
+DEEP = 17000
+
+
+@pytest.mark.parametrize("where", ["id", "ignored", "position"])
+def test_deep_nesting_is_an_error_line_naming_the_limit(where):
+    deep = "[" * DEEP + "]" * DEEP
+    line = {"id": good_with(deep), "ignored": GOOD.replace('"mu"', '"x": ' + deep + ', "mu"'),
+            "position": GOOD.replace('"position": [', '"position": [' + deep + ',', 1)}[where]
+    for threads in ("1", "2"):
+        r = run(["judge", "--threads", threads, "-"], GOOD + "\n" + line + "\n" + GOOD.replace('"a"', '"b"') + "\n")
+        assert r.returncode == 1, r.stderr
+        out = lines(r.stdout)
+        assert [o["id"] for o in out] == ["a", None, "b"]
+        assert "nested deeper than 64 levels" in out[1]["error"]
+
+
+def test_the_nesting_limit_is_exactly_64():
+    ok = "[" * 63 + "]" * 63  # the id at depth 2..64 inside the root object
+    too_deep = "[" * 64 + "]" * 64
+    out = lines(run(["judge", "-"], good_with(ok) + "\n" + good_with(too_deep).replace('"a"', '"b"') + "\n").stdout)
+    assert out[0]["id"] == json.loads(ok) and "error" not in out[0]
+    assert "nested deeper than 64" in out[1]["error"]
+
+
+def test_deep_nesting_in_draw_validate_and_python(tmp_path):
+    line = good_with("[" * DEEP + "]" * DEEP)
+    src = tmp_path / "g.jsonl"
+    src.write_text(line + "\n")
+    r = run(["draw", str(src), "--out", str(tmp_path / "svg")])
+    assert r.returncode == 1 and "nested deeper" in lines(r.stdout)[0]["error"]
+    verdicts = tmp_path / "v.jsonl"
+    verdicts.write_text('{"id":' + "[" * DEEP + "]" * DEEP + ',"criterion":true}\n')
+    r = run(["validate", str(src), str(verdicts)])
+    assert r.returncode == 1
+    assert "nested deeper" in r.stdout
+    code = "import sys, concur; print(concur.judge_line(sys.stdin.read()))"
+    r = subprocess.run([sys.executable, "-c", code], input=line, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert "nested deeper" in json.loads(r.stdout)["error"]
+
+
+# --- item 4: many keys (duplicate-key check and id rebuild were quadratic) ---
+
+def test_many_keys_in_an_ignored_field_and_in_an_id():
+    many = "{" + ",".join(f'"k{i}":{i}' for i in range(300000)) + "}"
+    dup = "{" + ",".join(f'"k{i}":{i}' for i in range(300000)) + ',"k7":0}'
+    stream = GOOD.replace('"mu"', '"junk": ' + many + ', "mu"') + "\n" + good_with(many).replace('"k0"', '"j0"') + "\n" + \
+        GOOD.replace('"mu"', '"junk": ' + dup + ', "mu"') + "\n"
+    out = lines(run(["judge", "--fast", "-"], stream).stdout)
+    assert out[0]["id"] == "a" and out[0]["exists"] is True
+    assert len(out[1]["id"]) == 300000 and list(out[1]["id"])[:2] == ["j0", "k1"]  # key order kept
+    assert out[2]["error"] == 'invalid JSON: duplicate key "k7"'
+
+
+# --- item 7: ids keep their identity ---
+
+def test_ids_are_echoed_as_written_and_never_merged():
+    ids = ["1e400", "1e401", "1" + "0" * 399, "100000000000000000000001", "100000000000000000000002", "-0", "0",
+           '{"b":1,"a":2}', "1.50", "1.5", '[1, 2.0,  {"x" : "y"}]', '"\\u00e9"']
+    r = run(["judge", "--fast", "-"], "\n".join(good_with(i) for i in ids) + "\n")
+    assert r.returncode == 0, r.stdout
+    echoed = [l.split(',"exists"')[0][len('{"id":'):] for l in r.stdout.splitlines()]
+    assert echoed == [i.replace(" ", "") if not i.startswith('"') else '"é"' for i in ids]
+
+
+def test_a_repeat_is_still_found_whatever_the_spacing():
+    r = run(["judge", "--fast", "-"], good_with("[1,2]") + "\n" + good_with("[ 1 , 2 ]") + "\n")
+    assert r.returncode == 1
+    assert "repeats the id of line 1" in lines(r.stdout)[1]["error"]
+
+
+# --- item 10 and 11: validate with no verdicts, duplicate keys, library prefixes ---
+
+def test_validate_with_no_verdict_at_all_is_not_clean(tmp_path):
+    src = tmp_path / "g.jsonl"
+    src.write_text(GOOD + "\n")
+    for bad in ['{"id":"a","critrion":true}', '{"id":"a","criterion":null,"exists":null}', GOOD]:
+        v = tmp_path / "v.jsonl"
+        v.write_text(bad + "\n")
+        r = run(["validate", str(src), str(v)])
+        assert r.returncode == 1, bad
+        assert "no mismatches" not in r.stdout
+        assert "no verdict" in r.stdout
+
+
+def test_validate_refuses_duplicate_keys_without_the_library_prefix(tmp_path):
+    src = tmp_path / "g.jsonl"
+    src.write_text(GOOD + "\n")
+    v = tmp_path / "v.jsonl"
+    v.write_text('{"id":"a","criterion":true,"criterion":false}\n{"id":"b",\n')
+    r = run(["validate", str(src), str(v)])
+    assert r.returncode == 1
+    assert 'duplicate key "criterion"' in r.stdout
+    assert "json.exception" not in r.stdout
+
+
+@pytest.mark.parametrize("eps", ["nan", "NaN", "inf", "-1"])
+def test_epsilon_must_be_a_finite_non_negative_number(eps):
+    r = run(["judge", "--engine", "float", "--epsilon", eps, "-"], GOOD + "\n")
+    assert r.returncode == 2
+    assert "--epsilon" in r.stderr
+
+
+# --- item 14: a NUL byte ended parsing ---
+
+def test_a_nul_byte_is_an_error_wherever_it_is():
+    for line in [GOOD + "\0GARBAGE", GOOD + "\0", GOOD[:-1] + "\0}"]:
+        r = subprocess.run([CLI, "judge", "-"], input=(line + "\n").encode(), capture_output=True, timeout=600)
+        out = json.loads(r.stdout)
+        assert r.returncode == 1 and "NUL byte" in out["error"], out

@@ -1,0 +1,28 @@
+#pragma once
+// One JSON line read strictly and without recursion on its shape: the reader
+// behind `concur judge`, `draw` and `validate` (src/io.cpp).
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace concur::detail {
+
+/// A parsed line whose numbers are kept as their text: every JSON number in
+/// `dom` is an index into `numbers`, so that 0.1 can be read as 1/10 and
+/// 1e400 is not lost to double overflow.
+struct json_line {
+  nlohmann::json dom;
+  std::vector<std::string> numbers;
+  std::string id;  ///< the root object's "id" in canonical form (canonical_id); "" when absent
+};
+
+/// Parses one line: RFC 8259 JSON, no duplicate keys, no NUL byte, at most
+/// max_json_depth nested arrays and objects (checked before the JSON library
+/// sees the line, so nothing recurses deeper).
+/// @throws std::invalid_argument "invalid JSON: ..." saying what and where.
+json_line parse_json_line(std::string_view line);
+
+}  // namespace concur::detail
