@@ -118,40 +118,45 @@ grasp degenerate_grasp(std::mt19937& rng, int variant) {
 
 }  // namespace
 
-std::vector<grasp> generate(generate_kind kind, std::size_t count, std::uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::vector<grasp> out;
-  out.reserve(count);
-  for (std::size_t n = 0; n < count; ++n) {
-    switch (kind) {
-      case generate_kind::random: out.push_back(random_grasp(rng)); break;
-      case generate_kind::degenerate: out.push_back(degenerate_grasp(rng, static_cast<int>(draw(rng, 0, 4)))); break;
-      case generate_kind::tangent: out.push_back(degenerate_grasp(rng, 4)); break;
-      case generate_kind::near: {
-        // Every position coordinate and normal component moved by -1, 0 or +1
-        // times 1e-14 of its magnitude: each exact coincidence is broken, by
-        // far less than a double can see around it.
-        grasp g = degenerate_grasp(rng, static_cast<int>(draw(rng, 0, 4)));
-        std::array<contact, 3> cs = g.contacts();
-        mpz_class ten14;
-        mpz_ui_pow_ui(ten14.get_mpz_t(), 10, 14);
-        auto nudge = [&](rational& x) {
-          const rational scale = sgn(x) == 0 ? rational(1) : rational(abs(x));
-          x += rational(draw(rng, -1, 1)) * scale / rational(ten14);
-        };
-        for (auto& c : cs) {
-          for (auto& x : c.position) nudge(x);
-          for (auto& x : c.inward_normal) nudge(x);
-        }
-        try {
-          out.push_back(grasp(cs, g.friction_coefficient()));
-        } catch (const std::invalid_argument&) {
-          out.push_back(g);  // cannot happen for these constructions; keep N out
-        }
-        break;
+generator::generator(generate_kind kind, std::uint32_t seed) : kind_(kind), rng_(seed) {}
+
+grasp generator::next() {
+  std::mt19937& rng = rng_;
+  switch (kind_) {
+    case generate_kind::random: return random_grasp(rng);
+    case generate_kind::degenerate: return degenerate_grasp(rng, static_cast<int>(draw(rng, 0, 4)));
+    case generate_kind::tangent: return degenerate_grasp(rng, 4);
+    case generate_kind::near: {
+      // Every position coordinate and normal component moved by -1, 0 or +1
+      // times 1e-14 of its magnitude: each exact coincidence is broken, by
+      // far less than a double can see around it.
+      grasp g = degenerate_grasp(rng, static_cast<int>(draw(rng, 0, 4)));
+      std::array<contact, 3> cs = g.contacts();
+      mpz_class ten14;
+      mpz_ui_pow_ui(ten14.get_mpz_t(), 10, 14);
+      auto nudge = [&](rational& x) {
+        const rational scale = sgn(x) == 0 ? rational(1) : rational(abs(x));
+        x += rational(draw(rng, -1, 1)) * scale / rational(ten14);
+      };
+      for (auto& c : cs) {
+        for (auto& x : c.position) nudge(x);
+        for (auto& x : c.inward_normal) nudge(x);
+      }
+      try {
+        return grasp(cs, g.friction_coefficient());
+      } catch (const std::invalid_argument&) {
+        return g;  // cannot happen for these constructions; keep N out
       }
     }
   }
+  return random_grasp(rng);  // not reached: every kind returns above
+}
+
+std::vector<grasp> generate(generate_kind kind, std::size_t count, std::uint32_t seed) {
+  generator gen(kind, seed);
+  std::vector<grasp> out;
+  out.reserve(count);
+  for (std::size_t n = 0; n < count; ++n) out.push_back(gen.next());
   return out;
 }
 

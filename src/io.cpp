@@ -849,14 +849,34 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
   // Under `in_mutex`: fills b->input with the next whole lines, about `block`
   // bytes (more when one line is longer); empty at the end of the input.
   auto read_block = [&](chunk_buffer& b) {
-    b.input.swap(carry);  // the cut line's start first
+    b.input.swap(carry);  // the cut line's start first (it holds no '\n')
     carry.clear();
+    bool whole_line = false;  // b.input holds a '\n'
     while (more) {
+      // A chunk of `block` bytes, in pieces of what can be read without
+      // waiting; it ends early when nothing more can be read without waiting
+      // and a whole line is here, so that its answer need not wait.
       const std::size_t old = b.input.size();
       b.input.resize(old + block);
-      std::streamsize got = 0;
+      std::size_t got = 0;
+      bool end = false;
       try {
-        got = in.rdbuf() ? in.rdbuf()->sgetn(&b.input[old], static_cast<std::streamsize>(block)) : 0;
+        std::streambuf* sb = in.rdbuf();
+        while (got < block) {
+          std::streamsize ready = sb ? sb->in_avail() : -1;  // -1: the end; 0: unknown (a pipe with nothing in it)
+          if (ready == 0) {
+            if (whole_line) break;  // answer the lines there are; the '\n' is in this chunk
+            ready = sb->sgetc() == std::streambuf::traits_type::eof() ? -1 : sb->in_avail();  // waits for input
+          }
+          const std::streamsize n =
+              ready <= 0 ? 0 : sb->sgetn(&b.input[old + got], std::min<std::streamsize>(ready, static_cast<std::streamsize>(block - got)));
+          if (n <= 0) {
+            end = true;
+            break;
+          }
+          whole_line = whole_line || std::memchr(&b.input[old + got], '\n', static_cast<std::size_t>(n)) != nullptr;
+          got += static_cast<std::size_t>(n);
+        }
       } catch (const std::exception& e) {
         // The stream ends here: the lines before this block are still judged
         // and written, then judge_stream throws this.  The block is dropped
@@ -867,13 +887,14 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
         b.input.clear();
         break;
       }
-      b.input.resize(old + static_cast<std::size_t>(got));
-      if (static_cast<std::size_t>(got) < block) {  // a short read is the end (streambuf's contract)
+      b.input.resize(old + got);
+      if (end) {
         more = false;
         in.setstate(std::ios::eofbit);
         break;
       }
-      const void* nl = memrchr(b.input.data() + old, '\n', block);
+      // Earlier chunks of this block held no '\n' (else it would have ended).
+      const void* nl = memrchr(b.input.data() + old, '\n', got);
       if (nl) {
         const std::size_t cut = static_cast<std::size_t>(static_cast<const char*>(nl) - b.input.data()) + 1;
         carry.assign(b.input, cut, std::string::npos);
@@ -985,6 +1006,9 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
           if (batch.empty()) break;
           lock.unlock();
           for (const chunk_buffer* c : batch) write(*c);
+          // Flushed now: an answer is never held back waiting for more input,
+          // and a failed write stops the stream at once.
+          if (!out.flush()) throw output_error("cannot write the output");
           lock.lock();
           spare.insert(spare.end(), batch.begin(), batch.end());
           next_write += batch.size();

@@ -411,9 +411,11 @@ TEST(io, a_read_error_ends_the_stream_after_the_lines_before_it) {
       EXPECT_NE(std::string(e.what()).find("error reading the input: device error"), std::string::npos) << e.what();
     }
     const std::string got = out.str();
-    // Blocks of 32 KiB are read from the input's start: the read that fails
-    // starts at `cut`, and every line ending by then was judged and written.
-    const std::size_t cut = fail_at / (32u << 10) * (32u << 10);
+    // This buffer, like a pipe, cannot say how much more is ready
+    // (showmanyc() is 0): every 4 KiB piece it gives that completes a line
+    // ends a block, so the read that fails starts at `fail_at` and every line
+    // ending by then was judged and written.
+    const std::size_t cut = fail_at;
     std::size_t whole = 0;
     for (std::size_t end = 0, k = 0; k < lines.size() && (end += lines[k].size() + 1) <= cut; ++k) ++whole;
     EXPECT_EQ(static_cast<std::size_t>(std::count(got.begin(), got.end(), '\n')), whole) << threads;

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -54,6 +56,7 @@ std::size_t draw_stream(std::istream& in, const std::filesystem::path& dir, cons
     auto print = [&] {
       const std::string rest = out.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
       std::cout << "{\"id\":" << rec.id << ',' << std::string_view(rest).substr(1) << '\n';
+      if (!std::cout.flush()) throw concur::output_error("cannot write the output");  // stop at once
     };
     if (!rec.value) {
       out["error"] = rec.error;
@@ -119,6 +122,15 @@ std::string cannot_read(const std::string& path, const std::istream& in) {
   return in ? "" : "cannot open " + path;
 }
 
+/// Exit status 3: the output could not be written (docs/cli.md); what was
+/// not written is lost, so the program stops at the first failed write.
+int output_failed(const char* command) {
+  const int e = errno;
+  std::cerr << "concur " << command << ": cannot write the output" << (e ? std::string(": ") + std::strerror(e) : "")
+            << "\n";
+  return 3;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -164,7 +176,7 @@ int main(int argc, char** argv) {
   gen->add_option("--kind", kind, "random, degenerate, near or tangent")
       ->check(CLI::IsMember({"random", "degenerate", "near", "tangent"}))
       ->capture_default_str();
-  gen->add_option("--count", count, "how many grasps")->capture_default_str();
+  gen->add_option("--count", count, "how many grasps")->capture_default_str()->check(CLI::NonNegativeNumber);
   gen->add_option("--seed", seed, "random seed; the same seed gives the same file")->capture_default_str();
 
   CLI::App* drw = app.add_subcommand("draw", "draw each grasp in its contact plane, one SVG file per line");
@@ -203,10 +215,14 @@ int main(int argc, char** argv) {
                                     : kind == "degenerate" ? concur::generate_kind::degenerate
                                     : kind == "near"       ? concur::generate_kind::near
                                                            : concur::generate_kind::tangent;
-    std::size_t n = 0;
-    for (const auto& g : concur::generate(k, count, seed))
-      std::cout << concur::certified_record(kind + "-" + std::to_string(seed) + "-" + std::to_string(n++), g) << '\n';
-    return std::cout ? 0 : 1;
+    concur::generator source(k, seed);  // one grasp at a time: memory flat in the count
+    for (std::size_t n = 0; n < count; ++n) {
+      std::cout << concur::certified_record(kind + "-" + std::to_string(seed) + "-" + std::to_string(n), source.next())
+                << '\n';
+      if (!std::cout) return output_failed("generate");
+    }
+    std::cout.flush();
+    return std::cout ? 0 : output_failed("generate");
   }
   if (val->parsed()) {
     std::ifstream g(grasps_file), v(verdicts_file);
@@ -217,6 +233,7 @@ int main(int argc, char** argv) {
       }
     const concur::validation_report r = concur::validate_streams(g, v, options.read);
     std::cout << (as_json ? concur::to_json(r) + "\n" : concur::to_text(r));
+    if (!std::cout.flush()) return output_failed("validate");
     return r.clean() ? 0 : 1;
   }
   std::size_t failures = 0;
@@ -227,21 +244,27 @@ int main(int argc, char** argv) {
       std::cerr << "concur draw: cannot create directory " << out_dir << "\n";
       return 2;
     }
-    if (draw_input == "-") {
-      failures = draw_stream(std::cin, out_dir, options.read, options.settings);
-    } else {
-      std::ifstream in(draw_input);
-      if (const std::string why = cannot_read(draw_input, in); !why.empty()) {
-        std::cerr << "concur draw: " << why << "\n";
-        return 2;
+    try {
+      if (draw_input == "-") {
+        failures = draw_stream(std::cin, out_dir, options.read, options.settings);
+      } else {
+        std::ifstream in(draw_input);
+        if (const std::string why = cannot_read(draw_input, in); !why.empty()) {
+          std::cerr << "concur draw: " << why << "\n";
+          return 2;
+        }
+        failures = draw_stream(in, out_dir, options.read, options.settings);
       }
-      failures = draw_stream(in, out_dir, options.read, options.settings);
+    } catch (const concur::output_error&) {
+      return output_failed("draw");
     }
   }
   if (judge->parsed()) {
     if (input == "-") {
       try {
         failures = concur::judge_stream(std::cin, std::cout, options);
+      } catch (const concur::output_error&) {
+        return output_failed("judge");
       } catch (const std::exception& e) {
         std::cout.flush();
         std::cerr << "concur judge: standard input: " << e.what() << "\n";
@@ -259,6 +282,8 @@ int main(int argc, char** argv) {
       }
       try {
         failures = concur::judge_stream(in, std::cout, options);
+      } catch (const concur::output_error&) {
+        return output_failed("judge");
       } catch (const std::exception& e) {  // the input failed mid-stream; what was judged is out
         std::cout.flush();
         std::cerr << "concur judge: " << input << ": " << e.what() << "\n";
@@ -266,9 +291,6 @@ int main(int argc, char** argv) {
       }
     }
   }
-  if (!std::cout) {
-    std::cerr << "concur: error writing output\n";
-    return 1;
-  }
+  if (!std::cout.flush()) return output_failed(judge->parsed() ? "judge" : "draw");
   return failures > 0 ? 1 : 0;
 }

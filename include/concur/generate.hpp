@@ -5,6 +5,7 @@
 #include "concur/grasp.hpp"
 
 #include <cstdint>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,19 @@ enum class generate_kind {
   degenerate,  ///< exactly degenerate: a point of P_ij on a boundary, a tangent sector, T a point or a segment
   near,        ///< a degenerate grasp with one coordinate moved by a relative 1e-14 (rationally)
   tangent      ///< one sector exactly tangent to the contact plane
+};
+
+/// The grasps of one kind from one seed, one at a time (memory flat in the
+/// count): the n-th call of next() gives the n-th grasp of
+/// generate(kind, count, seed) for every count > n.
+class generator {
+ public:
+  generator(generate_kind kind, std::uint32_t seed);
+  grasp next();
+
+ private:
+  generate_kind kind_;
+  std::mt19937 rng_;
 };
 
 /// `count` grasps of the kind from `seed`; the same arguments give the same

@@ -8,6 +8,7 @@
 
 #include <iosfwd>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -73,6 +74,13 @@ judge_result as_judgment(const float_reference::result& r);
 /// The contract's JSON object for a judgment, without the "id" field.
 std::string judgment_json(const judge_result& r);
 
+/// Writing the output failed (a full disk, a closed pipe): thrown by
+/// judge_stream at the first failed write, after which nothing more is
+/// judged.  The CLI exits with status 3 (docs/cli.md).
+struct output_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// Judges a JSON Lines stream: one output line per input line, in order.
 /// Lines are split as std::getline splits them (a last line without '\n'
 /// counts; one '\r' before the '\n' is dropped).  Each of the `threads`
@@ -80,7 +88,12 @@ std::string judgment_json(const judge_result& r);
 /// lines (about 32 KiB), judges it and hands it back; blocks are written in
 /// input order by one thread at a time.  At most 8 blocks per thread are read
 /// ahead of the one written next, so that memory stays flat in the input
-/// size.  Returns the number of lines that could not be judged (error lines).
+/// size.  When no more input can be read without waiting (a client that
+/// sends a line and waits for its answer), the whole lines read so far make
+/// a block of their own and their answers are written and flushed at once.
+/// Returns the number of lines that could not be judged (error lines).
+/// @throws output_error at the first write to `out` that fails (`out` is
+///         flushed after every run of blocks written), stopping every thread.
 /// @throws std::runtime_error when reading `in` fails (an I/O error, `in` a
 ///         directory), after the lines of every block read before the failing
 ///         one are judged and written; and what a thread met outside a line's
