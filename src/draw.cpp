@@ -1,6 +1,7 @@
 #include "concur/draw.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -176,31 +177,44 @@ scene build_scene(const detail::prepared& pr, const judge_result& r) {
 
 std::string escape(const std::string& text) {
   std::string out;
-  for (const char ch : text) {
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char ch = text[k];
     switch (ch) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
-      default: out += static_cast<unsigned char>(ch) < 0x20 ? ' ' : ch;
+      default:
+        // U+FFFE and U+FFFF (EF BF BE/BF) are no XML characters: U+FFFD instead.
+        if (ch == '\xEF' && k + 2 < text.size() && text[k + 1] == '\xBF' && (text[k + 2] == '\xBE' || text[k + 2] == '\xBF')) {
+          out += "\xEF\xBF\xBD";
+          k += 2;
+        } else {
+          out += static_cast<unsigned char>(ch) < 0x20 ? ' ' : ch;
+        }
     }
   }
   return out;
 }
 
-std::string num(double v) {
-  char buf[32];
-  // Pixels; anything far outside the picture is clamped (it is clipped anyway).
-  v = std::isnan(v) ? 0.0 : std::max(-1e7, std::min(1e7, v));
-  std::snprintf(buf, sizeof buf, "%.2f", v == 0 ? 0.0 : v);  // no "-0.00"
-  return std::string(buf) == "-0.00" ? "0.00" : buf;
+/// `v` with `precision` digits as printf's %.Nf (fixed) or %.Ng (general)
+/// would write it in the C locale, whatever the host's locale (a Python
+/// host may have set one with a decimal comma).
+std::string format_c(double v, std::chars_format style, int precision) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v, style, precision);
+  return r.ec == std::errc() ? std::string(buf, r.ptr) : std::string("?");
 }
 
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
+std::string num(double v) {
+  // Pixels; anything far outside the picture is clamped (it is clipped anyway).
+  v = std::isnan(v) ? 0.0 : std::max(-1e7, std::min(1e7, v));
+  const std::string s = format_c(v == 0 ? 0.0 : v, std::chars_format::fixed, 2);
+  return s == "-0.00" ? "0.00" : s;  // no "-0.00"
 }
+
+/// A labelled approximation in a title: 4 significant digits, C locale.
+std::string four_digits(double v) { return format_c(v, std::chars_format::general, 4); }
 
 /// Splits text into lines of at most `width` characters at spaces.
 std::vector<std::string> wrap(const std::string& text, std::size_t width) {
@@ -318,7 +332,8 @@ std::string svg_of(const scene& s, const judge_result& r, const std::array<doubl
   const polygon_result& T = r.polygons.concurrent;
   std::string headline = (name.empty() ? "" : name + ": ") + "the concurrent polygon " +
                          (r.exists() ? "exists" : "does not exist") + " (" + kind_phrase(T);
-  if (T.area) headline += ", area ≈ " + fmt("%.4g", *T.area);
+  if (T.area && std::isfinite(*T.area)) headline += ", area ≈ " + four_digits(*T.area);
+  else if (T.area && *T.area > 0) headline += ", area beyond binary64";
   headline += ")";
   std::string crit = "criterion ";
   if (r.criterion.verdict) crit += "TRUE";
@@ -464,9 +479,9 @@ std::string svg_of(const scene& s, const judge_result& r, const std::array<doubl
     o << "<rect x=\"" << legend_x << "\" y=\"" << y - 6 << "\" width=\"22\" height=\"12\" fill=\"" << sector_colour[i]
       << "\" fill-opacity=\"" << (si.exists ? "0.3" : "0") << "\" stroke=\"" << sector_colour[i] << "\""
       << (si.tangent ? " stroke-dasharray=\"4,2\"" : "") << "/>\n";
-    const std::string a = "α = " + fmt("%.4g", alpha_deg[i]) + "°", d = "δ = " + fmt("%.4g", si.delta_deg) + "°";
+    const std::string a = "α = " + four_digits(alpha_deg[i]) + "°", d = "δ = " + four_digits(si.delta_deg) + "°";
     std::string t = "S" + std::to_string(i + 1);
-    if (si.exists) t += ": ψ = " + fmt("%.4g", *si.half_angle_deg) + "°  (" + a + ", " + d + ")";
+    if (si.exists) t += ": ψ = " + four_digits(*si.half_angle_deg) + "°  (" + a + ", " + d + ")";
     else if (si.tangent) t += " tangent: " + d + " = α, one ray";
     else t += " absent: " + d + " > " + a;
     text(legend_x + 30, t);

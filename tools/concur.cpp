@@ -1,6 +1,7 @@
 // concur: the command-line program.  The contract is docs/cli.md.
 #include <CLI/CLI.hpp>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <gmp.h>
@@ -43,6 +44,44 @@ std::string file_stem(const std::string& id_json, std::size_t line) {
   return stem;
 }
 
+/// Writes `text` to `file` whole or not at all; returns "" or why not.  The
+/// text goes to a new file beside it (O_EXCL: never through a link planted
+/// there), which is then renamed over `file` (a symlink at `file` is
+/// replaced, not followed).  A failed write leaves no file behind.
+std::string write_whole(const std::filesystem::path& file, const std::string& text) {
+  static unsigned serial = 0;
+  std::string temp;
+  int fd = -1;
+  for (int attempt = 0; fd < 0 && attempt < 100; ++attempt) {
+    temp = file.string() + ".tmp-" + std::to_string(getpid()) + "-" + std::to_string(serial++);
+    fd = open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EEXIST) break;
+  }
+  auto failed = [&](const char* step) {
+    const std::string why = "cannot write " + file.string() + " (" + step + "): " + std::strerror(errno);
+    if (fd >= 0) close(fd);
+    if (!temp.empty()) unlink(temp.c_str());
+    return why;
+  };
+  if (fd < 0) {
+    const std::string why = "cannot write " + file.string() + " (create): " + std::strerror(errno);
+    return why;
+  }
+  for (std::size_t done = 0; done < text.size();) {
+    const ssize_t n = write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return failed("write");
+    done += static_cast<std::size_t>(n);
+  }
+  if (close(fd) != 0) {
+    fd = -1;
+    return failed("close");
+  }
+  fd = -1;
+  if (std::rename(temp.c_str(), file.c_str()) != 0) return failed("rename");
+  return "";
+}
+
 /// `concur draw`: one SVG per judged line, one output line per input line.
 std::size_t draw_stream(std::istream& in, const std::filesystem::path& dir, const concur::read_options& read,
                         const concur::judge_settings& settings) {
@@ -72,9 +111,7 @@ std::size_t draw_stream(std::istream& in, const std::filesystem::path& dir, cons
     const std::filesystem::path file = dir / (stem + ".svg");
     try {
       const concur::picture p = concur::draw(*rec.value, {id_name(rec.id), settings});
-      std::ofstream f(file, std::ios::binary);
-      f << p.svg;
-      if (!f.flush()) throw std::runtime_error("cannot write " + file.string());
+      if (const std::string why = write_whole(file, p.svg); !why.empty()) throw std::runtime_error(why);
       out["svg"] = file.string();
       out["exists"] = p.judgment.exists();
       out["force_closure"] = p.judgment.forces.force_closure;

@@ -4,6 +4,7 @@ CONCUR_CLI (the program) and PYTHONPATH (the module)."""
 
 import json
 import os
+import select
 import subprocess
 import sys
 from pathlib import Path
@@ -192,3 +193,147 @@ def test_a_nul_byte_is_an_error_wherever_it_is():
         r = subprocess.run([CLI, "judge", "-"], input=(line + "\n").encode(), capture_output=True, timeout=600)
         out = json.loads(r.stdout)
         assert r.returncode == 1 and "NUL byte" in out["error"], out
+
+
+# --- item 6: write errors were ignored (exit 0, or noticed only at the end) ---
+
+def to_dev_full(args, stdin=""):
+    with open("/dev/full", "w") as full:
+        return subprocess.run([CLI, *args], input=stdin, stdout=full, stderr=subprocess.PIPE, text=True, timeout=600)
+
+
+def test_a_full_disk_is_exit_status_3_naming_the_cause(tmp_path):
+    src = tmp_path / "g.jsonl"
+    src.write_text(GOOD + "\n")
+    verdicts = tmp_path / "v.jsonl"
+    verdicts.write_text(run(["judge", str(src)]).stdout)
+    for args in (["judge", str(src)], ["judge", "--threads", "2", str(src)], ["draw", str(src), "--out", str(tmp_path / "d")],
+                 ["validate", str(src), str(verdicts)], ["generate", "--count", "1"]):
+        r = to_dev_full(args)
+        assert r.returncode == 3, (args, r.stderr)
+        assert "cannot write the output: No space left on device" in r.stderr, args
+
+
+def test_a_closed_pipe_stops_judge_at_once():
+    """With SIGPIPE ignored, the first failed write ends judge: it stops
+    reading, so the writer of its input meets a broken pipe long before all
+    of the input is sent (it used to judge everything, then exit 1)."""
+    import signal
+    p = subprocess.Popen([CLI, "judge", "--fast", "-"], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, preexec_fn=lambda: signal.signal(signal.SIGPIPE, signal.SIG_IGN))
+    p.stdout.close()
+    sent, line = 0, (GOOD + "\n").encode()
+    try:
+        for sent in range(1, 200001):
+            p.stdin.write(line)
+    except BrokenPipeError:
+        pass
+    try:
+        p.stdin.close()
+    except BrokenPipeError:
+        pass
+    assert p.wait(timeout=600) == 3
+    assert sent < 200000, "judge read all of its input after its output failed"
+    assert b"cannot write the output: Broken pipe" in p.stderr.read()
+
+
+# --- item 8: generate ---
+
+def test_generate_refuses_a_negative_count():
+    r = run(["generate", "--count", "-1"])
+    assert r.returncode == 2
+    assert "--count" in r.stderr
+
+
+def test_generate_streams_its_grasps():
+    """The first grasp comes out before the millionth is made."""
+    p = subprocess.Popen([CLI, "generate", "--count", "100000000", "--kind", "random"], stdout=subprocess.PIPE, text=True)
+    try:
+        first = json.loads(p.stdout.readline())
+        second = json.loads(p.stdout.readline())
+    finally:
+        p.kill()
+        p.wait()
+    assert first["id"] == "random-1-0" and second["id"] == "random-1-1"
+    assert first == json.loads(run(["generate", "--count", "1", "--kind", "random"]).stdout)
+
+
+# --- item 9: a line's answer waited for 32 KiB of input ---
+
+@pytest.mark.parametrize("args", [["--threads", "1"], ["--threads", "2"], ["--fast"]])
+def test_an_interactive_client_gets_each_answer_before_sending_more(args):
+    p = subprocess.Popen([CLI, "judge", *args, "-"], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, bufsize=1)
+    try:
+        for k in range(3):
+            p.stdin.write(GOOD.replace('"a"', f'"q{k}"') + "\n")
+            p.stdin.flush()
+            # The input stays open: the answer must come without more input
+            # (the guard only keeps a broken build from hanging the suite).
+            assert select.select([p.stdout], [], [], 300)[0], "no answer while the input is open"
+            assert json.loads(p.stdout.readline())["id"] == f"q{k}"
+    finally:
+        p.stdin.close()
+        p.wait(timeout=600)
+    assert p.returncode == 0
+
+
+# --- item 13: draw's files ---
+
+def test_draw_replaces_a_planted_symlink_instead_of_following_it(tmp_path):
+    src = tmp_path / "g.jsonl"
+    src.write_text(GOOD + "\n")
+    out = tmp_path / "svg"
+    out.mkdir()
+    target = tmp_path / "precious.txt"
+    target.write_text("keep me")
+    (out / "a.svg").symlink_to(target)
+    r = run(["draw", str(src), "--out", str(out)])
+    assert r.returncode == 0, r.stderr
+    assert target.read_text() == "keep me"
+    assert not (out / "a.svg").is_symlink() and (out / "a.svg").read_text().startswith("<?xml")
+    assert sorted(p.name for p in out.iterdir()) == ["a.svg"]  # no temporary file left
+
+
+def test_draw_on_a_full_disk_leaves_no_file_and_says_why(tmp_path):
+    """A directory on a full file system: /dev/full cannot hold a directory,
+    so the SVG directory is a tmpfs-free stand-in: a directory where files
+    cannot be created (read-only to everyone but root is not enough as
+    root), /proc/self/fd-like: /proc itself."""
+    src = tmp_path / "g.jsonl"
+    src.write_text(GOOD + "\n")
+    r = run(["draw", str(src), "--out", "/proc"])
+    assert r.returncode == 1
+    err = lines(r.stdout)[0]["error"]
+    assert err.startswith("cannot write /proc/a.svg (create): ") and len(err) > len("cannot write /proc/a.svg (create): ")
+
+
+def test_draw_titles_are_well_formed_xml_for_any_id(tmp_path):
+    import xml.dom.minidom
+    src = tmp_path / "g.jsonl"
+    src.write_text(good_with('"x\\uFFFEy\\uFFFFz<&>"') + "\n")
+    out = tmp_path / "svg"
+    r = run(["draw", str(src), "--out", str(out)])
+    assert r.returncode == 0, r.stderr
+    svg = next(out.iterdir()).read_text()
+    xml.dom.minidom.parseString(svg.encode())  # raises on a character XML does not allow
+    assert "x\ufffdy\ufffdz&lt;&amp;&gt;" in svg
+
+
+# --- item 12 (part): concur.draw in a host with a decimal-comma locale ---
+
+def test_python_draw_ignores_the_host_locale(tmp_path):
+    loc = tmp_path / "locales"
+    loc.mkdir()
+    made = subprocess.run(["localedef", "-i", "de_DE", "-f", "UTF-8", str(loc / "de_DE.UTF-8")], capture_output=True)
+    if made.returncode not in (0, 1) or not (loc / "de_DE.UTF-8").exists():
+        pytest.skip("localedef cannot build de_DE here")
+    code = ("import json, locale, sys, concur\n"
+            "g = json.loads(sys.stdin.read())\n"
+            "plain = concur.draw(g)\n"
+            "locale.setlocale(locale.LC_ALL, 'de_DE.UTF-8')\n"
+            "assert locale.localeconv()['decimal_point'] == ','\n"
+            "print(concur.draw(g) == plain)\n")
+    env = dict(os.environ, LOCPATH=str(loc))
+    r = subprocess.run([sys.executable, "-c", code], input=GOOD, capture_output=True, text=True, env=env, timeout=600)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "True"
