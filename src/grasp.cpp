@@ -70,20 +70,29 @@ grasp::grasp(std::array<contact, 3> contacts, rational friction_coefficient)
 
 void grasp::validate(bool canonical) {
   // Lowest terms (a reader that made them so says canonical: gcds saved).
-  auto lowest = [canonical](rational& x) {
+  // and no larger than max_number_bits, checked before anything prints one.
+  auto lowest = [canonical](rational& x, const auto& field) {
     if (!canonical) x.canonicalize();
     assert(sgn(x.get_den()) > 0 && mpz_class(gcd(x.get_num(), x.get_den())) == 1);
+    const std::size_t bits =
+        std::max(mpz_sizeinbase(x.get_num_mpz_t(), 2), mpz_sizeinbase(x.get_den_mpz_t(), 2));
+    if (bits > max_number_bits)
+      fail(field(), "a number of " + std::to_string(bits) + " bits (numerator or denominator), beyond concur's limit of " +
+                        std::to_string(max_number_bits) + " bits per number");
   };
-  lowest(mu_);
+  lowest(mu_, [] { return std::string("mu"); });
   if (sgn(mu_) < 0) fail("mu", "friction coefficient must be >= 0, got " + to_string(mu_));
   for (int i = 0; i < 3; ++i) {
     contact& c = contacts_[static_cast<std::size_t>(i)];
-    for (auto& x : c.position) lowest(x);
-    for (auto& x : c.inward_normal) lowest(x);
+    const std::string at = "contacts[" + std::to_string(i) + "]";
+    for (int d = 0; d < 3; ++d) {
+      lowest(c.position[static_cast<std::size_t>(d)], [&] { return at + ".position[" + std::to_string(d) + "]"; });
+      lowest(c.inward_normal[static_cast<std::size_t>(d)], [&] { return at + ".normal[" + std::to_string(d) + "]"; });
+    }
     if (is_zero(c.inward_normal))
       fail("contacts[" + std::to_string(i) + "].normal", "inward normal must be non-zero, got " + show(c.inward_normal));
     if (c.friction_coefficient) {
-      lowest(*c.friction_coefficient);
+      lowest(*c.friction_coefficient, [&] { return at + ".mu"; });
       if (sgn(*c.friction_coefficient) < 0)
         fail("contacts[" + std::to_string(i) + "].mu",
              "friction coefficient must be >= 0, got " + to_string(*c.friction_coefficient));

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <charconv>
 #include <chrono>
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -1008,7 +1009,10 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
           for (const chunk_buffer* c : batch) write(*c);
           // Flushed now: an answer is never held back waiting for more input,
           // and a failed write stops the stream at once.
-          if (!out.flush()) throw output_error("cannot write the output");
+          if (!out.flush()) {
+            const int e = errno;  // this thread's: say it here
+            throw output_error(std::string("cannot write the output") + (e ? std::string(": ") + std::strerror(e) : ""));
+          }
           lock.lock();
           spare.insert(spare.end(), batch.begin(), batch.end());
           next_write += batch.size();

@@ -300,8 +300,9 @@ int main(int argc, char** argv) {
     if (input == "-") {
       try {
         failures = concur::judge_stream(std::cin, std::cout, options);
-      } catch (const concur::output_error&) {
-        return output_failed("judge");
+      } catch (const concur::output_error& e) {
+        std::cerr << "concur judge: " << e.what() << "\n";  // with the writing thread's errno
+        return 3;
       } catch (const std::exception& e) {
         std::cout.flush();
         std::cerr << "concur judge: standard input: " << e.what() << "\n";
@@ -319,8 +320,9 @@ int main(int argc, char** argv) {
       }
       try {
         failures = concur::judge_stream(in, std::cout, options);
-      } catch (const concur::output_error&) {
-        return output_failed("judge");
+      } catch (const concur::output_error& e) {
+        std::cerr << "concur judge: " << e.what() << "\n";  // with the writing thread's errno
+        return 3;
       } catch (const std::exception& e) {  // the input failed mid-stream; what was judged is out
         std::cout.flush();
         std::cerr << "concur judge: " << input << ": " << e.what() << "\n";

@@ -29,6 +29,14 @@ namespace detail {
 struct grasp_access;
 }
 
+/// The largest number a grasp may hold: numerator and denominator (in lowest
+/// terms) of at most this many bits each, about 460 decimal digits or
+/// exponents up to about +-460 (every binary64 value fits, 1e400 too).  It
+/// bounds the work of one judgment: the exact fallback multiplies inputs
+/// together, and widely mixed magnitudes beyond it took minutes a line
+/// (docs/reliability.md).
+constexpr std::size_t max_number_bits = 1536;
+
 /// A validated three-finger grasp.
 ///
 /// Sign conventions: the contact plane normal is K = (r2 - r1) x (r3 - r2)
@@ -37,7 +45,8 @@ struct grasp_access;
 ///
 /// @throws std::invalid_argument (from the constructor) naming the field and
 ///         its value when a normal is zero, a friction coefficient is
-///         negative, or the contacts are coincident or collinear (K = 0).
+///         negative, a number needs more than max_number_bits, or the
+///         contacts are coincident or collinear (K = 0).
 /// Exactness: exact (all data are rationals).
 class grasp {
  public:

@@ -337,3 +337,33 @@ def test_python_draw_ignores_the_host_locale(tmp_path):
     r = subprocess.run([sys.executable, "-c", code], input=GOOD, capture_output=True, text=True, env=env, timeout=600)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "True"
+
+
+# --- item 3: widely mixed exponents took minutes a line ---
+
+def number_line(idx, numbers):
+    it = iter(numbers)
+    c = ",".join('{"position":[%s,%s,%s],"normal":[%s,%s,%s]}' % tuple(next(it) for _ in range(6)) for _ in range(3))
+    return '{"id":"%s","mu":%s,"contacts":[%s]}' % (idx, next(it), c)
+
+
+def test_a_number_beyond_1536_bits_is_an_error_naming_it():
+    import random
+    rng = random.Random(3)
+    mixed = [f"{rng.randint(1, 9)}.{rng.randint(0, 10**12)}e{rng.randint(-25000, 25000)}" for _ in range(19)]
+    # 2^1536 has 463 digits: 10^462 fits, 10^463 does not; 1e400 (a classic
+    # beyond binary64) is exact.
+    fits = ["1"] * 19
+    fits[5] = "1e462"
+    over = list(fits)
+    over[5] = "1e463"
+    denominator = list(fits)
+    denominator[18] = "1e-463"  # mu
+    stream = "\n".join([number_line("mixed", mixed), number_line("fits", fits), number_line("over", over),
+                        number_line("den", denominator)]) + "\n"
+    for args in (["judge"], ["judge", "--fast"]):
+        out = lines(run([*args, "-"], stream).stdout)
+        assert "beyond concur's limit of 1536 bits per number" in out[0]["error"]
+        assert "error" not in out[1] or "bits" not in out[1]["error"], out[1]
+        assert out[2]["error"].startswith("contacts[0].normal[2]: a number of 1539 bits")
+        assert out[3]["error"].startswith("mu: a number of 1539 bits")
