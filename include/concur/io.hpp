@@ -48,8 +48,10 @@ struct judge_options {
 ///         and the offending value, for malformed JSON too.
 grasp parse_grasp(std::string_view line, const read_options& options = {});
 
-/// One record read from a JSON Lines grasp file: its id (as compact JSON
-/// text, "null" when absent) and the grasp, or the error message.
+/// One record read from a JSON Lines grasp file: its id (its JSON text in
+/// canonical form, docs/cli.md: as written without the whitespace between
+/// tokens, escaped strings normalised; "null" when absent or unreadable) and
+/// the grasp, or the error message.
 struct record {
   std::string id;
   std::optional<grasp> value;

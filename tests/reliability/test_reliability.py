@@ -294,11 +294,9 @@ def test_draw_replaces_a_planted_symlink_instead_of_following_it(tmp_path):
     assert sorted(p.name for p in out.iterdir()) == ["a.svg"]  # no temporary file left
 
 
-def test_draw_on_a_full_disk_leaves_no_file_and_says_why(tmp_path):
-    """A directory on a full file system: /dev/full cannot hold a directory,
-    so the SVG directory is a tmpfs-free stand-in: a directory where files
-    cannot be created (read-only to everyone but root is not enough as
-    root), /proc/self/fd-like: /proc itself."""
+def test_draw_into_a_directory_that_refuses_files_leaves_none_and_says_why(tmp_path):
+    """/proc refuses new files even to root: the error line names the file,
+    the step that failed and errno's text."""
     src = tmp_path / "g.jsonl"
     src.write_text(GOOD + "\n")
     r = run(["draw", str(src), "--out", "/proc"])
