@@ -15,27 +15,56 @@ namespace {
 
 /// An exact rational from a Python number: float (its exact binary value),
 /// int, fractions.Fraction (anything with numerator/denominator) or str.
+/// The decimal text of a Python int, after checking its size: Python 3.11
+/// refuses str() of ints over 4300 digits with a message naming no field, and
+/// concur refuses numbers over max_number_bits anyway.
+std::string int_text(const py::handle& v, const std::string& field) {
+  const std::size_t bits = v.attr("bit_length")().cast<std::size_t>();
+  if (bits > concur::max_number_bits)
+    throw std::invalid_argument(field + ": a number of " + std::to_string(bits) +
+                                " bits, beyond concur's limit of " + std::to_string(concur::max_number_bits) +
+                                " bits per number");
+  return py::str(v).cast<std::string>();
+}
+
+/// An exact rational from a Python number: float (its exact binary value),
+/// int, fractions.Fraction (anything with numerator/denominator), str, or a
+/// numpy scalar (integer, or floating of any width, taken exactly).  Anything
+/// else (bool, complex, bytes, arrays that are not 0-dimensional) is refused.
 concur::rational to_rational(const py::handle& v, const std::string& field) {
   if (py::isinstance<py::bool_>(v))
     throw std::invalid_argument(field + ": expected a number, got a bool");
-  if (py::isinstance<py::int_>(v)) return concur::parse_rational(py::str(v).cast<std::string>(), field);
+  if (py::isinstance<py::int_>(v)) return concur::parse_rational(int_text(v, field), field);
   if (py::isinstance<py::float_>(v)) return concur::exact_value(v.cast<double>(), field);
   if (py::isinstance<py::str>(v)) return concur::parse_rational(v.cast<std::string>(), field);
-  if (py::hasattr(v, "numerator") && py::hasattr(v, "denominator")) {
-    const std::string n = py::str(v.attr("numerator")).cast<std::string>();
-    const std::string d = py::str(v.attr("denominator")).cast<std::string>();
-    return concur::parse_rational(n + "/" + d, field);
-  }
-  if (py::hasattr(v, "__float__") && py::hasattr(v, "dtype")) {  // numpy scalars
+  if (py::hasattr(v, "dtype") && py::hasattr(v, "ndim")) {  // numpy scalars and 0-d arrays
+    if (v.attr("ndim").cast<int>() != 0)
+      throw std::invalid_argument(field + ": expected a number, got an array of shape " +
+                                  py::str(v.attr("shape")).cast<std::string>());
     const std::string kind = py::str(v.attr("dtype").attr("kind")).cast<std::string>();
-    if (kind == "i" || kind == "u") return concur::parse_rational(py::str(v).cast<std::string>(), field);
-    if (kind == "f") return concur::exact_value(v.cast<double>(), field);
+    if (kind == "i" || kind == "u") return concur::parse_rational(int_text(v.attr("item")(), field), field);
+    if (kind == "f") {
+      const py::object x = v.attr("item")();  // a Python float, exact up to float64
+      if (v.attr("dtype").attr("itemsize").cast<int>() <= 8) return concur::exact_value(x.cast<double>(), field);
+      // Wider than binary64 (longdouble): its exact ratio, never rounded.
+      const py::object as_float = py::module_::import("numpy").attr("isfinite")(v);
+      if (!as_float.cast<bool>())
+        throw std::invalid_argument(field + ": value must be finite, got " + py::repr(v).cast<std::string>());
+      const py::tuple ratio = v.attr("as_integer_ratio")();
+      return concur::parse_rational(int_text(ratio[0], field) + "/" + int_text(ratio[1], field), field);
+    }
+    throw std::invalid_argument(field + ": expected a real number, got " + py::repr(v).cast<std::string>());
+  }
+  if (py::hasattr(v, "numerator") && py::hasattr(v, "denominator") && !PyComplex_Check(v.ptr())) {
+    return concur::parse_rational(int_text(v.attr("numerator"), field) + "/" + int_text(v.attr("denominator"), field),
+                                  field);
   }
   throw std::invalid_argument(field + ": expected a number, got " + py::repr(v).cast<std::string>());
 }
 
 concur::vector_3 to_vector(const py::handle& v, const std::string& field) {
-  if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::len(v) != 3)
+  const bool text = py::isinstance<py::str>(v) || py::isinstance<py::bytes>(v) || PyByteArray_Check(v.ptr());
+  if (text || !py::isinstance<py::sequence>(v) || py::len(v) != 3)
     throw std::invalid_argument(field + ": expected 3 numbers, got " + py::repr(v).cast<std::string>());
   const py::sequence s = py::reinterpret_borrow<py::sequence>(v);
   return {to_rational(s[0], field + "[0]"), to_rational(s[1], field + "[1]"), to_rational(s[2], field + "[2]")};

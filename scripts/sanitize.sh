@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole GoogleTest suite under ASan + UBSan (build-asan), the threaded
 # stream's tests under TSan (build-tsan), then a short libFuzzer smoke run of
-# both harnesses (build-fuzz, clang).  Called by scripts/test.sh.
+# the three harnesses (build-fuzz, clang).  Called by scripts/test.sh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 common=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCONCUR_SANITIZE=address,undefined -DCONCUR_BUILD_PYTHON=OFF
@@ -24,7 +24,7 @@ cmake --build build-fuzz -j2
 # A fixed seed and run count: the smoke run is reproducible (a crash found here
 # is found again by the same command).
 work=$(mktemp -d)
-for f in judge_line:json:4096:20000 api_doubles:doubles:152:600; do
+for f in judge_line:json:4096:20000 api_doubles:doubles:152:600 shapes:shapes:64:1500; do
   IFS=: read -r name corpus len runs <<<"$f"
   mkdir -p "$work/$name"
   ./build-fuzz/tests/fuzz/fuzz_$name -seed=1 -runs="$runs" -timeout=20 -rss_limit_mb=4096 -max_len="$len" \

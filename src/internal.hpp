@@ -29,13 +29,4 @@ struct grasp_access {
 /// parse_rational into `out`, reusing its storage; `out` is in lowest terms.
 void read_rational(std::string_view text, std::string_view field, rational& out);
 
-/// The deepest nesting of arrays and objects a JSON line may have (a grasp
-/// needs 4); deeper lines are refused before any recursive step can run.
-constexpr std::size_t max_json_depth = 64;
-
-/// An id's JSON text (valid JSON) as concur echoes and compares it: as
-/// written, without the whitespace between tokens, strings with escapes as
-/// the JSON library writes them; numbers and key order as written.
-std::string canonical_id(std::string_view id_text);
-
 }  // namespace concur::detail

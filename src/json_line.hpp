@@ -10,6 +10,15 @@
 
 namespace concur::detail {
 
+/// The deepest nesting of arrays and objects a JSON line may have (a grasp
+/// needs 4); deeper lines are refused before any recursive step can run.
+constexpr std::size_t max_json_depth = 64;
+
+/// An id's JSON text (valid JSON) as concur echoes and compares it: as
+/// written, without the whitespace between tokens, strings with escapes as
+/// the JSON library writes them; numbers and key order as written.
+std::string canonical_id(std::string_view id_text);
+
 /// A parsed line whose numbers are kept as their text: every JSON number in
 /// `dom` is an index into `numbers`, so that 0.1 can be read as 1/10 and
 /// 1e400 is not lost to double overflow.

@@ -37,9 +37,15 @@ def judge(grasp):
 
     Raises ValueError, with the C++ message naming the field, for bad input.
     """
+    _expect_dict(grasp)
     out = {"id": grasp.get("id")}
     out.update(json.loads(_concur.judge_json(grasp)))
     return out
+
+
+def _expect_dict(grasp):
+    if not isinstance(grasp, dict):
+        raise TypeError("grasp: expected a dict (the JSON contract's record), got " + repr(grasp)[:80])
 
 
 def judge_line(line, as_double=False):
@@ -53,6 +59,7 @@ def draw(grasp, name=None):
     document as a str, exactly what ``concur draw`` writes.  The title shows
     ``name``, or the grasp's ``id`` when ``name`` is None.  Raises ValueError
     for bad input, like ``judge``."""
+    _expect_dict(grasp)
     if name is None:
         name = "" if grasp.get("id") is None else str(grasp.get("id"))
     return _concur.draw_svg(grasp, name)
@@ -75,6 +82,11 @@ def judge_batch(positions, normals, mu):
     """
     import numpy as np  # only the batch interface needs numpy
 
+    for name, x in (("positions", positions), ("normals", normals), ("mu", mu)):
+        if x is None:
+            raise TypeError(f"{name}: expected an array of numbers, got None")
+        if np.iscomplexobj(x):
+            raise TypeError(f"{name}: expected real numbers, got complex values")
     p = np.ascontiguousarray(positions, dtype=np.float64)
     n = np.ascontiguousarray(normals, dtype=np.float64)
     m = np.asarray(mu, dtype=np.float64)

@@ -2,9 +2,11 @@
 // Every line must give exactly one output line that is valid JSON with the id
 // or an error; nothing may crash, leak or hang.
 #include <concur/io.hpp>
-#include <nlohmann/json.hpp>
+
+#include "json_line.hpp"  // the library's strict reader: output ids may be 1e400 (RFC 8259, beyond nlohmann's doubles)
 
 #include <cstdint>
+#include <stdexcept>
 #include <cstdlib>
 #include <sstream>
 #include <string>
@@ -26,8 +28,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::size_t lines_out = 0;
   while (std::getline(res, l)) {
     ++lines_out;
-    const auto j = nlohmann::json::parse(l, nullptr, false);
-    if (j.is_discarded() || !j.is_object() || !j.contains("id")) std::abort();
+    try {
+      const concur::detail::json_line j = concur::detail::parse_json_line(l);
+      if (!j.dom.is_object() || j.id.empty()) std::abort();
+    } catch (const std::invalid_argument&) {
+      std::abort();  // not one valid JSON object
+    }
   }
   if (lines_in != lines_out) std::abort();
   return 0;

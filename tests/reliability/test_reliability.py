@@ -365,3 +365,63 @@ def test_a_number_beyond_1536_bits_is_an_error_naming_it():
         assert "error" not in out[1] or "bits" not in out[1]["error"], out[1]
         assert out[2]["error"].startswith("contacts[0].normal[2]: a number of 1539 bits")
         assert out[3]["error"].startswith("mu: a number of 1539 bits")
+
+
+# --- item 12: the Python module's input checks ---
+
+def python(code, stdin=""):
+    r = subprocess.run([sys.executable, "-c", "import json, fractions, numpy as np, concur\n" + code], input=stdin,
+                       capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr
+    return r.stdout.strip().splitlines()
+
+
+PY_GRASP = "g = json.loads(input())\ndef with_pos(v):\n    h = json.loads(json.dumps(g)); h['contacts'][0]['position'] = v; return h\n" \
+           "def error(f):\n    try:\n        f()\n    except Exception as e:\n        return type(e).__name__ + ': ' + str(e)\n    return 'no error'\n"
+
+
+def test_python_refuses_what_is_not_a_grasp_naming_the_field():
+    out = python(PY_GRASP + "\n".join([
+        "print(error(lambda: concur.judge(None)))",
+        "print(error(lambda: concur.draw(None)))",
+        "print(error(lambda: concur.judge(with_pos(np.zeros((3, 3))))))",
+        "print(error(lambda: concur.judge(with_pos(b'abc'))))",
+        "print(error(lambda: concur.judge(with_pos(bytearray(b'abc')))))",
+        "print(error(lambda: concur.judge(with_pos([10**5000, 0, 0]))))",
+        "print(error(lambda: concur.judge(with_pos([1+2j, 0, 0]))))",
+        "print(error(lambda: concur.judge(with_pos([np.complex128(1), 0, 0]))))",
+        "print(error(lambda: concur.judge(with_pos([np.longdouble('inf'), 0, 0]))))",
+        "print(error(lambda: concur.judge_batch(np.zeros((1, 3, 3)), np.zeros((1, 3, 3)), None)))",
+        "print(error(lambda: concur.judge_batch(np.zeros((1, 3, 3)) + 1j, np.zeros((1, 3, 3)), 1.0)))",
+        "print(error(lambda: concur.judge_batch(np.zeros((1, 3, 3)), np.zeros((1, 3, 3)), np.array([1 + 1j]))))",
+    ]), GOOD)
+    assert out == [
+        "TypeError: grasp: expected a dict (the JSON contract's record), got None",
+        "TypeError: grasp: expected a dict (the JSON contract's record), got None",
+        "ValueError: contacts[0].position[0]: expected a number, got an array of shape (3,)",
+        "ValueError: contacts[0].position: expected 3 numbers, got b'abc'",
+        "ValueError: contacts[0].position: expected 3 numbers, got bytearray(b'abc')",
+        "ValueError: contacts[0].position[0]: a number of 16610 bits, beyond concur's limit of 1536 bits per number",
+        "ValueError: contacts[0].position[0]: expected a number, got (1+2j)",
+        "ValueError: contacts[0].position[0]: expected a real number, got (1+0j)",
+        "ValueError: contacts[0].position[0]: value must be finite, got inf",
+        "TypeError: mu: expected an array of numbers, got None",
+        "TypeError: positions: expected real numbers, got complex values",
+        "TypeError: mu: expected real numbers, got complex values",
+    ]
+
+
+def test_python_takes_a_longdouble_exactly():
+    """A negative mu's message shows the exact rational: for 1/3 in long
+    double it is the long double's own ratio, not the nearest binary64's."""
+    out = python(PY_GRASP + "\n".join([
+        "x = -np.longdouble(1) / 3",
+        "g['mu'] = x",
+        "print(error(lambda: concur.judge(g)))",
+        "print(fractions.Fraction(*x.as_integer_ratio()))",
+        "print(fractions.Fraction(*float(x).as_integer_ratio()))",
+    ]), GOOD)
+    message, exact, rounded = out
+    if exact == rounded:
+        pytest.skip("long double is binary64 on this machine")
+    assert message == "ValueError: mu: friction coefficient must be >= 0, got " + exact
