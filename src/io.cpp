@@ -32,25 +32,70 @@ namespace {
 using json = nlohmann::json;
 using ojson = nlohmann::ordered_json;
 
-/// A DOM builder that rejects duplicate keys.
+/// A DOM builder that rejects duplicate keys and builds only the root
+/// members it is asked to keep: any other member's value is checked as JSON
+/// (duplicate keys too) and stands as null in the tree, so that an ignored
+/// field or a huge id costs no tree.
 class strict_dom : public nlohmann::detail::json_sax_dom_parser<json> {
   using base = nlohmann::detail::json_sax_dom_parser<json>;
   std::vector<std::unordered_set<std::string>> keys_;  // one set per open object: linear in the keys
+  const std::vector<std::string_view>& keep_;
+  std::size_t depth_ = 0;      // open arrays and objects
+  std::size_t skip_ = 0;       // > 0: inside an ignored value that opened at this depth
+  bool skip_next_ = false;     // the next value is an ignored member's
+
+  /// A value starts: false when it is not to be built.
+  bool build(bool opens) {
+    if (skip_) return false;
+    if (!skip_next_) return true;
+    skip_next_ = false;
+    if (opens) skip_ = depth_ + 1;
+    return false;
+  }
+  bool close() {
+    if (!skip_) return true;
+    if (depth_ + 1 == skip_) {  // the ignored value ends: null in its place
+      skip_ = 0;
+      base::null();
+    }
+    return false;
+  }
 
  public:
-  explicit strict_dom(json& root) : base(root, true) {}
+  strict_dom(json& root, const std::vector<std::string_view>& keep) : base(root, true), keep_(keep) {}
   bool start_object(std::size_t n) {
     keys_.emplace_back();
-    return base::start_object(n);
+    const bool b = build(true);
+    ++depth_;
+    return b ? base::start_object(n) : true;
   }
   bool end_object() {
     keys_.pop_back();
-    return base::end_object();
+    --depth_;
+    return close() ? base::end_object() : true;
+  }
+  bool start_array(std::size_t n) {
+    const bool b = build(true);
+    ++depth_;
+    return b ? base::start_array(n) : true;
+  }
+  bool end_array() {
+    --depth_;
+    return close() ? base::end_array() : true;
   }
   bool key(std::string& k) {
     if (!keys_.back().insert(k).second) throw std::invalid_argument("invalid JSON: duplicate key " + json(k).dump());
+    if (skip_) return true;
+    if (depth_ == 1 && std::find(keep_.begin(), keep_.end(), k) == keep_.end()) skip_next_ = true;
     return base::key(k);
   }
+  bool null() { return build(false) ? base::null() : (skip_ ? true : base::null()); }
+  bool boolean(bool v) { return build(false) ? base::boolean(v) : (skip_ ? true : base::null()); }
+  bool number_integer(json::number_integer_t v) { return build(false) ? base::number_integer(v) : (skip_ ? true : base::null()); }
+  bool number_unsigned(json::number_unsigned_t v) { return build(false) ? base::number_unsigned(v) : (skip_ ? true : base::null()); }
+  bool number_float(json::number_float_t v, const std::string& t) { return build(false) ? base::number_float(v, t) : (skip_ ? true : base::null()); }
+  bool string(std::string& v) { return build(false) ? base::string(v) : (skip_ ? true : base::null()); }
+  bool binary(json::binary_t& v) { return build(false) ? base::binary(v) : (skip_ ? true : base::null()); }
 };
 
 bool digit(char c) { return c >= '0' && c <= '9'; }
@@ -76,15 +121,17 @@ std::size_t json_number_length(std::string_view s, std::size_t p) {
 
 bool json_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-/// Does the JSON string token `token` (quotes included) spell "id"?
-bool spells_id(std::string_view token) {
-  if (token.find('\\') == std::string_view::npos) return token == "\"id\"";
+/// Does the JSON string token `token` (quotes included) spell `word`?
+bool spells(std::string_view token, std::string_view word) {
+  if (token.find('\\') == std::string_view::npos)
+    return token.size() == word.size() + 2 && token.substr(1, word.size()) == word;
   try {
-    return json::parse(token) == "id";
+    return json::parse(token).get_ref<const std::string&>() == word;
   } catch (const json::exception&) {
     return false;  // malformed: the parser reports it
   }
 }
+bool spells_id(std::string_view token) { return spells(token, "id"); }
 
 /// `text` (a valid JSON value) in concur's canonical form for ids: the
 /// whitespace between tokens dropped and strings with escapes written as the
@@ -119,13 +166,17 @@ namespace detail {
 
 std::string canonical_id(std::string_view id_text) { return canonical_text(id_text); }
 
-json_line parse_json_line(std::string_view line) {
+const std::vector<std::string_view> grasp_members = {"mu", "contacts"};
+
+json_line parse_json_line(std::string_view line, const std::vector<std::string_view>& keep) {
   json_line doc;
   std::string text;
   text.reserve(line.size());
-  // The root object's "id" member is found on the way: its value's span in `line`.
+  // The root object's "id" member is found on the way: its value's span in
+  // `line`.  The numbers of members not kept are not recorded (their values
+  // are not built, strict_dom).
   std::size_t depth = 0;
-  bool root_object = false, expect_key = false, key_is_id = false;
+  bool root_object = false, expect_key = false, key_is_id = false, key_kept = true;
   std::size_t id_begin = std::string_view::npos, id_end = std::string_view::npos;
   for (std::size_t p = 0; p < line.size();) {
     const char c = line[p];
@@ -135,7 +186,10 @@ json_line parse_json_line(std::string_view line) {
       p = std::min(p + 1, line.size());
       text.append(line.substr(b, p - b));
       if (root_object && depth == 1 && expect_key) {
-        key_is_id = spells_id(line.substr(b, p - b));
+        const std::string_view token = line.substr(b, p - b);
+        key_is_id = spells_id(token);
+        key_kept = false;
+        for (const std::string_view k : keep) key_kept = key_kept || spells(token, k);
         expect_key = false;
       }
       continue;
@@ -155,6 +209,7 @@ json_line parse_json_line(std::string_view line) {
         if (id_begin != std::string_view::npos && id_end == std::string_view::npos) id_end = p;
         expect_key = true;
         key_is_id = false;
+        key_kept = true;
       }
     }
     if (c == '-' || digit(c)) {
@@ -165,8 +220,12 @@ json_line parse_json_line(std::string_view line) {
         throw std::invalid_argument("invalid JSON: malformed number '" + std::string(line.substr(p, std::min<std::size_t>(e - p, 64))) + "'");
       }
       // Spaces keep adjacent tokens apart ("01" must stay two tokens, an error).
-      text += ' ' + std::to_string(doc.numbers.size()) + ' ';
-      doc.numbers.emplace_back(line.substr(p, len));
+      if (root_object && depth >= 1 && !key_kept && !expect_key) {
+        text += " 0 ";  // a member not kept: its numbers are never read
+      } else {
+        text += ' ' + std::to_string(doc.numbers.size()) + ' ';
+        doc.numbers.emplace_back(line.substr(p, len));
+      }
       p += len;
     } else {
       if (c == '\0')  // the JSON library would take it for the end of the input
@@ -177,7 +236,7 @@ json_line parse_json_line(std::string_view line) {
   }
   if (text.find_first_not_of(" \t") == std::string::npos)
     throw std::invalid_argument("invalid JSON: empty line, expected a grasp object");
-  strict_dom dom(doc.dom);
+  strict_dom dom(doc.dom, keep);
   try {
     json::sax_parse(text, &dom);
   } catch (const json::exception& e) {
@@ -195,19 +254,19 @@ json_line parse_json_line(std::string_view line) {
 namespace {
 
 using document = detail::json_line;
-document parse_json(std::string_view line) { return detail::parse_json_line(line); }
+document parse_json(std::string_view line) { return detail::parse_json_line(line, detail::grasp_members); }
 
 /// Reads the values of a document.
 struct reader {
   const document& doc;
   const read_options& opt;
 
-  const std::string& text_of(const json& number) const { return doc.numbers.at(number.get<std::size_t>()); }
+  std::string_view text_of(const json& number) const { return doc.numbers.at(number.get<std::size_t>()); }
 
   /// The value as it was written (numbers by their text), shortened.
   std::string render(const json& v) const {
     std::string s;
-    if (v.is_number()) s = text_of(v);
+    if (v.is_number()) s = std::string(text_of(v));
     else if (v.is_array() || v.is_object()) {
       s = v.is_array() ? "[" : "{";
       bool first = true;
@@ -626,10 +685,30 @@ namespace {
 
 /// judge_line appended to `out` (no newline), also giving the id's compact
 /// JSON text ("" when unreadable); returns whether it is an error line.
+/// The error line of a line too long to read (judge_options::max_line_bytes).
+void overlong_line(std::size_t bytes, const judge_options& options, std::string& out) {
+  out.append("{\"id\":null,\"error\":\"line of ")
+      .append(std::to_string(bytes))
+      .append(" bytes, longer than the limit of ")
+      .append(std::to_string(options.max_line_bytes))
+      .append(" bytes: not read\"}");
+}
+
+/// Lines over this size are parsed one at a time (their JSON tree takes
+/// about 40 times their size): peak memory does not grow with the threads.
+constexpr std::size_t big_line = 64u << 10;
+std::mutex big_line_mutex;
+
 bool judge_line_into(std::string_view line, const judge_options& options, std::string* id_text, std::string& out) {
   const std::size_t start = out.size();
   std::string id = "null";  // the id's JSON text, echoed
   if (id_text) id_text->clear();
+  if (line.size() > options.max_line_bytes) {
+    overlong_line(line.size(), options, out);
+    return true;
+  }
+  std::unique_lock<std::mutex> big(big_line_mutex, std::defer_lock);
+  if (line.size() > big_line) big.lock();
   try {
     // One grasp per thread, refilled line after line: its rationals keep
     // their limbs, so reading a usual line makes no GMP allocation.
@@ -795,6 +874,9 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
     std::vector<std::size_t> ends;       // line j's end in text
     std::vector<std::string> ids;        // line j's id text, for the uniqueness check
     std::vector<char> failed;
+    // Lines longer than max_line_bytes, not kept: each is an empty line at
+    // this offset of `input` standing for its length in bytes.
+    std::vector<std::pair<std::size_t, std::size_t>> overlong;
     std::uint64_t ticket = 0;  // its place in the input
     double end_bytes = 0;      // input bytes read up to its end (progress)
     unsigned owner = 0;        // the thread that last filled it
@@ -811,6 +893,8 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
   std::uint64_t next_write = 0;
   bool writing = false;  // a thread is writing chunks (then it alone touches `seen` and the counts)
   std::vector<chunk_buffer*> ready(window, nullptr);  // committed, by ticket % window
+  constexpr std::size_t ahead_bytes = 32u << 20;
+  std::size_t buffered = 0;  // input bytes of the blocks read and not yet written
   std::vector<std::unique_ptr<chunk_buffer>> buffers;
   std::vector<chunk_buffer*> spare;
   id_registry seen;
@@ -847,11 +931,56 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
     buffers.push_back(std::make_unique<chunk_buffer>());
     return buffers.back().get();
   };
+  // Under `in_mutex`: b.input is the start of a line longer than the limit;
+  // reads on to its end without keeping it, and leaves in b.input an empty
+  // line standing for it (b.overlong) and whole lines read after it.
+  auto skip_overlong = [&](chunk_buffer& b) {
+    std::size_t length = b.input.size();
+    std::string().swap(b.input);
+    std::vector<char> piece(block);
+    for (;;) {
+      std::streamsize n = 0;
+      try {
+        std::streambuf* sb = in.rdbuf();
+        std::streamsize ready = sb ? sb->in_avail() : -1;
+        if (ready == 0) ready = sb->sgetc() == std::streambuf::traits_type::eof() ? -1 : sb->in_avail();
+        n = ready <= 0 ? 0 : sb->sgetn(piece.data(), std::min<std::streamsize>(ready, static_cast<std::streamsize>(block)));
+      } catch (const std::exception& e) {
+        in.setstate(std::ios::badbit);
+        read_error = std::make_exception_ptr(std::runtime_error(std::string("error reading the input: ") + e.what()));
+        more = false;
+        return;  // the long line is lost with the failing block, as any line of it
+      }
+      if (n <= 0) {  // the input ends with the long line
+        more = false;
+        in.setstate(std::ios::eofbit);
+        b.overlong.emplace_back(0, length);
+        b.input.assign(1, '\n');
+        return;
+      }
+      const void* nl = std::memchr(piece.data(), '\n', static_cast<std::size_t>(n));
+      if (!nl) {
+        length += static_cast<std::size_t>(n);
+        continue;
+      }
+      const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(nl) - piece.data());
+      length += at > 0 && piece[at - 1] == '\r' ? at - 1 : at;  // as the line splitting counts it
+      b.overlong.emplace_back(0, length);
+      b.input.assign(1, '\n');
+      // What follows it in this piece: whole lines kept, a cut line carried.
+      const std::string_view rest(piece.data() + at + 1, static_cast<std::size_t>(n) - at - 1);
+      const std::size_t last = rest.rfind('\n');
+      if (last != std::string_view::npos) b.input.append(rest.substr(0, last + 1));
+      carry.assign(rest.substr(last == std::string_view::npos ? 0 : last + 1));
+      return;
+    }
+  };
   // Under `in_mutex`: fills b->input with the next whole lines, about `block`
   // bytes (more when one line is longer); empty at the end of the input.
   auto read_block = [&](chunk_buffer& b) {
     b.input.swap(carry);  // the cut line's start first (it holds no '\n')
     carry.clear();
+    b.overlong.clear();
     bool whole_line = false;  // b.input holds a '\n'
     while (more) {
       // A chunk of `block` bytes, in pieces of what can be read without
@@ -889,12 +1018,17 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
         break;
       }
       b.input.resize(old + got);
+      // Earlier chunks of this block held no '\n' (else it would have ended):
+      // b.input is one line so far.  Beyond the limit it is not kept.
+      if (!whole_line && b.input.size() > options.max_line_bytes) {
+        skip_overlong(b);
+        break;
+      }
       if (end) {
         more = false;
         in.setstate(std::ios::eofbit);
         break;
       }
-      // Earlier chunks of this block held no '\n' (else it would have ended).
       const void* nl = memrchr(b.input.data() + old, '\n', got);
       if (nl) {
         const std::size_t cut = static_cast<std::size_t>(static_cast<const char*>(nl) - b.input.data()) + 1;
@@ -953,7 +1087,11 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
           std::lock_guard<std::mutex> input_lock(in_mutex);
           {
             std::unique_lock<std::mutex> lock(mutex);
-            room.wait(lock, [&] { return stop || next_ticket < next_write + window; });
+            // Read ahead at most `window` blocks and, beyond the next one to
+            // write, at most `ahead_bytes` of input (long lines make big blocks).
+            room.wait(lock, [&] {
+              return stop || (next_ticket < next_write + window && (buffered < ahead_bytes || next_ticket == next_write));
+            });
             if (stop || !more) return;
             b = take(me);
           }
@@ -965,6 +1103,8 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
           read_block(*b);
           b->ticket = next_ticket;
           if (!b->input.empty()) ++next_ticket;
+          std::lock_guard<std::mutex> lock(mutex);
+          buffered += b->input.size();
         }
         if (b->input.empty()) {  // the input ended exactly at a block's start
           std::lock_guard<std::mutex> lock(mutex);
@@ -986,10 +1126,17 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
         b->ends.resize(lines);
         b->ids.resize(lines);
         b->failed.resize(lines);
+        std::size_t next_overlong = 0;
         for (std::size_t j = 0; j < lines; ++j) {
           const auto [from, to] = b->lines[j];
-          b->failed[j] = judge_line_into(std::string_view(b->input.data() + from, to - from), options,
-                                         options.unique_ids ? &b->ids[j] : nullptr, b->text);
+          if (next_overlong < b->overlong.size() && b->overlong[next_overlong].first == from) {
+            overlong_line(b->overlong[next_overlong++].second, options, b->text);
+            b->ids[j].clear();
+            b->failed[j] = true;
+          } else {
+            b->failed[j] = judge_line_into(std::string_view(b->input.data() + from, to - from), options,
+                                           options.unique_ids ? &b->ids[j] : nullptr, b->text);
+          }
           b->text += '\n';
           b->ends[j] = b->text.size();
         }
@@ -1014,6 +1161,7 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
             throw output_error(std::string("cannot write the output") + (e ? std::string(": ") + std::strerror(e) : ""));
           }
           lock.lock();
+          for (const chunk_buffer* c : batch) buffered -= c->input.size();
           spare.insert(spare.end(), batch.begin(), batch.end());
           next_write += batch.size();
           room.notify_all();

@@ -20,18 +20,24 @@ constexpr std::size_t max_json_depth = 64;
 std::string canonical_id(std::string_view id_text);
 
 /// A parsed line whose numbers are kept as their text: every JSON number in
-/// `dom` is an index into `numbers`, so that 0.1 can be read as 1/10 and
-/// 1e400 is not lost to double overflow.
+/// `dom` is an index into `numbers` (views into the line, which must outlive
+/// it), so that 0.1 can be read as 1/10 and 1e400 is not lost to double
+/// overflow.  Only the root members asked for are built; any other member's
+/// value is null in `dom` (checked as JSON all the same).
 struct json_line {
   nlohmann::json dom;
-  std::vector<std::string> numbers;
+  std::vector<std::string_view> numbers;
   std::string id;  ///< the root object's "id" in canonical form (canonical_id); "" when absent
 };
 
-/// Parses one line: RFC 8259 JSON, no duplicate keys, no NUL byte, at most
+/// Parses one line, building the root members named in `keep` (the id is
+/// found by its text): RFC 8259 JSON, no duplicate keys, no NUL byte, at most
 /// max_json_depth nested arrays and objects (checked before the JSON library
 /// sees the line, so nothing recurses deeper).
 /// @throws std::invalid_argument "invalid JSON: ..." saying what and where.
-json_line parse_json_line(std::string_view line);
+json_line parse_json_line(std::string_view line, const std::vector<std::string_view>& keep);
+
+/// The root members a grasp record needs built: "mu" and "contacts".
+extern const std::vector<std::string_view> grasp_members;
 
 }  // namespace concur::detail

@@ -63,7 +63,8 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
     try {
       // The grasps' reader: strict JSON (no duplicate keys, bounded nesting)
       // and the id in the canonical form read_record gives it.
-      const detail::json_line parsed = detail::parse_json_line(line);
+      static const std::vector<std::string_view> verdict_members = {"criterion", "exists", "force_closure", "error"};
+      const detail::json_line parsed = detail::parse_json_line(line, verdict_members);
       const nlohmann::json& j = parsed.dom;
       if (!j.is_object() || parsed.id.empty()) throw std::invalid_argument("id: missing");
       if (j.contains("error")) throw std::invalid_argument("id " + parsed.id + " carries an error, no verdicts");

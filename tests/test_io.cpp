@@ -171,20 +171,35 @@ TEST(io, a_100_megabyte_line_is_one_clear_error_and_the_batch_goes_on) {
   std::string huge = R"({"id": "big", "mu": ")";
   huge.append(100u << 20, '7');
   huge += R"(", "contacts": []})";
-  std::stringstream in;
-  in << huge << "\n" << good << "\n";
-  std::stringstream out;
-  EXPECT_EQ(concur::judge_stream(in, out, concur::read_options{}), 1u);
-  std::string first, second;
-  std::getline(out, first);
-  std::getline(out, second);
-  const auto a = nlohmann::json::parse(first), b = nlohmann::json::parse(second);
-  EXPECT_EQ(a["id"], "big");
-  EXPECT_NE(a["error"].get<std::string>().find("mu: not a number"), std::string::npos);
-  EXPECT_NE(a["error"].get<std::string>().find("longer than 100000 characters"), std::string::npos);
-  EXPECT_LT(first.size(), 1000u);  // the message quotes a prefix, not the line
-  EXPECT_EQ(b["id"], 7);
-  EXPECT_FALSE(b.contains("error"));
+  // Beyond the line limit (16 MiB by default) the line is not even kept; with
+  // the limit raised it is read, and its number is refused by its length.
+  for (const std::size_t limit : {std::size_t{16} << 20, std::size_t{128} << 20}) {
+    concur::judge_options o;
+    o.max_line_bytes = limit;
+    for (const unsigned threads : {1u, 2u}) {
+      o.threads = threads;
+      std::stringstream in;
+      in << huge << "\n" << good << "\n";
+      std::stringstream out;
+      EXPECT_EQ(concur::judge_stream(in, out, o), 1u);
+      std::string first, second;
+      std::getline(out, first);
+      std::getline(out, second);
+      const auto a = nlohmann::json::parse(first), b = nlohmann::json::parse(second);
+      if (limit < huge.size()) {
+        EXPECT_TRUE(a["id"].is_null());
+        EXPECT_EQ(a["error"], "line of " + std::to_string(huge.size()) + " bytes, longer than the limit of " +
+                                  std::to_string(limit) + " bytes: not read");
+      } else {
+        EXPECT_EQ(a["id"], "big");
+        EXPECT_NE(a["error"].get<std::string>().find("mu: not a number"), std::string::npos);
+        EXPECT_NE(a["error"].get<std::string>().find("longer than 100000 characters"), std::string::npos);
+      }
+      EXPECT_LT(first.size(), 1000u);  // the message quotes a prefix, not the line
+      EXPECT_EQ(b["id"], 7);
+      EXPECT_FALSE(b.contains("error"));
+    }
+  }
 }
 
 // The usual line shape is read without a DOM; any other shape goes to the

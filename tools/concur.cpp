@@ -202,6 +202,10 @@ int main(int argc, char** argv) {
   bool allow_duplicates = false;
   judge->add_flag("--allow-duplicate-ids", allow_duplicates,
                   "do not check that ids are unique (memory then stays flat in the number of lines)");
+  judge->add_option("--max-line-bytes", options.max_line_bytes,
+                    "a longer line is an error line, never read into memory (default 16 MiB)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 40));
   judge->add_option("--threads", options.threads, "worker threads (output order is kept)")
       ->capture_default_str()
       ->check(CLI::Range(1u, 256u));

@@ -39,6 +39,12 @@ struct judge_options {
   /// (`--allow-duplicate-ids` turns this off).  Costs about (id length + 10)
   /// bytes per distinct id.
   bool unique_ids = true;
+  /// A line longer than this many bytes is not read into memory: it gives
+  /// the error line {"id":null,"error":"line of N bytes, longer than the
+  /// limit of M bytes: not read"} (`--max-line-bytes`).  Peak memory is about
+  /// 40 times the longest line judged, for one line at a time: lines over
+  /// 64 KiB are parsed one after another, whatever the thread count.
+  std::size_t max_line_bytes = std::size_t{16} << 20;
 };
 
 /// Parses one grasp record: {"id": any, "mu": NUM, "contacts": [{"position":

@@ -29,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   while (std::getline(res, l)) {
     ++lines_out;
     try {
-      const concur::detail::json_line j = concur::detail::parse_json_line(l);
+      const concur::detail::json_line j = concur::detail::parse_json_line(l, {});
       if (!j.dom.is_object() || j.id.empty()) std::abort();
     } catch (const std::invalid_argument&) {
       std::abort();  // not one valid JSON object

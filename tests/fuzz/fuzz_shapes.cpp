@@ -73,7 +73,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (out.find('\n') != std::string::npos) std::abort();
   concur::detail::json_line j;
   try {
-    j = concur::detail::parse_json_line(out);
+    j = concur::detail::parse_json_line(out, {});
   } catch (const std::invalid_argument&) {
     std::abort();  // not valid JSON
   }

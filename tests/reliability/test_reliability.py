@@ -425,3 +425,48 @@ def test_python_takes_a_longdouble_exactly():
     if exact == rounded:
         pytest.skip("long double is binary64 on this machine")
     assert message == "ValueError: mu: friction coefficient must be >= 0, got " + exact
+
+
+# --- item 5: memory ~40x a long line, times the threads ---
+
+def peak_rss_mb(args, stdin_path):
+    """Peak resident memory of one concur run, in MB (measured by a fresh
+    intermediate process, whose children are only this run)."""
+    code = ("import resource, subprocess, sys\n"
+            "with open(sys.argv[1], 'rb') as f:\n"
+            "    r = subprocess.run(sys.argv[2:], stdin=f, stdout=subprocess.PIPE)\n"
+            "sys.stdout.write(r.stdout.decode())\n"
+            "print(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024)\n")
+    r = subprocess.run([sys.executable, "-c", code, str(stdin_path), CLI, *args], capture_output=True, text=True,
+                       timeout=600)
+    assert r.returncode == 0, r.stderr
+    *out, peak = r.stdout.splitlines()
+    return [json.loads(l) for l in out], float(peak)
+
+
+def long_line(tag, nbytes):
+    return good_with(f'"{tag}"').replace('"mu"', '"junk": [' + ",".join(["1"] * (nbytes // 2)) + '], "mu"')
+
+
+def test_long_lines_cost_a_small_multiple_of_their_size_whatever_the_threads(tmp_path):
+    src = tmp_path / "long.jsonl"
+    src.write_text("\n".join(long_line(f"m{k}", 12_500_000) for k in range(4)) + "\n")
+    peaks = {}
+    for threads in ("1", "4"):
+        out, peaks[threads] = peak_rss_mb(["judge", "--fast", "--threads", threads, "-"], src)
+        assert [o["id"] for o in out] == ["m0", "m1", "m2", "m3"] and all("error" not in o for o in out)
+    # Before: 650 MB with one thread, 2,180 MB with four.  Now about 90 and 120.
+    assert peaks["1"] < 300 and peaks["4"] < 300, peaks
+
+
+def test_a_line_beyond_the_limit_is_an_error_line_and_never_held(tmp_path):
+    src = tmp_path / "huge.jsonl"
+    src.write_text(GOOD + "\n" + long_line("big", 100_000_000) + "\n" + good_with('"b"') + "\n")
+    out, peak = peak_rss_mb(["judge", "--fast", "--threads", "2", "-"], src)
+    assert [o["id"] for o in out] == ["a", None, "b"]
+    assert out[1]["error"].startswith("line of 1000") and "longer than the limit of 16777216 bytes: not read" in out[1]["error"]
+    assert peak < 150, peak  # the line is 100 MB; before, 4.2 GB
+    assert len(GOOD) < 1000
+    out, _ = peak_rss_mb(["judge", "--fast", "--max-line-bytes", "1000", "-"], src)
+    assert [o.get("error", "")[:8] for o in out] == ["", "line of ", ""]
+    assert out[1]["error"].endswith("longer than the limit of 1000 bytes: not read")
