@@ -29,8 +29,11 @@ struct bytes {
 const char* const numbers[19] = {"1.2", "0.2", "0", "-0.8", "1.3", "0", "-0.1", "-1.5", "0", "-0.9396926",
                                  "-0.3420201", "0", "0.5", "-0.8660254", "0", "0.3", "0.95", "0", "0.5"};
 
-std::string id_core(bytes& b) {
-  switch (b.next() % 7) {
+/// An id of one of seven forms; `depth` is set to its own nesting.
+std::string id_core(bytes& b, unsigned& depth) {
+  const unsigned form = b.next() % 7;
+  depth = form == 5 ? 2 : form == 6 ? 1 : 0;
+  switch (form) {
     case 0: return "\"s" + std::to_string(b.next()) + "\"";
     case 1: return "1e" + std::to_string(300 + 10 * b.next());  // beyond binary64 from 1e309
     case 2: return std::string(1 + b.next() * 2, '7');            // long integers
@@ -45,8 +48,11 @@ std::string id_core(bytes& b) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   bytes b{data, size};
-  const unsigned depth = b.next() % 80;  // id nesting: up to 79 (the limit is 64 with the root)
-  std::string id = std::string(depth, '[') + id_core(b) + std::string(depth, ']');
+  const unsigned wrap = b.next() % 80;  // id nesting: up to 79 levels around its own
+  unsigned own = 0;
+  const std::string core = id_core(b, own);
+  const std::string id = std::string(wrap, '[') + core + std::string(wrap, ']');
+  const unsigned depth = 1 + wrap + own;  // with the root object; the limit is 64
   const unsigned keys = (b.next() << 4) % 8000;  // keys in an ignored field
   std::string line = "{\"id\":" + id + ",\"junk\":{";
   for (unsigned k = 0; k < keys; ++k) line += (k ? ",\"k" : "\"k") + std::to_string(k) + "\":" + std::to_string(k);
@@ -78,7 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::abort();  // not valid JSON
   }
   if (!j.dom.is_object() || j.id.empty()) std::abort();
-  if (depth + 1 > 64) {
+  if (depth > 64) {
     if (j.id != "null" || out.find("nested deeper than 64 levels") == std::string::npos) std::abort();
     return 0;
   }
