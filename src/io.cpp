@@ -936,6 +936,7 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
   // line standing for it (b.overlong) and whole lines read after it.
   auto skip_overlong = [&](chunk_buffer& b) {
     std::size_t length = b.input.size();
+    bool cr = !b.input.empty() && b.input.back() == '\r';  // the last byte read is a CR
     std::string().swap(b.input);
     std::vector<char> piece(block);
     for (;;) {
@@ -961,10 +962,12 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
       const void* nl = std::memchr(piece.data(), '\n', static_cast<std::size_t>(n));
       if (!nl) {
         length += static_cast<std::size_t>(n);
+        cr = piece[static_cast<std::size_t>(n) - 1] == '\r';
         continue;
       }
       const std::size_t at = static_cast<std::size_t>(static_cast<const char*>(nl) - piece.data());
-      length += at > 0 && piece[at - 1] == '\r' ? at - 1 : at;  // as the line splitting counts it
+      length += at;
+      if (at > 0 ? piece[at - 1] == '\r' : cr) --length;  // a CR before the LF is not the line's, as in splitting
       b.overlong.emplace_back(0, length);
       b.input.assign(1, '\n');
       // What follows it in this piece: whole lines kept, a cut line carried.

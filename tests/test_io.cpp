@@ -464,3 +464,45 @@ TEST(io, progress_is_reported_only_when_asked_for) {
     }
   }
 }
+
+// Lines beyond judge_options::max_line_bytes are read past, not kept: each is
+// one error line giving its exact length (CR before LF not counted), within a
+// block, across blocks, last without a line end; every other line is judged
+// as judge_line judges it alone.  1, 2 and 3 threads.
+TEST(io, lines_beyond_the_limit_are_error_lines_with_their_length) {
+  concur::judge_options o;
+  o.settings.boolean_polygon = false;
+  o.max_line_bytes = 5000;
+  o.unique_ids = false;  // the short line repeats
+  const std::string short_line = good;
+  std::vector<std::pair<std::string, std::string>> lines;  // text, line end
+  std::size_t k = 0;
+  auto long_line = [&](std::size_t n) {
+    std::string l = "{\"id\":\"long" + std::to_string(k++) + "\",\"x\":\"";
+    l.append(n - l.size() - 2, 'y');
+    return l + "\"}";
+  };
+  for (const std::size_t n : {std::size_t{5001}, std::size_t{40000}, std::size_t{100000}, std::size_t{70000}}) {
+    lines.push_back({short_line, "\n"});
+    lines.push_back({long_line(n), k % 2 ? "\r\n" : "\n"});
+  }
+  lines.push_back({long_line(5000), "\n"});  // at the limit: read and judged (an error of its own)
+  lines.push_back({short_line, "\n"});
+  lines.push_back({long_line(50000), ""});  // the last line, no line end
+  std::string input, expected;
+  for (const auto& [text, end] : lines) {
+    input += text + end;
+    bool failed = false;
+    expected += (text.size() > o.max_line_bytes ? "{\"id\":null,\"error\":\"line of " + std::to_string(text.size()) +
+                                                      " bytes, longer than the limit of 5000 bytes: not read\"}"
+                                                : concur::judge_line(text, o, failed)) +
+                "\n";
+  }
+  for (const unsigned threads : {1u, 2u, 3u}) {
+    o.threads = threads;
+    std::istringstream in(input);
+    std::ostringstream out;
+    concur::judge_stream(in, out, o);
+    EXPECT_EQ(out.str(), expected) << threads;
+  }
+}
