@@ -570,7 +570,7 @@ polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit, b
       // vertices instead (found by fuzzing).
       finite = finite && std::isfinite(lambda[i]) && lambda[i] <= 0x1p200;
     }
-    if (finite) {
+    if (finite && cgal_frame_fits(pr)) {
       try {
         const cgal_region g = cgal_intersection(pr, lambda, false);
         assert(g.nonempty);  // T is 2-dimensional: a regularised intersection keeps it

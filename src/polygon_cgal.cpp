@@ -10,6 +10,8 @@
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
 
+#include <algorithm>
+#include <climits>
 #include <iterator>
 #include <vector>
 
@@ -74,6 +76,30 @@ location locate(const cone& c, const point& p) {
 }
 
 }  // namespace
+
+bool cgal_frame_fits(const prepared& pr) {
+  // log2 of the magnitude of every number cones() builds on (z 2^e: between
+  // size + e - 1 and size + e), zeros aside.
+  long lo = LONG_MAX, hi = LONG_MIN;
+  auto add = [&](const mpz_class& z, long e) {
+    if (sgn(z) == 0) return;
+    const long top = static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2)) + e;
+    lo = std::min(lo, top - 1);
+    hi = std::max(hi, top);
+  };
+  const long a = pr.apex_exponent();
+  for (int i = 0; i < 3; ++i) {
+    const sector_exact& s = pr.exact_sector(i);
+    const long g = pr.direction_exponent(i), h = pr.radicand_exponent(i);
+    for (int c = 0; c < 2; ++c) {
+      add(pr.apex(i)[static_cast<std::size_t>(c)], -a);
+      add(s.s[static_cast<std::size_t>(c)], -g);
+      add(s.w[static_cast<std::size_t>(c)], h - g);
+    }
+    add(s.d, -2 * h);
+  }
+  return lo == LONG_MAX || (hi - lo <= 300 && hi <= 300 && lo >= -300);
+}
 
 cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& lambda, bool with_triangle) {
   const auto c = cones(pr);

@@ -316,3 +316,25 @@ TEST(polygon, cgal_core_zero_divisor_warning_is_counted_and_changes_nothing) {
   EXPECT_EQ(boolean.forces.force_closure, exact.forces.force_closure);
   EXPECT_EQ(boolean.criterion.verdict, exact.criterion.verdict);
 }
+
+// Found by fuzz_shapes: two contacts 1e-360 apart beside one at distance 1.
+// The CGAL cones' numbers span more than 2^600, the lazy kernel's double
+// approximations underflow, and CGAL 5.5's sweep reached an unreachable
+// branch in boost::variant (UBSan; the sanitizer build of this test aborted).
+// Now the polygon is taken from the exact vertices: the same as --fast.
+TEST(polygon, numbers_beyond_the_lazy_kernels_range_take_the_exact_vertices) {
+  const concur::grasp g = concur::parse_grasp(R"json({"id":[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[1e2410]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]],"mu":0.5,"contacts" :[{"position":[1.2e-360,0.2e-360,0],"normal":[-0.9396926,-0.3420201,0]},{"position":[-0.8,1.3,0],"normal":[0.5,-0.8660254,0]},{"position":[-0.1e-360,-1.5e-400,0],"normal":[0.3,0.95,0]}]})json");
+  const concur::detail::prepared pr(g);
+  EXPECT_FALSE(concur::detail::cgal_frame_fits(pr));
+  const concur::judge_result boolean = concur::judge(g);
+  concur::judge_settings fast;
+  fast.boolean_polygon = false;
+  const concur::judge_result exact = concur::judge(g, fast);
+  EXPECT_EQ(boolean.polygons.concurrent.kind, exact.polygons.concurrent.kind);
+  EXPECT_EQ(boolean.polygons.concurrent.vertices.size(), exact.polygons.concurrent.vertices.size());
+  EXPECT_EQ(boolean.forces.force_closure, exact.forces.force_closure);
+  // A grasp of ordinary magnitudes still goes through CGAL.
+  EXPECT_TRUE(concur::detail::cgal_frame_fits(concur::detail::prepared(concur::parse_grasp(
+      R"({"id":1,"mu":1,"contacts":[{"position":[0,0,0],"normal":[1,1,0]},{"position":[4,0,0],"normal":[-1,1,0]},)"
+      R"({"position":[2,4,0],"normal":[0,-1,0]}]})"))));
+}
