@@ -285,18 +285,17 @@ TEST(polygon_property, equilibrium_from_the_vertices_of_t_is_the_full_enumeratio
   EXPECT_GT(nonempty, 200);
 }
 
-// Reliability issue, item 1: CGAL CORE's double filter meets a divisor whose
-// double approximation is 0.0 (magnitudes 1e100..1e303 in one grasp).  CORE
-// used to append "possible zero divisor!" to ./Core_Diagnostics, and to exit(1)
-// where it could not.  Now the warning is counted, nothing is written, and the
-// Boolean polygon (which met it) agrees with the exact vertex enumeration.
-TEST(polygon, cgal_core_zero_divisor_warning_is_counted_and_changes_nothing) {
+// Reliability issue, item 1: the grasp on which CGAL CORE's double filter met
+// a divisor of 0.0 (magnitudes 1e100..1e303 in one grasp) and CORE wrote
+// ./Core_Diagnostics, or exit(1)ed where it could not.  Its numbers span more
+// than 2^600, so the polygon now comes from the exact vertices
+// (cgal_frame_fits); CORE's report itself is tested in test_cgal_core.cpp.
+TEST(polygon, the_grasp_that_made_cgal_core_write_is_judged_as_the_exact_layer_judges_it) {
   const concur::grasp g = concur::parse_grasp(
       R"({"id":"cw","mu":1,"contacts":[{"position":[0,0,0],"normal":[0,1,1e303]},)"
       R"({"position":[0,0,1e300],"normal":[0,1,0]},{"position":[0,-1,0],"normal":[1,1,1e100]}]})");
-  const std::uint64_t before = concur::detail::cgal_core_filter_warning_count();
+  EXPECT_FALSE(concur::detail::cgal_frame_fits(concur::detail::prepared(g)));
   const concur::judge_result boolean = concur::judge(g);
-  EXPECT_GT(concur::detail::cgal_core_filter_warning_count(), before) << "the case no longer reaches CORE's warning";
   concur::judge_settings fast;
   fast.boolean_polygon = false;
   const concur::judge_result exact = concur::judge(g, fast);
