@@ -69,7 +69,7 @@ grasp::grasp(std::array<contact, 3> contacts, rational friction_coefficient)
 }
 
 void grasp::validate(bool canonical) {
-  // Lowest terms (a reader that made them so says canonical: gcds saved).
+  // Lowest terms (a reader that made them so says canonical: gcds saved),
   // and no larger than max_number_bits, checked before anything prints one.
   auto lowest = [canonical](rational& x, const auto& field) {
     if (!canonical) x.canonicalize();

@@ -121,8 +121,8 @@ struct cgal_region {
 /// lambda in the interval frame's units.
 cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& lambda, bool with_triangle);
 
-/// Whether every number the CGAL cones are built from lies within 2^+-300
-/// (zeros aside), so that the lazy kernel's double approximations and their
+/// Whether every number the CGAL cones are built from lies within 2^+-300,
+/// and within 2^300 of each other (zeros aside), so that the lazy kernel's double approximations and their
 /// products stay normal.  Beyond it (magnitudes ~1e-360 beside 1 in one
 /// grasp) CGAL 5.5's sweep was seen to reach an unreachable branch
 /// (fuzz_shapes, UBSan): the caller then takes the exact vertices.
