@@ -59,6 +59,7 @@ add_library(concur
   src/validate.cpp
   src/generate.cpp
   src/io.cpp
+  src/json_line.cpp
   src/exact/prepared.cpp
   src/exact/field.cpp)
 add_library(concur::concur ALIAS concur)

@@ -1,6 +1,6 @@
 #pragma once
 // One JSON line read strictly and without recursion on its shape: the reader
-// behind `concur judge`, `draw` and `validate` (src/io.cpp).
+// behind `concur judge`, `draw` and `validate` (src/json_line.cpp).
 
 #include <nlohmann/json.hpp>
 
@@ -36,6 +36,9 @@ struct json_line {
 /// sees the line, so nothing recurses deeper).
 /// @throws std::invalid_argument "invalid JSON: ..." saying what and where.
 json_line parse_json_line(std::string_view line, const std::vector<std::string_view>& keep);
+
+/// Length of the JSON number (RFC 8259 grammar) starting at s[p], or 0.
+std::size_t json_number_length(std::string_view s, std::size_t p);
 
 /// The root members a grasp record needs built: "mu" and "contacts".
 extern const std::vector<std::string_view> grasp_members;

@@ -57,16 +57,14 @@ std::string write_whole(const std::filesystem::path& file, const std::string& te
     fd = open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0 && errno != EEXIST) break;
   }
+  const bool created = fd >= 0;  // `temp` is ours to remove only then
   auto failed = [&](const char* step) {
     const std::string why = "cannot write " + file.string() + " (" + step + "): " + std::strerror(errno);
     if (fd >= 0) close(fd);
-    if (!temp.empty()) unlink(temp.c_str());
+    if (created) unlink(temp.c_str());
     return why;
   };
-  if (fd < 0) {
-    const std::string why = "cannot write " + file.string() + " (create): " + std::strerror(errno);
-    return why;
-  }
+  if (fd < 0) return failed("create");
   for (std::size_t done = 0; done < text.size();) {
     const ssize_t n = write(fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
