@@ -54,14 +54,19 @@ add_library(concur
   src/draw.cpp
   src/forces.cpp
   src/polygon.cpp
+  src/halfplane.cpp
+  src/explain.cpp
+  src/prepared.cpp
   src/polygon_cgal.cpp
   src/float_reference.cpp
   src/validate.cpp
   src/generate.cpp
   src/io.cpp
   src/json_line.cpp
-  src/exact/prepared.cpp
-  src/exact/field.cpp)
+  src/exact/field.cpp
+  src/exact/planar.cpp
+  src/exact/oracle.cpp
+  src/exact/embedding.cpp)
 add_library(concur::concur ALIAS concur)
 set_target_properties(concur PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also linked into the Python module
 target_include_directories(concur

@@ -17,8 +17,9 @@
 #include <concur/io.hpp>
 #include <concur/judge.hpp>
 
-#include "exact/prepared.hpp"
-#include "polygon_detail.hpp"
+// The one private header: the plain CGAL criterion is a test-and-benchmark
+// computation (src/cgal_reference.hpp), not part of the public API.
+#include "cgal_reference.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,3 +1,4 @@
+// draw(): one judgment pictured in its contact plane as SVG (docs/cli.md).
 #include "concur/draw.hpp"
 
 #include <algorithm>
@@ -7,7 +8,7 @@
 #include <optional>
 #include <sstream>
 
-#include "polygon_detail.hpp"
+#include "judgment.hpp"
 
 namespace concur {
 namespace {
@@ -82,15 +83,17 @@ pt scaled_pair(const std::array<mpz_class, 2>& z) {
   return {std::ldexp(m0, static_cast<int>(e0 - e)), std::ldexp(m1, static_cast<int>(e1 - e))};
 }
 
-scene build_scene(const detail::prepared& pr, const judge_result& r) {
+scene build_scene(const detail::judgment& j) {
   using detail::hp_line;
+  const detail::prepared& pr = j.pr;
+  const judge_result& r = j.result;
   scene s;
-  const double c = pr.stretch();
+  const double c = pr.embedding().stretch();
   const auto& f = pr.interval_frame();
   // Turn the picture so that its x axis is the object's x axis projected into
   // the plane (its y axis when x is nearly normal to the plane, else z): a
   // grasp in z = 0 is drawn in the object's own axes (seen from +K).
-  const auto axes = pr.approx_axes();  // u / |u| and (K x u) / |K x u|
+  const auto axes = pr.embedding().approx_axes();  // u / |u| and (K x u) / |K x u|
   pt turn{1, 0};
   for (int a = 0; a < 3; ++a) {
     const pt proj{axes[0][a], axes[1][a]};
@@ -109,7 +112,7 @@ scene build_scene(const detail::prepared& pr, const judge_result& r) {
       for (int sd = 0; sd < 2; ++sd) d[sd] = unit(to_pic(detail::midpoint(f.dir[i][sd].x), detail::midpoint(f.dir[i][sd].y)));
       s.dir[i] = d;
     } else if (se.tangent) {
-      const pt d = scaled_pair(pr.exact_sector(i).s);  // the one ray of a tangent plane
+      const pt d = scaled_pair(pr.data().exact_sector(i).s);  // the one ray of a tangent plane
       s.tangent[i] = unit(to_pic(d.x, d.y));
     }
   }
@@ -123,7 +126,7 @@ scene build_scene(const detail::prepared& pr, const judge_result& r) {
     return out;
   };
   if (pr.all_sectors_exist()) {
-    const detail::region t = detail::intersect(pr, detail::sector_lines(), true);
+    const detail::region& t = j.regions.concurrent;
     s.concurrent = vertices_of(t);
     if (t.kind == polygon_kind::segment && !t.bounded) {
       // A ray: along the sector direction that lies best in all three cones.
@@ -138,7 +141,7 @@ scene build_scene(const detail::prepared& pr, const judge_result& r) {
         }
     }
     if (t.kind != polygon_kind::empty)
-      s.equilibrium = vertices_of(detail::intersect(pr, detail::sector_and_edge_lines(), false, &t));
+      s.equilibrium = vertices_of(j.regions.equilibrium);
     for (const auto& perm : r.criterion.permutations) {
       const int i = perm.i - 1, j = perm.j - 1;
       for (const auto& q : perm.points) {
@@ -556,12 +559,12 @@ std::string svg_of(const scene& s, const judge_result& r, const std::array<doubl
 
 picture draw(const grasp& g, const draw_options& options) {
   picture out;
-  out.judgment = judge(g, options.settings);
-  const detail::prepared pr(g);
+  const detail::judgment j(g, options.settings);  // judged once: the picture shows the judgment's own regions
   std::array<double, 3> alpha_deg;
   for (int i = 0; i < 3; ++i)  // for the legend only
     alpha_deg[i] = std::atan(g.friction_coefficient(i).get_d()) * (180 / 3.14159265358979323846);
-  out.svg = svg_of(build_scene(pr, out.judgment), out.judgment, alpha_deg, options.name);
+  out.svg = svg_of(build_scene(j), j.result, alpha_deg, options.name);
+  out.judgment = j.result;
   return out;
 }
 

@@ -3,7 +3,7 @@
 #include <mpfr.h>
 
 #include "exact/field.hpp"
-#include "internal.hpp"
+#include "grasp_access.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -53,8 +53,7 @@ bool surely_not_collinear(const std::array<contact, 3>& cs) {
   }
   for (int d = 0; d < 3; ++d) {
     const int e = (d + 1) % 3, f = (d + 2) % 3;
-    const int s = detail::filtered_sign(a[e] * b[f] - a[f] * b[e]);
-    if (s == 1 || s == -1) return true;
+    if (detail::filtered_sign(a[e] * b[f] - a[f] * b[e]).is_certain_nonzero()) return true;
   }
   return false;
 }

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "internal.hpp"
+#include "grasp_access.hpp"
 #include "json_line.hpp"
 
 #include <algorithm>

@@ -15,7 +15,9 @@
 #include <iterator>
 #include <vector>
 
-#include "polygon_detail.hpp"
+#include "cgal_reference.hpp"
+#include "concur/criterion.hpp"
+#include "polygon_cgal.hpp"
 
 namespace concur::detail {
 namespace {
@@ -50,11 +52,11 @@ struct cone {
 std::array<cone, 3> cones(const prepared& pr) {
   std::array<cone, 3> c;
   for (int i = 0; i < 3; ++i) {
-    const sector_exact& s = pr.exact_sector(i);  // with its integer data
-    const long g = pr.direction_exponent(i), h = pr.radicand_exponent(i), a = pr.apex_exponent();
+    const sector_exact& s = pr.data().exact_sector(i);  // with its integer data
+    const long g = pr.data().direction_exponent(i), h = pr.data().radicand_exponent(i), a = pr.apex_exponent();
     const ft root = CGAL::sqrt(scaled(s.d, -2 * h));
     const vec sv(scaled(s.s[0], -g), scaled(s.s[1], -g)), wv(scaled(s.w[0], h - g), scaled(s.w[1], h - g));
-    c[i] = {point(scaled(pr.apex(i)[0], -a), scaled(pr.apex(i)[1], -a)), sv - root * wv, sv + root * wv};
+    c[i] = {point(scaled(pr.data().apex(i)[0], -a), scaled(pr.data().apex(i)[1], -a)), sv - root * wv, sv + root * wv};
   }
   return c;
 }
@@ -89,10 +91,10 @@ bool cgal_frame_fits(const prepared& pr) {
   };
   const long a = pr.apex_exponent();
   for (int i = 0; i < 3; ++i) {
-    const sector_exact& s = pr.exact_sector(i);
-    const long g = pr.direction_exponent(i), h = pr.radicand_exponent(i);
+    const sector_exact& s = pr.data().exact_sector(i);
+    const long g = pr.data().direction_exponent(i), h = pr.data().radicand_exponent(i);
     for (int c = 0; c < 2; ++c) {
-      add(pr.apex(i)[static_cast<std::size_t>(c)], -a);
+      add(pr.data().apex(i)[static_cast<std::size_t>(c)], -a);
       add(s.s[static_cast<std::size_t>(c)], -g);
       add(s.w[static_cast<std::size_t>(c)], h - g);
     }

@@ -29,15 +29,20 @@ const char* to_string(mismatch_class c) {
   return "?";
 }
 
-mismatch_class classify(int tie_level) {
-  return tie_level >= 2 ? mismatch_class::exact_tie : tie_level == 1 ? mismatch_class::near_tie : mismatch_class::gross;
+mismatch_class classify(tie_level level) {
+  switch (level) {
+    case tie_level::exact: return mismatch_class::exact_tie;
+    case tie_level::near: return mismatch_class::near_tie;
+    case tie_level::none: break;
+  }
+  return mismatch_class::gross;
 }
 
 void add_comparison(validation_report& report, const std::string& id, const judge_result& exact,
                     const claimed_verdicts& claimed) {
   const std::array<std::optional<bool>, 3> claims = {claimed.criterion, claimed.exists, claimed.force_closure};
   const std::array<bool, 3> truth = {exact.criterion.verdict, exact.exists(), exact.forces.force_closure};
-  const std::array<int, 3> ties = {exact.ties.criterion, exact.ties.polygon, exact.ties.force_closure};
+  const std::array<tie_level, 3> ties = {exact.ties.criterion, exact.ties.polygon, exact.ties.force_closure};
   for (int v = 0; v < 3; ++v) {
     if (!claims[v]) continue;
     const mismatch_class cls = classify(ties[v]);

@@ -12,13 +12,11 @@
 
 #include <concur/generate.hpp>
 
-#include "exact/field.hpp"
-#include "internal.hpp"
-#include "polygon_detail.hpp"
-#include "exact/prepared.hpp"
+#include "internals.hpp"
 #include "support.hpp"
 
 using namespace concur::detail;
+using concur::test::proved;
 
 namespace {
 
@@ -119,8 +117,8 @@ TEST(exact_layer, pell_near_ties_are_decided_exactly) {
 }
 
 TEST(exact_layer, non_finite_intervals_never_decide) {
-  EXPECT_EQ(interval_sign(interval(1.0, HUGE_VAL)), 2);
-  EXPECT_EQ(interval_sign(interval(-HUGE_VAL, -1.0)), 2);
+  EXPECT_EQ(proved(interval_sign(interval(1.0, HUGE_VAL))), std::nullopt);
+  EXPECT_EQ(proved(interval_sign(interval(-HUGE_VAL, -1.0))), std::nullopt);
   // 2^2000 + (1 - 2^2000) sqrt 1 = 1: its coefficients overflow every double.
   const radicands r({1, 2, 3});
   const mpz_class big = mpz_class(1) << 2000;
@@ -145,15 +143,15 @@ TEST(exact_layer, interval_frame_agrees_with_exact_frame_on_random_grasps) {
       for (int j = 0; j < 3; ++j)
         for (int x = 0; x < 2; ++x)
           for (int y = 0; y < 2; ++y) {
-            int si, se;
+            std::optional<int> si;
             {
               CGAL::Protect_FPU_rounding<true> guard;
-              si = interval_sign(cross(fi.dir[i][x], fi.dir[j][y]) * cross(fi.apex[j] - fi.apex[i], fi.dir[i][x]));
+              si = proved(interval_sign(cross(fi.dir[i][x], fi.dir[j][y]) * cross(fi.apex[j] - fi.apex[i], fi.dir[i][x])));
             }
-            se = sign(cross(fe.dir[i][x], fe.dir[j][y]) * cross(fe.apex[j] - fe.apex[i], fe.dir[i][x]));
-            if (si == 2) continue;
+            const int se = sign(cross(fe.dir[i][x], fe.dir[j][y]) * cross(fe.apex[j] - fe.apex[i], fe.dir[i][x]));
+            if (!si) continue;
             ++decided;
-            EXPECT_EQ(si, se);
+            EXPECT_EQ(*si, se);
           }
   }
   EXPECT_GT(decided, 1000);
@@ -281,7 +279,7 @@ TEST(exact_layer, double_setup_encloses_the_integer_data) {
   int doubles = 0, checked = 0;
   for (const auto& g : double_grasps()) {
     const prepared p(g);
-    if (!p.from_doubles()) continue;
+    if (!p.data().from_doubles()) continue;
     ++doubles;
     if (!p.all_sectors_exist()) continue;
     const auto& fi = p.interval_frame();
@@ -290,8 +288,8 @@ TEST(exact_layer, double_setup_encloses_the_integer_data) {
       EXPECT_TRUE(overlap(scaled(enclose(fe.apex[i].x), -p.apex_exponent()), fi.apex[i].x));
       EXPECT_TRUE(overlap(scaled(enclose(fe.apex[i].y), -p.apex_exponent()), fi.apex[i].y));
       for (int sd = 0; sd < 2; ++sd) {
-        EXPECT_TRUE(overlap(scaled(enclose(fe.dir[i][sd].x), -p.direction_exponent(i)), fi.dir[i][sd].x)) << i;
-        EXPECT_TRUE(overlap(scaled(enclose(fe.dir[i][sd].y), -p.direction_exponent(i)), fi.dir[i][sd].y)) << i;
+        EXPECT_TRUE(overlap(scaled(enclose(fe.dir[i][sd].x), -p.data().direction_exponent(i)), fi.dir[i][sd].x)) << i;
+        EXPECT_TRUE(overlap(scaled(enclose(fe.dir[i][sd].y), -p.data().direction_exponent(i)), fi.dir[i][sd].y)) << i;
       }
       ++checked;
     }
@@ -304,8 +302,8 @@ TEST(exact_layer, double_and_integer_setups_judge_alike) {
   int doubles = 0, ties = 0, lazily = 0;
   for (const auto& g : double_grasps()) {
     const prepared a(g), b(g, false);
-    ASSERT_FALSE(b.from_doubles());
-    doubles += a.from_doubles();
+    ASSERT_FALSE(b.data().from_doubles());
+    doubles += a.data().from_doubles();
     const auto sa = sectors_of(a), sb = sectors_of(b);
     for (int i = 0; i < 3; ++i) {
       ASSERT_EQ(sa[i].exists, sb[i].exists);
@@ -323,7 +321,7 @@ TEST(exact_layer, double_and_integer_setups_judge_alike) {
       ties += ca.permutations[t].boundary;
     }
     for (const bool boolean : {false, true}) {
-      const auto pa = polygons_of(a, ca, boolean), pb = polygons_of(b, cb, boolean);
+      const auto pa = polygons_of(a, ca, regions_of(a), boolean), pb = polygons_of(b, cb, regions_of(b), boolean);
       for (const auto* q : {&pa.concurrent, &pa.equilibrium}) {
         const auto& r = q == &pa.concurrent ? pb.concurrent : pb.equilibrium;
         ASSERT_EQ(q->kind, r.kind);
@@ -339,10 +337,10 @@ TEST(exact_layer, double_and_integer_setups_judge_alike) {
     // The decision is the same; the witness is another interior point (the
     // sum of the extreme rays depends on how each contact's directions are
     // scaled), so only its existence is compared.
-    const auto fa = force_closure_of(a, g), fb = force_closure_of(b, g);
+    const auto fa = force_closure_of(a), fb = force_closure_of(b);
     ASSERT_EQ(fa.force_closure, fb.force_closure);
     EXPECT_EQ(fa.witness.has_value(), fb.witness.has_value());
-    lazily += a.from_doubles() && a.fallbacks() > 0;
+    lazily += a.data().from_doubles() && a.signs().fallbacks() > 0;
   }
   EXPECT_GT(doubles, 500);
   EXPECT_GT(ties, 10);

@@ -15,13 +15,11 @@
 
 #include <concur/generate.hpp>
 
-#include "exact/field.hpp"
-#include "exact/prepared.hpp"
-#include "internal.hpp"
-#include "polygon_detail.hpp"
+#include "internals.hpp"
 #include "support.hpp"
 
 using namespace concur::detail;
+using concur::test::proved;
 
 namespace {
 
@@ -123,12 +121,13 @@ TEST(filter, claimed_signs_are_exact_for_every_real_in_the_inputs) {
     for (std::size_t k = 0; k < fs.size(); ++k) {
       const int mode = rounding_modes[trial % 4];
       std::fesetround(mode);
-      const int s = filtered_sign(fs[k](f));
+      const std::optional<int> proof = proved(filtered_sign(fs[k](f)));
       std::fesetround(FE_TONEAREST);
-      if (s == 2) {
+      if (!proof) {
         ++open;
         continue;
       }
+      const int s = *proof;
       ++decided;
       zeros += s == 0;
       for (const auto& x : reals) ASSERT_EQ(exact_sign(qs[k](x)), s) << "trial " << trial << " shape " << k << " mode " << mode;
@@ -170,14 +169,14 @@ TEST(filter, error_count_bounds_the_degree) {
   filtered p = one.f;
   for (int n = 2; n <= 15; ++n) p = p * one.f;
   EXPECT_EQ(p.e, 15 * 64 + 2 * 14);
-  EXPECT_EQ(filtered_sign(p), 1);
+  EXPECT_EQ(proved(filtered_sign(p)), 1);
   p = p * one.f;
-  EXPECT_EQ(filtered_sign(p), 2);
+  EXPECT_EQ(proved(filtered_sign(p)), std::nullopt);
   // Exact constants count nothing.
   const filtered c(3, 3, 0);
   EXPECT_EQ((c * c - c * c).e, 3);
-  EXPECT_EQ(filtered_sign(c * c - c * c), 2);  // 9 - 9: exact, but m = 18 claims no zero
-  EXPECT_EQ(filtered_sign(filtered{} * c), 0);  // m = 0: exactly zero
+  EXPECT_EQ(proved(filtered_sign(c * c - c * c)), std::nullopt);  // 9 - 9: exact, but m = 18 claims no zero
+  EXPECT_EQ(proved(filtered_sign(filtered{} * c)), 0);  // m = 0: exactly zero
 }
 
 TEST(filter, tiny_and_huge_values_decide_nothing_wrong) {
@@ -186,13 +185,13 @@ TEST(filter, tiny_and_huge_values_decide_nothing_wrong) {
   const input tiny = make_input(0x1p-70, 0x1p-70), small = make_input(0x1p-59, 0x1p-59);
   EXPECT_EQ(tiny.f.v(), 0);
   EXPECT_GE(tiny.f.m(), 0x1p-16);
-  EXPECT_EQ(filtered_sign(tiny.f), 2);  // 2^-70 is positive, but below what the filter resolves
+  EXPECT_EQ(proved(filtered_sign(tiny.f)), std::nullopt);  // 2^-70 is positive, but below what the filter resolves
   filtered p = small.f;
   for (int n = 2; n <= 15; ++n) p = p * small.f;  // 2^-885
-  EXPECT_EQ(filtered_sign(p), 1);
-  EXPECT_EQ(filtered_sign(p - p), 2);
+  EXPECT_EQ(proved(filtered_sign(p)), 1);
+  EXPECT_EQ(proved(filtered_sign(p - p)), std::nullopt);
   const filtered huge(0x1p1000, 0x1p1000, 64);
-  EXPECT_EQ(filtered_sign(huge * huge), 2);  // m overflows: nothing is claimed
+  EXPECT_EQ(proved(filtered_sign(huge * huge)), std::nullopt);  // m overflows: nothing is claimed
 }
 
 namespace {
@@ -242,10 +241,10 @@ TEST(filter, judgments_are_the_same_without_it) {
       ASSERT_EQ(a.points.size(), b.points.size());
       for (std::size_t q = 0; q < a.points.size(); ++q) EXPECT_EQ(a.points[q].against_k, b.points[q].against_k);
       // Exact zeros are found whichever stage proves them.
-      EXPECT_EQ(a.tie == 2, b.tie == 2);
-      exact_ties += a.tie == 2;
+      EXPECT_EQ(a.tie == concur::tie_level::exact, b.tie == concur::tie_level::exact);
+      exact_ties += a.tie == concur::tie_level::exact;
     }
-    const auto pa = polygons_of(with, ca, false), pb = polygons_of(without, cb, false);
+    const auto pa = polygons_of(with, ca, regions_of(with), false), pb = polygons_of(without, cb, regions_of(without), false);
     for (const bool eq : {false, true}) {
       const auto& a = eq ? pa.equilibrium : pa.concurrent;
       const auto& b = eq ? pb.equilibrium : pb.concurrent;
@@ -257,7 +256,7 @@ TEST(filter, judgments_are_the_same_without_it) {
     }
     EXPECT_EQ(pa.cross_check.agree, pb.cross_check.agree);
     EXPECT_EQ(pa.cross_check.reason, pb.cross_check.reason);
-    const auto fa = force_closure_of(with, g), fb = force_closure_of(without, g);
+    const auto fa = force_closure_of(with), fb = force_closure_of(without);
     ASSERT_EQ(fa.force_closure, fb.force_closure);
     ASSERT_EQ(fa.witness.has_value(), fb.witness.has_value());
     if (fa.witness) {

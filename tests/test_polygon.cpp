@@ -11,10 +11,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "exact/prepared.hpp"
-#include "internal.hpp"
-#include "cgal_core_report.hpp"
-#include "polygon_detail.hpp"
+#include "internals.hpp"
 #include "support.hpp"
 
 using concur::polygon_kind;
@@ -178,13 +175,13 @@ TEST(polygon_property, boolean_polygon_agrees_with_exact_vertex_enumeration) {
     const concur::detail::prepared p(g);
     if (!p.all_sectors_exist()) continue;
     const auto r = concur::detail::intersect(p, concur::detail::sector_lines(), true);
-    const auto a = concur::detail::polygons_of(p, concur::detail::criterion_of(p));
+    const auto a = concur::detail::polygons_of(p, concur::detail::criterion_of(p), regions_of(p), true);
     if (r.kind == polygon_kind::polygon) {
       ++polygons;
       // CGAL's vertices (clipping artefacts removed) are the exact vertices.
       std::vector<std::array<double, 2>> want;
       for (const auto& v : r.vertices) {
-        const auto q3 = p.approx_3d(v.approx[0], v.approx[1], static_cast<int>(p.apex_exponent()));
+        const auto q3 = p.embedding().approx_3d(v.approx[0], v.approx[1], static_cast<int>(p.apex_exponent()));
         want.push_back({q3[0], q3[1]});
       }
       ASSERT_EQ(a.concurrent.vertices.size(), r.vertices.size()) << "trial " << trial;
@@ -274,10 +271,10 @@ TEST(polygon_property, equilibrium_from_the_vertices_of_t_is_the_full_enumeratio
         found = found || p.sign([&](const auto& f) {
                   const auto a = concur::detail::point_of(f, v), b = concur::detail::point_of(f, w);
                   return a.x * b.w - b.x * a.w;
-                }) == 0 && p.sign([&](const auto& f) {
+                }).value == 0 && p.sign([&](const auto& f) {
                   const auto a = concur::detail::point_of(f, v), b = concur::detail::point_of(f, w);
                   return a.y * b.w - b.y * a.w;
-                }) == 0;
+                }).value == 0;
       EXPECT_TRUE(found) << "trial " << trial;
     }
   }

@@ -4,6 +4,7 @@
 /// made precise (DESIGN.md 1.1), decided exactly.
 
 #include "concur/grasp.hpp"
+#include "concur/tie_level.hpp"
 
 #include <optional>
 #include <vector>
@@ -30,7 +31,7 @@ struct permutation_result {
   bool satisfied = false;                     ///< inside >= 1 or boundary >= 3
   std::vector<pair_point> points;             ///< the points of P_ij, classified
   /// How close its signs came to a tie (see judge_result::ties).
-  int tie = 0;
+  tie_level tie = tie_level::none;
 };
 
 /// The paper's verdict.

@@ -4,6 +4,7 @@
 /// (DESIGN.md 1.3, erratum 4; docs/forces.md).
 
 #include "concur/grasp.hpp"
+#include "concur/tie_level.hpp"
 
 #include <array>
 #include <optional>
@@ -45,7 +46,7 @@ struct force_closure_result {
   bool force_closure = false;                      ///< Exactness: exact (filtered).
   std::optional<internal_force_witness> witness;  ///< present iff force_closure
   /// How close the decision came to a tie (see judge_result::ties).
-  int decision_tie = 0;
+  tie_level decision_tie = tie_level::none;
 };
 
 /// Decides force closure of a grasp and gives a witness.

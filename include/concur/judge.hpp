@@ -23,12 +23,10 @@ struct judge_result {
   /// How many predicate signs needed the exact fallback (the double interval
   /// could not settle them): 0 on generic input.
   int exact_fallbacks = 0;
-  /// How close each verdict's computation came to a tie: 0 every sign was
-  /// settled by a double interval, 1 some sign needed the exact fallback (a
-  /// near tie), 2 some sign was exactly zero (an exact tie).  Sector existence
-  /// counts towards all three.
+  /// How close each verdict's computation came to a tie (tie_level: none,
+  /// near, exact).  Sector existence counts towards all three.
   struct tie_levels {
-    int criterion = 0, polygon = 0, force_closure = 0;
+    tie_level criterion = tie_level::none, polygon = tie_level::none, force_closure = tie_level::none;
   } ties;
 };
 

@@ -5,6 +5,7 @@
 /// of T against the paper's criterion (DESIGN.md 1.2; docs/polygon.md).
 
 #include "concur/grasp.hpp"
+#include "concur/tie_level.hpp"
 
 #include <array>
 #include <optional>
@@ -43,7 +44,7 @@ struct polygon_analysis {
   cross_check_result cross_check;
   /// How close deciding the concurrent polygon's kind came to a tie (see
   /// judge_result::ties).
-  int concurrent_tie = 0;
+  tie_level concurrent_tie = tie_level::none;
 };
 
 /// Builds both polygons and the cross-check (the criterion is run too).

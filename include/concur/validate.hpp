@@ -56,7 +56,7 @@ struct validation_report {
 
 /// The class of a mismatch on a verdict whose computation had this tie level
 /// (judge_result::ties).
-mismatch_class classify(int tie_level);
+mismatch_class classify(tie_level level);
 
 /// Adds one grasp's comparison to a report.
 void add_comparison(validation_report& report, const std::string& id, const judge_result& exact,

@@ -169,8 +169,8 @@ int sign_below(const element& x, int level) {
   if (x.used == 1) return CGAL::sign(x.c[0]);
   {
     const CGAL::Interval_nt<false> v = enclose(x);
-    const int s = interval_sign(interval(v.inf(), v.sup()));
-    if (s != 2) return s;
+    const uncertain_sign s = interval_sign(interval(v.inf(), v.sup()));
+    if (s.is_certain()) return s.value();
   }
   assert(level > 0);
   const int v = level - 1, bit = 1 << v;

@@ -20,6 +20,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "exact/sign.hpp"
+
 namespace concur::detail {
 
 /// The fallback's integer type (CGAL::Mpzf: measured ~5x faster than mpq).
@@ -127,15 +129,15 @@ using bits = long long __attribute__((vector_size(16)));
   return {a.vm * b.vm, a.e + b.e + 2};
 }
 
-/// The sign the filter proves (-1, 0, +1), or 2 when it proves none.
-[[gnu::always_inline]] inline int filtered_sign(const filtered& x) {
+/// The sign the filter proves (-1, 0, +1), or none.
+[[gnu::always_inline]] inline uncertain_sign filtered_sign(const filtered& x) {
   const double v = x.v(), m = x.m();
-  if (!(m < 0x1p1000) || x.e > 1000) return 2;
+  if (!(m < 0x1p1000) || x.e > 1000) return uncertain_sign::indeterminate();
   const double bound = m * 0x1p-40;
-  if (v > bound) return 1;
-  if (v < -bound) return -1;
-  if (m == 0) return 0;
-  return 2;
+  if (v > bound) return uncertain_sign(1);
+  if (v < -bound) return uncertain_sign(-1);
+  if (m == 0) return uncertain_sign(0);
+  return uncertain_sign::indeterminate();
 }
 
 /// The filter's input for an exact real known to lie in `x`; call with the
@@ -165,14 +167,14 @@ class upward_rounding {
 inline double midpoint(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
 
 /// Sign of an interval if it is finite and excludes zero or is exactly {0};
-/// else 2 (undecided).
-inline int interval_sign(const interval& v) {
+/// else none.
+inline uncertain_sign interval_sign(const interval& v) {
   const double lo = v.inf(), hi = v.sup();
-  if (!std::isfinite(lo) || !std::isfinite(hi)) return 2;  // never decide on inf or NaN
-  if (lo > 0) return 1;
-  if (hi < 0) return -1;
-  if (lo == 0 && hi == 0) return 0;
-  return 2;
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return uncertain_sign::indeterminate();  // never decide on inf or NaN
+  if (lo > 0) return uncertain_sign(1);
+  if (hi < 0) return uncertain_sign(-1);
+  if (lo == 0 && hi == 0) return uncertain_sign(0);
+  return uncertain_sign::indeterminate();
 }
 
 }  // namespace concur::detail

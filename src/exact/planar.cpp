@@ -1,11 +1,13 @@
-#include "exact/prepared.hpp"
-
+// The exact layer's setup: a grasp's numbers to integer planar data and the
+// interval frame (from doubles directly when it can), and the embedding back.
+#include "exact/planar.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <optional>
 
 namespace concur::detail {
 namespace {
@@ -28,25 +30,20 @@ long bits(const mpz_class& z) { return sgn(z) == 0 ? 0 : static_cast<long>(mpz_s
 
 interval make_interval(const std::pair<double, double>& e) { return interval(e.first, e.second); }
 
+// Sector existence is a near tie when its radicand's numerator num = a2 - b2
+// (a2 = p^2 (N k - c^2), b2 = q^2 c^2) has 50 binary digits fewer than the
+// larger term: bits(num) + 50 < max(bits(a2), bits(b2)), bits(x) the binary
+// exponent floor(log2 |x|) + 1 (0 for 0).  A double evaluation of each term
+// carries ~2^-52 relative error, so closer than that float code cannot know
+// num's sign.  The test is unchanged by a common power-of-two scale of the
+// three, so the double setup (whose num, a2, b2 are the integers times one
+// power of two) decides the same test from its enclosures' exponents.
+bool sector_near_tie(long bits_num, long bits_a2, long bits_b2) { return bits_num + 50 < std::max(bits_a2, bits_b2); }
+
 }  // namespace
 
-prepared::prepared(const grasp& g) : prepared(g, true) {}
-
-prepared::prepared(const grasp& g, bool from_doubles, bool filter) {
-  if (!from_doubles || !set_up_from_doubles(g)) integers(g, true);
-  if (filter) set_up_filter();  // else filter_ok_ stays false
-}
-
-void prepared::set_up_filter() {
-  bool ok = true;
-  CGAL::Protect_FPU_rounding<true> upward;
-  for (int i = 0; i < 3; ++i) {
-    filter_frame_.apex[i] = {filter_input(interval_frame_.apex[i].x, ok), filter_input(interval_frame_.apex[i].y, ok)};
-    for (int sd = 0; sd < 2; ++sd)
-      filter_frame_.dir[i][sd] = {filter_input(interval_frame_.dir[i][sd].x, ok),
-                                  filter_input(interval_frame_.dir[i][sd].y, ok)};
-  }
-  filter_ok_ = ok;
+planar_data::planar_data(const planar_input& in, bool from_doubles, plane_embedding& embedding) {
+  if (!from_doubles || !set_up_from_doubles(in, embedding)) integers(in, &embedding);
 }
 
 namespace {
@@ -71,9 +68,19 @@ int exponent_of(double m) {
   return e;
 }
 
+/// bits() of the number an interval encloses, when the interval fixes it:
+/// zero, or both ends of one sign and one binary exponent.
+std::optional<long> interval_bits(const interval& x) {
+  if (x.inf() == 0 && x.sup() == 0) return 0;
+  if (!(x.inf() > 0 || x.sup() < 0)) return std::nullopt;
+  const int lo = exponent_of(std::fabs(x.inf())), hi = exponent_of(std::fabs(x.sup()));
+  if (lo != hi) return std::nullopt;
+  return lo;
+}
+
 /// x as a double when it is one exactly, of binary exponent within +-80 (or
 /// zero); `den_exp` is the exponent of its denominator, a power of two.
-bool moderate_double(const rational& x, double& out, long& den_exp) {
+bool moderate_double(const mpq_class& x, double& out, long& den_exp) {
   const __mpz_struct* num = x.get_num_mpz_t();
   const __mpz_struct* den = x.get_den_mpz_t();
   if (num->_mp_size == 0) {
@@ -120,7 +127,7 @@ double magnitude(const interval& x) { return std::max(std::fabs(x.inf()), std::f
 
 }  // namespace
 
-bool prepared::set_up_from_doubles(const grasp& g) {
+bool planar_data::set_up_from_doubles(const planar_input& g, plane_embedding& emb) {
   // Exact doubles of moderate exponent only; L = 2^m clears the positions,
   // 2^mn[i] normal i, 2^qm[i] its mu.
   auto in = std::make_unique<double_inputs>();
@@ -129,12 +136,12 @@ bool prepared::set_up_from_doubles(const grasp& g) {
   for (int i = 0; i < 3; ++i) {
     for (int d = 0; d < 3; ++d) {
       long e = 0;
-      if (!moderate_double(g[i].position[d], in->position[i][d], e)) return false;
+      if (!moderate_double((*g.position[i])[d], in->position[i][d], e)) return false;
       m = std::max(m, e);
-      if (!moderate_double(g[i].inward_normal[d], in->normal[i][d], e)) return false;
+      if (!moderate_double((*g.normal[i])[d], in->normal[i][d], e)) return false;
       mn[i] = std::max(mn[i], e);
     }
-    if (!moderate_double(g.friction_coefficient(i), in->mu[i], qm[i])) return false;
+    if (!moderate_double(*g.mu[i], in->mu[i], qm[i])) return false;
   }
 
   // The integer setup's data in real terms (r, n, mu the inputs): u = L u_r,
@@ -151,6 +158,7 @@ bool prepared::set_up_from_doubles(const grasp& g) {
   ivec3 u_i, v_i;
   long iso_r = 0;
   std::array<long, 3> g_r{};
+  std::array<tie_level, 3> tie{};
   bool ok = true;
   {
     CGAL::Protect_FPU_rounding<true> guard;
@@ -188,6 +196,10 @@ bool prepared::set_up_from_doubles(const grasp& g) {
       a2_i[i] = mu * mu * perp_i[i];
       num_i[i] = a2_i[i] - c2_i[i];
       if (!(num_i[i].inf() > 0 || num_i[i].sup() < 0)) ok = false;  // tangent or too close to call
+      // The near-tie test, decided by the intervals' exponents or left to the integers.
+      const std::optional<long> bn = interval_bits(num_i[i]), ba = interval_bits(a2_i[i]), bc = interval_bits(c2_i[i]);
+      if (!bn || !ba || !bc) tie_pending_[i] = true;  // the integers decide it, on first use
+      else tie[i] = sector_near_tie(*bn, *ba, *bc) ? tie_level::near : tie_level::none;
       // The reported angles come from these: when cancellation has made an
       // interval loose, the integer setup gives them to full precision.
       auto loose = [](const interval& x) { return x.sup() - x.inf() > 0x1p-45 * magnitude(x); };
@@ -211,14 +223,14 @@ bool prepared::set_up_from_doubles(const grasp& g) {
   }
   if (!ok) {  // the integer setup overwrites the interval frame and the exponents
     direction_exponent_ = {};
+    tie_pending_ = {};
     return false;
   }
   for (int i = 0; i < 3; ++i) {
     sector_exact& se = sectors_[i];
     se.exists = num_i[i].inf() > 0;
     se.tangent = false;
-    // Closer than 2^-50 of its terms, float code cannot know the sign.
-    se.tie = std::fabs(midpoint(num_i[i])) < 0x1p-50 * std::max(midpoint(a2_i[i]), midpoint(c2_i[i])) ? 1 : 0;
+    se.tie = tie[i];
     se.tan2_delta = midpoint(c2_i[i]) / midpoint(perp_i[i]);
     se.tan2_half_angle = midpoint(num_i[i]) / midpoint(perp_i[i] + c2_i[i]);  // num / (N k)
     if (!se.exists) interval_frame_.dir[i] = {};
@@ -230,27 +242,32 @@ bool prepared::set_up_from_doubles(const grasp& g) {
   // Powers of two in long double (its exponent range holds them and their products).
   const long double p_m = std::ldexp(1.0L, static_cast<int>(-4 * m)), p_iso = std::ldexp(1.0L, static_cast<int>(-iso_r));
   for (int d = 0; d < 3; ++d) {
-    origin_d_[d] = in->position[0][d];
-    u_d_[d] = static_cast<long double>(midpoint(u_i[d])) / midpoint(uu_i) * (p_m * p_iso);
-    v_d_[d] = static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i) * p_m;
+    emb.origin_[d] = in->position[0][d];
+    emb.u_[d] = static_cast<long double>(midpoint(u_i[d])) / midpoint(uu_i) * (p_m * p_iso);
+    emb.v_[d] = static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i) * p_m;
   }
-  area_factor_ = 1.0L / (static_cast<long double>(midpoint(uu_i)) * std::sqrt(k_mid)) * (p_m * p_m * p_iso);
-  stretch_ = static_cast<double>(std::sqrt(k_mid) * p_iso);
+  emb.area_factor_ = 1.0L / (static_cast<long double>(midpoint(uu_i)) * std::sqrt(k_mid)) * (p_m * p_m * p_iso);
+  emb.stretch_ = static_cast<double>(std::sqrt(k_mid) * p_iso);
   doubles_ = std::move(in);
   return true;
 }
 
-void prepared::build_integers() const {
+void planar_data::build_integers() const {
   // The stored doubles are the grasp's exact values.
-  std::array<contact, 3> cs;
+  std::array<std::array<mpq_class, 3>, 3> position, normal;
+  std::array<mpq_class, 3> mu;
+  planar_input in;
   for (int i = 0; i < 3; ++i) {
     for (int d = 0; d < 3; ++d) {
-      cs[i].position[d] = rational(doubles_->position[i][d]);
-      cs[i].inward_normal[d] = rational(doubles_->normal[i][d]);
+      position[i][d] = mpq_class(doubles_->position[i][d]);
+      normal[i][d] = mpq_class(doubles_->normal[i][d]);
     }
-    cs[i].friction_coefficient = rational(doubles_->mu[i]);
+    mu[i] = mpq_class(doubles_->mu[i]);
+    in.position[i] = &position[i];
+    in.normal[i] = &normal[i];
+    in.mu[i] = &mu[i];
   }
-  integers(grasp(cs, rational(doubles_->mu[0])), false);
+  integers(in, nullptr);
 }
 
 namespace {
@@ -284,7 +301,7 @@ void cross_into(z3& r, const z3& a, const z3& b) {  // r is neither a nor b
 }
 /// z = l x / den(x) num(x) for l = lcm of the denominators (integers
 /// proportional to the rationals by the positive factor l).
-void clear_into(z3& z, mpz_class& l, const vector_3& x) {
+void clear_into(z3& z, mpz_class& l, const std::array<mpq_class, 3>& x) {
   mpz_set(l.get_mpz_t(), x[0].get_den_mpz_t());
   for (int d = 1; d < 3; ++d) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x[d].get_den_mpz_t());
   for (int d = 0; d < 3; ++d) {
@@ -295,18 +312,19 @@ void clear_into(z3& z, mpz_class& l, const vector_3& x) {
 
 }  // namespace
 
-void prepared::integers(const grasp& g, bool full) const {
+void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
+  const bool full = emb != nullptr;
   setup_scratch& sc = scratch();
   // Positions: R_i = L r_i, one positive scale L for all.
   mpz_class& scale = sc.scale;
   mpz_set_ui(scale.get_mpz_t(), 1);
   for (int i = 0; i < 3; ++i)
-    for (int d = 0; d < 3; ++d) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), g[i].position[d].get_den_mpz_t());
+    for (int d = 0; d < 3; ++d) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), (*g.position[i])[d].get_den_mpz_t());
   std::array<z3, 3>& r = sc.r;
   for (int i = 0; i < 3; ++i)
     for (int d = 0; d < 3; ++d) {
-      mpz_divexact(r[i][d].get_mpz_t(), scale.get_mpz_t(), g[i].position[d].get_den_mpz_t());
-      mpz_mul(r[i][d].get_mpz_t(), r[i][d].get_mpz_t(), g[i].position[d].get_num_mpz_t());
+      mpz_divexact(r[i][d].get_mpz_t(), scale.get_mpz_t(), (*g.position[i])[d].get_den_mpz_t());
+      mpz_mul(r[i][d].get_mpz_t(), r[i][d].get_mpz_t(), (*g.position[i])[d].get_num_mpz_t());
     }
   const z3 &u = sc.u, &k = sc.k, &v = sc.v;
   sub_into(sc.u, r[1], r[0]);
@@ -324,12 +342,12 @@ void prepared::integers(const grasp& g, bool full) const {
   const long iso = full ? bits(kk) / 2 : iso_;
   assert(iso >= 0);
   const auto iso_bits = static_cast<mp_bitcnt_t>(iso);
-  auto& self = const_cast<prepared&>(*this);  // full runs from the constructor only
+  auto& self = const_cast<planar_data&>(*this);  // full runs from the constructor only
   if (full) {
     self.iso_ = iso;
     long e = 0;
     const double m = mpz_get_d_2exp(&e, kk.get_mpz_t());  // kk = m 2^e, e - 2 iso in {0, 1}
-    self.stretch_ = std::sqrt(std::ldexp(m, static_cast<int>(e - 2 * iso)));
+    emb->stretch_ = std::sqrt(std::ldexp(m, static_cast<int>(e - 2 * iso)));
   }
   // M(x) = (2^iso x.u, x.v) of r_i - r_1.
   for (int i = 0; i < 3; ++i) {
@@ -345,9 +363,9 @@ void prepared::integers(const grasp& g, bool full) const {
     mpz_mul_2exp(u_den.get_mpz_t(), u_den.get_mpz_t(), iso_bits);  // |u|^2 L 2^iso
     mpz_mul(v_den.get_mpz_t(), vv.get_mpz_t(), scale.get_mpz_t());  // |v|^2 L
     for (int d = 0; d < 3; ++d) {
-      self.origin_d_[d] = static_cast<long double>(g[0].position[d].get_d());
-      self.u_d_[d] = approx_ld(u[d], u_den);
-      self.v_d_[d] = approx_ld(v[d], v_den);
+      emb->origin_[d] = static_cast<long double>((*g.position[0])[d].get_d());
+      emb->u_[d] = approx_ld(u[d], u_den);
+      emb->v_[d] = approx_ld(v[d], v_den);
     }
     // frame area = |u|^2 |v|^2 (alpha, beta)-area, integer-space area = |u| |v|
     // (alpha, beta)-area, object area = integer-space area / L^2, |v| = |K| |u|:
@@ -355,14 +373,14 @@ void prepared::integers(const grasp& g, bool full) const {
     mpz_mul(tmp.get_mpz_t(), scale.get_mpz_t(), scale.get_mpz_t());
     mpz_mul(tmp.get_mpz_t(), tmp.get_mpz_t(), uu.get_mpz_t());
     mpz_mul_2exp(tmp.get_mpz_t(), tmp.get_mpz_t(), iso_bits);
-    self.area_factor_ = 1.0L / (approx_ld(tmp) * std::sqrt(approx_ld(kk)));
+    emb->area_factor_ = 1.0L / (approx_ld(tmp) * std::sqrt(approx_ld(kk)));
   }
 
   for (int i = 0; i < 3; ++i) {
     sector_exact& se = sectors_[i];
     const z3& n = sc.n;
-    clear_into(sc.n, sc.l, g[i].inward_normal);
-    const rational& mu = g.friction_coefficient(i);
+    clear_into(sc.n, sc.l, *g.normal[i]);
+    const mpq_class& mu = *g.mu[i];
     const mpz_class& p = mu.get_num();
     const mpz_class& q = mu.get_den();
     mpz_class &c = sc.c, &nn = sc.nn, &perp = sc.perp;
@@ -385,14 +403,17 @@ void prepared::integers(const grasp& g, bool full) const {
     const int sd = sgn(num);
     if (full) {
       se.tangent = sd == 0;
-      // A double evaluation carries ~2^-50 relative error per term: closer than
-      // that, float code cannot know the sign.
-      se.tie = sd == 0 ? 2 : (bits(num) + 50 < std::max(bits(a2), bits(b2)) ? 1 : 0);
+      se.tie = sd == 0                                             ? tie_level::exact
+               : sector_near_tie(bits(num), bits(a2), bits(b2)) ? tie_level::near
+                                                                 : tie_level::none;
       se.exists = sd > 0;
       mpz_mul(tmp.get_mpz_t(), q.get_mpz_t(), q.get_mpz_t());
       mpz_mul(tmp.get_mpz_t(), tmp.get_mpz_t(), nn.get_mpz_t());
       mpz_mul(tmp.get_mpz_t(), tmp.get_mpz_t(), kk.get_mpz_t());
       se.tan2_half_angle = approx(num, tmp);  // D_spec |K|^2
+    } else if (tie_pending_[i]) {  // the double setup's exponents left it open
+      se.tie = sector_near_tie(bits(num), bits(a2), bits(b2)) ? tie_level::near : tie_level::none;
+      tie_pending_[i] = false;
     }
     assert(se.exists == (sd > 0) && se.tangent == (sd == 0));  // the double setup's intervals decided alike
     if (!se.exists && !se.tangent) continue;
@@ -470,79 +491,6 @@ void prepared::integers(const grasp& g, bool full) const {
     self.interval_frame_.dir[i][plus] = s + rw;
   }
   integers_ready_ = true;
-}
-
-const frame<exact_int>& prepared::rational_frame() const {
-  ensure_integers();
-  if (!rational_frame_) {
-    rational_frame_ = std::make_unique<frame<exact_int>>();
-    frame<exact_int>& fr = *rational_frame_;
-    for (int i = 0; i < 3; ++i) {
-      fr.apex[i] = {to_exact(apex_[i][0]), to_exact(apex_[i][1])};
-      const sector_exact& se = sectors_[i];
-      fr.dir[i][minus] = {to_exact(se.s[0] - se.w[0]), to_exact(se.s[1] - se.w[1])};  // D = 1: s -+ w
-      fr.dir[i][plus] = {to_exact(se.s[0] + se.w[0]), to_exact(se.s[1] + se.w[1])};
-    }
-  }
-  return *rational_frame_;
-}
-
-const frame<element>& prepared::exact_frame() const {
-  ensure_integers();
-  if (!exact_) {
-    std::array<mpz_class, 3> d = {sectors_[0].d, sectors_[1].d, sectors_[2].d};
-    exact_ = std::make_unique<exact_state>(d);
-    const radicands* r = &exact_->rad;
-    frame<element>& fr = exact_->fr;
-    for (int i = 0; i < 3; ++i) {
-      fr.apex[i] = {element(r, to_exact(apex_[i][0])), element(r, to_exact(apex_[i][1]))};
-      for (int sd = 0; sd < 2; ++sd) {
-        vec2<element>& dir = fr.dir[i][sd];
-        dir.x = element(r, to_exact(sectors_[i].s[0]));
-        dir.y = element(r, to_exact(sectors_[i].s[1]));
-        if (!sectors_[i].exists) continue;
-        const mpz_class wx = sd == plus ? sectors_[i].w[0] : mpz_class(-sectors_[i].w[0]);
-        const mpz_class wy = sd == plus ? sectors_[i].w[1] : mpz_class(-sectors_[i].w[1]);
-        if (sectors_[i].d == 1) {  // rational directions: no root at all
-          dir.x = element(r, to_exact(sectors_[i].s[0] + wx));
-          dir.y = element(r, to_exact(sectors_[i].s[1] + wy));
-          continue;
-        }
-        dir.x.set(1 << i, to_exact(wx));
-        dir.y.set(1 << i, to_exact(wy));
-      }
-    }
-  }
-  return exact_->fr;
-}
-
-std::array<double, 3> prepared::approx_3d(double x, double y, int e) const {
-  if (e != scale_exponent_) {  // the same e for all of a polygon's vertices: ldexp once
-    scale_ = std::ldexp(1.0L, e);  // long double: no overflow for |e| < 16000
-    scale_exponent_ = e;
-  }
-  const long double scale = scale_;
-  const long double lx = static_cast<long double>(x) * scale, ly = static_cast<long double>(y) * scale;
-  std::array<double, 3> p;
-  for (int d = 0; d < 3; ++d) p[d] = static_cast<double>(origin_d_[d] + lx * u_d_[d] + ly * v_d_[d]);
-  return p;
-}
-
-double prepared::approx_area(double a, int e) const {
-  return static_cast<double>(std::ldexp(static_cast<long double>(a), e) * area_factor_);
-}
-
-std::array<std::array<double, 3>, 2> prepared::approx_axes() const {
-  std::array<std::array<double, 3>, 2> out{};
-  const std::array<const std::array<long double, 3>*, 2> src = {&u_d_, &v_d_};  // positive multiples of u, K x u
-  for (int a = 0; a < 2; ++a) {
-    const auto& x = *src[static_cast<std::size_t>(a)];
-    const long double m = std::max({std::fabs(x[0]), std::fabs(x[1]), std::fabs(x[2])});
-    long double n2 = 0;
-    for (int d = 0; d < 3; ++d) n2 += (x[d] / m) * (x[d] / m);
-    for (int d = 0; d < 3; ++d) out[static_cast<std::size_t>(a)][d] = static_cast<double>(x[d] / m / std::sqrt(n2));
-  }
-  return out;
 }
 
 }  // namespace concur::detail

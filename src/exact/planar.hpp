@@ -1,0 +1,138 @@
+#pragma once
+/// @file planar.hpp
+/// A grasp's numbers reduced to exact planar data: the integer apexes and
+/// sector boundary data, and the interval frame enclosing them.
+///
+/// Positions are first scaled by the lcm L of their denominators (R_i = L r_i)
+/// and each normal by the lcm of its own, so all data are integers.  The
+/// contact plane is mapped to 2D by M(x) = (2^e x . u, x . v) with u = R2 - R1,
+/// v = K x u and 2^e ~ |K| (so both axes have one scale: |v| = |K| |u|).  M is
+/// linear with determinant 2^e |u|^2 |K|^2 > 0 on the plane, so
+/// it keeps lines, rays, incidences and the orientation cross(a, b) =
+/// (a x b) . K up to a positive factor.  Apexes are M(R_i - R1); each
+/// contact's boundary directions are d_i(+/-) = S_i +/- sqrt(D_i) W_i with
+///   S_i = q N k M(n),  W_i = M(K x n),  D_i = (p^2 (N k - c^2) - q^2 c^2) N,
+/// (mu = p/q, c = n . K, N = |n|^2, k = |K|^2), the spec's s_i +/- sqrt(D) w_i
+/// times the positive q N / k: M(s) = k M(n) because M(K) = 0, and
+/// M(w) = k M(K x n).  No sign changes.
+///
+/// Exactness: the integer data and sector existence are exact; the interval
+/// frame rigorously encloses the integer data scaled by powers of two.
+/// Thread-safety: a planar_data completes its integer data lazily (const
+/// methods write mutable members): one thread at a time.
+
+#include <gmpxx.h>
+
+#include <array>
+#include <memory>
+
+#include "concur/tie_level.hpp"
+#include "exact/embedding.hpp"
+#include "exact/frame.hpp"
+
+namespace concur::detail {
+
+/// A grasp's numbers as the exact layer reads them: rationals in lowest
+/// terms, viewed (not copied).  The contacts must not be collinear or
+/// coincident and no normal zero (concur::grasp checks this).
+struct planar_input {
+  std::array<const std::array<mpq_class, 3>*, 3> position, normal;
+  std::array<const mpq_class*, 3> mu;  ///< the friction coefficient at each contact
+};
+
+/// Exact, integer planar data of one sector (meaningful when it exists).
+struct sector_exact {
+  bool exists = false;
+  bool tangent = false;
+  std::array<mpz_class, 2> s, w;  ///< 2D images of s_i, w_i, scaled (s also when tangent)
+  mpz_class d;                    ///< radicand (0 when the sector does not exist)
+  double tan2_delta = 0;          ///< approximation; +inf when the normal is along K
+  double tan2_half_angle = 0;     ///< approximation; meaningful when exists
+  /// How close existence was: exact when tangent (D = 0), near when a double
+  /// evaluation of D's numerator could not know its sign (sector_near_tie).
+  tie_level tie = tie_level::none;
+};
+
+class planar_data {
+ public:
+  /// `from_doubles = false` forces the integer setup (tests).  The setup
+  /// also fills `embedding`, the approximate map back to the object frame.
+  planar_data(const planar_input& in, bool from_doubles, plane_embedding& embedding);
+  planar_data(const planar_data&) = delete;
+  planar_data& operator=(const planar_data&) = delete;
+
+  /// Existence, tangency, tie level and the approximate angles of sector i.
+  /// Its integer data (s, w, d) are valid only through exact_sector().
+  const sector_exact& sector(int i) const {
+    if (tie_pending_[static_cast<std::size_t>(i)]) ensure_integers();  // its tie level needs them
+    return sectors_[static_cast<std::size_t>(i)];
+  }
+  /// Sector i with its integer data.
+  const sector_exact& exact_sector(int i) const {
+    ensure_integers();
+    return sectors_[static_cast<std::size_t>(i)];
+  }
+  bool all_sectors_exist() const { return sectors_[0].exists && sectors_[1].exists && sectors_[2].exists; }
+  /// Integer 2D apex of contact i.
+  const std::array<mpz_class, 2>& apex(int i) const {
+    ensure_integers();
+    return apex_[static_cast<std::size_t>(i)];
+  }
+  /// Every direction rational (every radicand a perfect square, folded to 1).
+  bool rational_directions() const {
+    ensure_integers();
+    return rational_;
+  }
+  /// The interval frame is the exact one scaled by powers of two: apexes by
+  /// 2^-apex_exponent(), contact i's directions by 2^-direction_exponent(i),
+  /// with S_i 2^-g, W_i 2^(h - g), D_i 2^-2h, g = direction_exponent(i),
+  /// h = radicand_exponent(i).
+  const frame<interval>& interval_frame() const { return interval_frame_; }
+  long apex_exponent() const { return apex_exponent_; }
+  long direction_exponent(int i) const { return direction_exponent_[static_cast<std::size_t>(i)]; }
+  long radicand_exponent(int i) const {
+    ensure_integers();
+    return radicand_exponent_[static_cast<std::size_t>(i)];
+  }
+  /// Whether the setup came straight from double inputs (the integer data
+  /// then follow on first use).
+  bool from_doubles() const { return doubles_ != nullptr; }
+  /// Contact i's position as the double inputs, when from_doubles().
+  const std::array<double, 3>& double_position(int i) const { return doubles_->position[static_cast<std::size_t>(i)]; }
+
+ private:
+  // Two setups.  Any rational input: integer data first (integers(in, &e)),
+  // the interval frame enclosing them.  Inputs that are all doubles of
+  // moderate exponent: the interval frame straight from the doubles
+  // (set_up_from_doubles), scaled to enclose the same integer data, which
+  // are computed on first use (ensure_integers) -- most grasps never need them.
+  bool set_up_from_doubles(const planar_input& in, plane_embedding& e);
+  /// The integer data; with `e` (the constructor) also the interval frame,
+  /// the approximations and the embedding, without (lazily after the double
+  /// setup) the integers alone.
+  void integers(const planar_input& in, plane_embedding* e) const;
+  void ensure_integers() const {
+    if (doubles_ && !integers_ready_) build_integers();
+  }
+  void build_integers() const;
+  struct double_inputs {
+    std::array<std::array<double, 3>, 3> position, normal;
+    std::array<double, 3> mu;
+  };
+  std::unique_ptr<double_inputs> doubles_;
+  mutable bool integers_ready_ = false;
+  long iso_ = 0;  ///< the frame's first axis is scaled by 2^iso_ (integer data)
+  // Lazily completed caches (integer data) are mutable.
+  mutable std::array<sector_exact, 3> sectors_;
+  mutable std::array<std::array<mpz_class, 2>, 3> apex_;
+  mutable bool rational_ = false;
+  /// Sector i's tie level waits for the integers (the double setup could not
+  /// settle its exponents).
+  mutable std::array<bool, 3> tie_pending_{};
+  frame<interval> interval_frame_;
+  long apex_exponent_ = 0;
+  std::array<long, 3> direction_exponent_{};
+  mutable std::array<long, 3> radicand_exponent_{};
+};
+
+}  // namespace concur::detail

@@ -1,0 +1,33 @@
+#pragma once
+/// @file polygon_cgal.hpp
+/// The CGAL seam: the concurrent polygon's boundary by CGAL Boolean
+/// intersection (src/polygon_cgal.cpp is the one translation unit that
+/// includes CGAL's Boolean set operations).
+
+#include <array>
+#include <vector>
+
+#include "prepared.hpp"
+
+namespace concur::detail {
+
+/// 2D geometry from CGAL Boolean intersection (sqrt kernel), in the interval
+/// frame's scaling (the exact frame's apexes times 2^-apex_exponent).
+struct cgal_region {
+  bool nonempty = false;
+  std::vector<std::array<double, 2>> vertices;  ///< CCW, approximate; clipping vertices included
+};
+
+/// T (and T ∩ triangle when `with_triangle`) by Boolean intersection of the
+/// sectors clipped to triangles (r_i, r_i + lambda_i d_i-, r_i + lambda_i d_i+),
+/// lambda in the interval frame's units.
+cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& lambda, bool with_triangle);
+
+/// Whether every number the CGAL cones are built from lies within 2^+-300,
+/// and within 2^300 of each other (zeros aside), so that the lazy kernel's double approximations and their
+/// products stay normal.  Beyond it (magnitudes ~1e-360 beside 1 in one
+/// grasp) CGAL 5.5's sweep was seen to reach an unreachable branch
+/// (fuzz_shapes, UBSan): the caller then takes the exact vertices.
+bool cgal_frame_fits(const prepared& pr);
+
+}  // namespace concur::detail

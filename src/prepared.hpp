@@ -1,0 +1,74 @@
+#pragma once
+/// @file prepared.hpp
+/// The seam between concur::grasp and the exact layer (src/exact/): a grasp
+/// prepared once for every judgment on it -- its exact planar data
+/// (planar_data), the sign cascade over them (sign_oracle) and the
+/// approximate map back to the object frame (plane_embedding).
+///
+/// Thread-safety: a prepared grasp is used by one thread (its parts complete
+/// caches lazily); prepare one per judgment, as judge() does.
+
+#include <utility>
+
+#include "concur/grasp.hpp"
+#include "exact/embedding.hpp"
+#include "exact/oracle.hpp"
+#include "exact/planar.hpp"
+#include "exact/predicates.hpp"
+
+namespace concur::detail {
+
+/// The exact layer's view of a grasp's numbers (no copies; g must outlive it).
+planar_input input_of(const grasp& g);
+
+class prepared {
+ public:
+  /// `from_doubles = false` forces the integer setup, `filter = false`
+  /// leaves the filter out of every sign (tests).  `g` must outlive it.
+  explicit prepared(const grasp& g, bool from_doubles = true, bool filter = true)
+      : grasp_(g), data_(input_of(g), from_doubles, embedding_), oracle_(data_, filter) {}
+  prepared(const prepared&) = delete;
+  prepared& operator=(const prepared&) = delete;
+
+  const grasp& source() const { return grasp_; }
+  const planar_data& data() const { return data_; }
+  const sign_oracle& signs() const { return oracle_; }
+  const plane_embedding& embedding() const { return embedding_; }
+
+  /// The exact sign of a predicate (predicates.hpp) through the cascade.
+  template <class Pred>
+  certified_sign sign(const Pred& pred) const {
+    return oracle_.sign(pred);
+  }
+  /// As above with the caller's quick filter value of the predicate's own
+  /// expression (sign_oracle::sign).
+  template <class Pred>
+  certified_sign sign(const Pred& pred, const filtered& quick) const {
+    return oracle_.sign(pred, quick);
+  }
+  template <class Pred, class QuickInterval>
+  certified_sign sign(const Pred& pred, const filtered& quick, QuickInterval&& quick_interval) const {
+    return oracle_.sign(pred, quick, std::forward<QuickInterval>(quick_interval));
+  }
+
+  // Shorthands for the parts' most used members.
+  const sector_exact& sector(int i) const { return data_.sector(i); }
+  bool all_sectors_exist() const { return data_.all_sectors_exist(); }
+  const frame<filtered>& filter_frame() const { return oracle_.filter_frame(); }
+  bool filter_ok() const { return oracle_.filter_ok(); }
+  const frame<interval>& interval_frame() const { return data_.interval_frame(); }
+  const frame<element>& exact_frame() const { return oracle_.exact_frame(); }
+  long apex_exponent() const { return data_.apex_exponent(); }
+
+  /// Contact i's position as doubles: the inputs themselves when they are
+  /// doubles, else nearest doubles of the grasp's.  Exactness: approximation.
+  std::array<double, 3> approx_position(int i) const;
+
+ private:
+  const grasp& grasp_;
+  plane_embedding embedding_;  // filled by data_'s setup
+  planar_data data_;
+  sign_oracle oracle_;
+};
+
+}  // namespace concur::detail
