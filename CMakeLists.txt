@@ -61,7 +61,10 @@ add_library(concur
   src/float_reference.cpp
   src/validate.cpp
   src/generate.cpp
-  src/io.cpp
+  src/io_read.cpp
+  src/io_write.cpp
+  src/io_stream.cpp
+  src/float_adapter.cpp
   src/json_line.cpp
   src/exact/field.cpp
   src/exact/planar.cpp

@@ -62,9 +62,8 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
   std::set<std::string> duplicates;
   std::string line;
   std::size_t n = 0;
-  while (std::getline(verdicts, line)) {
+  while (read_line(verdicts, line)) {
     ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     try {
       // The grasps' reader: strict JSON (no duplicate keys, bounded nesting)
       // and the id in the canonical form read_record gives it.
@@ -93,9 +92,8 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
   }
   std::set<std::string> seen;
   n = 0;
-  while (std::getline(grasps, line)) {
+  while (read_line(grasps, line)) {
     ++n;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
     const record r = read_record(line, options);
     if (!r.value) {
       report.invalid.push_back("grasps line " + std::to_string(n) + " (id " + r.id + "): " + r.error);

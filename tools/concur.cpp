@@ -86,7 +86,7 @@ std::size_t draw_stream(std::istream& in, const std::filesystem::path& dir, cons
   std::size_t failures = 0, line_no = 0;
   std::set<std::string> used;
   std::string line;
-  while (std::getline(in, line)) {
+  while (concur::read_line(in, line)) {
     ++line_no;
     const concur::record rec = concur::read_record(line, read);
     nlohmann::ordered_json out;  // the fields after the id, which is echoed as judge echoes it

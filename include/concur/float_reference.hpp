@@ -8,20 +8,12 @@
 #include <optional>
 #include <vector>
 
+#include "concur/float_options.hpp"
+#include "concur/grasp.hpp"
+#include "concur/judge.hpp"
 #include "concur/polygon.hpp"
 
 namespace concur::float_reference {
-
-/// Which half-angle formula to use.
-enum class half_angle_formula {
-  corrected,  ///< cos psi = cos alpha / cos delta (docs/math.md)
-  paper,      ///< the paper's printed Eq. (4): psi = asin(sqrt(1 - tan^2 delta / tan^2 alpha))
-};
-
-struct options {
-  double epsilon = 1e-9;  ///< the paper's "small numerical tolerance"
-  half_angle_formula formula = half_angle_formula::corrected;
-};
 
 /// A grasp in doubles: positions, inward normals, mu (per-contact mu < 0 means
 /// "use the grasp's").
@@ -65,3 +57,15 @@ struct result {
 result judge(const grasp& g, const options& opt = {});
 
 }  // namespace concur::float_reference
+
+namespace concur {
+
+/// The float reference's view of a grasp: every number rounded to the
+/// nearest double.  @throws std::invalid_argument when one overflows.
+float_reference::grasp to_doubles(const grasp& g);
+
+/// A float reference result in the shape of an exact judgment (for output):
+/// tangent is never reported, cross_check compares the float verdicts.
+judge_result as_judgment(const float_reference::result& r);
+
+}  // namespace concur

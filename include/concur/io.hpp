@@ -2,7 +2,7 @@
 /// @file io.hpp
 /// The JSON Lines contract of `concur judge` (DESIGN.md section 3, docs/cli.md).
 
-#include "concur/float_reference.hpp"
+#include "concur/float_options.hpp"
 #include "concur/grasp.hpp"
 #include "concur/judge.hpp"
 
@@ -71,16 +71,14 @@ record read_record(std::string_view line, const read_options& options = {});
 std::string judge_line(std::string_view line, const read_options& options, bool& failed);
 std::string judge_line(std::string_view line, const judge_options& options, bool& failed);
 
-/// The float reference's view of a grasp: every number rounded to the
-/// nearest double.  @throws std::invalid_argument when one overflows.
-float_reference::grasp to_doubles(const grasp& g);
-
-/// A float reference result in the shape of an exact judgment (for output):
-/// tangent is never reported, cross_check compares the float verdicts.
-judge_result as_judgment(const float_reference::result& r);
-
 /// The contract's JSON object for a judgment, without the "id" field.
 std::string judgment_json(const judge_result& r);
+
+/// Reads the next line of a JSON Lines stream into `line`, as every reader of
+/// concur splits them (judge_stream, validate, draw): std::getline's lines
+/// (a last line without '\n' counts), one '\r' before the '\n' dropped.
+/// Returns false at the end of the input.
+bool read_line(std::istream& in, std::string& line);
 
 /// Writing the output failed (a full disk, a closed pipe): thrown by
 /// judge_stream at the first failed write, after which nothing more is

@@ -1,457 +1,31 @@
+// The JSON Lines stream: lines judged by several threads, written in input
+// order, with bounded memory and unique ids (docs/reliability.md).
 #include "concur/io.hpp"
 
-#include <nlohmann/json.hpp>
-
-#include "grasp_access.hpp"
-#include "json_line.hpp"
+#include "concur/float_reference.hpp"
 
 #include <algorithm>
 #include <array>
-#include <cmath>
-#include <charconv>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
-#include <thread>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
-#include <condition_variable>
-#include <mutex>
 #include <istream>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <ostream>
 #include <stdexcept>
+#include <thread>
+
+#include "grasp_access.hpp"
+#include "io_detail.hpp"
 
 namespace concur {
-namespace {
-
-using json = nlohmann::json;
-using ojson = nlohmann::ordered_json;
-
-using document = detail::json_line;
-document parse_json(std::string_view line) { return detail::parse_json_line(line, detail::grasp_members); }
-
-/// Reads the values of a document.
-struct reader {
-  const document& doc;
-  const read_options& opt;
-
-  std::string_view text_of(const json& number) const { return doc.numbers.at(number.get<std::size_t>()); }
-
-  /// The value as it was written (numbers by their text), shortened.
-  std::string render(const json& v) const {
-    std::string s;
-    if (v.is_number()) s = std::string(text_of(v));
-    else if (v.is_array() || v.is_object()) {
-      s = v.is_array() ? "[" : "{";
-      bool first = true;
-      for (auto it = v.begin(); it != v.end(); ++it) {
-        if (!first) s += ",";
-        first = false;
-        if (v.is_object()) s += json(it.key()).dump() + ":";
-        s += render(it.value());
-        if (s.size() > 80) break;
-      }
-      s += v.is_array() ? "]" : "}";
-    } else s = v.dump();
-    return s.size() > 64 ? s.substr(0, 64) + "..." : s;
-  }
-
-  rational number(const json& v, const std::string& field) const {
-    rational q;
-    if (v.is_number()) q = parse_rational(text_of(v), field);
-    else if (v.is_string()) q = parse_rational(v.get_ref<const std::string&>(), field);
-    else fail(field, "expected a number or a string holding one, got " + render(v));
-    if (opt.as_double) q = rational(nearest_double(q, field));
-    return q;
-  }
-
-  vector_3 vector(const json& v, const std::string& field) const {
-    if (!v.is_array() || v.size() != 3) fail(field, "expected an array of 3 numbers, got " + render(v));
-    vector_3 r;
-    for (std::size_t d = 0; d < 3; ++d) r[d] = number(v[d], field + "[" + std::to_string(d) + "]");
-    return r;
-  }
-
-  grasp record() const {
-    const json& root = doc.dom;
-    if (!root.is_object()) fail("record", "expected a JSON object, got " + render(root));
-    member(root, "id", "");
-    const rational mu = number(member(root, "mu", ""), "mu");
-    const json& cs = member(root, "contacts", "");
-    if (!cs.is_array() || cs.size() != 3)
-      fail("contacts", "expected an array of 3 contacts, got " +
-                           (cs.is_array() ? std::to_string(cs.size()) + " elements" : render(cs)));
-    std::array<contact, 3> contacts;
-    for (std::size_t i = 0; i < 3; ++i) {
-      const std::string at = "contacts[" + std::to_string(i) + "]";
-      const json& c = cs[i];
-      if (!c.is_object()) fail(at, "expected an object, got " + render(c));
-      contacts[i].position = vector(member(c, "position", at), at + ".position");
-      contacts[i].inward_normal = vector(member(c, "normal", at), at + ".normal");
-      if (auto it = c.find("mu"); it != c.end()) contacts[i].friction_coefficient = number(*it, at + ".mu");
-    }
-    return grasp(std::move(contacts), mu);
-  }
-
-  [[noreturn]] static void fail(const std::string& field, const std::string& what) {
-    throw std::invalid_argument(field + ": " + what);
-  }
-  static const json& member(const json& obj, const char* name, const std::string& field) {
-    auto it = obj.find(name);
-    if (it == obj.end()) fail(field.empty() ? std::string(name) : field + "." + name, "missing");
-    return *it;
-  }
-};
-
-/// JSON text written straight into a string, byte for byte what
-/// `ordered_json::dump()` gives for the same tree (the contract's format): no
-/// intermediate tree, one buffer per line.
-class json_text {
- public:
-  explicit json_text(std::string& out) : out_(out) {}
-  json_text& key(std::string_view k) {  // keys are this file's own ASCII names
-    comma();
-    out_ += '"';
-    out_ += k;
-    out_ += "\":";
-    fresh_ = true;
-    return *this;
-  }
-  void open(char c) {
-    comma();
-    out_ += c;
-    fresh_ = true;
-  }
-  void close(char c) {
-    out_ += c;
-    fresh_ = false;
-  }
-  void null() { raw("null"); }
-  void boolean(bool b) { raw(b ? "true" : "false"); }
-  void integer(int v) {
-    char buf[16];
-    const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
-    raw(std::string_view(buf, static_cast<std::size_t>(end - buf)));
-  }
-  void number(double x) {
-    if (!std::isfinite(x)) return null();  // as dump(): NaN and infinities are null
-    std::array<char, 64> buf;
-    char* end = nlohmann::detail::to_chars(buf.data(), buf.data() + buf.size(), x);  // dump()'s own formatting
-    raw(std::string_view(buf.data(), static_cast<std::size_t>(end - buf.data())));
-  }
-  void number(const std::optional<double>& x) { x ? number(*x) : null(); }
-  void string(std::string_view s) {
-    const bool plain = std::all_of(s.begin(), s.end(), [](char c) {
-      return static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x80 && c != '"' && c != '\\';
-    });
-    if (!plain) return raw(ojson(std::string(s)).dump());  // escapes and UTF-8 checks as dump() does them
-    comma();
-    out_ += '"';
-    out_ += s;
-    out_ += '"';
-    fresh_ = false;
-  }
-  void point(const std::array<double, 3>& p) {
-    open('[');
-    for (double x : p) number(x);
-    close(']');
-  }
-  /// Already serialised JSON.
-  void raw(std::string_view text) {
-    comma();
-    out_ += text;
-    fresh_ = false;
-  }
-
- private:
-  void comma() {
-    if (!fresh_) out_ += ',';
-    fresh_ = false;
-  }
-  std::string& out_;
-  bool fresh_ = true;  // nothing written yet at this level (or right after a key)
-};
-
-void write_polygon(json_text& o, const polygon_result& p) {
-  o.open('{');
-  o.key("kind").string(to_string(p.kind));
-  o.key("bounded").boolean(p.bounded);
-  o.key("area").number(p.area);
-  o.key("vertices").open('[');
-  for (const auto& v : p.vertices) o.point(v);
-  o.close(']');
-  o.close('}');
-}
-
-/// The judgment's fields, after whatever the caller has written into the
-/// open object `o`.
-void write_judgment(json_text& o, const judge_result& r) {
-  o.key("exists").boolean(r.exists());
-  o.key("sectors").open('[');
-  for (const sector_info& s : r.sectors) {
-    o.open('{');
-    o.key("exists").boolean(s.exists);
-    o.key("tangent").boolean(s.tangent);
-    o.key("delta_deg").number(s.delta_deg);
-    o.key("half_angle_deg").number(s.half_angle_deg);
-    o.close('}');
-  }
-  o.close(']');
-  o.key("criterion").open('{');
-  o.key("verdict").boolean(r.criterion.verdict);
-  o.key("failed_step");
-  r.criterion.failed_step ? o.integer(*r.criterion.failed_step) : o.null();
-  o.key("permutations").open('[');
-  for (const permutation_result& p : r.criterion.permutations) {
-    o.open('{');
-    o.key("i").integer(p.i);
-    o.key("j").integer(p.j);
-    o.key("k").integer(p.k);
-    o.key("inside").integer(p.inside);
-    o.key("boundary").integer(p.boundary);
-    o.key("outside").integer(p.outside);
-    o.key("satisfied").boolean(p.satisfied);
-    o.close('}');
-  }
-  o.close(']');
-  o.close('}');
-  o.key("polygon");
-  write_polygon(o, r.polygons.concurrent);
-  o.key("cross_check").open('{');
-  o.key("agree").boolean(r.polygons.cross_check.agree);
-  o.key("reason").string(r.polygons.cross_check.reason);
-  o.close('}');
-  o.key("equilibrium_polygon");
-  write_polygon(o, r.polygons.equilibrium);
-  o.key("force_closure").boolean(r.forces.force_closure);
-  o.key("internal_force");
-  if (const auto& w = r.forces.witness) {
-    o.open('{');
-    o.key("forces").open('[');
-    for (const auto& f : w->forces) o.point(f);
-    o.close(']');
-    o.key("lines_meet").string(w->meet == lines_meet::point ? "point" : "parallel");
-    o.key("point");
-    w->point ? o.point(*w->point) : o.null();
-    o.key("point_in_triangle");
-    w->point_in_triangle ? o.boolean(*w->point_in_triangle) : o.null();
-    o.close('}');
-  } else {
-    o.null();
-  }
-}
-
-/// A reader for the usual shape of a line, with no DOM: one object with
-/// "id" (a string without escapes), "mu" and "contacts" (three objects with
-/// "position", "normal" and optionally "mu"), numbers as JSON numbers or
-/// strings without escapes, printable ASCII.  Anything else (unknown or
-/// repeated keys, escapes, other bytes, any invalid value) makes it give up,
-/// and the full reader, which names the field in its messages, reads the line
-/// instead: what this one accepts, the full reader reads to the same grasp.
-class plain_reader {
- public:
-  plain_reader(std::string_view line, const read_options& opt) : s_(line), opt_(opt) {}
-
-  /// Fills `g` (a blank grasp, see grasp_access, or one this reader filled
-  /// before: every field is set anew) and the id's JSON text, or returns
-  /// false, leaving `g` to be overwritten.
-  bool read(grasp& g, std::string& id_json) {
-    try {
-      std::array<contact, 3>& contacts = detail::grasp_access::contacts(g);
-      std::string_view id;
-      bool has_id = false;
-      if (!object([&](std::string_view k) {
-            if (k == "id" && !has_id) return has_id = plain_string(id);
-            if (k == "mu" && !mu_seen_) return mu_seen_ = number(detail::grasp_access::mu(g));
-            if (k == "contacts" && !contacts_seen_) return contacts_seen_ = read_contacts(contacts);
-            return false;
-          }))
-        return false;
-      skip_space();
-      if (p_ != s_.size() || !has_id || !mu_seen_ || !contacts_seen_) return false;
-      detail::grasp_access::validate(g, true);  // may throw: the full reader says why
-      id_json.assign(1, '"').append(id).push_back('"');
-      return true;
-    } catch (const std::exception&) {
-      return false;
-    }
-  }
-
- private:
-  void skip_space() {
-    while (p_ < s_.size() && (s_[p_] == ' ' || s_[p_] == '\t' || s_[p_] == '\n' || s_[p_] == '\r')) ++p_;
-  }
-  bool eat(char c) {
-    skip_space();
-    if (p_ >= s_.size() || s_[p_] != c) return false;
-    ++p_;
-    return true;
-  }
-  /// A string of printable ASCII without escapes.
-  bool plain_string(std::string_view& out) {
-    if (!eat('"')) return false;
-    const std::size_t b = p_;
-    for (; p_ < s_.size() && s_[p_] != '"'; ++p_) {
-      const auto c = static_cast<unsigned char>(s_[p_]);
-      if (c < 0x20 || c >= 0x7f || c == '\\') return false;
-    }
-    if (p_ >= s_.size()) return false;
-    out = s_.substr(b, p_++ - b);
-    return true;
-  }
-  /// `{ key : value, ... }`, `member(key)` reading each value.
-  template <class Member>
-  bool object(Member&& member) {
-    if (!eat('{')) return false;
-    if (eat('}')) return true;
-    do {
-      std::string_view k;
-      if (!plain_string(k) || !eat(':') || !member(k)) return false;
-    } while (eat(','));
-    return eat('}');
-  }
-  bool number(rational& q) {
-    skip_space();
-    std::string_view text;
-    if (p_ < s_.size() && s_[p_] == '"') {
-      if (!plain_string(text)) return false;
-    } else {
-      const std::size_t len = detail::json_number_length(s_, p_);
-      if (len == 0) return false;
-      text = s_.substr(p_, len);
-      p_ += len;
-    }
-    detail::read_rational(text, "", q);  // throws on what it cannot read
-    if (opt_.as_double) mpq_set_d(q.get_mpq_t(), nearest_double(q, ""));  // exact
-    return true;
-  }
-  bool vector(vector_3& v) {
-    return eat('[') && number(v[0]) && eat(',') && number(v[1]) && eat(',') && number(v[2]) && eat(']');
-  }
-  bool read_contacts(std::array<contact, 3>& cs) {
-    if (!eat('[')) return false;
-    for (std::size_t i = 0; i < 3; ++i) {
-      if (i > 0 && !eat(',')) return false;
-      bool position = false, normal = false, mu = false;
-      contact& c = cs[i];
-      if (!object([&](std::string_view k) {
-            if (k == "position" && !position) return position = vector(c.position);
-            if (k == "normal" && !normal) return normal = vector(c.inward_normal);
-            if (k == "mu" && !mu) {
-              if (!c.friction_coefficient) c.friction_coefficient.emplace();  // else its limbs are reused
-              return mu = number(*c.friction_coefficient);
-            }
-            return false;
-          }))
-        return false;
-      if (!position || !normal) return false;
-      if (!mu) c.friction_coefficient.reset();  // a grasp used before may have had one
-    }
-    return eat(']');
-  }
-
-  std::string_view s_;
-  const read_options& opt_;
-  std::size_t p_ = 0;
-  bool mu_seen_ = false, contacts_seen_ = false;
-};
-
-}  // namespace
-
-record read_record(std::string_view line, const read_options& options) {
-  record out;
-  out.id = "null";
-  grasp g = detail::grasp_access::blank();
-  if (plain_reader(line, options).read(g, out.id)) {
-    out.value = std::move(g);
-    return out;
-  }
-  try {
-    const document doc = parse_json(line);
-    const reader rd{doc, options};
-    if (!doc.id.empty()) out.id = doc.id;
-    out.value = rd.record();
-  } catch (const std::exception& e) {
-    out.error = e.what();
-  }
-  return out;
-}
-
-std::string judgment_json(const judge_result& r) {
-  std::string text;
-  json_text o(text);
-  o.open('{');
-  write_judgment(o, r);
-  o.close('}');
-  return text;
-}
-
-grasp parse_grasp(std::string_view line, const read_options& options) {
-  grasp g = detail::grasp_access::blank();
-  std::string id;
-  if (plain_reader(line, options).read(g, id)) return g;
-  const document doc = parse_json(line);
-  return reader{doc, options}.record();
-}
-
-float_reference::grasp to_doubles(const grasp& g) {
-  float_reference::grasp f;
-  for (int i = 0; i < 3; ++i) {
-    const std::string at = "contacts[" + std::to_string(i) + "]";
-    for (int d = 0; d < 3; ++d) {
-      f.position[i][d] = nearest_double(g[i].position[d], at + ".position[" + std::to_string(d) + "]");
-      f.inward_normal[i][d] = nearest_double(g[i].inward_normal[d], at + ".normal[" + std::to_string(d) + "]");
-    }
-    if (g[i].friction_coefficient) f.contact_mu[i] = nearest_double(*g[i].friction_coefficient, at + ".mu");
-  }
-  f.mu = nearest_double(g.friction_coefficient(), "mu");
-  return f;
-}
-
-judge_result as_judgment(const float_reference::result& f) {
-  judge_result r;
-  for (int i = 0; i < 3; ++i) {
-    r.sectors[i].exists = f.sectors[i].exists;
-    r.sectors[i].delta_deg = f.sectors[i].delta_deg;
-    if (f.sectors[i].exists) r.sectors[i].half_angle_deg = f.sectors[i].half_angle_deg;
-  }
-  r.criterion.verdict = f.verdict;
-  if (f.failed_step) r.criterion.failed_step = f.failed_step;
-  for (const auto& p : f.permutations) {
-    permutation_result q;
-    q.i = p.i;
-    q.j = p.j;
-    q.k = p.k;
-    q.inside = p.inside;
-    q.boundary = p.boundary;
-    q.outside = p.outside;
-    q.satisfied = p.satisfied;
-    r.criterion.permutations.push_back(q);
-  }
-  auto region = [](const float_reference::region& g) {
-    polygon_result p;
-    p.kind = g.kind;
-    p.bounded = g.bounded;
-    p.area = g.area;
-    p.vertices = g.vertices;
-    return p;
-  };
-  r.polygons.concurrent = region(f.polygon);
-  r.polygons.equilibrium = region(f.equilibrium);
-  r.polygons.cross_check.agree = f.verdict == (f.polygon.kind == polygon_kind::polygon);
-  r.polygons.cross_check.reason = "float reference: criterion and float polygon compared with tolerance";
-  r.forces.force_closure = f.force_closure;
-  if (f.forces) {
-    internal_force_witness w;
-    w.forces = *f.forces;
-    r.forces.witness = w;
-  }
-  return r;
-}
 
 std::string judge_line(std::string_view line, const read_options& options, bool& failed) {
   judge_options o;
@@ -491,35 +65,25 @@ bool judge_line_into(std::string_view line, const judge_options& options, std::s
     // One grasp per thread, refilled line after line: its rationals keep
     // their limbs, so reading a usual line makes no GMP allocation.
     thread_local grasp g = detail::grasp_access::blank();
-    if (plain_reader(line, options.read).read(g, id)) {
-      if (id_text) *id_text = id;
-    } else {
-      const document doc = parse_json(line);
-      const reader rd{doc, options.read};
-      if (!doc.id.empty()) {
-        id = doc.id;  // as written (docs/cli.md): never merged with another id, never lost
-        if (id_text && id != "null") *id_text = id;
-      }
-      g = rd.record();
+    try {
+      detail::read_grasp(line, options.read, g, id);
+    } catch (...) {
+      if (id_text && id != "null") *id_text = id;
+      throw;
     }
+    if (id_text && id != "null") *id_text = id;
     const judge_result r = options.engine == engine::exact
                                ? judge(g, options.settings)
                                : as_judgment(float_reference::judge(to_doubles(g), options.float_options));
-    json_text o(out);
-    o.open('{');
-    o.key("id").raw(id);
-    write_judgment(o, r);
-    o.close('}');
+    detail::append_judgment(out, id, r);
     return false;
   } catch (const std::exception& e) {
     // Bad input is std::invalid_argument; anything else (e.g. bad_alloc on a
     // huge exact number) still yields an error line: nothing is dropped.
-    const ojson message = dynamic_cast<const std::invalid_argument*>(&e) ? std::string(e.what())
-                                                                         : std::string("internal error: ") + e.what();
     out.resize(start);
-    out.append("{\"id\":").append(id).append(",\"error\":");
-    out += message.dump(-1, ' ', false, ojson::error_handler_t::replace);
-    out += '}';
+    detail::append_error(out, id,
+                         dynamic_cast<const std::invalid_argument*>(&e) ? std::string(e.what())
+                                                                        : std::string("internal error: ") + e.what());
     return true;
   }
 }
@@ -842,10 +406,10 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
       const std::size_t from = j == 0 ? 0 : b.ends[j - 1];
       out.write(b.text.data() + run, static_cast<std::streamsize>(from - run));
       run = b.ends[j];
-      const ojson message =
-          "id: " + id + " repeats the id of line " + std::to_string(*first) + " (ids must be unique in a stream)";
-      out << "{\"id\":" << id << ",\"error\":" << message.dump(-1, ' ', false, ojson::error_handler_t::replace)
-          << "}\n";
+      std::string error;
+      detail::append_error(error, id,
+                           "id: " + id + " repeats the id of line " + std::to_string(*first) + " (ids must be unique in a stream)");
+      out << error << '\n';
       failures += 1 - static_cast<std::size_t>(b.failed[j]);  // an error line either way
     }
     out.write(b.text.data() + run, static_cast<std::streamsize>(b.ends[lines - 1] - run));
@@ -903,7 +467,7 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
           const void* nl = std::memchr(b->input.data() + from, '\n', b->input.size() - from);
           const std::size_t to = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - b->input.data())
                                     : b->input.size();
-          b->lines.emplace_back(from, to > from && b->input[to - 1] == '\r' ? to - 1 : to);
+          b->lines.emplace_back(from, detail::line_end(b->input, from, to));
           from = to + 1;
         }
         const std::size_t lines = b->lines.size();

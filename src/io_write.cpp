@@ -1,0 +1,183 @@
+// The JSON Lines writer: the contract's output line, byte for byte what
+// nlohmann's ordered_json::dump() gives, without building a tree.
+#include "concur/io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <string>
+
+#include "io_detail.hpp"
+
+namespace concur {
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+/// JSON text written straight into a string, byte for byte what
+/// `ordered_json::dump()` gives for the same tree (the contract's format): no
+/// intermediate tree, one buffer per line.
+class json_text {
+ public:
+  explicit json_text(std::string& out) : out_(out) {}
+  json_text& key(std::string_view k) {  // keys are this file's own ASCII names
+    comma();
+    out_ += '"';
+    out_ += k;
+    out_ += "\":";
+    fresh_ = true;
+    return *this;
+  }
+  void open(char c) {
+    comma();
+    out_ += c;
+    fresh_ = true;
+  }
+  void close(char c) {
+    out_ += c;
+    fresh_ = false;
+  }
+  void null() { raw("null"); }
+  void boolean(bool b) { raw(b ? "true" : "false"); }
+  void integer(int v) {
+    char buf[16];
+    const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+    raw(std::string_view(buf, static_cast<std::size_t>(end - buf)));
+  }
+  void number(double x) {
+    if (!std::isfinite(x)) return null();  // as dump(): NaN and infinities are null
+    std::array<char, 64> buf;
+    char* end = nlohmann::detail::to_chars(buf.data(), buf.data() + buf.size(), x);  // dump()'s own formatting
+    raw(std::string_view(buf.data(), static_cast<std::size_t>(end - buf.data())));
+  }
+  void number(const std::optional<double>& x) { x ? number(*x) : null(); }
+  void string(std::string_view s) {
+    const bool plain = std::all_of(s.begin(), s.end(), [](char c) {
+      return static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x80 && c != '"' && c != '\\';
+    });
+    if (!plain) return raw(ojson(std::string(s)).dump());  // escapes and UTF-8 checks as dump() does them
+    comma();
+    out_ += '"';
+    out_ += s;
+    out_ += '"';
+    fresh_ = false;
+  }
+  void point(const std::array<double, 3>& p) {
+    open('[');
+    for (double x : p) number(x);
+    close(']');
+  }
+  /// Already serialised JSON.
+  void raw(std::string_view text) {
+    comma();
+    out_ += text;
+    fresh_ = false;
+  }
+
+ private:
+  void comma() {
+    if (!fresh_) out_ += ',';
+    fresh_ = false;
+  }
+  std::string& out_;
+  bool fresh_ = true;  // nothing written yet at this level (or right after a key)
+};
+
+void write_polygon(json_text& o, const polygon_result& p) {
+  o.open('{');
+  o.key("kind").string(to_string(p.kind));
+  o.key("bounded").boolean(p.bounded);
+  o.key("area").number(p.area);
+  o.key("vertices").open('[');
+  for (const auto& v : p.vertices) o.point(v);
+  o.close(']');
+  o.close('}');
+}
+
+/// The judgment's fields, after whatever the caller has written into the
+/// open object `o`.
+void write_judgment(json_text& o, const judge_result& r) {
+  o.key("exists").boolean(r.exists());
+  o.key("sectors").open('[');
+  for (const sector_info& s : r.sectors) {
+    o.open('{');
+    o.key("exists").boolean(s.exists);
+    o.key("tangent").boolean(s.tangent);
+    o.key("delta_deg").number(s.delta_deg);
+    o.key("half_angle_deg").number(s.half_angle_deg);
+    o.close('}');
+  }
+  o.close(']');
+  o.key("criterion").open('{');
+  o.key("verdict").boolean(r.criterion.verdict);
+  o.key("failed_step");
+  r.criterion.failed_step ? o.integer(*r.criterion.failed_step) : o.null();
+  o.key("permutations").open('[');
+  for (const permutation_result& p : r.criterion.permutations) {
+    o.open('{');
+    o.key("i").integer(p.i);
+    o.key("j").integer(p.j);
+    o.key("k").integer(p.k);
+    o.key("inside").integer(p.inside);
+    o.key("boundary").integer(p.boundary);
+    o.key("outside").integer(p.outside);
+    o.key("satisfied").boolean(p.satisfied);
+    o.close('}');
+  }
+  o.close(']');
+  o.close('}');
+  o.key("polygon");
+  write_polygon(o, r.polygons.concurrent);
+  o.key("cross_check").open('{');
+  o.key("agree").boolean(r.polygons.cross_check.agree);
+  o.key("reason").string(r.polygons.cross_check.reason);
+  o.close('}');
+  o.key("equilibrium_polygon");
+  write_polygon(o, r.polygons.equilibrium);
+  o.key("force_closure").boolean(r.forces.force_closure);
+  o.key("internal_force");
+  if (const auto& w = r.forces.witness) {
+    o.open('{');
+    o.key("forces").open('[');
+    for (const auto& f : w->forces) o.point(f);
+    o.close(']');
+    o.key("lines_meet").string(w->meet == lines_meet::point ? "point" : "parallel");
+    o.key("point");
+    w->point ? o.point(*w->point) : o.null();
+    o.key("point_in_triangle");
+    w->point_in_triangle ? o.boolean(*w->point_in_triangle) : o.null();
+    o.close('}');
+  } else {
+    o.null();
+  }
+}
+
+}  // namespace
+
+std::string judgment_json(const judge_result& r) {
+  std::string text;
+  json_text o(text);
+  o.open('{');
+  write_judgment(o, r);
+  o.close('}');
+  return text;
+}
+
+void detail::append_judgment(std::string& out, std::string_view id, const judge_result& r) {
+  json_text o(out);
+  o.open('{');
+  o.key("id").raw(id);
+  write_judgment(o, r);
+  o.close('}');
+}
+
+void detail::append_error(std::string& out, std::string_view id, const std::string& message) {
+  out.append("{\"id\":").append(id).append(",\"error\":");
+  out += ojson(message).dump(-1, ' ', false, ojson::error_handler_t::replace);
+  out += '}';
+}
+
+}  // namespace concur
