@@ -15,7 +15,8 @@ location from_signs(int s_minus, int s_plus) {
 
 /// Does apex r_p lie on the closed ray from r_q along d_q(sd)?  (p != q)
 bool apex_on_ray(const prepared& pr, int p, int q, side sd, tie_record& tie) {
-  return tie(pr.sign(apex_off_ray_line{p, q, sd})) == 0 && tie(pr.sign(apex_along_ray{p, q, sd})) > 0;
+  return tie(pr.sign(apex_and_ray{apex_and_ray::off_line, p, q, sd})) == 0 &&
+         tie(pr.sign(apex_and_ray{apex_and_ray::along, p, q, sd})) > 0;
 }
 
 location locate_apex(const prepared& pr, int p, int k, tie_record& tie) {

@@ -1,3 +1,4 @@
+// concur generate: reproducible certified test grasps of every kind.
 #include "concur/generate.hpp"
 
 #include <nlohmann/json.hpp>

@@ -1,3 +1,4 @@
+// The input model: validated grasps of exact rationals, and reading numbers.
 #include "concur/grasp.hpp"
 
 #include <mpfr.h>

@@ -62,20 +62,18 @@ const std::vector<hp_line>& sector_and_edge_lines() {
 
 namespace {
 
-/// A vertex's point in each frame a sign needs, computed once (the cache is
-/// allocated on first use: most vertices never need one).
-class vertex_point {
- public:
-  explicit vertex_point(const vertex& v) : v_(v) {}
+using point_cache = std::unique_ptr<per_frame<homogeneous_point>>;
+
+/// A vertex's point in each frame a sign needs, computed once into `cache`
+/// (allocated on first use: most vertices never need one).
+struct vertex_point {
+  const vertex* v;
+  point_cache* cache;
   template <class F>
   const homogeneous_point<F>& of(const frame<F>& f) const {
-    if (!cache_) cache_ = std::make_unique<per_frame<homogeneous_point>>();
-    return cache_->template get<F>([&] { return point_of(f, v_); });
+    if (!*cache) *cache = std::make_unique<per_frame<homogeneous_point>>();
+    return (*cache)->template get<F>([&] { return point_of(f, *v); });
   }
-
- private:
-  vertex v_;
-  mutable std::unique_ptr<per_frame<homogeneous_point>> cache_;
 };
 
 using side_of_line = point_against_line<vertex_point>;
@@ -116,7 +114,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
   };
   // The sign of point p against line ih: the expanded form on the lines'
   // shared data first (in the filter, then in intervals), then the full cascade.
-  auto against = [&](std::size_t ih, const vertex_point& p, const homogeneous_point<filtered>& fp) {
+  auto against = [&](std::size_t ih, const vertex_point& p, const homogeneous_point<filtered>& fp) __attribute__((always_inline)) {
     const side_of_line pred{lines[ih], &p};
     if (!quick_ok) return pr.sign(pred);
     return pr.sign(pred, side_of_line::expanded(line_dir[ih], line_const[ih], fp), [&] {
@@ -128,7 +126,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
   // tests), and in the other frames once a sign needs them.
   std::vector<homogeneous_point<filtered>> kept_points;
   kept_points.reserve(8);
-  std::vector<vertex_point> kept;
+  std::vector<point_cache> kept;
   kept.reserve(8);
   // Apexes judged so far: 1 a vertex, -1 not (0 not yet).
   std::array<int, 3> apex_state{};
@@ -139,7 +137,8 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
     for (const vertex& v : inner->vertices) {
       const int sign_w = v.apex >= 0 ? 1 : pr.sign(lines_orientation{v.a, v.b}).value;
       const homogeneous_point<filtered> fp = quick_ok ? point_of(ff, v) : homogeneous_point<filtered>{};
-      vertex_point vp(v);
+      point_cache v_cache;
+      const vertex_point vp{&v, &v_cache};
       bool feasible = true;
       for (std::size_t ih = 0; ih < n && feasible; ++ih) {
         const hp_line& h = lines[ih];
@@ -150,7 +149,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       if (feasible) {  // distinct already; its approximation kept
         out.vertices.push_back(v);
         kept_points.push_back(fp);
-        kept.push_back(std::move(vp));
+        kept.push_back(std::move(v_cache));
       }
     }
   // Every vertex of the (line-free) intersection is the crossing of two
@@ -180,7 +179,8 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       } else if (quick_ok) {
         fp = crossing(ff.apex[a.apex], line_dir[ia], ff.apex[b.apex], line_dir[ib]);
       }
-      vertex_point cp(c);
+      point_cache c_cache;
+      const vertex_point cp{&c, &c_cache};
       bool feasible = true;
       for (std::size_t ih = 0; ih < n && feasible; ++ih) {
         const hp_line& h = lines[ih];
@@ -203,7 +203,8 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         if (quick_ok && (filtered_sign(quick[0]).is_certain_nonzero() || filtered_sign(quick[1]).is_certain_nonzero()))
           continue;
         auto same = [&](bool y) {
-          const differ pred{y, &cp, &kept[vi]};
+          const vertex_point kp{&out.vertices[vi], &kept[vi]};
+          const differ pred{y, &cp, &kp};
           return (quick_ok ? pr.sign(pred, quick[y]) : pr.sign(pred)).value == 0;
         };
         seen = same(false) && same(true);
@@ -213,7 +214,7 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         c.approx = approximate(pr, c, cp.of(pr.interval_frame()));
         out.vertices.push_back(c);
         kept_points.push_back(fp);
-        kept.push_back(std::move(cp));
+        kept.push_back(std::move(c_cache));
       }
     }
   if (out.vertices.empty()) {

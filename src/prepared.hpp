@@ -37,17 +37,18 @@ class prepared {
 
   /// The exact sign of a predicate (predicates.hpp) through the cascade.
   template <class Pred>
-  certified_sign sign(const Pred& pred) const {
+  [[gnu::always_inline]] certified_sign sign(const Pred& pred) const {
     return oracle_.sign(pred);
   }
   /// As above with the caller's quick filter value of the predicate's own
   /// expression (sign_oracle::sign).
   template <class Pred>
-  certified_sign sign(const Pred& pred, const filtered& quick) const {
+  [[gnu::always_inline]] certified_sign sign(const Pred& pred, const filtered& quick) const {
     return oracle_.sign(pred, quick);
   }
   template <class Pred, class QuickInterval>
-  certified_sign sign(const Pred& pred, const filtered& quick, QuickInterval&& quick_interval) const {
+  [[gnu::always_inline]] certified_sign sign(const Pred& pred, const filtered& quick,
+                                             QuickInterval&& quick_interval) const {
     return oracle_.sign(pred, quick, std::forward<QuickInterval>(quick_interval));
   }
 

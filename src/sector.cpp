@@ -1,3 +1,4 @@
+// The frictional sectors' report: existence exactly, angles approximated.
 #include "concur/sector.hpp"
 
 #include <cmath>

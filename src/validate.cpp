@@ -1,3 +1,4 @@
+// Validating float verdicts against the exact judgment (concur validate).
 #include "concur/validate.hpp"
 
 #include <nlohmann/json.hpp>

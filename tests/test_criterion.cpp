@@ -1,3 +1,4 @@
+// The criterion (Steps 1 and 4) on hand-derived exact cases and against CGAL.
 #include <concur/criterion.hpp>
 #include <concur/judge.hpp>
 #include <gtest/gtest.h>

@@ -346,3 +346,48 @@ TEST(exact_layer, double_and_integer_setups_judge_alike) {
   EXPECT_GT(ties, 10);
   EXPECT_GT(lazily, 50);  // exact fallbacks went through the lazily built integers
 }
+
+namespace {
+
+/// A point source over a fixed vertex, for evaluating point_against_line
+/// outside the half-plane layer.
+struct fixed_point {
+  vertex v;
+  template <class F>
+  homogeneous_point<F> of(const frame<F>& f) const {
+    return point_of(f, v);
+  }
+};
+
+}  // namespace
+
+// point_against_line is one polynomial in two arrangements (the factored
+// form its cascade ends with, the expanded form callers evaluate first on
+// shared data): they must be equal exactly, on every line against every
+// crossing of two lines, including degenerate grasps with exact zeros.
+TEST(exact_layer, both_arrangements_of_the_side_predicate_are_the_same_polynomial) {
+  concur::test::random_grasps gen(23);
+  int compared = 0, zeros = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const concur::grasp g = trial % 2 ? gen.next() : gen.planar_degenerate();
+    const prepared p(g);
+    if (!p.all_sectors_exist()) continue;
+    const frame<element>& fe = p.exact_frame();
+    const auto& lines = sector_and_edge_lines();
+    for (std::size_t a = 0; a < lines.size(); ++a)
+      for (std::size_t b = a + 1; b < lines.size(); ++b) {
+        const fixed_point pt{vertex{lines[a], lines[b], shared_apex(lines[a], lines[b]), {0, 0}}};
+        for (const hp_line& h : lines) {
+          using pred = point_against_line<fixed_point>;
+          const vec2<element> dh = direction(fe, h);
+          const element expanded = pred::expanded(dh, cross(dh, fe.apex[h.apex]), pt.of(fe));
+          const element full = pred{h, &pt}(fe);
+          ASSERT_EQ(sign(expanded - full), 0) << "trial " << trial;
+          zeros += sign(full) == 0;
+          ++compared;
+        }
+      }
+  }
+  EXPECT_GT(compared, 5000);
+  EXPECT_GT(zeros, 500);  // points on lines: their own, and degenerate coincidences
+}

@@ -1,3 +1,4 @@
+// Grasp validation, number reading and rounding to doubles.
 #include <concur/grasp.hpp>
 #include <gtest/gtest.h>
 

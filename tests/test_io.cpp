@@ -1,3 +1,4 @@
+// The JSON Lines contract: reading, writing, streams, ids and bad input.
 #include <concur/generate.hpp>
 #include <concur/io.hpp>
 #include <gtest/gtest.h>

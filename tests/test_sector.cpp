@@ -1,3 +1,4 @@
+// Frictional sectors: existence, tangency and angles on hand-derived cases.
 #include <concur/sector.hpp>
 #include <gtest/gtest.h>
 

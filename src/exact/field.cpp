@@ -1,3 +1,4 @@
+// Exact arithmetic in Q(sqrt D1, sqrt D2, sqrt D3): products, enclosures, the sign.
 #include "exact/field.hpp"
 
 #include <CGAL/FPU.h>

@@ -24,7 +24,7 @@
 
 namespace concur::detail {
 
-/// The fallback's integer type (CGAL::Mpzf: measured ~5x faster than mpq).
+/// The fallback's integer type (CGAL::Mpzf; docs/performance.md says why).
 using exact_int = CGAL::Mpzf;
 /// The exact integer of a GMP integer.  CGAL 5.5's Mpzf(mpz_class) drops the
 /// sign and mishandles zero, so go through the magnitude.

@@ -30,7 +30,7 @@ class sign_oracle {
 
   /// The exact sign of pred(frame<F>); requires all sectors to exist.
   template <class Pred>
-  certified_sign sign(const Pred& pred) const {
+  [[gnu::always_inline]] certified_sign sign(const Pred& pred) const {
     if (filter_ok_) {  // no rounding mode needed
       const uncertain_sign s = filtered_sign(pred(filter_frame_));
       if (s.is_certain()) return certified_sign::proved(s.value(), false);
@@ -44,7 +44,7 @@ class sign_oracle {
   /// filter stage is not evaluated again.  `quick` is only read when
   /// filter_ok().
   template <class Pred>
-  certified_sign sign(const Pred& pred, const filtered& quick) const {
+  [[gnu::always_inline]] certified_sign sign(const Pred& pred, const filtered& quick) const {
     if (filter_ok_) {
       const uncertain_sign s = filtered_sign(quick);
       if (s.is_certain()) return certified_sign::proved(s.value(), false);
@@ -59,17 +59,12 @@ class sign_oracle {
   /// non-zero sign from either settles; otherwise pred's own cascade runs
   /// (and reports an exact zero, or a near tie, itself).
   template <class Pred, class QuickInterval>
-  certified_sign sign(const Pred& pred, const filtered& quick, QuickInterval&& quick_interval) const {
+  [[gnu::always_inline]] certified_sign sign(const Pred& pred, const filtered& quick,
+                                             QuickInterval&& quick_interval) const {
     if (filter_ok_) {
       const uncertain_sign s = filtered_sign(quick);
       if (s.is_certain_nonzero()) return {s.value(), tie_level::none};
-      if (!s.is_certain()) {
-        std::optional<CGAL::Protect_FPU_rounding<true>> guard;
-        if (upward_depth_ == 0) guard.emplace();
-        else ensure_upward();
-        const uncertain_sign t = interval_sign(quick_interval());
-        if (t.is_certain_nonzero()) return {t.value(), tie_level::none};
-      }
+      if (!s.is_certain()) return after_quick_filter(pred, quick_interval);
     }
     return sign(pred);
   }
@@ -117,6 +112,18 @@ class sign_oracle {
   int fallbacks() const { return fallbacks_; }
 
  private:
+  template <class Pred, class QuickInterval>
+  certified_sign after_quick_filter(const Pred& pred, QuickInterval& quick_interval) const {
+    {
+      std::optional<CGAL::Protect_FPU_rounding<true>> guard;
+      if (upward_depth_ == 0) guard.emplace();
+      else ensure_upward();
+      const uncertain_sign t = interval_sign(quick_interval());
+      if (t.is_certain_nonzero()) return {t.value(), tie_level::none};
+    }
+    return sign(pred);
+  }
+
   template <class Pred>
   certified_sign beyond_filter(const Pred& pred) const {
     {

@@ -76,25 +76,18 @@ struct rays_orientation {
   }
 };
 
-/// Apex r_p against the line of the ray from r_q along d_q(s):
-/// cross(d_q(s), r_p - r_q), zero iff r_p is on the line.
-struct apex_off_ray_line {
+/// Apex r_p against the ray from r_q along d = d_q(s) (p != q), v = r_p - r_q:
+/// `off_line` is cross(d, v), zero iff r_p lies on the ray's line; `along`
+/// is dot(d, v), positive iff r_p lies ahead of r_q along it.
+struct apex_and_ray {
+  enum measure_t { off_line, along } measure;
   int p, q;
   side s;
   template <class F>
   F operator()(const frame<F>& f) const {
-    return cross(f.dir[q][s], f.apex[p] - f.apex[q]);
-  }
-};
-
-/// Apex r_p's position along the ray from r_q along d_q(s):
-/// dot(d_q(s), r_p - r_q), positive iff r_p is ahead of r_q.
-struct apex_along_ray {
-  int p, q;
-  side s;
-  template <class F>
-  F operator()(const frame<F>& f) const {
-    return dot(f.dir[q][s], f.apex[p] - f.apex[q]);
+    const vec2<F>& d = f.dir[q][s];
+    const vec2<F> v = f.apex[p] - f.apex[q];
+    return measure == off_line ? cross(d, v) : dot(d, v);
   }
 };
 
