@@ -3,7 +3,7 @@
 
 #include <mpfr.h>
 
-#include "exact/field.hpp"
+#include "exact/predicates.hpp"
 #include "grasp_access.hpp"
 
 #include <algorithm>
@@ -24,16 +24,13 @@ std::string show(const vector_3& v) {
   throw std::invalid_argument(std::string(field) + ": " + what);
 }
 
-vector_3 sub(const vector_3& a, const vector_3& b) {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-
 bool is_zero(const vector_3& v) { return sgn(v[0]) == 0 && sgn(v[1]) == 0 && sgn(v[2]) == 0; }
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
-/// True when a certified double evaluation shows K = (r2 - r1) x (r3 - r2)
-/// non-zero; false means "not shown" (the exact test decides).  mpq_get_d
+/// True when the filter shows K = (r2 - r1) x (r3 - r2) non-zero (the same
+/// contact_plane_normal the exact test evaluates in rationals); false means
+/// "not shown" (the exact test decides).  mpq_get_d
 /// truncates, so |x - x~| < 2^-52 |x~| for x~ of normal size: the filter's
 /// input condition with m = |x~| (docs/math.md section 3).
 bool surely_not_collinear(const std::array<contact, 3>& cs) {
@@ -47,15 +44,8 @@ bool surely_not_collinear(const std::array<contact, 3>& cs) {
       else if (m >= 0x1p-60 && m <= 0x1p60) r[i][d] = filtered(v, m, 64);
       else return false;
     }
-  std::array<filtered, 3> a, b;
-  for (int d = 0; d < 3; ++d) {
-    a[d] = r[1][d] - r[0][d];
-    b[d] = r[2][d] - r[1][d];
-  }
-  for (int d = 0; d < 3; ++d) {
-    const int e = (d + 1) % 3, f = (d + 2) % 3;
-    if (detail::filtered_sign(a[e] * b[f] - a[f] * b[e]).is_certain_nonzero()) return true;
-  }
+  for (const filtered& k : detail::contact_plane_normal(r))
+    if (detail::filtered_sign(k).is_certain_nonzero()) return true;
   return false;
 }
 
@@ -102,9 +92,8 @@ void grasp::validate(bool canonical) {
 }
 
 void grasp::check_not_collinear() const {
-  const vector_3 a = sub(contacts_[1].position, contacts_[0].position);
-  const vector_3 b = sub(contacts_[2].position, contacts_[1].position);
-  const vector_3 k = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  const vector_3 k = detail::contact_plane_normal<rational>(
+      {contacts_[0].position, contacts_[1].position, contacts_[2].position});
   if (is_zero(k))
     fail("contacts", "positions " + show(contacts_[0].position) + ", " + show(contacts_[1].position) +
                          ", " + show(contacts_[2].position) +

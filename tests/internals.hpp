@@ -1,8 +1,10 @@
 #pragma once
 // The tests' one door into concur's private headers (src/): the exact layer,
 // the prepared grasp, the judgment's steps, the half-plane layer, the CGAL
-// seam and the CGAL reference computations.  Tests that check internals
-// include this, never a private header by name.
+// seam, the CGAL reference computations and the strict JSON scanner.  Tests
+// and fuzz harnesses that check internals include this, never a private
+// header by name -- except test_cgal_core.cpp, which must include
+// cgal_core_quiet.hpp before CGAL's CORE headers, as src/polygon_cgal.cpp does.
 
 #include "cgal_core_report.hpp"
 #include "cgal_reference.hpp"
@@ -11,6 +13,7 @@
 #include "exact/predicates.hpp"
 #include "halfplane.hpp"
 #include "internal.hpp"
+#include "json_line.hpp"
 #include "judgment.hpp"
 #include "polygon_cgal.hpp"
 #include "prepared.hpp"

@@ -164,6 +164,19 @@ F dot3(const row3<F>& a, const row3<F>& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+/// The contact plane's normal K = (r2 - r1) x (r3 - r2) of three points over
+/// any number type (the filter, rationals): zero iff they are collinear or
+/// coincident.
+template <class F>
+row3<F> contact_plane_normal(const std::array<row3<F>, 3>& r) {
+  row3<F> a, b;
+  for (int d = 0; d < 3; ++d) {
+    a[d] = r[1][d] - r[0][d];
+    b[d] = r[2][d] - r[1][d];
+  }
+  return cross3(a, b);
+}
+
 /// The internal force f_i (2D frame) of the coefficients a = (a12, a13, a23).
 template <class F>
 vec2<F> internal_force(const frame<F>& f, const row3<F>& a, int i) {

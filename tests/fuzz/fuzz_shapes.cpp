@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "json_line.hpp"
+#include "internals.hpp"  // json_line.hpp
 
 namespace {
 
