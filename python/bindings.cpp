@@ -177,29 +177,30 @@ PYBIND11_MODULE(_concur, m) {
   m.doc() = "concur: exact judgments of three-finger frictional grasps (C++ core).";
   m.def(
       "judge_json",
-      [](const py::dict& grasp) {
-        const concur::grasp g = to_grasp(grasp);
+      [](const py::dict& grasp, bool outward_normals) {
+        const concur::grasp given = to_grasp(grasp);
         py::gil_scoped_release release;
-        return concur::judgment_json(concur::judge(g));
+        return concur::judgment_json(concur::judge(outward_normals ? concur::with_normals_reversed(given) : given));
       },
-      py::arg("grasp"), "The contract's JSON object (without the id) for one grasp dict.");
+      py::arg("grasp"), py::arg("outward_normals") = false,
+      "The contract's JSON object (without the id) for one grasp dict.");
   m.def(
       "judge_line",
-      [](const std::string& line, bool as_double) {
+      [](const std::string& line, bool as_double, bool outward_normals) {
         bool failed = false;
         py::gil_scoped_release release;
-        return concur::judge_line(line, concur::read_options{as_double}, failed);
+        return concur::judge_line(line, concur::read_options{as_double, outward_normals}, failed);
       },
-      py::arg("line"), py::arg("as_double") = false,
+      py::arg("line"), py::arg("as_double") = false, py::arg("outward_normals") = false,
       "Judges one JSON Lines record exactly as `concur judge` does; returns the output line.");
   m.def(
       "draw_svg",
-      [](const py::dict& grasp, const std::string& name) {
-        const concur::grasp g = to_grasp(grasp);
+      [](const py::dict& grasp, const std::string& name, bool outward_normals) {
+        const concur::grasp given = to_grasp(grasp);
         py::gil_scoped_release release;
-        return concur::draw(g, {name, {}}).svg;
+        return concur::draw(outward_normals ? concur::with_normals_reversed(given) : given, {name, {}}).svg;
       },
-      py::arg("grasp"), py::arg("name") = "", "The SVG picture of one grasp dict (concur draw).");
+      py::arg("grasp"), py::arg("name") = "", py::arg("outward_normals") = false, "The SVG picture of one grasp dict (concur draw).");
   m.def("judge_batch", &judge_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"),
         "Judges N grasps given as float64 arrays; see concur.judge_batch.");
 }

@@ -1,6 +1,9 @@
 // concur generate: reproducible certified test grasps of every kind.
 #include "concur/generate.hpp"
 
+#include <charconv>
+#include <stdexcept>
+
 #include <nlohmann/json.hpp>
 
 #include <random>
@@ -161,7 +164,7 @@ std::vector<grasp> generate(generate_kind kind, std::size_t count, std::uint32_t
   return out;
 }
 
-std::string certified_record(const std::string& id, const grasp& g) {
+std::string certified_record(const std::string& id, const grasp& g, bool outward_normals) {
   using ojson = nlohmann::ordered_json;
   ojson o = ojson::object();
   o["id"] = id;
@@ -170,13 +173,74 @@ std::string certified_record(const std::string& id, const grasp& g) {
   for (const contact& c : g.contacts()) {
     ojson j = ojson::object();
     j["position"] = {to_string(c.position[0]), to_string(c.position[1]), to_string(c.position[2])};
-    j["normal"] = {to_string(c.inward_normal[0]), to_string(c.inward_normal[1]), to_string(c.inward_normal[2])};
+    const rational sense = outward_normals ? -1 : 1;
+    j["normal"] = {to_string(sense * c.inward_normal[0]), to_string(sense * c.inward_normal[1]),
+                   to_string(sense * c.inward_normal[2])};
     if (c.friction_coefficient) j["mu"] = to_string(*c.friction_coefficient);
     cs.push_back(j);
   }
   o["contacts"] = cs;
   o["certified"] = ojson::parse(judgment_json(judge(g)));
   return o.dump();
+}
+
+grasp rounded_to_doubles(const grasp& g) {
+  std::array<contact, 3> cs = g.contacts();
+  for (int i = 0; i < 3; ++i) {
+    const std::string at = "contacts[" + std::to_string(i) + "]";
+    contact& c = cs[static_cast<std::size_t>(i)];
+    for (int d = 0; d < 3; ++d) {
+      c.position[d] = rational(nearest_double(c.position[d], at + ".position[" + std::to_string(d) + "]"));
+      c.inward_normal[d] = rational(nearest_double(c.inward_normal[d], at + ".normal[" + std::to_string(d) + "]"));
+    }
+    if (c.friction_coefficient) c.friction_coefficient = rational(nearest_double(*c.friction_coefficient, at + ".mu"));
+  }
+  return grasp(std::move(cs), rational(nearest_double(g.friction_coefficient(), "mu")));
+}
+
+namespace {
+
+bool is_double(const rational& x) { return rational(nearest_double(x, "")) == x; }
+
+/// The shortest decimal that reads back as x, a binary64 value.
+std::string shortest(const rational& x, const std::string& field) {
+  if (!is_double(x)) throw std::invalid_argument(field + ": " + to_string(x) + " is not a binary64 value");
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, nearest_double(x, field));
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+bool holds_only_doubles(const grasp& g) {
+  if (!is_double(g.friction_coefficient())) return false;
+  for (const contact& c : g.contacts()) {
+    for (int d = 0; d < 3; ++d)
+      if (!is_double(c.position[d]) || !is_double(c.inward_normal[d])) return false;
+    if (c.friction_coefficient && !is_double(*c.friction_coefficient)) return false;
+  }
+  return true;
+}
+
+std::string certified_double_record(const std::string& id, const grasp& g, bool outward_normals) {
+  using ojson = nlohmann::ordered_json;
+  std::string o = "{\"id\":" + ojson(id).dump() + ",\"mu\":" + shortest(g.friction_coefficient(), "mu") + ",\"contacts\":[";
+  for (int i = 0; i < 3; ++i) {
+    const std::string at = "contacts[" + std::to_string(i) + "]";
+    const contact& c = g[i];
+    auto vec = [&](const vector_3& v, const std::string& field) {
+      return "[" + shortest(v[0], field + "[0]") + "," + shortest(v[1], field + "[1]") + "," +
+             shortest(v[2], field + "[2]") + "]";
+    };
+    const rational sense = outward_normals ? -1 : 1;
+    const vector_3 normal = {sense * c.inward_normal[0], sense * c.inward_normal[1], sense * c.inward_normal[2]};
+    o += std::string(i ? "," : "") + "{\"position\":" + vec(c.position, at + ".position") +
+         ",\"normal\":" + vec(normal, at + ".normal");
+    if (c.friction_coefficient) o += ",\"mu\":" + shortest(*c.friction_coefficient, at + ".mu");
+    o += "}";
+  }
+  o += "],\"certified\":" + judgment_json(judge(g)) + "}";
+  return o;
 }
 
 }  // namespace concur

@@ -128,6 +128,13 @@ grasp make_grasp(const double (&positions)[3][3], const double (&inward_normals)
   return grasp(std::move(cs), exact_value(friction_coefficient, "mu"));
 }
 
+grasp with_normals_reversed(const grasp& g) {
+  std::array<contact, 3> cs = g.contacts();
+  for (contact& c : cs)
+    for (rational& x : c.inward_normal) x = -x;
+  return grasp(std::move(cs), g.friction_coefficient());
+}
+
 rational parse_rational(std::string_view text, std::string_view field) {
   rational q;
   detail::read_rational(text, field, q);

@@ -214,10 +214,14 @@ class plain_reader {
 
 void detail::read_grasp(std::string_view line, const read_options& options, grasp& g, std::string& id) {
   id = "null";
-  if (plain_reader(line, options).read(g, id)) return;
-  const document doc = parse_json(line);
-  if (!doc.id.empty()) id = doc.id;  // as written (docs/cli.md): never merged with another id, never lost
-  g = reader{doc, options}.record();
+  if (!plain_reader(line, options).read(g, id)) {
+    const document doc = parse_json(line);
+    if (!doc.id.empty()) id = doc.id;  // as written (docs/cli.md): never merged with another id, never lost
+    g = reader{doc, options}.record();
+  }
+  if (options.outward_normals)  // exact; a valid grasp stays valid
+    for (contact& c : detail::grasp_access::contacts(g))
+      for (rational& x : c.inward_normal) mpq_neg(x.get_mpq_t(), x.get_mpq_t());
 }
 
 record read_record(std::string_view line, const read_options& options) {

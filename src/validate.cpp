@@ -1,6 +1,8 @@
 // Validating float verdicts against the exact judgment (concur validate).
 #include "concur/validate.hpp"
 
+#include "concur/generate.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include "json_line.hpp"
@@ -58,6 +60,7 @@ void add_comparison(validation_report& report, const std::string& id, const judg
 
 validation_report validate_streams(std::istream& grasps, std::istream& verdicts, const read_options& options) {
   validation_report report;
+  report.as_double = options.as_double;
   // Verdicts first (small records), keyed by the compact JSON of their id.
   std::map<std::string, claimed_verdicts> claims;
   std::set<std::string> duplicates;
@@ -73,9 +76,23 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
       const nlohmann::json& j = parsed.dom;
       if (!j.is_object() || parsed.id.empty()) throw std::invalid_argument("id: missing");
       if (j.contains("error")) throw std::invalid_argument("id " + parsed.id + " carries an error, no verdicts");
+      const std::string at = "verdicts line " + std::to_string(n) + " (id " + parsed.id + "): ";
+      // A misspelled verdict would compare nothing: every key must be one
+      // a verdict line or a `concur judge` line has.
+      static const std::set<std::string> known = {"id", "criterion", "exists", "force_closure", "error",
+                                                  "sectors", "polygon", "cross_check", "equilibrium_polygon",
+                                                  "internal_force"};
+      for (const auto& item : j.items())
+        if (!known.count(item.key()))
+          report.unknown_keys.push_back(at + "unknown key " + nlohmann::json(item.key()).dump() +
+                                        " (verdicts are criterion, exists, force_closure)");
       claimed_verdicts c;
       auto get = [&](const char* key, std::optional<bool>& slot) {
-        if (!j.contains(key) || j[key].is_null()) return;
+        if (!j.contains(key)) return;
+        if (j[key].is_null()) {
+          report.null_verdicts.push_back(at + key + " is null: not compared");
+          return;
+        }
         // `concur judge` output works as a verdict file too: criterion.verdict.
         const auto& v = j[key].is_object() && j[key].contains("verdict") ? j[key]["verdict"] : j[key];
         if (!v.is_boolean()) throw std::invalid_argument(std::string(key) + ": expected true or false");
@@ -86,6 +103,7 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
       get("force_closure", c.force_closure);
       if (!c.criterion && !c.exists && !c.force_closure)
         throw std::invalid_argument("id " + parsed.id + ": no verdict (criterion, exists or force_closure, true or false)");
+      ++report.verdict_lines;
       if (!claims.emplace(parsed.id, c).second) duplicates.insert(parsed.id);
     } catch (const std::exception& e) {
       report.invalid.push_back("verdicts line " + std::to_string(n) + ": " + e.what());
@@ -101,6 +119,8 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
       claims.erase(r.id);  // not unknown: the grasp was there but unreadable
       continue;
     }
+    ++report.grasps_read;
+    if (!options.as_double && !holds_only_doubles(*r.value)) ++report.not_double_grasps;
     if (!seen.insert(r.id).second) {
       duplicates.insert(r.id);
       continue;
@@ -120,6 +140,12 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
 
 std::string to_text(const validation_report& r) {
   std::ostringstream os;
+  os << (r.as_double ? "grasps read as the nearest binary64 values (--as-double), as float code reads them\n"
+                     : "grasps read exactly as written (without --as-double)\n");
+  if (r.not_double_grasps > 0)
+    os << "warning: " << r.not_double_grasps << " of " << r.grasps_read
+       << " grasps hold numbers that are not binary64 values: float code judged their roundings, these verdicts "
+          "are for the exact values; validate with --as-double (or a corpus from generate --as-double)\n";
   for (int v = 0; v < 3; ++v) {
     const auto& m = r.matrices[v];
     const std::size_t n = m[0][0] + m[0][1] + m[1][0] + m[1][1];
@@ -150,6 +176,13 @@ std::string to_text(const validation_report& r) {
   list("unknown ids, verdicts without a grasp", r.unknown_ids);
   list("missing ids, grasps without a verdict", r.missing_ids);
   list("duplicate ids", r.duplicate_ids);
+  auto lines = [&](const char* what, const std::vector<std::string>& items) {
+    if (items.empty()) return;
+    os << what << " (" << items.size() << "):\n";
+    for (const auto& s : items) os << "  " << s << "\n";
+  };
+  lines("unknown keys in verdict lines", r.unknown_keys);
+  lines("null verdicts, not compared", r.null_verdicts);
   if (!r.invalid.empty()) {
     os << "unreadable lines (" << r.invalid.size() << "):\n";
     for (const auto& s : r.invalid) os << "  " << s << "\n";
@@ -176,6 +209,8 @@ std::string to_json(const validation_report& r) {
         {"exact_tie", r.tie_counts[v][0]}, {"near_tie", r.tie_counts[v][1]}, {"gross", r.tie_counts[v][2]}};
     verdicts[to_string(static_cast<verdict_kind>(v))] = o;
   }
+  out["reading"] = r.as_double ? "as_double" : "exact";
+  out["not_double_grasps"] = r.not_double_grasps;
   out["verdicts"] = verdicts;
   nlohmann::ordered_json ms = nlohmann::ordered_json::array();
   for (const auto& x : r.mismatches)
@@ -188,6 +223,8 @@ std::string to_json(const validation_report& r) {
   out["missing_ids"] = r.missing_ids;
   out["duplicate_ids"] = r.duplicate_ids;
   out["invalid"] = r.invalid;
+  out["unknown_keys"] = r.unknown_keys;
+  out["null_verdicts"] = r.null_verdicts;
   return out.dump();
 }
 

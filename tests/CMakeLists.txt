@@ -50,6 +50,10 @@ if(CONCUR_BUILD_TOOLS AND CONCUR_BUILD_PYTHON)
            COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/reliability)
   set_tests_properties(cli_reliability PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 900)
+  # Validating float code: verdict files and the corpus float code reads.
+  add_test(NAME cli_validation
+           COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+  set_tests_properties(cli_validation PROPERTIES ENVIRONMENT "CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 600)
 endif()
 if(CONCUR_BUILD_TOOLS)
   # The pictures of `concur draw`: XML, librsvg rendering, geometry.

@@ -507,3 +507,37 @@ TEST(io, lines_beyond_the_limit_are_error_lines_with_their_length) {
     EXPECT_EQ(out.str(), expected) << threads;
   }
 }
+
+// Outward normals: the reader negates each normal exactly, so a grasp
+// written with outward normals and read with outward_normals is the inward
+// grasp, every output byte; and with_normals_reversed is that negation.
+TEST(io, outward_normals_are_read_as_their_exact_negation) {
+  const std::string inward =
+      R"({"id":"t","mu":"3/4","contacts":[{"position":[0,0,0],"normal":["1/3",1,"0.25"]},)"
+      R"({"position":[4,0,0],"normal":[-1,1,0],"mu":"1/2"},{"position":[2,4,0],"normal":[0,-1,"1e-30"]}]})";
+  const std::string outward =
+      R"({"id":"t","mu":"3/4","contacts":[{"position":[0,0,0],"normal":["-1/3",-1,"-0.25"]},)"
+      R"({"position":[4,0,0],"normal":[1,-1,0],"mu":"1/2"},{"position":[2,4,0],"normal":[0,1,"-1e-30"]}]})";
+  concur::read_options out_opt;
+  out_opt.outward_normals = true;
+  const concur::grasp a = concur::parse_grasp(inward), b = concur::parse_grasp(outward, out_opt);
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) EXPECT_EQ(a[i].inward_normal[d], b[i].inward_normal[d]) << i << d;
+  EXPECT_EQ(a[0].inward_normal[0], q(1, 3));
+  const concur::grasp r = concur::with_normals_reversed(a);
+  EXPECT_EQ(r[0].inward_normal[0], q(-1, 3));
+  EXPECT_EQ(r[2].inward_normal[2], -rational(1, 1) / rational(mpz_class("1" + std::string(30, '0'))));
+  EXPECT_EQ(r[1].friction_coefficient, a[1].friction_coefficient);
+  const concur::grasp back = concur::with_normals_reversed(r);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(back[i].inward_normal, a[i].inward_normal);
+  bool fa = true, fb = true;
+  concur::judge_options jo;
+  jo.read = out_opt;
+  EXPECT_EQ(concur::judge_line(inward, concur::read_options{}, fa), concur::judge_line(outward, jo, fb));
+  EXPECT_FALSE(fa);
+  EXPECT_FALSE(fb);
+  // Both readers (the DOM-free one and the full one: an escaped id) negate.
+  const std::string escaped = std::string(outward).replace(outward.find("\"t\""), 3, "\"\\u0074\"");
+  const concur::grasp c = concur::parse_grasp(escaped, out_opt);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(c[i].inward_normal, a[i].inward_normal);
+}

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 
 #include "concur/draw.hpp"
@@ -179,6 +180,8 @@ int main(int argc, char** argv) {
   std::string engine = "exact";
   bool paper_eq4 = false;
   judge->add_option("FILE", input, "input file, or - for standard input")->capture_default_str();
+  const char* outward_help = "normals point out of the object (as most mesh and grasp libraries store them)";
+  judge->add_flag("--outward-normals", options.read.outward_normals, outward_help);
   judge->add_flag("--as-double", options.read.as_double,
                   "round every input number to the nearest binary64 before judging");
   judge->add_option("--engine", engine, "exact (default) or float (the paper's algorithm in doubles)")
@@ -217,11 +220,17 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   gen->add_option("--count", count, "how many grasps")->capture_default_str()->check(CLI::NonNegativeNumber);
   gen->add_option("--seed", seed, "random seed; the same seed gives the same file")->capture_default_str();
+  bool gen_as_double = false, gen_outward = false;
+  gen->add_flag("--outward-normals", gen_outward, "write every normal pointing out of the object (read with --outward-normals)");
+  gen->add_flag("--as-double", gen_as_double,
+                "every number a binary64 value (the grasp rounded as float code reads it), written as its shortest "
+                "decimal and certified for that value: read the file with --as-double");
 
   CLI::App* drw = app.add_subcommand("draw", "draw each grasp in its contact plane, one SVG file per line");
   std::string draw_input = "-", out_dir;
   drw->add_option("FILE", draw_input, "input file, or - for standard input")->capture_default_str();
   drw->add_option("--out", out_dir, "directory for the SVG files (created if missing)")->required();
+  drw->add_flag("--outward-normals", options.read.outward_normals, outward_help);
   drw->add_flag("--as-double", options.read.as_double,
                 "round every input number to the nearest binary64 before judging");
   drw->add_flag("--fast", fast, "judge with the filtered exact layer alone (same verdicts)");
@@ -233,6 +242,7 @@ int main(int argc, char** argv) {
   val->add_option("VERDICTS", verdicts_file, "JSON Lines {id, criterion?, exists?, force_closure?}")->required();
   val->add_flag("--json", as_json, "print the summary as JSON");
   val->add_flag("--as-double", options.read.as_double, "read the grasps' numbers as the nearest binary64");
+  val->add_flag("--outward-normals", options.read.outward_normals, outward_help);
 
   try {
     app.parse(argc, argv);
@@ -256,8 +266,21 @@ int main(int argc, char** argv) {
                                                            : concur::generate_kind::tangent;
     concur::generator source(k, seed);  // one grasp at a time: memory flat in the count
     for (std::size_t n = 0; n < count; ++n) {
-      std::cout << concur::certified_record(kind + "-" + std::to_string(seed) + "-" + std::to_string(n), source.next())
-                << '\n';
+      const std::string id = kind + "-" + std::to_string(seed) + "-" + std::to_string(n);
+      if (!gen_as_double) {
+        std::cout << concur::certified_record(id, source.next(), gen_outward) << '\n';
+      } else {
+        // A grasp whose rounding is not a valid grasp (contacts rounded onto
+        // one line) is replaced by the next one: `count` lines all the same.
+        std::optional<concur::grasp> g;
+        while (!g) {
+          try {
+            g = concur::rounded_to_doubles(source.next());
+          } catch (const std::invalid_argument&) {
+          }
+        }
+        std::cout << concur::certified_double_record(id, *g, gen_outward) << '\n';
+      }
       if (!std::cout) return output_failed("generate");
     }
     std::cout.flush();
@@ -273,6 +296,11 @@ int main(int argc, char** argv) {
     const concur::validation_report r = concur::validate_streams(g, v, options.read);
     std::cout << (as_json ? concur::to_json(r) + "\n" : concur::to_text(r));
     if (!std::cout.flush()) return output_failed("validate");
+    if (r.verdict_lines == 0) {  // nothing compared: a gate must not pass on it
+      std::cerr << "concur validate: " << verdicts_file
+                << " has no recognised verdict (criterion, exists or force_closure, true or false): nothing compared\n";
+      return 2;
+    }
     return r.clean() ? 0 : 1;
   }
   std::size_t failures = 0;

@@ -38,6 +38,25 @@ std::vector<grasp> generate(generate_kind kind, std::size_t count, std::uint32_t
 
 /// One JSON Lines record per grasp: {"id", "mu", "contacts"} with every
 /// number an exact string ("p/q"), and "certified": concur's judgment.
-std::string certified_record(const std::string& id, const grasp& g);
+/// With `outward_normals`, every normal is written negated (pointing out of
+/// the object) and the judgment is g's: read the file with --outward-normals.
+std::string certified_record(const std::string& id, const grasp& g, bool outward_normals = false);
+
+/// The grasp of the binary64 values nearest to g's numbers: what float code
+/// reads from g's file.  @throws std::invalid_argument naming the field when
+/// a number overflows, or when the rounded grasp is not valid (its contacts
+/// rounded onto one line, a normal rounded to zero).
+grasp rounded_to_doubles(const grasp& g);
+
+/// Whether every number of g is a binary64 value exactly.
+bool holds_only_doubles(const grasp& g);
+
+/// As certified_record for a grasp of binary64 values (rounded_to_doubles):
+/// every number a JSON number, the shortest decimal that reads back as that
+/// binary64 value (std::to_chars), and "certified" the judgment of exactly
+/// those values.  Read such a file with --as-double: each decimal then
+/// rounds back to the value certified (read exactly, 0.1 would be 1/10).
+/// @throws std::invalid_argument when g holds a number that is not a double.
+std::string certified_double_record(const std::string& id, const grasp& g, bool outward_normals = false);
 
 }  // namespace concur

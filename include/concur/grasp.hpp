@@ -78,6 +78,11 @@ class grasp {
 grasp make_grasp(const double (&positions)[3][3], const double (&inward_normals)[3][3],
                  double friction_coefficient, const double* per_contact_mu = nullptr);
 
+/// The same contacts with every normal negated: a grasp given with outward
+/// normals (as most mesh and grasp libraries store them) made inward, and
+/// back.  Exactness: exact.
+grasp with_normals_reversed(const grasp& g);
+
 /// The exact value of a finite double.
 /// @throws std::invalid_argument naming `field` when `value` is NaN or infinite.
 rational exact_value(double value, std::string_view field);

@@ -20,6 +20,9 @@ struct read_options {
   /// what a float program sees).  Otherwise a JSON number is the exact decimal
   /// it spells (0.1 is 1/10).
   bool as_double = false;
+  /// The normals point out of the object (`--outward-normals`): each is
+  /// negated on reading, exactly, and the grasp judged with inward normals.
+  bool outward_normals = false;
 };
 
 /// Which implementation judges.

@@ -49,8 +49,27 @@ struct validation_report {
   std::vector<std::string> missing_ids;    ///< grasps with no verdict
   std::vector<std::string> duplicate_ids;  ///< ids given more than once
   std::vector<std::string> invalid;        ///< "id: message" for grasps or verdicts that could not be read
+  /// Keys of verdict lines that are neither verdicts nor fields of `concur
+  /// judge` output (a misspelled "forceClosure" compares nothing):
+  /// "verdicts line N (id ID): unknown key ...".
+  std::vector<std::string> unknown_keys;
+  /// Verdicts given as null (not compared): "verdicts line N (id ID): KEY is null: not compared".
+  std::vector<std::string> null_verdicts;
+  /// Verdict lines with at least one recognised verdict.  None at all makes
+  /// `concur validate` a usage error (exit 2): nothing could be compared.
+  std::size_t verdict_lines = 0;
+  /// How the grasps' numbers were read: as the nearest binary64 values
+  /// (--as-double), or exactly as written.
+  bool as_double = false;
+  /// Grasps read exactly that hold a number which is not a binary64 value
+  /// (0.1, "1/3"): float code judged their roundings, not these values.
+  std::size_t not_double_grasps = 0;
+  std::size_t grasps_read = 0;  ///< grasp lines read (judged or not compared)
+  /// No mismatch, nothing unknown, missing, repeated or unreadable; null
+  /// verdicts are listed but do not make a report unclean.
   bool clean() const {
-    return mismatches.empty() && unknown_ids.empty() && missing_ids.empty() && duplicate_ids.empty() && invalid.empty();
+    return mismatches.empty() && unknown_ids.empty() && missing_ids.empty() && duplicate_ids.empty() &&
+           invalid.empty() && unknown_keys.empty();
   }
 };
 

@@ -19,12 +19,13 @@ __all__ = ["judge", "judge_line", "judge_batch", "draw", "KIND_NAMES"]
 KIND_NAMES = {-1: "error", 0: "empty", 1: "point", 2: "segment", 3: "polygon"}
 
 
-def judge(grasp):
+def judge(grasp, outward_normals=False):
     """Judge one grasp, given as the JSON contract's dict.
 
     ``grasp`` is ``{"id": any, "mu": NUM, "contacts": [{"position": [x, y, z],
     "normal": [x, y, z], "mu": NUM (optional)} x 3]}`` with NUM a float, int,
-    Fraction or str; normals point into the object.
+    Fraction or str; normals point into the object, or out of it with
+    ``outward_normals=True`` (each is then negated, exactly).
 
     Returns the contract's dict (docs/cli.md): ``id``; ``exists`` (the paper's
     "the polygon exists", exact); ``sectors`` (``exists``, ``tangent`` exact;
@@ -39,7 +40,7 @@ def judge(grasp):
     """
     _expect_dict(grasp)
     out = {"id": grasp.get("id")}
-    out.update(json.loads(_concur.judge_json(grasp)))
+    out.update(json.loads(_concur.judge_json(grasp, bool(outward_normals))))
     return out
 
 
@@ -48,13 +49,14 @@ def _expect_dict(grasp):
         raise TypeError("grasp: expected a dict (the JSON contract's record), got " + repr(grasp)[:80])
 
 
-def judge_line(line, as_double=False):
-    """Judge one JSON Lines record exactly as ``concur judge`` does and return
-    its output line (an error object for a bad record, never an exception)."""
-    return _concur.judge_line(line, as_double)
+def judge_line(line, as_double=False, outward_normals=False):
+    """Judge one JSON Lines record exactly as ``concur judge`` does (with
+    ``--as-double``, ``--outward-normals`` as asked) and return its output
+    line (an error object for a bad record, never an exception)."""
+    return _concur.judge_line(line, bool(as_double), bool(outward_normals))
 
 
-def draw(grasp, name=None):
+def draw(grasp, name=None, outward_normals=False):
     """The picture of one grasp (the contract's dict, as for ``judge``): an SVG
     document as a str, exactly what ``concur draw`` writes.  The title shows
     ``name``, or the grasp's ``id`` when ``name`` is None.  Raises ValueError
@@ -62,15 +64,16 @@ def draw(grasp, name=None):
     _expect_dict(grasp)
     if name is None:
         name = "" if grasp.get("id") is None else str(grasp.get("id"))
-    return _concur.draw_svg(grasp, name)
+    return _concur.draw_svg(grasp, name, bool(outward_normals))
 
 
-def judge_batch(positions, normals, mu):
+def judge_batch(positions, normals, mu, outward_normals=False):
     """Judge N grasps given as arrays.
 
     ``positions`` and ``normals`` have shape (N, 3, 3) (grasp, contact,
     coordinate); ``mu`` has shape () or (N,).  Values are converted to float64
-    and each is taken as its exact binary value.
+    and each is taken as its exact binary value.  Normals point into the
+    object, or out of it with ``outward_normals=True`` (negated, exactly).
 
     Returns a dict of numpy arrays: ``ok`` (N,) (False for a row that could
     not be judged, whose message is in ``error``, a list of N str or None),
@@ -89,6 +92,8 @@ def judge_batch(positions, normals, mu):
             raise TypeError(f"{name}: expected real numbers, got complex values")
     p = np.ascontiguousarray(positions, dtype=np.float64)
     n = np.ascontiguousarray(normals, dtype=np.float64)
+    if outward_normals:
+        n = -n  # exact in binary64
     m = np.asarray(mu, dtype=np.float64)
     if m.ndim == 0:  # one mu for every grasp (ascontiguousarray would make it 1-d)
         m = np.full(p.shape[0] if p.ndim == 3 else 0, float(m))

@@ -176,3 +176,26 @@ def test_every_cli_flag_is_documented():
         heading = next(l for l in doc.splitlines() if l.startswith(f"## `concur {sub}"))
         for flag in flags:
             assert flag in heading, (sub, flag)
+
+
+def test_outward_normals_are_the_negated_inward_ones():
+    inward = {"id": "t", "mu": 1, "contacts": [
+        {"position": [0, 0, 0], "normal": [1, 1, 0]},
+        {"position": [4, 0, 0], "normal": [-1, 1, 0]},
+        {"position": [2, 4, 0], "normal": [0, -1, 0]}]}
+    outward = json.loads(json.dumps(inward))
+    for c in outward["contacts"]:
+        c["normal"] = [-x for x in c["normal"]]
+    assert concur.judge(outward, outward_normals=True) == concur.judge(inward)
+    # The sectors turn around (T empty); force closure does not change.
+    assert concur.judge(inward)["exists"] and not concur.judge(outward)["exists"]
+    assert concur.draw(outward, outward_normals=True) == concur.draw(inward)
+    line = json.dumps(outward)
+    assert concur.judge_line(line, outward_normals=True) == concur.judge_line(json.dumps(inward))
+    pos = np.array([[c["position"] for c in inward["contacts"]]], dtype=float)
+    nor = np.array([[c["normal"] for c in inward["contacts"]]], dtype=float)
+    a = concur.judge_batch(pos, nor, 1.0)
+    b = concur.judge_batch(pos, -nor, 1.0, outward_normals=True)
+    for key in ("exists", "criterion", "force_closure", "polygon_kind"):
+        assert (a[key] == b[key]).all(), key
+    assert a["exists"][0] and not concur.judge_batch(pos, -nor, 1.0)["exists"][0]

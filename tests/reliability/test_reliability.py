@@ -116,7 +116,7 @@ def test_deep_nesting_in_draw_validate_and_python(tmp_path):
     verdicts = tmp_path / "v.jsonl"
     verdicts.write_text('{"id":' + "[" * DEEP + "]" * DEEP + ',"criterion":true}\n')
     r = run(["validate", str(src), str(verdicts)])
-    assert r.returncode == 1
+    assert r.returncode == 2  # its one verdict line unreadable: nothing compared
     assert "nested deeper" in r.stdout
     code = "import sys, concur; print(concur.judge_line(sys.stdin.read()))"
     r = subprocess.run([sys.executable, "-c", code], input=line, capture_output=True, text=True, timeout=600)
@@ -163,7 +163,8 @@ def test_validate_with_no_verdict_at_all_is_not_clean(tmp_path):
         v = tmp_path / "v.jsonl"
         v.write_text(bad + "\n")
         r = run(["validate", str(src), str(v)])
-        assert r.returncode == 1, bad
+        assert r.returncode == 2, bad  # no recognised verdict in the file: a usage error
+        assert "has no recognised verdict" in r.stderr
         assert "no mismatches" not in r.stdout
         assert "no verdict" in r.stdout
 
@@ -174,7 +175,7 @@ def test_validate_refuses_duplicate_keys_without_the_library_prefix(tmp_path):
     v = tmp_path / "v.jsonl"
     v.write_text('{"id":"a","criterion":true,"criterion":false}\n{"id":"b",\n')
     r = run(["validate", str(src), str(v)])
-    assert r.returncode == 1
+    assert r.returncode == 2  # neither line readable: nothing compared
     assert 'duplicate key "criterion"' in r.stdout
     assert "json.exception" not in r.stdout
 

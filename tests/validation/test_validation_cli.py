@@ -1,0 +1,217 @@
+"""`concur validate` and `generate --as-double` as float code's authors use
+them (issue: validating real float code, items 1 and 2).  Run by ctest with
+CONCUR_CLI set to the program."""
+
+import json
+import os
+import subprocess
+from fractions import Fraction
+from pathlib import Path
+
+import pytest
+
+CLI = os.environ["CONCUR_CLI"]
+
+
+def run(args, stdin=""):
+    return subprocess.run([CLI, *args], input=stdin, capture_output=True, text=True, timeout=600)
+
+
+def lines(text):
+    return [json.loads(l) for l in text.splitlines()]
+
+
+@pytest.fixture
+def corpus(tmp_path):
+    """Three exact random grasps and their files."""
+    g = tmp_path / "g.jsonl"
+    r = run(["generate", "--count", "3", "--seed", "4"])
+    assert r.returncode == 0, r.stderr
+    g.write_text(r.stdout)
+    return g, [l["id"] for l in lines(r.stdout)], [l["certified"] for l in lines(r.stdout)]
+
+
+def verdicts(tmp_path, rows):
+    v = tmp_path / "v.jsonl"
+    v.write_text("".join(r + "\n" for r in rows))
+    return v
+
+
+# --- item 1: a misspelled verdict key must not pass silently ---
+
+def test_a_misspelled_key_is_reported_with_its_line_and_fails(tmp_path, corpus):
+    g, ids, cert = corpus
+    v = verdicts(tmp_path, [json.dumps({"id": ids[0], "criterion": cert[0]["criterion"]["verdict"]}),
+                            json.dumps({"id": ids[1], "forceClosure": cert[1]["force_closure"],
+                                        "exists": cert[1]["exists"]}),
+                            json.dumps({"id": ids[2], "exists": cert[2]["exists"]})])
+    r = run(["validate", str(g), str(v)])
+    assert r.returncode == 1  # the verdicts agree, but a key compared nothing
+    assert 'verdicts line 2 (id "%s"): unknown key "forceClosure"' % ids[1] in r.stdout
+    assert "no mismatches" not in r.stdout
+    j = json.loads(run(["validate", "--json", str(g), str(v)]).stdout)
+    assert len(j["unknown_keys"]) == 1 and "forceClosure" in j["unknown_keys"][0]
+
+
+def test_a_file_with_no_recognised_verdict_is_a_usage_error(tmp_path, corpus):
+    g, ids, _ = corpus
+    v = verdicts(tmp_path, [json.dumps({"id": i, "forceClosure": True}) for i in ids])
+    r = run(["validate", str(g), str(v)])
+    assert r.returncode == 2
+    assert "has no recognised verdict" in r.stderr and str(v) in r.stderr
+    assert r.stdout.count('unknown key "forceClosure"') == 3
+
+
+def test_null_verdicts_are_listed_and_not_compared(tmp_path, corpus):
+    g, ids, cert = corpus
+    v = verdicts(tmp_path, [json.dumps({"id": i, "exists": c["exists"], "force_closure": None})
+                            for i, c in zip(ids, cert)])
+    r = run(["validate", str(g), str(v)])
+    assert r.returncode == 0, r.stdout  # every given verdict agrees; nulls are not errors
+    assert "null verdicts, not compared (3):" in r.stdout
+    assert 'verdicts line 1 (id "%s"): force_closure is null: not compared' % ids[0] in r.stdout
+    assert "force_closure:" not in r.stdout  # nothing of it was compared
+
+
+def test_judge_output_is_a_verdict_file_without_unknown_keys(tmp_path, corpus):
+    g, _, _ = corpus
+    v = tmp_path / "judged.jsonl"
+    v.write_text(run(["judge", str(g)]).stdout)
+    r = run(["validate", str(g), str(v)])
+    assert r.returncode == 0, r.stdout
+    assert "unknown key" not in r.stdout and "no mismatches" in r.stdout
+
+
+# --- item 2: the corpus float code reads ---
+
+def significant_digits(text):
+    mantissa = text.lstrip("-").lower().split("e")[0].replace(".", "")
+    return len(mantissa.strip("0")) or 1
+
+
+@pytest.mark.parametrize("kind", ["random", "degenerate", "near", "tangent"])
+def test_generate_as_double_writes_the_roundings_float_code_reads(kind):
+    exact = lines(run(["generate", "--kind", kind, "--count", "40", "--seed", "3"]).stdout)
+    r = run(["generate", "--kind", kind, "--count", "40", "--seed", "3", "--as-double"])
+    assert r.returncode == 0, r.stderr
+    raw = r.stdout.splitlines()
+    rounded = lines(r.stdout)
+    assert len(rounded) == 40
+    same = 0
+    for text in raw:
+        # Every number a JSON number (never a string), with as few significant
+        # digits as the shortest decimal of its double (Python's repr).
+        tree = json.loads(text, parse_float=str, parse_int=str)
+        nums = [tree["mu"]] + [x for c in tree["contacts"]
+                               for x in c["position"] + c["normal"] + ([c["mu"]] if "mu" in c else [])]
+        for tok in nums:
+            assert isinstance(tok, str) and not text.count('"%s"' % tok), tok
+            assert significant_digits(tok) == significant_digits(repr(float(tok))), tok
+    # An independent rounding (Python's Fraction -> float, correctly rounded)
+    # of the exact corpus gives the same numbers, line for line, as long as no
+    # grasp was replaced (the ids then still match).
+    for e, a in zip(exact, rounded):
+        if e["id"] != a["id"]:
+            break
+        def fl(s):
+            return float(Fraction(s))
+        assert a["mu"] == fl(e["mu"])
+        for ce, ca in zip(e["contacts"], a["contacts"]):
+            assert ca["position"] == [fl(x) for x in ce["position"]]
+            assert ca["normal"] == [fl(x) for x in ce["normal"]]
+            assert ("mu" in ca) == ("mu" in ce) and (("mu" not in ce) or ca["mu"] == fl(ce["mu"]))
+        same += 1
+    assert same == 40
+    # Certified for those binary64 values: judge --as-double agrees on every verdict.
+    judged = lines(run(["judge", "--as-double", "-"], r.stdout).stdout)
+    for a, j in zip(rounded, judged):
+        c = a["certified"]
+        assert (c["criterion"]["verdict"], c["exists"], c["force_closure"]) == \
+            (j["criterion"]["verdict"], j["exists"], j["force_closure"])
+
+
+def test_validate_states_its_reading_and_warns_on_values_float_code_never_saw(tmp_path, corpus):
+    g, _, _ = corpus
+    v = tmp_path / "judged.jsonl"
+    v.write_text(run(["judge", str(g)]).stdout)
+    r = run(["validate", str(g), str(v)])
+    first = r.stdout.splitlines()
+    assert first[0] == "grasps read exactly as written (without --as-double)"
+    assert first[1].startswith("warning: 3 of 3 grasps hold numbers that are not binary64 values")
+    r = run(["validate", "--as-double", str(g), str(v)])
+    assert r.stdout.splitlines()[0].startswith("grasps read as the nearest binary64 values (--as-double)")
+    assert "warning" not in r.stdout
+    # A generate --as-double corpus holds shortest decimals: read exactly
+    # they are not the binary64 values certified, and the warning says so;
+    # read with --as-double they are.
+    d = tmp_path / "d.jsonl"
+    d.write_text(run(["generate", "--count", "3", "--seed", "4", "--as-double"]).stdout)
+    vd = tmp_path / "vd.jsonl"
+    vd.write_text(run(["judge", "--as-double", str(d)]).stdout)
+    assert "warning: 3 of 3 grasps" in run(["validate", str(d), str(vd)]).stdout
+    r = run(["validate", "--as-double", str(d), str(vd)])
+    assert r.returncode == 0 and "warning" not in r.stdout and "no mismatches" in r.stdout
+    # Integers and dyadic decimals are binary64 values read exactly: no warning.
+    exact_doubles = tmp_path / "e.jsonl"
+    exact_doubles.write_text('{"id":"p","mu":0.5,"contacts":[{"position":[0,0,0],"normal":[1,1,0]},'
+                             '{"position":[4,0,0],"normal":[-1,1,0]},{"position":[2,4,0],"normal":[0,-1,0]}]}\n')
+    ve = tmp_path / "ve.jsonl"
+    ve.write_text(run(["judge", str(exact_doubles)]).stdout)
+    assert "warning" not in run(["validate", str(exact_doubles), str(ve)]).stdout
+    j = json.loads(run(["validate", "--json", str(g), str(v)]).stdout)
+    assert j["reading"] == "exact" and j["not_double_grasps"] == 3
+
+
+# --- item 4: outward normals ---
+
+INWARD = ('{"id":"t","mu":1,"contacts":[{"position":[0,0,0],"normal":[1,1,0]},'
+          '{"position":[4,0,0],"normal":[-1,1,0]},{"position":[2,4,0],"normal":[0,-1,0]}]}')
+OUTWARD = INWARD.replace("[1,1,0]", "[-1,-1,0]").replace("[-1,1,0]", "[1,-1,0]").replace("[0,-1,0]", "[0,1,0]")
+
+
+def test_outward_normals_are_judged_as_the_inward_grasp(tmp_path):
+    inward = run(["judge", "-"], INWARD + "\n")
+    outward = run(["judge", "--outward-normals", "-"], OUTWARD + "\n")
+    assert inward.returncode == 0 and outward.returncode == 0
+    assert outward.stdout == inward.stdout  # the same grasp, every byte
+    # Hand-derived: with mu = 1 the sectors are right angles: at (0,0) the
+    # first quadrant, at (4,0) {x <= 4, y >= 0}, at (2,4) {y <= 4 - |x - 2|};
+    # they meet in the pentagon (0,0) (4,0) (4,2) (2,4) (0,2), of area
+    # 4 * 4 - 2 * 2 = 12.  Read as
+    # inward normals, the outward ones turn every sector around: the one at
+    # (0,0) lies in y <= 0, the one at (2,4) in y >= 4, so T is empty.
+    # Force closure, a statement about internal forces (a linear space),
+    # is the same for both: -f lies in -C when f lies in C.
+    a, b = lines(inward.stdout)[0], lines(run(["judge", "-"], OUTWARD + "\n").stdout)[0]
+    assert a["exists"] is True and a["polygon"]["kind"] == "polygon" and a["polygon"]["area"] == 12.0
+    assert b["exists"] is False and b["polygon"]["kind"] == "empty"
+    assert a["force_closure"] is True and b["force_closure"] is True
+    for fast in ([], ["--fast"]):
+        a = run(["draw", "--out", str(tmp_path / "in"), "-"] + fast, INWARD + "\n")
+        b = run(["draw", "--outward-normals", "--out", str(tmp_path / "out"), "-"] + fast, OUTWARD + "\n")
+        assert a.returncode == 0 and b.returncode == 0
+        assert (tmp_path / "in" / "t.svg").read_bytes() == (tmp_path / "out" / "t.svg").read_bytes()
+
+
+def test_generate_and_validate_with_outward_normals(tmp_path):
+    inward = lines(run(["generate", "--kind", "degenerate", "--count", "30", "--seed", "2"]).stdout)
+    r = run(["generate", "--kind", "degenerate", "--count", "30", "--seed", "2", "--outward-normals"])
+    outward = lines(r.stdout)
+    for a, b in zip(inward, outward):
+        assert a["certified"] == b["certified"]  # the same grasps, the same judgments
+        for ca, cb in zip(a["contacts"], b["contacts"]):
+            assert [Fraction(x) for x in cb["normal"]] == [-Fraction(x) for x in ca["normal"]]
+    g = tmp_path / "g.jsonl"
+    g.write_text(r.stdout)
+    v = tmp_path / "v.jsonl"
+    v.write_text("".join(json.dumps({"id": l["id"], "exists": l["certified"]["exists"],
+                                     "force_closure": l["certified"]["force_closure"]}) + "\n" for l in outward))
+    ok = run(["validate", "--outward-normals", str(g), str(v)])
+    assert ok.returncode == 0 and "no mismatches" in ok.stdout
+    # Read as inward normals, the same file is another grasp set: its
+    # polygons differ (force closure does not: reversing every normal keeps it).
+    wrong = run(["validate", "--json", str(g), str(v)])
+    assert wrong.returncode == 1
+    report = json.loads(wrong.stdout)
+    assert any(m["verdict"] == "exists" for m in report["mismatches"])
+    assert not any(m["verdict"] == "force_closure" for m in report["mismatches"])
