@@ -138,8 +138,18 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
   return report;
 }
 
-std::string to_text(const validation_report& r) {
+bool fails(const validation_report& r, mismatch_class threshold) {
+  // Gravity in the enum's order: exact tie 0, near tie 1, gross 2.
+  auto gravity = [](mismatch_class c) { return static_cast<int>(c); };
+  for (const mismatch& m : r.mismatches)
+    if (gravity(m.cls) >= gravity(threshold)) return true;
+  return !r.unknown_ids.empty() || !r.missing_ids.empty() || !r.duplicate_ids.empty() || !r.invalid.empty() ||
+         !r.unknown_keys.empty();
+}
+
+std::string to_text(const validation_report& r, const report_options& options) {
   std::ostringstream os;
+  const std::size_t most = options.max_list;
   os << (r.as_double ? "grasps read as the nearest binary64 values (--as-double), as float code reads them\n"
                      : "grasps read exactly as written (without --as-double)\n");
   if (r.not_double_grasps > 0)
@@ -160,17 +170,23 @@ std::string to_text(const validation_report& r) {
        << "    exact false  " << std::string(12 - std::min<std::size_t>(12, std::to_string(m[0][1]).size()), ' ')
        << m[0][1] << "  " << std::string(13 - std::min<std::size_t>(13, std::to_string(m[0][0]).size()), ' ') << m[0][0]
        << "\n";
+    const auto& t = r.tie_counts[v];
+    os << "    compared by class: exact tie " << t[0] << ", near tie " << t[1] << ", gross " << t[2] << "\n";
   }
   if (!r.mismatches.empty()) {
     os << "mismatches:\n";
-    for (const auto& x : r.mismatches)
+    for (std::size_t i = 0; i < r.mismatches.size() && i < most; ++i) {
+      const auto& x = r.mismatches[i];
       os << "  id " << x.id << ": " << to_string(x.verdict) << " exact " << (x.exact ? "true" : "false") << ", claimed "
          << (x.claimed ? "true" : "false") << " (" << to_string(x.cls) << ")\n";
+    }
+    if (r.mismatches.size() > most) os << "  (+" << r.mismatches.size() - most << " more)\n";
   }
   auto list = [&](const char* what, const std::vector<std::string>& ids) {
     if (ids.empty()) return;
     os << what << " (" << ids.size() << "):";
-    for (const auto& id : ids) os << " " << id;
+    for (std::size_t i = 0; i < ids.size() && i < most; ++i) os << " " << ids[i];
+    if (ids.size() > most) os << " (+" << ids.size() - most << " more)";
     os << "\n";
   };
   list("unknown ids, verdicts without a grasp", r.unknown_ids);
@@ -179,14 +195,12 @@ std::string to_text(const validation_report& r) {
   auto lines = [&](const char* what, const std::vector<std::string>& items) {
     if (items.empty()) return;
     os << what << " (" << items.size() << "):\n";
-    for (const auto& s : items) os << "  " << s << "\n";
+    for (std::size_t i = 0; i < items.size() && i < most; ++i) os << "  " << items[i] << "\n";
+    if (items.size() > most) os << "  (+" << items.size() - most << " more)\n";
   };
   lines("unknown keys in verdict lines", r.unknown_keys);
   lines("null verdicts, not compared", r.null_verdicts);
-  if (!r.invalid.empty()) {
-    os << "unreadable lines (" << r.invalid.size() << "):\n";
-    for (const auto& s : r.invalid) os << "  " << s << "\n";
-  }
+  lines("unreadable lines", r.invalid);
   if (r.clean()) os << "no mismatches\n";
   return os.str();
 }
@@ -212,20 +226,52 @@ std::string to_json(const validation_report& r) {
   out["reading"] = r.as_double ? "as_double" : "exact";
   out["not_double_grasps"] = r.not_double_grasps;
   out["verdicts"] = verdicts;
+  // Ids are JSON text in canonical form (valid JSON): they go into the
+  // output as values, verbatim (a tree would turn 1e400 into null), through
+  // placeholder strings replaced after the dump.
+  std::vector<const std::string*> id_texts;
+  auto id_value = [&](const std::string& id) {
+    id_texts.push_back(&id);
+    return std::string(1, '\x01') + std::to_string(id_texts.size() - 1) + '\x01';
+  };
+  auto id_values = [&](const std::vector<std::string>& ids) {
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
+    for (const auto& id : ids) a.push_back(id_value(id));
+    return a;
+  };
   nlohmann::ordered_json ms = nlohmann::ordered_json::array();
   for (const auto& x : r.mismatches)
-    ms.push_back({{"id", x.id}, {"verdict", to_string(x.verdict)}, {"exact", x.exact}, {"claimed", x.claimed},
+    ms.push_back({{"id", id_value(x.id)}, {"verdict", to_string(x.verdict)}, {"exact", x.exact}, {"claimed", x.claimed},
                   {"class", x.cls == mismatch_class::exact_tie ? "exact_tie"
                             : x.cls == mismatch_class::near_tie ? "near_tie"
                                                                 : "gross"}});
   out["mismatches"] = ms;
-  out["unknown_ids"] = r.unknown_ids;
-  out["missing_ids"] = r.missing_ids;
-  out["duplicate_ids"] = r.duplicate_ids;
+  out["unknown_ids"] = id_values(r.unknown_ids);
+  out["missing_ids"] = id_values(r.missing_ids);
+  out["duplicate_ids"] = id_values(r.duplicate_ids);
   out["invalid"] = r.invalid;
   out["unknown_keys"] = r.unknown_keys;
   out["null_verdicts"] = r.null_verdicts;
-  return out.dump();
+  const std::string text = out.dump();
+  // A placeholder dumps as the string "\u0001N\u0001"; every other string
+  // of the tree starts otherwise (fixed names, and messages that start with
+  // "verdicts line" or "grasps line"), and the ids go in after the scan.
+  std::string result;
+  result.reserve(text.size());
+  const std::string mark = "\"\\u0001";
+  for (std::size_t i = 0; i < text.size();) {
+    if (text.compare(i, mark.size(), mark) == 0) {
+      std::size_t j = i + mark.size(), k = j;
+      while (k < text.size() && text[k] >= '0' && text[k] <= '9') ++k;
+      if (k > j && text.compare(k, 7, "\\u0001\"") == 0) {
+        result += *id_texts[std::stoul(text.substr(j, k - j))];
+        i = k + 7;
+        continue;
+      }
+    }
+    result += text[i++];
+  }
+  return result;
 }
 
 }  // namespace concur

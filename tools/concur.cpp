@@ -243,6 +243,15 @@ int main(int argc, char** argv) {
   val->add_flag("--json", as_json, "print the summary as JSON");
   val->add_flag("--as-double", options.read.as_double, "read the grasps' numbers as the nearest binary64");
   val->add_flag("--outward-normals", options.read.outward_normals, outward_help);
+  concur::report_options report;
+  val->add_option("--max-list", report.max_list, "list at most N mismatches (and ids of each list); counts stay complete")
+      ->check(CLI::NonNegativeNumber);
+  std::string fail_on = "exact";
+  val->add_option("--fail-on", fail_on,
+                  "exit 1 on mismatches of this class or graver: exact (every mismatch, the default), near "
+                  "(near ties and gross), gross (gross only); unknown, missing, repeated or unreadable lines always")
+      ->check(CLI::IsMember({"exact", "near", "gross"}))
+      ->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -294,14 +303,17 @@ int main(int argc, char** argv) {
         return 2;
       }
     const concur::validation_report r = concur::validate_streams(g, v, options.read);
-    std::cout << (as_json ? concur::to_json(r) + "\n" : concur::to_text(r));
+    std::cout << (as_json ? concur::to_json(r) + "\n" : concur::to_text(r, report));
     if (!std::cout.flush()) return output_failed("validate");
     if (r.verdict_lines == 0) {  // nothing compared: a gate must not pass on it
       std::cerr << "concur validate: " << verdicts_file
                 << " has no recognised verdict (criterion, exists or force_closure, true or false): nothing compared\n";
       return 2;
     }
-    return r.clean() ? 0 : 1;
+    const concur::mismatch_class threshold = fail_on == "gross"  ? concur::mismatch_class::gross
+                                             : fail_on == "near" ? concur::mismatch_class::near_tie
+                                                                 : concur::mismatch_class::exact_tie;
+    return concur::fails(r, threshold) ? 1 : 0;
   }
   std::size_t failures = 0;
   if (drw->parsed()) {

@@ -96,8 +96,22 @@ validation_report validate(const Range& grasps, Claims&& claims) {
 /// bool?, "force_closure": bool?}, matched by id in any order.
 validation_report validate_streams(std::istream& grasps, std::istream& verdicts, const read_options& options = {});
 
-/// The text summary `concur validate` prints, or its --json form.
-std::string to_text(const validation_report& r);
+/// How a report is printed.
+struct report_options {
+  /// The text report lists at most this many mismatches (and ids of each
+  /// list), then "(+N more)"; the counts are always complete.
+  std::size_t max_list = static_cast<std::size_t>(-1);
+};
+
+/// The text summary `concur validate` prints, or its --json form (ids as
+/// the JSON values they are, exactly as written: 1e400 stays 1e400).
+std::string to_text(const validation_report& r, const report_options& options = {});
 std::string to_json(const validation_report& r);
+
+/// Whether a report fails a CI gate that tolerates mismatches below
+/// `threshold`: a mismatch of class `threshold` or graver (exact tie <
+/// near tie < gross), or anything unknown, missing, repeated or unreadable.
+/// clean() is fails(mismatch_class::exact_tie) negated.
+bool fails(const validation_report& r, mismatch_class threshold);
 
 }  // namespace concur

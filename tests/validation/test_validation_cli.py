@@ -31,8 +31,8 @@ def corpus(tmp_path):
     return g, [l["id"] for l in lines(r.stdout)], [l["certified"] for l in lines(r.stdout)]
 
 
-def verdicts(tmp_path, rows):
-    v = tmp_path / "v.jsonl"
+def verdicts(tmp_path, rows, name="v.jsonl"):
+    v = tmp_path / name
     v.write_text("".join(r + "\n" for r in rows))
     return v
 
@@ -215,3 +215,48 @@ def test_generate_and_validate_with_outward_normals(tmp_path):
     report = json.loads(wrong.stdout)
     assert any(m["verdict"] == "exists" for m in report["mismatches"])
     assert not any(m["verdict"] == "force_closure" for m in report["mismatches"])
+
+
+# --- item 6: the report for CI ---
+
+TRIANGLE = ('{"id":%s,"mu":1,"contacts":[{"position":[0,0,0],"normal":[1,1,0]},'
+            '{"position":[4,0,0],"normal":[-1,1,0]},{"position":[2,4,0],"normal":[0,-1,0]}]}')
+
+
+def test_fail_on_and_max_list(tmp_path, corpus):
+    g, ids, cert = corpus
+    # The triangle's apexes lie on other sectors' boundaries: its `exists` is
+    # an exact tie.  Generic random grasps' verdicts are gross when wrong.
+    g.write_text(g.read_text() + TRIANGLE % '"t"' + "\n")
+    v = verdicts(tmp_path, [json.dumps({"id": "t", "exists": False})])
+    base = json.loads(run(["validate", "--json", str(g), str(v)]).stdout)
+    assert [m["class"] for m in base["mismatches"]] == ["exact_tie"]
+    rows = lambda flip: [json.dumps({"id": "t", "exists": False})] + [
+        json.dumps({"id": i, "exists": (not c["exists"]) if flip else c["exists"]}) for i, c in zip(ids, cert)]
+    only_tie = verdicts(tmp_path, rows(False), "tie.jsonl")
+    assert run(["validate", str(g), str(only_tie)]).returncode == 1  # --fail-on exact, the default
+    assert run(["validate", "--fail-on", "near", str(g), str(only_tie)]).returncode == 0
+    assert run(["validate", "--fail-on", "gross", str(g), str(only_tie)]).returncode == 0
+    gross = verdicts(tmp_path, rows(True), "gross.jsonl")
+    report = json.loads(run(["validate", "--json", str(g), str(gross)]).stdout)
+    assert sorted(m["class"] for m in report["mismatches"]) == ["exact_tie", "gross", "gross", "gross"]
+    assert run(["validate", "--fail-on", "gross", str(g), str(gross)]).returncode == 1
+    # A missing verdict fails whatever the threshold.
+    some = verdicts(tmp_path, rows(False)[:-1], "some.jsonl")
+    assert run(["validate", "--fail-on", "gross", str(g), str(some)]).returncode == 1
+    text = run(["validate", "--max-list", "1", str(g), str(gross)]).stdout
+    assert text.count("  id ") == 1 and "  (+3 more)" in text
+    assert "exists: 4 compared, 4 mismatches (exact tie 1, near tie 0, gross 3)" in text
+    assert "    compared by class: exact tie 1, near tie 0, gross 3" in text
+    assert run(["validate", "--fail-on", "fragile", str(g), str(gross)]).returncode == 2  # not a class (yet)
+
+
+def test_json_ids_are_the_values_as_written(tmp_path):
+    g = tmp_path / "g.jsonl"
+    g.write_text(TRIANGLE % "1e400" + "\n" + TRIANGLE % '[1, {"a": 2}]' + "\n")
+    v = verdicts(tmp_path, ['{"id":1e400,"exists":false}', '{"id":"x","exists":true}'])
+    out = run(["validate", "--json", str(g), str(v)]).stdout
+    j = json.loads(out, parse_float=str)
+    assert j["mismatches"][0]["id"] == "1e400"  # the number as written, not null nor inf
+    assert j["missing_ids"] == [[1, {"a": 2}]]
+    assert j["unknown_ids"] == ["x"]
