@@ -4,13 +4,14 @@ project(concur VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif()
-
 set(concur_top_level OFF)
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(concur_top_level ON)
+endif()
+# Release by default when concur is the project built; as a subproject the
+# parent's choice stands.
+if(concur_top_level AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 option(CONCUR_BUILD_TESTS "Build the GoogleTest suite" ${concur_top_level})
 option(CONCUR_BUILD_TOOLS "Build the concur command-line program" ${concur_top_level})
@@ -72,9 +73,13 @@ add_library(concur
   src/exact/embedding.cpp)
 add_library(concur::concur ALIAS concur)
 set_target_properties(concur PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also linked into the Python module
+# The version, from project(VERSION) above: include/concur/version.hpp.
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/concur/version.hpp @ONLY)
 target_include_directories(concur
-  PUBLIC  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PUBLIC  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+          $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_features(concur PUBLIC cxx_std_17)
 find_package(Threads REQUIRED)
 target_link_libraries(concur
   PUBLIC  PkgConfig::GMPXX Threads::Threads
@@ -94,6 +99,8 @@ set_target_properties(concur PROPERTIES EXPORT_NAME concur)
 install(TARGETS concur EXPORT concurTargets COMPONENT devel
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/concur DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT devel)
+install(FILES ${PROJECT_BINARY_DIR}/include/concur/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/concur
+        COMPONENT devel)
 install(EXPORT concurTargets NAMESPACE concur:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/concur COMPONENT devel)
 configure_package_config_file(cmake/concurConfig.cmake.in ${PROJECT_BINARY_DIR}/concurConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/concur)

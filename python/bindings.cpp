@@ -1,4 +1,5 @@
 // Python bindings: concur._concur, wrapped by the concur package (python/concur).
+#include <concur/version.hpp>
 #include <concur/draw.hpp>
 #include <concur/io.hpp>
 #include <concur/judge.hpp>
@@ -175,6 +176,7 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
 
 PYBIND11_MODULE(_concur, m) {
   m.doc() = "concur: exact judgments of three-finger frictional grasps (C++ core).";
+  m.attr("__version__") = concur::version;
   m.def(
       "judge_json",
       [](const py::dict& grasp, bool outward_normals) {

@@ -1,5 +1,5 @@
 // The paper's application example, judged through the JSON reader.  Expected
-// values come from the errata (DESIGN.md), derived independently of concur:
+// values come from the errata (docs/design.md), derived independently of concur:
 // (a) all normals lie in the plane z = 0, so delta_i = 0 and psi_i = alpha = 20
 // deg, and the criterion fails at Step 4; (b) all delta_i exceed 20 deg; (c)
 // all delta_i are about 52.4 deg.

@@ -24,6 +24,7 @@
 #include "concur/generate.hpp"
 #include "concur/io.hpp"
 #include "concur/validate.hpp"
+#include "concur/version.hpp"
 
 namespace {
 
@@ -172,6 +173,7 @@ int output_failed(const char* command) {
 int main(int argc, char** argv) {
   mp_set_memory_functions(gmp_allocate, gmp_reallocate, gmp_free);
   CLI::App app{"concur: exact judgments of three-finger frictional grasps"};
+  app.set_version_flag("--version", std::string("concur ") + concur::version);
   app.require_subcommand(1);
 
   CLI::App* judge = app.add_subcommand("judge", "judge JSON Lines grasps, one output line per input line");
@@ -256,6 +258,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);

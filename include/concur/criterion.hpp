@@ -1,7 +1,7 @@
 #pragma once
 /// @file criterion.hpp
 /// The paper's existence criterion for the internal force concurrent polygon,
-/// made precise (DESIGN.md 1.1), decided exactly.
+/// made precise (docs/design.md 1.1), decided exactly.
 
 #include "concur/grasp.hpp"
 #include "concur/tie_level.hpp"

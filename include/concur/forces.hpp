@@ -1,7 +1,7 @@
 #pragma once
 /// @file forces.hpp
 /// Internal forces of three point contacts and exact force closure
-/// (DESIGN.md 1.3, erratum 4; docs/forces.md).
+/// (docs/design.md 1.3, erratum 4; docs/forces.md).
 
 #include "concur/grasp.hpp"
 #include "concur/tie_level.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 /// @file io.hpp
-/// The JSON Lines contract of `concur judge` (DESIGN.md section 3, docs/cli.md).
+/// The JSON Lines contract of `concur judge` (docs/design.md section 3, docs/cli.md).
 
 #include "concur/float_options.hpp"
 #include "concur/grasp.hpp"

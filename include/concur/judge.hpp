@@ -12,7 +12,7 @@
 
 namespace concur {
 
-/// The judgment of a grasp (DESIGN.md section 3 without the JSON).
+/// The judgment of a grasp (docs/design.md section 3 without the JSON).
 struct judge_result {
   std::array<sector_info, 3> sectors;
   criterion_result criterion;
@@ -41,6 +41,8 @@ struct judge_settings {
 
 /// Judges a grasp.  Exactness: every bool is exact (filtered); angles are
 /// labelled approximations.
+/// Thread-safety: may run on many threads at once, on the same grasp or on
+/// different ones (each call prepares its own state; docs/architecture.md).
 judge_result judge(const grasp& g, const judge_settings& settings = {});
 
 }  // namespace concur

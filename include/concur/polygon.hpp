@@ -2,7 +2,7 @@
 /// @file polygon.hpp
 /// The internal force concurrent polygon T = S1 ∩ S2 ∩ S3 (closed sectors),
 /// the equilibrium polygon T ∩ (closed contact triangle), and the cross-check
-/// of T against the paper's criterion (DESIGN.md 1.2; docs/polygon.md).
+/// of T against the paper's criterion (docs/design.md 1.2; docs/polygon.md).
 
 #include "concur/grasp.hpp"
 #include "concur/tie_level.hpp"

@@ -13,7 +13,10 @@ import json
 
 from . import _concur
 
-__all__ = ["judge", "judge_line", "judge_batch", "draw", "KIND_NAMES"]
+__all__ = ["judge", "judge_line", "judge_batch", "draw", "KIND_NAMES", "__version__"]
+
+#: The library's version (one source: CMakeLists.txt's project(VERSION)).
+__version__ = _concur.__version__
 
 #: polygon_kind / equilibrium_kind codes of judge_batch.
 KIND_NAMES = {-1: "error", 0: "empty", 1: "point", 2: "segment", 3: "polygon"}

@@ -25,7 +25,7 @@ def planar(x, y, nx, ny, mu=None):
 def test_paper_configurations_follow_the_errata():
     a, b, c = (concur.judge(g) for g in PAPER)
     # (a): every normal in the plane, psi = alpha = 20 deg; criterion FALSE at
-    # Step 4, yet the polygon is a bounded quadrilateral (DESIGN.md errata 2, 3).
+    # Step 4, yet the polygon is a bounded quadrilateral (docs/design.md errata 2, 3).
     assert [s["exists"] for s in a["sectors"]] == [True] * 3
     assert all(abs(s["half_angle_deg"] - 20) < 1e-9 for s in a["sectors"])
     assert a["criterion"]["verdict"] is False and a["criterion"]["failed_step"] == 4
@@ -199,3 +199,13 @@ def test_outward_normals_are_the_negated_inward_ones():
     for key in ("exists", "criterion", "force_closure", "polygon_kind"):
         assert (a[key] == b[key]).all(), key
     assert a["exists"][0] and not concur.judge_batch(pos, -nor, 1.0)["exists"][0]
+
+
+def test_one_version_everywhere():
+    import subprocess
+
+    cmake = (ROOT / "CMakeLists.txt").read_text()
+    version = re.search(r"project\(concur VERSION ([0-9.]+)", cmake).group(1)
+    assert concur.__version__ == version
+    cli = subprocess.run([os.environ["CONCUR_CLI"], "--version"], capture_output=True, text=True, check=True)
+    assert cli.stdout.strip() == "concur " + version
