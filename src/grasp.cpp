@@ -114,18 +114,46 @@ rational exact_value(double value, std::string_view field) {
   return rational(value);  // exact: every finite double is a dyadic rational
 }
 
-grasp make_grasp(const double (&positions)[3][3], const double (&inward_normals)[3][3],
-                 double friction_coefficient, const double* per_contact_mu) {
+namespace {
+
+/// A grasp from coordinates read by `position(i, d)` and `normal(i, d)`.
+template <class Position, class Normal>
+grasp grasp_of_doubles(Position&& position, Normal&& normal, double friction_coefficient,
+                       const double* per_contact_mu) {
   std::array<contact, 3> cs;
   for (int i = 0; i < 3; ++i) {
     const std::string at = "contacts[" + std::to_string(i) + "]";
     for (int d = 0; d < 3; ++d) {
-      cs[i].position[d] = exact_value(positions[i][d], at + ".position[" + std::to_string(d) + "]");
-      cs[i].inward_normal[d] = exact_value(inward_normals[i][d], at + ".normal[" + std::to_string(d) + "]");
+      cs[i].position[d] = exact_value(position(i, d), at + ".position[" + std::to_string(d) + "]");
+      cs[i].inward_normal[d] = exact_value(normal(i, d), at + ".normal[" + std::to_string(d) + "]");
     }
     if (per_contact_mu) cs[i].friction_coefficient = exact_value(per_contact_mu[i], at + ".mu");
   }
   return grasp(std::move(cs), exact_value(friction_coefficient, "mu"));
+}
+
+}  // namespace
+
+grasp make_grasp_strided(const double* positions, const double* inward_normals, std::ptrdiff_t contact_stride,
+                         std::ptrdiff_t coord_stride, double friction_coefficient, const double* per_contact_mu) {
+  auto strided = [&](const double* base) {
+    return [=](int i, int d) { return base[i * contact_stride + d * coord_stride]; };
+  };
+  return grasp_of_doubles(strided(positions), strided(inward_normals), friction_coefficient, per_contact_mu);
+}
+
+grasp make_grasp(const double (&positions)[3][3], const double (&inward_normals)[3][3],
+                 double friction_coefficient, const double* per_contact_mu) {
+  return grasp_of_doubles([&](int i, int d) { return positions[i][d]; },
+                          [&](int i, int d) { return inward_normals[i][d]; }, friction_coefficient, per_contact_mu);
+}
+
+grasp make_grasp(const std::array<std::array<double, 3>, 3>& positions,
+                 const std::array<std::array<double, 3>, 3>& inward_normals, double friction_coefficient,
+                 const std::array<double, 3>* per_contact_mu) {
+  return grasp_of_doubles([&](int i, int d) { return positions[i][d]; },
+                          [&](int i, int d) { return inward_normals[i][d]; }, friction_coefficient,
+                          per_contact_mu ? per_contact_mu->data() : nullptr);
 }
 
 grasp with_normals_reversed(const grasp& g) {

@@ -184,3 +184,50 @@ TEST(grasp, collinear_positions_are_decided_exactly) {
     EXPECT_EQ(error_of([&] { make(off); }), "") << e;
   }
 }
+
+// The array and strided forms read the same doubles as the C-array form:
+// row-major (3, 1), column-major with one contact per column (1, 3), and a
+// padded layout (contacts 4 doubles apart).
+TEST(grasp, make_grasp_from_std_array_and_strided_memory_reads_the_same_values) {
+  const double p[3][3] = {{0, 0, 0.1}, {4, 0, 0}, {2, 4, -0.25}};
+  const double n[3][3] = {{1, 1, 0}, {-1, 1, 1e-300}, {0, -1, 0}};
+  const double own_mu[3] = {0.5, 1, 2};
+  const concur::grasp ref = concur::make_grasp(p, n, 0.75, own_mu);
+  auto same = [&](const concur::grasp& g) {
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(g[i].position, ref[i].position) << i;
+      EXPECT_EQ(g[i].inward_normal, ref[i].inward_normal) << i;
+      EXPECT_EQ(g.friction_coefficient(i), ref.friction_coefficient(i)) << i;
+    }
+    EXPECT_EQ(g.friction_coefficient(), ref.friction_coefficient());
+  };
+  std::array<std::array<double, 3>, 3> pa, na;
+  double col_p[9], col_n[9], pad_p[12], pad_n[12];
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) {
+      pa[i][d] = p[i][d];
+      na[i][d] = n[i][d];
+      col_p[d * 3 + i] = p[i][d];  // column-major: contact i is column i
+      col_n[d * 3 + i] = n[i][d];
+      pad_p[i * 4 + d] = p[i][d];
+      pad_n[i * 4 + d] = n[i][d];
+    }
+  const std::array<double, 3> mu_a = {0.5, 1, 2};
+  same(concur::make_grasp(pa, na, 0.75, &mu_a));
+  same(concur::make_grasp_strided(&p[0][0], &n[0][0], 3, 1, 0.75, own_mu));
+  same(concur::make_grasp_strided(col_p, col_n, 1, 3, 0.75, own_mu));
+  same(concur::make_grasp_strided(pad_p, pad_n, 4, 1, 0.75, own_mu));
+  EXPECT_EQ(ref[0].position[2], rational(mpz_class(3602879701896397), mpz_class(1) << 55));  // 0.1 exactly
+  // Bad values are named as in the C-array form.
+  pad_n[4 + 1] = std::nan("");
+  EXPECT_THROW(
+      {
+        try {
+          concur::make_grasp_strided(pad_p, pad_n, 4, 1, 0.75);
+        } catch (const std::invalid_argument& e) {
+          EXPECT_NE(std::string(e.what()).find("contacts[1].normal[1]"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      std::invalid_argument);
+}

@@ -77,6 +77,18 @@ class grasp {
 /// Exactness: exact (no rounding: a double is a dyadic rational).
 grasp make_grasp(const double (&positions)[3][3], const double (&inward_normals)[3][3],
                  double friction_coefficient, const double* per_contact_mu = nullptr);
+/// As above from std::array (contact i's coordinates in positions[i]).
+grasp make_grasp(const std::array<std::array<double, 3>, 3>& positions,
+                 const std::array<std::array<double, 3>, 3>& inward_normals, double friction_coefficient,
+                 const std::array<double, 3>* per_contact_mu = nullptr);
+/// As above from strided memory: coordinate d of contact i at
+/// `data[i * contact_stride + d * coord_stride]` (strides in doubles), for
+/// positions and normals alike; e.g. row-major 3x3 arrays (3, 1), or an
+/// Eigen column-major Matrix3d with one contact per column (3, 1) or per row
+/// (1, 3).  Nothing is copied before the exact values are taken.
+grasp make_grasp_strided(const double* positions, const double* inward_normals, std::ptrdiff_t contact_stride,
+                         std::ptrdiff_t coord_stride, double friction_coefficient,
+                         const double* per_contact_mu = nullptr);
 
 /// The same contacts with every normal negated: a grasp given with outward
 /// normals (as most mesh and grasp libraries store them) made inward, and
