@@ -2,9 +2,12 @@
 // The tests' one door into concur's private headers (src/): the exact layer,
 // the prepared grasp, the judgment's steps, the half-plane layer, the CGAL
 // seam, the CGAL reference computations and the strict JSON scanner.  Tests
-// and fuzz harnesses that check internals include this, never a private
-// header by name -- except test_cgal_core.cpp, which must include
-// cgal_core_quiet.hpp before CGAL's CORE headers, as src/polygon_cgal.cpp does.
+// that check internals include this, never a private header by name --
+// except test_cgal_core.cpp, which must include cgal_core_quiet.hpp before
+// CGAL's CORE headers, as src/polygon_cgal.cpp does.  (The fuzz harnesses,
+// built with clang and without CGAL's compile definitions, include the one
+// private header they need, json_line.hpp, which depends on nlohmann/json
+// only.)
 
 #include "cgal_core_report.hpp"
 #include "cgal_reference.hpp"

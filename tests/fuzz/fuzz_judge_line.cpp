@@ -3,7 +3,7 @@
 // or an error; nothing may crash, leak or hang.
 #include <concur/io.hpp>
 
-#include "internals.hpp"  // json_line.hpp: the library's strict reader: output ids may be 1e400 (RFC 8259, beyond nlohmann's doubles)
+#include "json_line.hpp"  // the library's strict reader: output ids may be 1e400 (RFC 8259, beyond nlohmann's doubles)
 
 #include <cstdint>
 #include <stdexcept>

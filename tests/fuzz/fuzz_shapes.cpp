@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "internals.hpp"  // json_line.hpp
+#include "json_line.hpp"
 
 namespace {
 
