@@ -30,7 +30,6 @@ class prepared {
   prepared(const prepared&) = delete;
   prepared& operator=(const prepared&) = delete;
 
-  const grasp& source() const { return grasp_; }
   const planar_data& data() const { return data_; }
   const sign_oracle& signs() const { return oracle_; }
   const plane_embedding& embedding() const { return embedding_; }

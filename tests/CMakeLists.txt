@@ -32,6 +32,13 @@ add_test(NAME cmake_package_consumer
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
 endif()
 
+if(CONCUR_BUILD_TOOLS AND PYTHON_EXECUTABLE)
+  # Validating float code: verdict files and the corpus float code reads
+  # (the program only: it runs in the sanitizer builds too).
+  add_test(NAME cli_validation
+           COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/validation)
+  set_tests_properties(cli_validation PROPERTIES ENVIRONMENT "CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 900)
+endif()
 if(CONCUR_BUILD_PYTHON AND CONCUR_BUILD_TOOLS)
   add_test(NAME pytest COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(pytest PROPERTIES
@@ -50,10 +57,6 @@ if(CONCUR_BUILD_TOOLS AND CONCUR_BUILD_PYTHON)
            COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/reliability)
   set_tests_properties(cli_reliability PROPERTIES
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 900)
-  # Validating float code: verdict files and the corpus float code reads.
-  add_test(NAME cli_validation
-           COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/validation)
-  set_tests_properties(cli_validation PROPERTIES ENVIRONMENT "CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 600)
 endif()
 if(CONCUR_BUILD_TOOLS)
   # The pictures of `concur draw`: XML, librsvg rendering, geometry.

@@ -75,10 +75,6 @@ struct frame {
   std::array<std::array<vec2<F>, 2>, 3> dir;  ///< dir[i][side]
 };
 
-/// The number type of a frame.
-template <class Frame>
-using number_of = std::decay_t<decltype(std::declval<const Frame&>().apex[0].x)>;
-
 /// Something computed from one grasp's frame, once per number type: the
 /// fallbacks of many signs need the same subexpression (rows, a point) of
 /// the same frame, and each number type has one frame per grasp.  Not
