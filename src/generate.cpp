@@ -200,7 +200,16 @@ grasp rounded_to_doubles(const grasp& g) {
 
 namespace {
 
-bool is_double(const rational& x) { return rational(nearest_double(x, "")) == x; }
+/// Whether x is a binary64 value exactly (false for one beyond binary64's
+/// range, such as 1e400: nearest_double would throw there).
+bool is_double(const rational& x) {
+  if (mpz_popcount(x.get_den_mpz_t()) != 1) return false;  // not a dyadic rational (0.1, 1/3)
+  try {
+    return rational(nearest_double(x, "")) == x;
+  } catch (const std::invalid_argument&) {
+    return false;  // overflows binary64
+  }
+}
 
 /// The shortest decimal that reads back as x, a binary64 value.
 std::string shortest(const rational& x, const std::string& field) {

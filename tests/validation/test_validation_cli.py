@@ -260,3 +260,17 @@ def test_json_ids_are_the_values_as_written(tmp_path):
     assert j["mismatches"][0]["id"] == "1e400"  # the number as written, not null nor inf
     assert j["missing_ids"] == [[1, {"a": 2}]]
     assert j["unknown_ids"] == ["x"]
+
+
+def test_a_number_beyond_binary64_is_not_a_double_and_stops_nothing(tmp_path):
+    # 1e400 is a valid exact input; it is no binary64 value (the warning
+    # counts it), and validate goes on (it used to abort here).
+    g = tmp_path / "g.jsonl"
+    g.write_text('{"id":"h","mu":1,"contacts":[{"position":[0,0,0],"normal":[1,1,0]},'
+                 '{"position":[4,0,0],"normal":[-1,1,1e400]},{"position":[2,4,0],"normal":[0,-1,0]}]}\n')
+    v = tmp_path / "v.jsonl"
+    v.write_text(run(["judge", str(g)]).stdout)
+    r = run(["validate", str(g), str(v)])
+    assert r.returncode == 0, r.stderr
+    assert "warning: 1 of 1 grasps hold numbers that are not binary64 values" in r.stdout
+    assert "no mismatches" in r.stdout
