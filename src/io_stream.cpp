@@ -65,12 +65,7 @@ bool judge_line_into(std::string_view line, const judge_options& options, std::s
     // One grasp per thread, refilled line after line: its rationals keep
     // their limbs, so reading a usual line makes no GMP allocation.
     thread_local grasp g = detail::grasp_access::blank();
-    try {
-      detail::read_grasp(line, options.read, g, id);
-    } catch (...) {
-      if (id_text && id != "null") *id_text = id;
-      throw;
-    }
+    detail::read_grasp(line, options.read, g, id);
     if (id_text && id != "null") *id_text = id;
     const judge_result r = options.engine == engine::exact
                                ? judge(g, options.settings)
@@ -80,6 +75,7 @@ bool judge_line_into(std::string_view line, const judge_options& options, std::s
   } catch (const std::exception& e) {
     // Bad input is std::invalid_argument; anything else (e.g. bad_alloc on a
     // huge exact number) still yields an error line: nothing is dropped.
+    if (id_text && id != "null") *id_text = id;  // a bad record's id still counts for uniqueness
     out.resize(start);
     detail::append_error(out, id,
                          dynamic_cast<const std::invalid_argument*>(&e) ? std::string(e.what())
