@@ -62,6 +62,7 @@ add_library(concur
   src/float_reference.cpp
   src/validate.cpp
   src/generate.cpp
+  src/critical_friction.cpp
   src/io_read.cpp
   src/io_write.cpp
   src/io_stream.cpp
@@ -70,7 +71,8 @@ add_library(concur
   src/exact/field.cpp
   src/exact/planar.cpp
   src/exact/oracle.cpp
-  src/exact/embedding.cpp)
+  src/exact/embedding.cpp
+  src/exact/roots.cpp)
 add_library(concur::concur ALIAS concur)
 set_target_properties(concur PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also linked into the Python module
 # The version, from project(VERSION) above: include/concur/version.hpp.

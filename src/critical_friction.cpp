@@ -1,0 +1,673 @@
+// The critical friction coefficient: the event polynomials in u = mu^2, their
+// real roots, and the exact judge on the gaps between them
+// (docs/critical-friction.md).
+#include "concur/critical_friction.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "concur/judge.hpp"
+#include "exact/roots.hpp"
+#include "halfplane.hpp"
+#include "internal.hpp"
+
+namespace concur {
+
+const char* to_string(friction_event e) {
+  switch (e) {
+    case friction_event::sector_appears: return "sector_appears";
+    case friction_event::pinch: return "pinch";
+    case friction_event::concurrent: return "concurrent";
+    case friction_event::parallel: return "parallel";
+  }
+  return "?";
+}
+
+namespace detail {
+namespace {
+
+using q3 = std::array<mpq_class, 3>;
+
+q3 sub(const q3& a, const q3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+q3 cross(const q3& a, const q3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+mpq_class dot(const q3& a, const q3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+q3 scaled(const mpq_class& k, const q3& a) { return {k * a[0], k * a[1], k * a[2]}; }
+
+// ---------------------------------------------------------------------------
+// Polynomials in u with rational coefficients, and expressions multilinear in
+// t_1, t_2, t_3 (t_i = sqrt(D_i(u))) over them: entry m holds the coefficient
+// of prod_{i in m} t_i (m a 3-bit mask).
+
+using upoly = std::vector<mpq_class>;
+
+void trim(upoly& p) {
+  while (!p.empty() && p.back() == 0) p.pop_back();
+}
+upoly mul(const upoly& a, const upoly& b) {
+  if (a.empty() || b.empty()) return {};
+  upoly r(a.size() + b.size() - 1, mpq_class(0));
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i] != 0)
+      for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+  trim(r);
+  return r;
+}
+void add_to(upoly& a, const upoly& b) {
+  if (a.size() < b.size()) a.resize(b.size(), mpq_class(0));
+  for (std::size_t i = 0; i < b.size(); ++i) a[i] += b[i];
+  trim(a);
+}
+
+using multilinear = std::array<upoly, 8>;
+
+multilinear ml_mul(const multilinear& x, const multilinear& y, const std::array<upoly, 3>& radicand) {
+  multilinear r;
+  for (unsigned m = 0; m < 8; ++m) {
+    if (x[m].empty()) continue;
+    for (unsigned n = 0; n < 8; ++n) {
+      if (y[n].empty()) continue;
+      upoly term = mul(x[m], y[n]);
+      for (int i = 0; i < 3; ++i)
+        if ((m & n) & (1u << i)) term = mul(term, radicand[static_cast<std::size_t>(i)]);  // t_i^2 = D_i(u)
+      add_to(r[m ^ n], term);
+    }
+  }
+  return r;
+}
+/// x times its conjugate in t_i: free of t_i.
+multilinear norm_in(const multilinear& x, int i, const std::array<upoly, 3>& radicand) {
+  multilinear conj = x;
+  for (unsigned m = 0; m < 8; ++m)
+    if (m & (1u << i))
+      for (mpq_class& c : conj[m]) c = -c;
+  return ml_mul(x, conj, radicand);
+}
+/// alpha + t_i beta.
+multilinear linear_in(int i, const mpq_class& alpha, const mpq_class& beta) {
+  multilinear r;
+  if (alpha != 0) r[0] = {alpha};
+  if (beta != 0) r[1u << i] = {beta};
+  return r;
+}
+
+/// Integer, primitive, positive leading coefficient; (u + 1) factors removed
+/// (the circular points: never a critical value).
+int_polynomial to_integer(upoly p) {
+  trim(p);
+  if (p.empty()) return {};
+  mpz_class l = 1;
+  for (const mpq_class& c : p) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
+  int_polynomial z;
+  for (const mpq_class& c : p) z.push_back(mpz_class(c * l));
+  for (;;) {  // synthetic division by (u + 1) while exact
+    if (z.size() < 2) break;
+    int_polynomial q(z.size() - 1);
+    // q_{d-1} = z_d, q_{k-1} = z_k - q_k; the remainder is z_0 - q_0.
+    const std::size_t d = z.size() - 1;
+    q[d - 1] = z[d];
+    for (std::size_t k = d - 1; k >= 1; --k) q[k - 1] = z[k] - q[k];
+    if (z[0] - q[0] != 0) break;
+    z = std::move(q);
+  }
+  mpz_class g = 0;
+  for (const mpz_class& c : z) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), c.get_mpz_t());
+  if (z.back() < 0) g = -g;
+  for (mpz_class& c : z) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), g.get_mpz_t());
+  return z;
+}
+
+// ---------------------------------------------------------------------------
+// The events of one grasp.
+
+struct event_source {
+  friction_event kind;
+  std::vector<int> contacts;  // 1-based
+  int_polynomial polynomial;
+};
+
+struct grasp_events {
+  bool some_sector_never = false;  ///< s_i = 0 or mu_i = 0 with D_i < 0: no sector for any scale
+  mpq_class threshold;             ///< max_i of the appearance values: no sector below it
+  std::vector<event_source> sources;
+};
+
+/// The scale directions m_i: 1 for a grasp-wide mu, mu_i for per-contact grasps.
+std::array<mpq_class, 3> directions(const grasp& g, friction_parameter& parameter) {
+  bool per_contact = false;
+  for (int i = 0; i < 3; ++i) per_contact = per_contact || g[i].friction_coefficient.has_value();
+  parameter = per_contact ? friction_parameter::scale : friction_parameter::mu;
+  std::array<mpq_class, 3> m;
+  for (int i = 0; i < 3; ++i) m[static_cast<std::size_t>(i)] = per_contact ? g.friction_coefficient(i) : mpq_class(1);
+  return m;
+}
+
+grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m) {
+  grasp_events out;
+  std::array<q3, 3> r, n, s, w;
+  for (std::size_t i = 0; i < 3; ++i) {
+    r[i] = g.contacts()[i].position;
+    n[i] = g.contacts()[i].inward_normal;
+  }
+  const q3 K = cross(sub(r[1], r[0]), sub(r[2], r[1]));
+  const mpq_class kk = dot(K, K);
+  auto c = [&](const q3& a, const q3& b) { return dot(cross(a, b), K); };
+  std::array<upoly, 3> radicand;
+  out.threshold = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    s[i] = sub(scaled(kk, n[i]), scaled(dot(n[i], K), K));
+    w[i] = cross(K, s[i]);
+    const mpq_class sn = dot(s[i], n[i]), nn = dot(n[i], n[i]), ss = dot(s[i], s[i]), ww = dot(w[i], w[i]);
+    if (ss == 0) {  // the normal is along K: the plane meets the cone in the apex only
+      out.some_sector_never = true;
+      continue;
+    }
+    // D_i(u) = ((s.n)^2 (1 + m_i^2 u) - |n|^2 |s|^2) / (|n|^2 |w|^2) = a u - b.
+    const mpq_class a = sn * sn * m[i] * m[i] / (nn * ww);
+    const mpq_class b = (nn * ss - sn * sn) / (nn * ww);
+    radicand[i] = {-b, a};
+    trim(radicand[i]);
+    if (a == 0) {
+      out.some_sector_never = true;
+      continue;
+    }
+    out.threshold = std::max(out.threshold, mpq_class(b / a));
+    out.sources.push_back({friction_event::sector_appears, {static_cast<int>(i) + 1}, to_integer(radicand[i])});
+  }
+  if (out.some_sector_never) return out;
+  auto edge = [&](int i, int j) { return sub(r[static_cast<std::size_t>(j)], r[static_cast<std::size_t>(i)]); };
+  auto boundary_cross = [&](int i, const q3& e) {  // c(d_i, e) = c(s_i, e) + t_i c(w_i, e)
+    return linear_in(i, c(s[static_cast<std::size_t>(i)], e), c(w[static_cast<std::size_t>(i)], e));
+  };
+  // Pinches: a boundary of sector j along the edge towards contact k.
+  for (int j = 0; j < 3; ++j)
+    for (int k = 0; k < 3; ++k) {
+      if (k == j) continue;
+      const multilinear x = norm_in(boundary_cross(j, edge(j, k)), j, radicand);
+      out.sources.push_back({friction_event::pinch, {j + 1, k + 1}, to_integer(x[0])});
+    }
+  // Three boundary lines concurrent: Delta = c1(e12) c2(e23) c3(e13) - c1(e13) c2(e12) c3(e23).
+  {
+    const q3 e12 = edge(0, 1), e13 = edge(0, 2), e23 = edge(1, 2);
+    multilinear first = ml_mul(ml_mul(boundary_cross(0, e12), boundary_cross(1, e23), radicand), boundary_cross(2, e13),
+                               radicand);
+    const multilinear second = ml_mul(ml_mul(boundary_cross(0, e13), boundary_cross(1, e12), radicand),
+                                      boundary_cross(2, e23), radicand);
+    for (unsigned mask = 0; mask < 8; ++mask) {
+      upoly neg = second[mask];
+      for (mpq_class& v : neg) v = -v;
+      add_to(first[mask], neg);
+    }
+    multilinear x = first;
+    for (int i = 0; i < 3; ++i) x = norm_in(x, i, radicand);
+    out.sources.push_back({friction_event::concurrent, {1, 2, 3}, to_integer(x[0])});
+  }
+  // Parallel boundary lines of sectors i and j: c(d_i, d_j) = 0.
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) {
+      const auto I = static_cast<std::size_t>(i), J = static_cast<std::size_t>(j);
+      multilinear x;
+      auto put = [&](unsigned mask, const mpq_class& v) {
+        if (v != 0) x[mask] = {v};
+      };
+      put(0, c(s[I], s[J]));
+      put(1u << i, c(w[I], s[J]));
+      put(1u << j, c(s[I], w[J]));
+      put((1u << i) | (1u << j), c(w[I], w[J]));
+      x = norm_in(norm_in(x, i, radicand), j, radicand);
+      out.sources.push_back({friction_event::parallel, {i + 1, j + 1}, to_integer(x[0])});
+    }
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+// Exact helpers on rationals.
+
+long log2_estimate(const mpq_class& x) {  // within 1 of log2 |x|, x != 0
+  return static_cast<long>(mpz_sizeinbase(x.get_num_mpz_t(), 2)) - static_cast<long>(mpz_sizeinbase(x.get_den_mpz_t(), 2));
+}
+
+/// Rationals lo <= sqrt(x) <= hi, hi - lo = 2^-k with k ~ bits - log2(sqrt x).
+std::pair<mpq_class, mpq_class> sqrt_bounds(const mpq_class& x, unsigned bits) {
+  if (x <= 0) return {mpq_class(0), mpq_class(0)};
+  const long k = static_cast<long>(bits) + 4 - log2_estimate(x) / 2;
+  mpz_class scaled = x.get_num();
+  mpz_class den = x.get_den();
+  if (k >= 0) scaled <<= static_cast<mp_bitcnt_t>(2 * k);
+  else den <<= static_cast<mp_bitcnt_t>(-2 * k);
+  mpz_class n;
+  mpz_fdiv_q(n.get_mpz_t(), scaled.get_mpz_t(), den.get_mpz_t());
+  mpz_class root;
+  mpz_sqrt(root.get_mpz_t(), n.get_mpz_t());
+  mpq_class lo(root), hi(root + 1);
+  if (k >= 0) {
+    mpq_div_2exp(lo.get_mpq_t(), lo.get_mpq_t(), static_cast<mp_bitcnt_t>(k));
+    mpq_div_2exp(hi.get_mpq_t(), hi.get_mpq_t(), static_cast<mp_bitcnt_t>(k));
+  } else {
+    mpq_mul_2exp(lo.get_mpq_t(), lo.get_mpq_t(), static_cast<mp_bitcnt_t>(-k));
+    mpq_mul_2exp(hi.get_mpq_t(), hi.get_mpq_t(), static_cast<mp_bitcnt_t>(-k));
+  }
+  return {lo, hi};
+}
+
+bool is_square(const mpq_class& x, mpq_class* root) {
+  if (x < 0) return false;
+  if (!mpz_perfect_square_p(x.get_num_mpz_t()) || !mpz_perfect_square_p(x.get_den_mpz_t())) return false;
+  mpz_class a, b;
+  mpz_sqrt(a.get_mpz_t(), x.get_num_mpz_t());
+  mpz_sqrt(b.get_mpz_t(), x.get_den_mpz_t());
+  *root = mpq_class(a, b);
+  root->canonicalize();
+  return true;
+}
+
+/// The simplest rational (smallest denominator, then numerator) in the open
+/// interval (lo, hi), 0 <= lo < hi (continued fractions).
+mpq_class simplest_between(mpq_class lo, mpq_class hi) {
+  std::vector<mpz_class> terms;
+  for (;;) {  // x = fl + 1 / x', x' in (1 / (hi - fl), 1 / (lo - fl))
+    mpz_class fl;
+    mpz_fdiv_q(fl.get_mpz_t(), lo.get_num_mpz_t(), lo.get_den_mpz_t());
+    if (mpq_class(fl + 1) < hi) {  // an integer lies inside
+      terms.push_back(fl + 1);
+      break;
+    }
+    terms.push_back(fl);
+    const mpq_class next_lo = 1 / (hi - fl);
+    if (lo == fl) {  // x' in (next_lo, inf)
+      mpz_class c;
+      mpz_fdiv_q(c.get_mpz_t(), next_lo.get_num_mpz_t(), next_lo.get_den_mpz_t());
+      terms.push_back(c + 1);
+      break;
+    }
+    hi = 1 / (lo - fl);
+    lo = next_lo;
+  }
+  mpq_class x(terms.back());
+  for (std::size_t k = terms.size() - 1; k-- > 0;) x = mpq_class(terms[k]) + 1 / x;
+  x.canonicalize();
+  return x;
+}
+
+double nearest_or_inf(const mpq_class& x) {
+  try {
+    return nearest_double(x, "critical value");
+  } catch (const std::invalid_argument&) {
+    return HUGE_VAL;  // beyond binary64
+  }
+}
+
+/// Turns an isolated root into the public description (events added by the caller).
+critical_value describe(const real_root& root) {
+  critical_value v;
+  v.polynomial = root.polynomial;
+  v.lower = root.lower;
+  v.upper = root.upper;
+  if (root.rational) {
+    v.rational_value = root.lower;
+    mpq_class m;
+    if (is_square(root.lower, &m)) v.mu = m;
+  }
+  if (v.mu) {
+    v.approx = nearest_or_inf(*v.mu);
+  } else {
+    v.approx = HUGE_VAL;
+    for (unsigned bits = 64; bits <= 1u << 14; bits *= 2) {
+      const auto [lo, hi] = v.mu_bounds(bits);
+      const double a = nearest_or_inf(lo), b = nearest_or_inf(hi);
+      if (a == b) {
+        v.approx = a;
+        break;
+      }
+      v.approx = a;  // faithful at least; refined further
+    }
+  }
+  return v;
+}
+
+critical_value infinite_value() {
+  critical_value v;
+  v.infinite = true;
+  v.approx = HUGE_VAL;
+  return v;
+}
+
+/// The rational parameter whose square lies strictly between the roots a and
+/// b (b null: above a; a null: between 0 and b), the simplest one.
+mpq_class sample_between(const real_root* a, const real_root* b) {
+  real_root x = a ? *a : real_root{}, y = b ? *b : real_root{};
+  if (a && b)
+    while (!(x.upper < y.lower)) {  // separate the intervals (distinct roots)
+      if (x.upper - x.lower >= y.upper - y.lower) bisect(x);
+      else bisect(y);
+    }
+  const mpq_class low = a ? x.upper : mpq_class(0);  // a <= low
+  for (unsigned bits = 8;; bits *= 2) {
+    // lam with low < lam^2 < high.
+    mpq_class lam_low = sqrt_bounds(low, bits).second;  // lam_low^2 >= low
+    if (!b) {
+      mpz_class c;
+      mpz_cdiv_q(c.get_mpz_t(), lam_low.get_num_mpz_t(), lam_low.get_den_mpz_t());
+      mpq_class lam(c);
+      if (lam * lam <= low) lam += 1;
+      return lam;
+    }
+    const mpq_class lam_high = sqrt_bounds(y.lower, bits).first;  // lam_high^2 <= b.lower
+    if (lam_high > 0 && lam_low == 0) lam_low = lam_high / 2;        // no root below: (0, b)
+    if (lam_low < lam_high) {
+      mpq_class lam = simplest_between(lam_low, lam_high);
+      if (lam * lam > low && lam * lam < y.lower) return lam;
+    }
+    if (bits > 1u << 16) throw std::logic_error("critical_mu: no rational between two critical values");
+  }
+}
+
+/// The grasp at parameter lam: mu = lam, or every coefficient times lam.
+grasp at_parameter(const grasp& g, friction_parameter parameter, const mpq_class& lam) {
+  std::array<contact, 3> contacts = g.contacts();
+  if (parameter == friction_parameter::scale) {
+    for (int i = 0; i < 3; ++i) contacts[static_cast<std::size_t>(i)].friction_coefficient = lam * g.friction_coefficient(i);
+    return grasp(contacts, lam * g.friction_coefficient());
+  }
+  return grasp(contacts, lam);
+}
+
+bool polygon_is_2d(const grasp& g) {
+  const prepared pr(g);
+  if (!pr.all_sectors_exist()) return false;
+  return intersect(pr, sector_lines(), true).kind == polygon_kind::polygon;
+}
+
+struct candidate_set {
+  std::vector<real_root> roots;
+  grasp_events events;
+};
+
+/// The first candidate after which `holds` is true (bisection: holds is
+/// monotone), as a critical value, or infinity.
+template <class Holds>
+critical_value first_true(const grasp& g, friction_parameter parameter, const candidate_set& set,
+                          const std::vector<std::size_t>& candidates, Holds&& holds, int& judgments) {
+  if (candidates.empty()) return infinite_value();
+  // gap k is (c_k, c_{k+1}); the last is (c_last, inf).  Find the first true.
+  auto gap_holds = [&](std::size_t k) {
+    const real_root* a = &set.roots[candidates[k]];
+    const real_root* b = k + 1 < candidates.size() ? &set.roots[candidates[k + 1]] : nullptr;
+    ++judgments;
+    return holds(at_parameter(g, parameter, sample_between(a, b)));
+  };
+  std::size_t lo = 0, hi = candidates.size();  // answer in [lo, hi]; hi = none
+  if (!gap_holds(candidates.size() - 1)) return infinite_value();
+  hi = candidates.size() - 1;
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (gap_holds(mid)) hi = mid;
+    else lo = mid + 1;
+  }
+  const real_root& root = set.roots[candidates[lo]];
+  critical_value v = describe(root);
+  return v;
+}
+
+void add_events(critical_value& v, const real_root& root, const grasp_events& events,
+                const std::vector<friction_event>& allowed) {
+  for (int s : root.sources) {
+    const event_source& e = events.sources[static_cast<std::size_t>(s)];
+    if (std::find(allowed.begin(), allowed.end(), e.kind) != allowed.end()) v.events.push_back({e.kind, e.contacts});
+  }
+}
+
+candidate_set candidates_of(const grasp& g, const std::array<mpq_class, 3>& m, const mpq_class* at_least) {
+  candidate_set set;
+  set.events = events_of(g, m);
+  if (set.events.some_sector_never) return set;
+  std::vector<int_polynomial> polys;
+  for (const event_source& e : set.events.sources) polys.push_back(e.polynomial);
+  set.roots = real_roots(polys, at_least ? *at_least : set.events.threshold);
+  return set;
+}
+
+std::vector<std::size_t> candidates_for(const candidate_set& set, const std::vector<friction_event>& allowed) {
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < set.roots.size(); ++k)
+    for (int s : set.roots[k].sources)
+      if (std::find(allowed.begin(), allowed.end(), set.events.sources[static_cast<std::size_t>(s)].kind) !=
+          allowed.end()) {
+        out.push_back(k);
+        break;
+      }
+  return out;
+}
+
+const std::vector<friction_event> force_closure_events = {friction_event::sector_appears, friction_event::pinch,
+                                                          friction_event::concurrent};
+const std::vector<friction_event> all_events = {friction_event::sector_appears, friction_event::pinch,
+                                                friction_event::concurrent, friction_event::parallel};
+
+profile_verdicts verdicts_at(const grasp& g) {
+  const judge_result r = judge(g, judge_settings{false});
+  return {r.criterion.verdict, r.polygons.concurrent.kind, r.polygons.concurrent.bounded, r.forces.force_closure};
+}
+
+bool operator==(const profile_verdicts& a, const profile_verdicts& b) {
+  return a.criterion == b.criterion && a.kind == b.kind && a.bounded == b.bounded && a.force_closure == b.force_closure;
+}
+
+}  // namespace
+}  // namespace detail
+
+std::pair<rational, rational> critical_value::mu_bounds(unsigned bits) const {
+  if (infinite) throw std::logic_error("critical_value::mu_bounds: the value is infinite");
+  if (mu) return {*mu, *mu};
+  detail::real_root r{polynomial, lower, upper, rational_value.has_value(), {}};
+  // Refine u until its interval is relatively 2^-(bits + 2) narrow.
+  for (;;) {
+    if (r.rational || r.upper == 0) break;
+    const mpq_class width = r.upper - r.lower;
+    if (r.lower > 0) {
+      mpq_class rel = width / r.lower;
+      if (rel == 0 || detail::log2_estimate(rel) < -static_cast<long>(bits) - 3) break;
+    }
+    detail::bisect(r);
+  }
+  const auto lo = detail::sqrt_bounds(r.lower, bits + 2).first;
+  const auto hi = detail::sqrt_bounds(r.upper, bits + 2).second;
+  return {lo, hi};
+}
+
+namespace {
+
+/// x > 0 rounded to `digits` significant decimal digits: mantissa and exponent.
+std::pair<mpz_class, long> decimal_round(const mpq_class& x, int digits) {
+  long e = static_cast<long>(static_cast<double>(detail::log2_estimate(x)) * 0.30102999566398) - 1;
+  auto power = [](long k) {
+    mpz_class p;
+    mpz_ui_pow_ui(p.get_mpz_t(), 10, static_cast<unsigned long>(k < 0 ? -k : k));
+    return p;
+  };
+  for (;;) {
+    const long shift = digits - 1 - e;
+    mpq_class scaled = x;
+    if (shift >= 0) scaled *= mpq_class(power(shift));
+    else scaled /= mpq_class(power(-shift));
+    // round half up
+    mpq_class half = scaled + mpq_class(1, 2);
+    mpz_class m;
+    mpz_fdiv_q(m.get_mpz_t(), half.get_num_mpz_t(), half.get_den_mpz_t());
+    if (m >= power(digits)) {
+      ++e;
+      continue;
+    }
+    if (m < power(digits - 1)) {
+      --e;
+      continue;
+    }
+    return {m, e};
+  }
+}
+
+}  // namespace
+
+std::string critical_value::mu_decimal(int digits) const {
+  if (infinite) return "inf";
+  digits = std::clamp(digits, 1, 10000);
+  for (unsigned bits = 64;; bits *= 2) {
+    const auto [lo, hi] = mu_bounds(bits + static_cast<unsigned>(digits * 4));
+    if (hi == 0) return "0";
+    if (lo == 0 && !mu) continue;
+    const auto a = decimal_round(lo > 0 ? lo : hi, digits), b = decimal_round(hi, digits);
+    if (a == b || bits > (1u << 16)) {
+      std::string m = a.first.get_str();
+      std::string out = m.substr(0, 1);
+      if (m.size() > 1) out += "." + m.substr(1);
+      return out + "e" + std::to_string(a.second);
+    }
+  }
+}
+
+critical_friction critical_mu(const grasp& g) {
+  using namespace detail;
+  critical_friction out;
+  const std::array<mpq_class, 3> m = directions(g, out.parameter);
+  const candidate_set set = candidates_of(g, m, nullptr);
+  if (set.events.some_sector_never) {
+    out.force_closure = infinite_value();
+    out.polygon = infinite_value();
+    return out;
+  }
+  const std::vector<std::size_t> fc = candidates_for(set, force_closure_events), all = candidates_for(set, all_events);
+  out.force_closure = first_true(
+      g, out.parameter, set, fc, [](const grasp& x) { return decide_force_closure(x).force_closure; }, out.judgments);
+  out.polygon = first_true(g, out.parameter, set, all, polygon_is_2d, out.judgments);
+  // The events at each value.
+  for (auto* v : {&out.force_closure, &out.polygon}) {
+    if (v->infinite) continue;
+    for (const real_root& r : set.roots)
+      if (r.polynomial == v->polynomial && r.lower == v->lower && r.upper == v->upper)
+        add_events(*v, r, set.events, v == &out.force_closure ? force_closure_events : all_events);
+  }
+  return out;
+}
+
+double friction_margin(const grasp& g, const critical_friction& c) {
+  const critical_value& v = c.force_closure;
+  const mpq_class given = c.parameter == friction_parameter::scale ? mpq_class(1) : g.friction_coefficient();
+  if (v.infinite) return 0;
+  if (v.rational_value && *v.rational_value == 0) return given > 0 ? HUGE_VAL : 0.0;
+  if (given == 0) return 0;
+  if (v.mu) return detail::nearest_or_inf(given / *v.mu);
+  for (unsigned bits = 64;; bits *= 2) {
+    const auto [lo, hi] = v.mu_bounds(bits);
+    if (lo == 0) continue;
+    const double a = detail::nearest_or_inf(given / hi), b = detail::nearest_or_inf(given / lo);
+    if (a == b || bits > (1u << 14)) return a;
+  }
+}
+
+namespace {
+int compare_sample(const critical_value& c, double x) {  // sign(x - mu*), exactly
+  if (c.infinite) return -1;
+  if (!(x > 0)) return (c.rational_value && *c.rational_value == 0 && x == 0) ? 0 : -1;
+  const mpq_class q = exact_value(x, "sample");
+  const mpq_class u = q * q;
+  if (c.rational_value) return sgn(u - *c.rational_value);
+  detail::real_root r{c.polynomial, c.lower, c.upper, false, {}};
+  for (;;) {
+    if (u < r.lower) return -1;
+    if (u > r.upper) return 1;
+    if (r.rational) return sgn(u - r.lower);
+    if (detail::sign_at(r.polynomial, u) == 0) return 0;
+    detail::bisect(r);
+  }
+}
+}  // namespace
+
+double probability_normal(const critical_value& c, double mean, double sd) {
+  if (c.infinite) return 0;
+  if (!(sd > 0)) throw std::invalid_argument("sd: must be > 0");
+  return 0.5 * std::erfc((c.approx - mean) / (sd * std::sqrt(2.0)));
+}
+
+double probability_uniform(const critical_value& c, double low, double high) {
+  if (!(low < high)) throw std::invalid_argument("uniform: low must be < high");
+  if (c.infinite) return 0;
+  const double p = (high - c.approx) / (high - low);
+  return std::clamp(p, 0.0, 1.0);
+}
+
+double probability_samples(const critical_value& c, const std::vector<double>& samples) {
+  if (samples.empty()) throw std::invalid_argument("samples: empty");
+  std::size_t above = 0;
+  for (double x : samples) {
+    if (!std::isfinite(x)) throw std::invalid_argument("samples: not finite");
+    if (compare_sample(c, x) > 0) ++above;
+  }
+  return static_cast<double>(above) / static_cast<double>(samples.size());
+}
+
+friction_profile profile(const grasp& g) {
+  using namespace detail;
+  friction_profile out;
+  const std::array<mpq_class, 3> m = directions(g, out.parameter);
+  const mpq_class zero(0);
+  const candidate_set set = candidates_of(g, m, &zero);
+  critical_value origin;
+  origin.polynomial = {0, 1};
+  origin.lower = origin.upper = 0;
+  origin.rational_value = mpq_class(0);
+  origin.mu = mpq_class(0);
+  origin.approx = 0;
+  // Candidates in (0, inf); 0 itself starts the profile.
+  std::vector<std::size_t> candidates;
+  for (std::size_t k = 0; k < set.roots.size(); ++k)
+    if (!(set.roots[k].rational && set.roots[k].lower == 0)) candidates.push_back(k);
+  struct raw_piece {
+    const real_root* from;  // null: 0
+    mpq_class sample;
+    profile_verdicts v;
+  };
+  std::vector<raw_piece> raw;
+  const real_root* previous = nullptr;
+  for (std::size_t k = 0; k <= candidates.size(); ++k) {
+    const real_root* next = k < candidates.size() ? &set.roots[candidates[k]] : nullptr;
+    const mpq_class lam = sample_between(previous, next);
+    raw.push_back({previous, lam, verdicts_at(at_parameter(g, out.parameter, lam))});
+    previous = next;
+  }
+  auto value_of = [&](const real_root* r) {
+    if (!r) return origin;
+    critical_value v = describe(*r);
+    add_events(v, *r, set.events, all_events);
+    return v;
+  };
+  auto point_verdicts = [&](const real_root* r) -> std::optional<profile_verdicts> {
+    if (!r) return std::nullopt;  // mu = 0: no sector, nothing to judge
+    mpq_class lam;
+    if (r->rational && is_square(r->lower, &lam)) return verdicts_at(at_parameter(g, out.parameter, lam));
+    return std::nullopt;
+  };
+  out.breakpoints.push_back({origin, std::nullopt});
+  for (std::size_t k = 0; k < raw.size(); ++k) {
+    if (k > 0) {
+      const real_root* at = raw[k].from;
+      const std::optional<profile_verdicts> here = point_verdicts(at);
+      const bool change = !(raw[k].v == raw[k - 1].v) || (here && !(*here == raw[k].v));
+      if (!change) continue;  // nothing changes here: merged
+      out.breakpoints.push_back({value_of(at), here});
+    }
+    profile_piece piece;
+    piece.from = out.breakpoints.back().at;
+    piece.sample = raw[k].sample;
+    piece.verdicts = raw[k].v;
+    out.pieces.push_back(piece);
+  }
+  for (std::size_t k = 0; k < out.pieces.size(); ++k)
+    out.pieces[k].to = k + 1 < out.breakpoints.size() ? out.breakpoints[k + 1].at : infinite_value();
+  return out;
+}
+
+}  // namespace concur
