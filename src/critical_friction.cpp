@@ -29,37 +29,55 @@ const char* to_string(friction_event e) {
 namespace detail {
 namespace {
 
-using q3 = std::array<mpq_class, 3>;
+using z3 = std::array<mpz_class, 3>;
 
-q3 sub(const q3& a, const q3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-q3 cross(const q3& a, const q3& b) {
+z3 sub(const z3& a, const z3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+z3 cross(const z3& a, const z3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-mpq_class dot(const q3& a, const q3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-q3 scaled(const mpq_class& k, const q3& a) { return {k * a[0], k * a[1], k * a[2]}; }
+mpz_class dot(const z3& a, const z3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+z3 scaled(const mpz_class& k, const z3& a) { return {k * a[0], k * a[1], k * a[2]}; }
+
+/// The vectors times the lcm of their denominators: integers, same directions.
+std::array<z3, 3> integer_vectors(const std::array<const vector_3*, 3>& v, bool common) {
+  std::array<z3, 3> out;
+  mpz_class l = 1;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!common) l = 1;
+    for (const mpq_class& x : *v[i]) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den_mpz_t());
+    if (!common)
+      for (std::size_t k = 0; k < 3; ++k) out[i][k] = mpz_class((*v[i])[k] * l);
+  }
+  if (common)
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t k = 0; k < 3; ++k) out[i][k] = mpz_class((*v[i])[k] * l);
+  return out;
+}
 
 // ---------------------------------------------------------------------------
-// Polynomials in u with rational coefficients, and expressions multilinear in
-// t_1, t_2, t_3 (t_i = sqrt(D_i(u))) over them: entry m holds the coefficient
+// Polynomials in u with integer coefficients, and expressions multilinear in
+// t_1, t_2, t_3 (t_i = sqrt(R_i(u))) over them: entry m holds the coefficient
 // of prod_{i in m} t_i (m a 3-bit mask).
 
-using upoly = std::vector<mpq_class>;
+using upoly = int_polynomial;
 
 void trim(upoly& p) {
   while (!p.empty() && p.back() == 0) p.pop_back();
 }
 upoly mul(const upoly& a, const upoly& b) {
   if (a.empty() || b.empty()) return {};
-  upoly r(a.size() + b.size() - 1, mpq_class(0));
+  upoly r(a.size() + b.size() - 1, mpz_class(0));
   for (std::size_t i = 0; i < a.size(); ++i)
     if (a[i] != 0)
-      for (std::size_t j = 0; j < b.size(); ++j) r[i + j] += a[i] * b[j];
+      for (std::size_t j = 0; j < b.size(); ++j) mpz_addmul(r[i + j].get_mpz_t(), a[i].get_mpz_t(), b[j].get_mpz_t());
   trim(r);
   return r;
 }
-void add_to(upoly& a, const upoly& b) {
-  if (a.size() < b.size()) a.resize(b.size(), mpq_class(0));
-  for (std::size_t i = 0; i < b.size(); ++i) a[i] += b[i];
+void add_to(upoly& a, const upoly& b, bool negate = false) {
+  if (a.size() < b.size()) a.resize(b.size(), mpz_class(0));
+  for (std::size_t i = 0; i < b.size(); ++i)
+    if (negate) a[i] -= b[i];
+    else a[i] += b[i];
   trim(a);
 }
 
@@ -73,37 +91,45 @@ multilinear ml_mul(const multilinear& x, const multilinear& y, const std::array<
       if (y[n].empty()) continue;
       upoly term = mul(x[m], y[n]);
       for (int i = 0; i < 3; ++i)
-        if ((m & n) & (1u << i)) term = mul(term, radicand[static_cast<std::size_t>(i)]);  // t_i^2 = D_i(u)
+        if ((m & n) & (1u << i)) term = mul(term, radicand[static_cast<std::size_t>(i)]);  // t_i^2 = R_i(u)
       add_to(r[m ^ n], term);
     }
   }
   return r;
 }
-/// x times its conjugate in t_i: free of t_i.
-multilinear norm_in(const multilinear& x, int i, const std::array<upoly, 3>& radicand) {
+/// x over the gcd of its coefficients (a positive factor: the same zeros).
+void remove_content(multilinear& x) {
+  mpz_class g = 0;
+  for (const upoly& p : x)
+    for (const mpz_class& c : p) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), c.get_mpz_t());
+  if (g > 1)
+    for (upoly& p : x)
+      for (mpz_class& c : p) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), g.get_mpz_t());
+}
+/// x times its conjugate in t_i: free of t_i (up to a positive factor).
+multilinear norm_in(multilinear x, int i, const std::array<upoly, 3>& radicand) {
+  remove_content(x);
   multilinear conj = x;
   for (unsigned m = 0; m < 8; ++m)
     if (m & (1u << i))
-      for (mpq_class& c : conj[m]) c = -c;
-  return ml_mul(x, conj, radicand);
+      for (mpz_class& c : conj[m]) c = -c;
+  multilinear r = ml_mul(x, conj, radicand);
+  remove_content(r);
+  return r;
 }
 /// alpha + t_i beta.
-multilinear linear_in(int i, const mpq_class& alpha, const mpq_class& beta) {
+multilinear linear_in(int i, const mpz_class& alpha, const mpz_class& beta) {
   multilinear r;
   if (alpha != 0) r[0] = {alpha};
   if (beta != 0) r[1u << i] = {beta};
   return r;
 }
 
-/// Integer, primitive, positive leading coefficient; (u + 1) factors removed
-/// (the circular points: never a critical value).
-int_polynomial to_integer(upoly p) {
-  trim(p);
-  if (p.empty()) return {};
-  mpz_class l = 1;
-  for (const mpq_class& c : p) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), c.get_den_mpz_t());
-  int_polynomial z;
-  for (const mpq_class& c : p) z.push_back(mpz_class(c * l));
+/// Primitive, positive leading coefficient; (u + 1) factors removed (the
+/// circular points u = -1: never a critical value).
+int_polynomial normalised(upoly z) {
+  trim(z);
+  if (z.empty()) return {};
   for (;;) {  // synthetic division by (u + 1) while exact
     if (z.size() < 2) break;
     int_polynomial q(z.size() - 1);
@@ -131,7 +157,7 @@ struct event_source {
 };
 
 struct grasp_events {
-  bool some_sector_never = false;  ///< s_i = 0 or mu_i = 0 with D_i < 0: no sector for any scale
+  bool some_sector_never = false;  ///< s_i = 0 or mu_i = 0: no sector for any scale
   mpq_class threshold;             ///< max_i of the appearance values: no sector below it
   std::vector<event_source> sources;
 };
@@ -147,40 +173,47 @@ std::array<mpq_class, 3> directions(const grasp& g, friction_parameter& paramete
 }
 
 grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m) {
+  // Positions by one common positive factor, each normal by its own: the
+  // directions, the orientation c(a, b) = (a x b) . K and every event are
+  // unchanged (docs/critical-friction.md).
   grasp_events out;
-  std::array<q3, 3> r, n, s, w;
+  std::array<const vector_3*, 3> pv, nv;
   for (std::size_t i = 0; i < 3; ++i) {
-    r[i] = g.contacts()[i].position;
-    n[i] = g.contacts()[i].inward_normal;
+    pv[i] = &g.contacts()[i].position;
+    nv[i] = &g.contacts()[i].inward_normal;
   }
-  const q3 K = cross(sub(r[1], r[0]), sub(r[2], r[1]));
-  const mpq_class kk = dot(K, K);
-  auto c = [&](const q3& a, const q3& b) { return dot(cross(a, b), K); };
+  const std::array<z3, 3> r = integer_vectors(pv, true), n = integer_vectors(nv, false);
+  std::array<z3, 3> s, w;
+  const z3 K = cross(sub(r[1], r[0]), sub(r[2], r[1]));
+  const mpz_class kk = dot(K, K);
+  auto c = [&](const z3& a, const z3& b) { return dot(cross(a, b), K); };
   std::array<upoly, 3> radicand;
   out.threshold = 0;
   for (std::size_t i = 0; i < 3; ++i) {
     s[i] = sub(scaled(kk, n[i]), scaled(dot(n[i], K), K));
     w[i] = cross(K, s[i]);
-    const mpq_class sn = dot(s[i], n[i]), nn = dot(n[i], n[i]), ss = dot(s[i], s[i]), ww = dot(w[i], w[i]);
-    if (ss == 0) {  // the normal is along K: the plane meets the cone in the apex only
+    const mpz_class sn = dot(s[i], n[i]), nn = dot(n[i], n[i]), ss = dot(s[i], s[i]), ww = dot(w[i], w[i]);
+    if (ss == 0 || m[i] == 0) {  // the normal along K, or no friction at this contact: never a sector
       out.some_sector_never = true;
       continue;
     }
-    // D_i(u) = ((s.n)^2 (1 + m_i^2 u) - |n|^2 |s|^2) / (|n|^2 |w|^2) = a u - b.
-    const mpq_class a = sn * sn * m[i] * m[i] / (nn * ww);
-    const mpq_class b = (nn * ss - sn * sn) / (nn * ww);
-    radicand[i] = {-b, a};
+    // D_i(u) = ((s.n)^2 (1 + m_i^2 u) - |n|^2 |s|^2) / (|n|^2 |w|^2) with
+    // m_i = p/q; d_i = s + sqrt(D_i) w is a positive multiple of
+    // q Q s + sqrt(R_i) w, Q = |n|^2 |w|^2, R_i = Q ((s.n)^2 (q^2 + p^2 u) - q^2 |n|^2 |s|^2).
+    const mpz_class& p = m[i].get_num();
+    const mpz_class& q = m[i].get_den();
+    const mpz_class Q = nn * ww;
+    radicand[i] = {Q * q * q * (sn * sn - nn * ss), Q * sn * sn * p * p};
     trim(radicand[i]);
-    if (a == 0) {
-      out.some_sector_never = true;
-      continue;
-    }
-    out.threshold = std::max(out.threshold, mpq_class(b / a));
-    out.sources.push_back({friction_event::sector_appears, {static_cast<int>(i) + 1}, to_integer(radicand[i])});
+    s[i] = scaled(q * Q, s[i]);
+    mpq_class appears(-radicand[i][0], radicand[i][1]);
+    appears.canonicalize();
+    out.threshold = std::max(out.threshold, appears);
+    out.sources.push_back({friction_event::sector_appears, {static_cast<int>(i) + 1}, normalised(radicand[i])});
   }
   if (out.some_sector_never) return out;
   auto edge = [&](int i, int j) { return sub(r[static_cast<std::size_t>(j)], r[static_cast<std::size_t>(i)]); };
-  auto boundary_cross = [&](int i, const q3& e) {  // c(d_i, e) = c(s_i, e) + t_i c(w_i, e)
+  auto boundary_cross = [&](int i, const z3& e) {  // c(d_i, e) = c(s_i, e) + t_i c(w_i, e)
     return linear_in(i, c(s[static_cast<std::size_t>(i)], e), c(w[static_cast<std::size_t>(i)], e));
   };
   // Pinches: a boundary of sector j along the edge towards contact k.
@@ -188,30 +221,25 @@ grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m) {
     for (int k = 0; k < 3; ++k) {
       if (k == j) continue;
       const multilinear x = norm_in(boundary_cross(j, edge(j, k)), j, radicand);
-      out.sources.push_back({friction_event::pinch, {j + 1, k + 1}, to_integer(x[0])});
+      out.sources.push_back({friction_event::pinch, {j + 1, k + 1}, normalised(x[0])});
     }
   // Three boundary lines concurrent: Delta = c1(e12) c2(e23) c3(e13) - c1(e13) c2(e12) c3(e23).
   {
-    const q3 e12 = edge(0, 1), e13 = edge(0, 2), e23 = edge(1, 2);
-    multilinear first = ml_mul(ml_mul(boundary_cross(0, e12), boundary_cross(1, e23), radicand), boundary_cross(2, e13),
-                               radicand);
+    const z3 e12 = edge(0, 1), e13 = edge(0, 2), e23 = edge(1, 2);
+    multilinear x = ml_mul(ml_mul(boundary_cross(0, e12), boundary_cross(1, e23), radicand), boundary_cross(2, e13),
+                           radicand);
     const multilinear second = ml_mul(ml_mul(boundary_cross(0, e13), boundary_cross(1, e12), radicand),
                                       boundary_cross(2, e23), radicand);
-    for (unsigned mask = 0; mask < 8; ++mask) {
-      upoly neg = second[mask];
-      for (mpq_class& v : neg) v = -v;
-      add_to(first[mask], neg);
-    }
-    multilinear x = first;
+    for (unsigned mask = 0; mask < 8; ++mask) add_to(x[mask], second[mask], true);
     for (int i = 0; i < 3; ++i) x = norm_in(x, i, radicand);
-    out.sources.push_back({friction_event::concurrent, {1, 2, 3}, to_integer(x[0])});
+    out.sources.push_back({friction_event::concurrent, {1, 2, 3}, normalised(x[0])});
   }
   // Parallel boundary lines of sectors i and j: c(d_i, d_j) = 0.
   for (int i = 0; i < 3; ++i)
     for (int j = i + 1; j < 3; ++j) {
       const auto I = static_cast<std::size_t>(i), J = static_cast<std::size_t>(j);
       multilinear x;
-      auto put = [&](unsigned mask, const mpq_class& v) {
+      auto put = [&](unsigned mask, const mpz_class& v) {
         if (v != 0) x[mask] = {v};
       };
       put(0, c(s[I], s[J]));
@@ -219,7 +247,7 @@ grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m) {
       put(1u << j, c(s[I], w[J]));
       put((1u << i) | (1u << j), c(w[I], w[J]));
       x = norm_in(norm_in(x, i, radicand), j, radicand);
-      out.sources.push_back({friction_event::parallel, {i + 1, j + 1}, to_integer(x[0])});
+      out.sources.push_back({friction_event::parallel, {i + 1, j + 1}, normalised(x[0])});
     }
   return out;
 }

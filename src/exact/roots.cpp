@@ -45,6 +45,13 @@ std::vector<real_root> real_roots(const std::vector<int_polynomial>& polynomials
   for (std::size_t i = 0; i < polynomials.size(); ++i) {
     const int_polynomial& c = polynomials[i];
     if (c.size() < 2) continue;
+    if (c.size() == 2) {  // linear: the rational root -c0 / c1, without isolation
+      mpq_class root(-c[0], c[1]);
+      root.canonicalize();
+      const algebraic x(CORE::BigRat(root.get_mpq_t()));
+      if (compare(x, floor_value) != CGAL::SMALLER) found.emplace_back(x, static_cast<int>(i));
+      continue;
+    }
     std::vector<CORE::BigInt> coefficients;
     for (const mpz_class& z : c) coefficients.emplace_back(z.get_mpz_t());
     const polynomial_1 p(coefficients.begin(), coefficients.end());
@@ -88,7 +95,9 @@ std::vector<real_root> real_roots(const std::vector<int_polynomial>& polynomials
       r.upper = to_mpq(v.high());
       if (r.polynomial.size() == 2) {  // a linear polynomial: the root is rational after all
         r.rational = true;
-        r.lower = r.upper = mpq_class(-r.polynomial[0], r.polynomial[1]);
+        r.lower = mpq_class(-r.polynomial[0], r.polynomial[1]);
+        r.lower.canonicalize();
+        r.upper = r.lower;
       }
     }
   }
