@@ -65,6 +65,7 @@ add_library(concur
   src/critical_friction.cpp
   src/io_read.cpp
   src/io_write.cpp
+  src/io_critical.cpp
   src/io_stream.cpp
   src/float_adapter.cpp
   src/json_line.cpp

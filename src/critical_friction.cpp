@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include <mpfr.h>
+
 #include "concur/judge.hpp"
 #include "exact/roots.hpp"
 #include "halfplane.hpp"
@@ -329,8 +331,73 @@ double nearest_or_inf(const mpq_class& x) {
   }
 }
 
+/// p(x) and p'(x) in MPFR at the precision of x.
+void evaluate(const int_polynomial& p, const mpfr_t x, mpfr_t value, mpfr_t derivative) {
+  mpfr_set_ui(value, 0, MPFR_RNDN);
+  mpfr_set_ui(derivative, 0, MPFR_RNDN);
+  for (std::size_t k = p.size(); k-- > 0;) {
+    mpfr_mul(derivative, derivative, x, MPFR_RNDN);
+    mpfr_add(derivative, derivative, value, MPFR_RNDN);
+    mpfr_mul(value, value, x, MPFR_RNDN);
+    mpfr_add_z(value, value, p[k].get_mpz_t(), MPFR_RNDN);
+  }
+}
+
+/// Whether the isolated root is rational, and then which: Newton's method in
+/// MPFR at doubling precisions proposes the simplest rational near the root,
+/// and the exact sign of p there decides.  A rational root n/d of the
+/// primitive p has d | lead(p) and n | p(0), so at a precision beyond four
+/// times their bits the proposal is the root whenever it is rational.
+std::optional<mpq_class> rational_root(const real_root& root) {
+  const int_polynomial& p = root.polynomial;
+  const long height = static_cast<long>(
+      std::max(mpz_sizeinbase(p.back().get_mpz_t(), 2), mpz_sizeinbase(p.front().get_mpz_t(), 2)));
+  const long enough = 4 * height + 64;
+  mpfr_t x, v, d, t;
+  mpfr_inits2(128, x, v, d, t, static_cast<mpfr_ptr>(nullptr));
+  mpq_class mid = (root.lower + root.upper) / 2;
+  mpfr_set_q(x, mid.get_mpq_t(), MPFR_RNDN);
+  std::optional<mpq_class> found, previous;
+  for (long prec = 128; !found; prec *= 2) {
+    mpfr_prec_round(x, prec, MPFR_RNDN);
+    mpfr_set_prec(v, prec);
+    mpfr_set_prec(d, prec);
+    mpfr_set_prec(t, prec);
+    const int steps = prec == 128 ? 8 : 2;  // quadratic: twice the digits a step, once converged
+    for (int step = 0; step < steps; ++step) {
+      evaluate(p, x, v, d);
+      if (mpfr_zero_p(d) || !mpfr_number_p(v)) break;
+      mpfr_div(t, v, d, MPFR_RNDN);
+      mpfr_sub(x, x, t, MPFR_RNDN);
+    }
+    mpq_class near;
+    mpfr_get_q(near.get_mpq_t(), x);
+    if (near >= root.lower && near <= root.upper) {
+      // The simplest rational within a relative 2^-(prec/2) of x.
+      mpq_class radius = abs(near) / mpq_class(mpz_class(1) << static_cast<mp_bitcnt_t>(prec / 2));
+      const mpq_class candidate = near <= 0 ? mpq_class(0) : simplest_between(near - radius, near + radius);
+      // Tested exactly once the proposal is stable (the same at two precisions).
+      if (previous && *previous == candidate && candidate >= root.lower && candidate <= root.upper &&
+          sign_at(p, candidate) == 0)
+        found = candidate;
+      previous = candidate;
+    } else {
+      mpfr_set_q(x, mid.get_mpq_t(), MPFR_RNDN);  // Newton left the interval: start again from its middle
+    }
+    if (prec > enough || prec >= 4096) break;
+  }
+  mpfr_clears(x, v, d, t, static_cast<mpfr_ptr>(nullptr));
+  return found;
+}
+
 /// Turns an isolated root into the public description (events added by the caller).
-critical_value describe(const real_root& root) {
+critical_value describe(real_root root) {
+  if (!root.rational)
+    if (const std::optional<mpq_class> r = rational_root(root)) {
+      root.rational = true;
+      root.lower = root.upper = *r;
+      root.polynomial = {-r->get_num(), r->get_den()};
+    }
   critical_value v;
   v.polynomial = root.polynomial;
   v.lower = root.lower;
@@ -417,10 +484,12 @@ struct candidate_set {
 
 /// The first candidate after which `holds` is true (bisection: holds is
 /// monotone), as a critical value, or infinity.
+/// The index (into set.roots) of the first candidate after which `holds` is
+/// true (bisection: holds is monotone), or none: never.
 template <class Holds>
-critical_value first_true(const grasp& g, friction_parameter parameter, const candidate_set& set,
-                          const std::vector<std::size_t>& candidates, Holds&& holds, int& judgments) {
-  if (candidates.empty()) return infinite_value();
+std::optional<std::size_t> first_true(const grasp& g, friction_parameter parameter, const candidate_set& set,
+                                      const std::vector<std::size_t>& candidates, Holds&& holds, int& judgments) {
+  if (candidates.empty()) return std::nullopt;
   // gap k is (c_k, c_{k+1}); the last is (c_last, inf).  Find the first true.
   auto gap_holds = [&](std::size_t k) {
     const real_root* a = &set.roots[candidates[k]];
@@ -429,16 +498,14 @@ critical_value first_true(const grasp& g, friction_parameter parameter, const ca
     return holds(at_parameter(g, parameter, sample_between(a, b)));
   };
   std::size_t lo = 0, hi = candidates.size();  // answer in [lo, hi]; hi = none
-  if (!gap_holds(candidates.size() - 1)) return infinite_value();
+  if (!gap_holds(candidates.size() - 1)) return std::nullopt;
   hi = candidates.size() - 1;
   while (lo < hi) {
     const std::size_t mid = lo + (hi - lo) / 2;
     if (gap_holds(mid)) hi = mid;
     else lo = mid + 1;
   }
-  const real_root& root = set.roots[candidates[lo]];
-  critical_value v = describe(root);
-  return v;
+  return candidates[lo];
 }
 
 void add_events(critical_value& v, const real_root& root, const grasp_events& events,
@@ -568,16 +635,18 @@ critical_friction critical_mu(const grasp& g) {
     return out;
   }
   const std::vector<std::size_t> fc = candidates_for(set, force_closure_events), all = candidates_for(set, all_events);
-  out.force_closure = first_true(
+  const std::optional<std::size_t> fc_root = first_true(
       g, out.parameter, set, fc, [](const grasp& x) { return decide_force_closure(x).force_closure; }, out.judgments);
-  out.polygon = first_true(g, out.parameter, set, all, polygon_is_2d, out.judgments);
-  // The events at each value.
-  for (auto* v : {&out.force_closure, &out.polygon}) {
-    if (v->infinite) continue;
-    for (const real_root& r : set.roots)
-      if (r.polynomial == v->polynomial && r.lower == v->lower && r.upper == v->upper)
-        add_events(*v, r, set.events, v == &out.force_closure ? force_closure_events : all_events);
+  const std::optional<std::size_t> polygon_root = first_true(g, out.parameter, set, all, polygon_is_2d, out.judgments);
+  out.force_closure = fc_root ? describe(set.roots[*fc_root]) : infinite_value();
+  if (fc_root) add_events(out.force_closure, set.roots[*fc_root], set.events, force_closure_events);
+  if (polygon_root && polygon_root == fc_root) {
+    out.polygon = out.force_closure;  // the same number (described once)
+    out.polygon.events.clear();
+  } else {
+    out.polygon = polygon_root ? describe(set.roots[*polygon_root]) : infinite_value();
   }
+  if (polygon_root) add_events(out.polygon, set.roots[*polygon_root], set.events, all_events);
   return out;
 }
 

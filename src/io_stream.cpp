@@ -67,9 +67,28 @@ bool judge_line_into(std::string_view line, const judge_options& options, std::s
     thread_local grasp g = detail::grasp_access::blank();
     detail::read_grasp(line, options.read, g, id);
     if (id_text && id != "null") *id_text = id;
+    if (options.profile) {
+      const std::string fields = detail::profile_json(g, options.digits);
+      out.append("{\"id\":").append(id).append(",").append(fields, 1, std::string::npos);
+      return false;
+    }
     const judge_result r = options.engine == engine::exact
                                ? judge(g, options.settings)
                                : as_judgment(float_reference::judge(to_doubles(g), options.float_options));
+    if (options.critical_mu) {
+      std::string critical;
+      try {
+        critical = detail::critical_mu_json(g, options.digits);
+      } catch (const std::exception& e) {  // the judgment stands; the line says what failed
+        critical.clear();
+        detail::append_error(critical, "null", std::string("critical_mu: ") + e.what());
+        critical.erase(1, 10);  // {"id":null,"error":...} -> {"error":...}
+      }
+      detail::append_judgment(out, id, r);
+      out.pop_back();  // the closing brace
+      out.append(",\"critical_mu\":").append(critical).push_back('}');
+      return false;
+    }
     detail::append_judgment(out, id, r);
     return false;
   } catch (const std::exception& e) {

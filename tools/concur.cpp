@@ -213,6 +213,26 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1u, 256u));
 
+  judge->add_flag("--critical-mu", options.critical_mu,
+                  "add the exact critical friction coefficients mu* and mu_T* to each line (\"critical_mu\")");
+  judge->add_option("--digits", options.digits, "significant digits of the critical values' \"decimal\" (1-1000)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+
+  CLI::App* prof = app.add_subcommand("profile", "the friction profile of each grasp: every breakpoint over mu, exactly");
+  std::string profile_input = "-";
+  prof->add_option("FILE", profile_input, "input file, or - for standard input")->capture_default_str();
+  prof->add_flag("--outward-normals", options.read.outward_normals, outward_help);
+  prof->add_flag("--as-double", options.read.as_double,
+                 "round every input number to the nearest binary64 before judging");
+  prof->add_option("--digits", options.digits, "significant digits of each breakpoint's \"decimal\" (1-1000)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  prof->add_option("--threads", options.threads, "worker threads (output order is kept)")
+      ->capture_default_str()
+      ->check(CLI::Range(1u, 256u));
+  prof->add_flag("--allow-duplicate-ids", allow_duplicates, "do not check that ids are unique");
+
   CLI::App* gen = app.add_subcommand("generate", "write reproducible certified test grasps (JSON Lines)");
   std::string kind = "random";
   std::size_t count = 100;
@@ -267,6 +287,14 @@ int main(int argc, char** argv) {
   }
 
   if (engine == "float") options.engine = concur::engine::float_reference;
+  if (options.critical_mu && options.engine != concur::engine::exact) {
+    std::cerr << "concur judge: --critical-mu needs the exact engine (it is computed exactly)\n";
+    return 2;
+  }
+  if (prof->parsed()) {  // the judge pipeline, each line's profile instead of its judgment
+    options.profile = true;
+    input = profile_input;
+  }
   options.settings.boolean_polygon = !fast;
   options.unique_ids = !allow_duplicates;
   options.progress = isatty(fileno(stderr)) != 0;  // count and rate on a terminal only
@@ -342,12 +370,13 @@ int main(int argc, char** argv) {
       return output_failed("draw");
     }
   }
-  if (judge->parsed()) {
+  if (judge->parsed() || prof->parsed()) {
+    const char* command = prof->parsed() ? "profile" : "judge";
     if (input == "-") {
       try {
         failures = concur::judge_stream(std::cin, std::cout, options);
       } catch (const concur::output_error& e) {
-        std::cerr << "concur judge: " << e.what() << "\n";  // with the writing thread's errno
+        std::cerr << "concur " << command << ": " << e.what() << "\n";  // with the writing thread's errno
         return 3;
       } catch (const std::exception& e) {
         std::cout.flush();
@@ -361,21 +390,21 @@ int main(int argc, char** argv) {
       in.rdbuf()->pubsetbuf(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       in.open(input);
       if (const std::string why = cannot_read(input, in); !why.empty()) {
-        std::cerr << "concur judge: " << why << "\n";
+        std::cerr << "concur " << command << ": " << why << "\n";
         return 2;
       }
       try {
         failures = concur::judge_stream(in, std::cout, options);
       } catch (const concur::output_error& e) {
-        std::cerr << "concur judge: " << e.what() << "\n";  // with the writing thread's errno
+        std::cerr << "concur " << command << ": " << e.what() << "\n";  // with the writing thread's errno
         return 3;
       } catch (const std::exception& e) {  // the input failed mid-stream; what was judged is out
         std::cout.flush();
-        std::cerr << "concur judge: " << input << ": " << e.what() << "\n";
+        std::cerr << "concur " << command << ": " << input << ": " << e.what() << "\n";
         return 2;
       }
     }
   }
-  if (!std::cout.flush()) return output_failed(judge->parsed() ? "judge" : "draw");
+  if (!std::cout.flush()) return output_failed(judge->parsed() ? "judge" : prof->parsed() ? "profile" : "draw");
   return failures > 0 ? 1 : 0;
 }

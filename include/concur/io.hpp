@@ -48,6 +48,16 @@ struct judge_options {
   /// 40 times the longest line judged, for one line at a time: lines over
   /// 64 KiB are parsed one after another, whatever the thread count.
   std::size_t max_line_bytes = std::size_t{16} << 20;
+  /// `judge --critical-mu`: each judged line also gets a "critical_mu" object
+  /// (docs/cli.md, docs/critical-friction.md), computed exactly (the exact
+  /// engine only).
+  bool critical_mu = false;
+  /// `concur profile`: each line is the friction profile instead of the
+  /// judgment (same reading, errors, threads and order).
+  bool profile = false;
+  /// Significant digits of the "decimal" fields of critical_mu and profile
+  /// (`--digits`, 1 to 1000).
+  int digits = 17;
 };
 
 /// Parses one grasp record: {"id": any, "mu": NUM, "contacts": [{"position":

@@ -1,0 +1,97 @@
+// The JSON of the critical friction coefficient and of the friction profile
+// (docs/cli.md, "critical_mu" and "concur profile").
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "concur/critical_friction.hpp"
+#include "io_detail.hpp"
+
+namespace concur {
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+ojson number_or_null(double x) { return std::isfinite(x) ? ojson(x) : ojson(nullptr); }
+
+ojson value_json(const critical_value& v, int digits) {
+  ojson o;
+  o["infinite"] = v.infinite;
+  o["mu"] = v.mu ? ojson(to_string(*v.mu)) : ojson(nullptr);
+  o["approx"] = number_or_null(v.approx);
+  o["decimal"] = v.mu_decimal(digits);
+  o["u"] = v.rational_value ? ojson(to_string(*v.rational_value)) : ojson(nullptr);
+  if (v.infinite) {
+    o["polynomial"] = nullptr;
+    o["u_interval"] = nullptr;
+  } else {
+    ojson p = ojson::array();
+    for (const mpz_class& c : v.polynomial) p.push_back(c.get_str());
+    o["polynomial"] = p;
+    o["u_interval"] = {to_string(v.lower), to_string(v.upper)};
+  }
+  ojson events = ojson::array();
+  for (const friction_event_info& e : v.events) events.push_back({{"event", to_string(e.kind)}, {"contacts", e.contacts}});
+  o["events"] = events;
+  return o;
+}
+
+const char* kind_name(polygon_kind k) {
+  switch (k) {
+    case polygon_kind::empty: return "empty";
+    case polygon_kind::point: return "point";
+    case polygon_kind::segment: return "segment";
+    case polygon_kind::polygon: return "polygon";
+  }
+  return "?";
+}
+
+ojson verdicts_json(const profile_verdicts& v) {
+  return {{"criterion", v.criterion},
+          {"polygon_kind", kind_name(v.kind)},
+          {"bounded", v.bounded},
+          {"force_closure", v.force_closure}};
+}
+
+std::string dump(const ojson& o) { return o.dump(-1, ' ', false, ojson::error_handler_t::replace); }
+
+}  // namespace
+
+std::string detail::critical_mu_json(const grasp& g, int digits) {
+  const critical_friction c = critical_mu(g);
+  ojson o;
+  o["parameter"] = c.parameter == friction_parameter::mu ? "mu" : "scale";
+  o["force_closure"] = value_json(c.force_closure, digits);
+  o["polygon"] = value_json(c.polygon, digits);
+  o["margin"] = number_or_null(friction_margin(g, c));
+  o["judgments"] = c.judgments;
+  return dump(o);
+}
+
+std::string detail::profile_json(const grasp& g, int digits) {
+  const friction_profile p = profile(g);
+  ojson o;
+  o["parameter"] = p.parameter == friction_parameter::mu ? "mu" : "scale";
+  ojson points = ojson::array();
+  for (const profile_point& b : p.breakpoints) {
+    ojson x = value_json(b.at, digits);
+    x["verdicts"] = b.verdicts ? verdicts_json(*b.verdicts) : ojson(nullptr);
+    points.push_back(x);
+  }
+  o["breakpoints"] = points;
+  ojson pieces = ojson::array();
+  for (std::size_t k = 0; k < p.pieces.size(); ++k) {
+    const profile_piece& piece = p.pieces[k];
+    ojson x;
+    x["from"] = k;  // index into breakpoints
+    x["to"] = k + 1 < p.breakpoints.size() ? ojson(k + 1) : ojson(nullptr);
+    x["sample"] = to_string(piece.sample);
+    x["verdicts"] = verdicts_json(piece.verdicts);
+    pieces.push_back(x);
+  }
+  o["pieces"] = pieces;
+  return dump(o);
+}
+
+}  // namespace concur
