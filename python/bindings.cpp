@@ -1,5 +1,6 @@
 // Python bindings: concur._concur, wrapped by the concur package (python/concur).
 #include <concur/version.hpp>
+#include <concur/critical_friction.hpp>
 #include <concur/draw.hpp>
 #include <concur/io.hpp>
 #include <concur/judge.hpp>
@@ -172,6 +173,75 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
   return out;
 }
 
+/// mu* and mu_T* (approximations, correctly rounded; inf when never) of N
+/// grasps, their margins, whether mu* is rational, and P(mu > mu*) over
+/// `samples` when given (decided exactly).
+py::dict critical_mu_batch(py::array_t<double, py::array::c_style | py::array::forcecast> positions,
+                           py::array_t<double, py::array::c_style | py::array::forcecast> normals,
+                           py::array_t<double, py::array::c_style | py::array::forcecast> mu,
+                           std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> samples) {
+  if (positions.ndim() != 3 || positions.shape(1) != 3 || positions.shape(2) != 3)
+    throw std::invalid_argument("positions: expected shape (N, 3, 3)");
+  const py::ssize_t n = positions.shape(0);
+  if (normals.ndim() != 3 || normals.shape(0) != n || normals.shape(1) != 3 || normals.shape(2) != 3)
+    throw std::invalid_argument("normals: expected shape (N, 3, 3) with the positions' N");
+  const bool per_contact = mu.ndim() == 2;
+  if (!(mu.ndim() == 1 && mu.shape(0) == n) && !(per_contact && mu.shape(0) == n && mu.shape(1) == 3))
+    throw std::invalid_argument("mu: expected shape (N,) or (N, 3)");
+  std::vector<double> sample_values;
+  if (samples) {
+    if (samples->ndim() != 1 || samples->shape(0) == 0) throw std::invalid_argument("samples: expected shape (M,), M > 0");
+    sample_values.assign(samples->data(), samples->data() + samples->shape(0));
+  }
+  py::array_t<double> mu_star(n), mu_t_star(n), margin(n), p_samples(n);
+  py::array_t<bool> ok(n), rational(n);
+  py::list errors;
+  auto p = positions.unchecked<3>();
+  auto q = normals.unchecked<3>();
+  const double* m = mu.data();
+  auto fs = mu_star.mutable_unchecked<1>();
+  auto ts = mu_t_star.mutable_unchecked<1>();
+  auto mg = margin.mutable_unchecked<1>();
+  auto ps = p_samples.mutable_unchecked<1>();
+  auto okv = ok.mutable_unchecked<1>();
+  auto ra = rational.mutable_unchecked<1>();
+  const double nan = std::nan("");
+  for (py::ssize_t r = 0; r < n; ++r) {
+    double pos[3][3], nor[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int d = 0; d < 3; ++d) {
+        pos[i][d] = p(r, i, d);
+        nor[i][d] = q(r, i, d);
+      }
+    fs(r) = ts(r) = mg(r) = ps(r) = nan;
+    okv(r) = ra(r) = false;
+    try {
+      py::gil_scoped_release release;
+      const concur::grasp g = per_contact ? concur::make_grasp(pos, nor, 1.0, m + 3 * r) : concur::make_grasp(pos, nor, m[r]);
+      const concur::critical_friction c = concur::critical_mu(g);
+      fs(r) = c.force_closure.approx;
+      ts(r) = c.polygon.approx;
+      mg(r) = concur::friction_margin(g, c);
+      ra(r) = c.force_closure.mu.has_value();
+      if (!sample_values.empty()) ps(r) = concur::probability_samples(c.force_closure, sample_values);
+      okv(r) = true;
+    } catch (const std::exception& e) {
+      errors.append(std::string("row ") + std::to_string(r) + ": " + e.what());
+      continue;
+    }
+    errors.append(py::none());
+  }
+  py::dict out;
+  out["ok"] = ok;
+  out["error"] = errors;
+  out["force_closure"] = mu_star;
+  out["polygon"] = mu_t_star;
+  out["margin"] = margin;
+  out["rational"] = rational;
+  if (samples) out["p_samples"] = p_samples;
+  return out;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_concur, m) {
@@ -203,6 +273,28 @@ PYBIND11_MODULE(_concur, m) {
         return concur::draw(outward_normals ? concur::with_normals_reversed(given) : given, {name, {}}).svg;
       },
       py::arg("grasp"), py::arg("name") = "", py::arg("outward_normals") = false, "The SVG picture of one grasp dict (concur draw).");
+  m.def(
+      "critical_mu_json",
+      [](const py::dict& grasp, bool outward_normals, int digits) {
+        if (digits < 1 || digits > 1000) throw std::invalid_argument("digits: expected 1 to 1000");
+        const concur::grasp given = to_grasp(grasp);
+        py::gil_scoped_release release;
+        return concur::critical_mu_json(outward_normals ? concur::with_normals_reversed(given) : given, digits);
+      },
+      py::arg("grasp"), py::arg("outward_normals") = false, py::arg("digits") = 17,
+      "The critical_mu object (docs/cli.md) of one grasp dict, as JSON.");
+  m.def(
+      "profile_json",
+      [](const py::dict& grasp, bool outward_normals, int digits) {
+        if (digits < 1 || digits > 1000) throw std::invalid_argument("digits: expected 1 to 1000");
+        const concur::grasp given = to_grasp(grasp);
+        py::gil_scoped_release release;
+        return concur::profile_json(outward_normals ? concur::with_normals_reversed(given) : given, digits);
+      },
+      py::arg("grasp"), py::arg("outward_normals") = false, py::arg("digits") = 17,
+      "The friction profile (docs/cli.md, concur profile) of one grasp dict, as JSON.");
+  m.def("critical_mu_batch", &critical_mu_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"),
+        py::arg("samples") = py::none(), "mu* of N grasps given as float64 arrays; see concur.critical_mu_batch.");
   m.def("judge_batch", &judge_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"),
         "Judges N grasps given as float64 arrays; see concur.judge_batch.");
 }

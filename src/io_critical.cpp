@@ -6,7 +6,7 @@
 #include <string>
 
 #include "concur/critical_friction.hpp"
-#include "io_detail.hpp"
+#include "concur/io.hpp"
 
 namespace concur {
 namespace {
@@ -58,7 +58,7 @@ std::string dump(const ojson& o) { return o.dump(-1, ' ', false, ojson::error_ha
 
 }  // namespace
 
-std::string detail::critical_mu_json(const grasp& g, int digits) {
+std::string critical_mu_json(const grasp& g, int digits) {
   const critical_friction c = critical_mu(g);
   ojson o;
   o["parameter"] = c.parameter == friction_parameter::mu ? "mu" : "scale";
@@ -69,7 +69,7 @@ std::string detail::critical_mu_json(const grasp& g, int digits) {
   return dump(o);
 }
 
-std::string detail::profile_json(const grasp& g, int digits) {
+std::string profile_json(const grasp& g, int digits) {
   const friction_profile p = profile(g);
   ojson o;
   o["parameter"] = p.parameter == friction_parameter::mu ? "mu" : "scale";

@@ -24,12 +24,6 @@ void read_grasp(std::string_view line, const read_options& options, grasp& g, st
 
 /// Appends {"id":<id>,<the judgment's fields>} (no newline).
 void append_judgment(std::string& out, std::string_view id, const judge_result& r);
-/// The "critical_mu" object of `judge --critical-mu` and the fields of a
-/// `concur profile` line (after the id), as JSON text; `digits` significant
-/// digits in each "decimal" (io_critical.cpp).
-std::string critical_mu_json(const grasp& g, int digits);
-std::string profile_json(const grasp& g, int digits);
-
 /// Appends {"id":<id>,"error":<message as a JSON string>} (no newline).
 void append_error(std::string& out, std::string_view id, const std::string& message);
 

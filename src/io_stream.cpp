@@ -68,7 +68,7 @@ bool judge_line_into(std::string_view line, const judge_options& options, std::s
     detail::read_grasp(line, options.read, g, id);
     if (id_text && id != "null") *id_text = id;
     if (options.profile) {
-      const std::string fields = detail::profile_json(g, options.digits);
+      const std::string fields = profile_json(g, options.digits);
       out.append("{\"id\":").append(id).append(",").append(fields, 1, std::string::npos);
       return false;
     }
@@ -78,7 +78,7 @@ bool judge_line_into(std::string_view line, const judge_options& options, std::s
     if (options.critical_mu) {
       std::string critical;
       try {
-        critical = detail::critical_mu_json(g, options.digits);
+        critical = critical_mu_json(g, options.digits);
       } catch (const std::exception& e) {  // the judgment stands; the line says what failed
         critical.clear();
         detail::append_error(critical, "null", std::string("critical_mu: ") + e.what());

@@ -87,6 +87,13 @@ std::string judge_line(std::string_view line, const judge_options& options, bool
 /// The contract's JSON object for a judgment, without the "id" field.
 std::string judgment_json(const judge_result& r);
 
+/// The "critical_mu" object of `judge --critical-mu` for g, and the object
+/// of a `concur profile` line without its "id" (docs/cli.md); `digits`
+/// significant digits in each "decimal" (1 to 1000).  Exactness: see
+/// critical_friction.hpp.
+std::string critical_mu_json(const grasp& g, int digits = 17);
+std::string profile_json(const grasp& g, int digits = 17);
+
 /// Reads the next line of a JSON Lines stream into `line`, as every reader of
 /// concur splits them (judge_stream, validate, draw): std::getline's lines
 /// (a last line without '\n' counts), one '\r' before the '\n' dropped.

@@ -13,7 +13,8 @@ import json
 
 from . import _concur
 
-__all__ = ["judge", "judge_line", "judge_batch", "draw", "KIND_NAMES", "__version__"]
+__all__ = ["judge", "judge_line", "judge_batch", "draw", "critical_mu", "profile", "critical_mu_batch",
+           "probability_force_closure", "KIND_NAMES", "__version__"]
 
 #: The library's version (one source: CMakeLists.txt's project(VERSION)).
 __version__ = _concur.__version__
@@ -101,3 +102,96 @@ def judge_batch(positions, normals, mu, outward_normals=False):
     if m.ndim == 0:  # one mu for every grasp (ascontiguousarray would make it 1-d)
         m = np.full(p.shape[0] if p.ndim == 3 else 0, float(m))
     return _concur.judge_batch(p, n, np.ascontiguousarray(m))
+
+
+def critical_mu(grasp, outward_normals=False, digits=17):
+    """The exact critical friction coefficients of one grasp (the contract's
+    dict, as for ``judge``): the ``critical_mu`` object of ``concur judge
+    --critical-mu`` (docs/critical-friction.md, docs/cli.md).
+
+    ``force_closure`` is mu* (the grasp is force-closure exactly for mu >
+    mu*; at mu* itself it is not), ``polygon`` is mu_T* (the concurrent
+    polygon is 2-dimensional exactly for mu > mu_T*).  Each holds the exact
+    value (``mu`` as "p/q" when rational; else ``polynomial`` in u = mu**2
+    with its isolating ``u_interval``), ``approx`` (the nearest double),
+    ``decimal`` (``digits`` significant digits, certified), ``infinite`` and
+    the ``events`` that fix it.  ``margin`` is mu / mu*.  For a grasp with
+    per-contact mu, ``parameter`` is "scale": the values are the common factor
+    lambda of every contact's mu.
+    """
+    _expect_dict(grasp)
+    return json.loads(_concur.critical_mu_json(grasp, bool(outward_normals), int(digits)))
+
+
+def profile(grasp, outward_normals=False, digits=17):
+    """The friction profile of one grasp: every breakpoint over mu in [0, inf)
+    of the criterion verdict, the polygon kind and force closure, exactly, with
+    the verdicts on each interval between them (``concur profile``)."""
+    _expect_dict(grasp)
+    return json.loads(_concur.profile_json(grasp, bool(outward_normals), int(digits)))
+
+
+def critical_mu_batch(positions, normals, mu, outward_normals=False, samples=None):
+    """mu* of N grasps given as arrays (shapes as for ``judge_batch``; ``mu``
+    has shape (), (N,) or (N, 3) for per-contact coefficients, whose results
+    are then the common scale lambda*).  Only the directions of per-contact mu
+    matter; a grasp-wide mu is used for the margin only.
+
+    Returns a dict of numpy arrays: ``force_closure`` (N,) mu* as the nearest
+    double (inf when never force-closure), ``polygon`` (N,) mu_T*, ``margin``
+    (N,) mu / mu* (inf when mu* = 0 < mu), ``rational`` (N,) whether mu* is
+    rational, ``ok`` (N,) and ``error`` (list of N str or None); with
+    ``samples`` (an array of M friction coefficients), also ``p_samples`` (N,):
+    the fraction of samples above mu*, decided exactly.  NaN where a row
+    failed.
+    """
+    import numpy as np
+
+    for name, x in (("positions", positions), ("normals", normals), ("mu", mu)):
+        if x is None:
+            raise TypeError(f"{name}: expected an array of numbers, got None")
+        if np.iscomplexobj(x):
+            raise TypeError(f"{name}: expected real numbers, got complex values")
+    p = np.ascontiguousarray(positions, dtype=np.float64)
+    n = np.ascontiguousarray(normals, dtype=np.float64)
+    if outward_normals:
+        n = -n  # exact in binary64
+    m = np.asarray(mu, dtype=np.float64)
+    if m.ndim == 0:
+        m = np.full(p.shape[0] if p.ndim == 3 else 0, float(m))
+    s = None if samples is None else np.ascontiguousarray(np.asarray(samples, dtype=np.float64).ravel())
+    return _concur.critical_mu_batch(p, n, np.ascontiguousarray(m), s)
+
+
+def probability_force_closure(mu_star, distribution, *params):
+    """P(force closure) = P(mu > mu*) for a random friction coefficient, in
+    closed form, for an array of mu* (``critical_mu_batch(...)["force_closure"]``).
+
+    ``distribution`` is ``"normal"`` with ``(mean, sd)``: Phi((mean - mu*) /
+    sd); ``"uniform"`` with ``(low, high)``: the clamped (high - mu*) / (high -
+    low).  (For samples, pass them to ``critical_mu_batch``: the comparison is
+    then exact.)  Returns an array shaped like ``mu_star``; 0 where mu* is
+    infinite.  The doubles come from the correctly rounded mu*.
+    """
+    import math
+    import numpy as np
+
+    x = np.asarray(mu_star, dtype=np.float64)
+    if distribution == "normal":
+        if len(params) != 2:
+            raise TypeError("normal: expected (mean, sd)")
+        mean, sd = (float(v) for v in params)
+        if not sd > 0:
+            raise ValueError("sd: must be > 0")
+        erfc = np.frompyfunc(math.erfc, 1, 1)
+        out = 0.5 * erfc((x - mean) / (sd * math.sqrt(2.0))).astype(np.float64)
+    elif distribution == "uniform":
+        if len(params) != 2:
+            raise TypeError("uniform: expected (low, high)")
+        low, high = (float(v) for v in params)
+        if not low < high:
+            raise ValueError("uniform: low must be < high")
+        out = np.clip((high - x) / (high - low), 0.0, 1.0)
+    else:
+        raise ValueError(f"distribution: expected 'normal' or 'uniform', got {distribution!r}")
+    return np.where(np.isinf(x), 0.0, out)
