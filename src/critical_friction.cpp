@@ -398,6 +398,11 @@ critical_value describe(real_root root) {
       root.lower = root.upper = *r;
       root.polynomial = {-r->get_num(), r->get_den()};
     }
+  // A useful interval: relatively 2^-64 narrow (still isolating).
+  for (int step = 0; !root.rational && step < 20000; ++step) {
+    if (root.lower > 0 && log2_estimate(mpq_class((root.upper - root.lower) / root.lower)) < -64) break;
+    bisect(root);
+  }
   critical_value v;
   v.polynomial = root.polynomial;
   v.lower = root.lower;

@@ -8,6 +8,7 @@
 
 #include <random>
 
+#include "concur/critical_friction.hpp"
 #include "concur/io.hpp"
 
 namespace concur {
@@ -120,6 +121,67 @@ grasp degenerate_grasp(std::mt19937& rng, int variant) {
   }
 }
 
+/// A grasp whose exact critical coefficient is the rational `mu_star` by
+/// construction (the closed forms of docs/critical-friction.md); mu = 1.
+grasp tie_construction(std::mt19937& rng, rational& mu_star) {
+  // Directions from the contacts to the origin, positively spanning the
+  // plane (6/5 u1 + u2 + u3 = 0), each of length 1 with rational components.
+  const rational u[3][2] = {{q(1), q(0)}, {q(-3, 5), q(4, 5)}, {q(-3, 5), q(-4, 5)}};
+  rational len[3];
+  for (auto& l : len) l = q(draw(rng, 2, 12), 2);
+  switch (draw(rng, 0, 2)) {
+    case 0: {
+      // Normals towards the origin tilted out of the plane by tan t_i:
+      // mu* = max t_i (the last sector to appear; then the forces towards
+      // the origin balance strictly inside).
+      std::array<contact, 3> cs;
+      mu_star = 0;
+      for (int i = 0; i < 3; ++i) {
+        const rational t = q(draw(rng, 1, 15), 16);
+        mu_star = std::max(mu_star, t);
+        cs[static_cast<std::size_t>(i)] =
+            contact{{-len[i] * u[i][0], -len[i] * u[i][1], 0}, {5 * u[i][0], 5 * u[i][1], 5 * t}, std::nullopt};
+      }
+      return place(rng, cs, q(1));
+    }
+    case 1: {
+      // A two-finger pinch: fingers at (0,0) and (w,0) with normals (1, -t)
+      // and (-1, -t), a third pushing down at (x, h).  Below mu = t every
+      // admissible force points downwards; at t the pinch along e12 appears:
+      // mu* = |e12 x n1| / (e12 . n1) = t.
+      const rational t = q(draw(rng, 1, 15), 16), w = len[0] + len[1];
+      mu_star = t;
+      return place(rng, {planar(0, 0, 1, -t), planar(w, 0, -1, -t), planar(q(draw(rng, 1, 9), 10) * w, len[2], 0, -1)},
+                   q(1));
+    }
+    default: {
+      // Normals towards the origin rotated by theta, tan theta rational: below
+      // tan theta every admissible force turns the same way about the origin,
+      // above it the forces towards the origin balance: mu* = tan theta.
+      static const long triples[5][3] = {{4, 3, 5}, {12, 5, 13}, {15, 8, 17}, {24, 7, 25}, {21, 20, 29}};
+      const long* tr = triples[draw(rng, 0, 4)];
+      const rational c = q(tr[0], tr[2]), sn = q(draw(rng, 0, 1) ? tr[1] : -tr[1], tr[2]);
+      mu_star = q(tr[1], tr[0]);
+      std::array<contact, 3> cs;
+      for (int i = 0; i < 3; ++i)
+        cs[static_cast<std::size_t>(i)] = planar(-len[i] * u[i][0], -len[i] * u[i][1], c * u[i][0] - sn * u[i][1],
+                                                 sn * u[i][0] + c * u[i][1]);
+      return place(rng, cs, q(1));
+    }
+  }
+}
+
+grasp tie_grasp(std::mt19937& rng) {
+  for (;;) {
+    rational expected;
+    const grasp g = tie_construction(rng, expected);
+    const critical_value v = critical_mu(g).force_closure;
+    // The exact computation must find the closed form; a construction it
+    // does not confirm is drawn again (never seen), so that every line is a tie.
+    if (v.mu && *v.mu == expected) return grasp(g.contacts(), expected);
+  }
+}
+
 }  // namespace
 
 generator::generator(generate_kind kind, std::uint32_t seed) : kind_(kind), rng_(seed) {}
@@ -130,6 +192,7 @@ grasp generator::next() {
     case generate_kind::random: return random_grasp(rng);
     case generate_kind::degenerate: return degenerate_grasp(rng, static_cast<int>(draw(rng, 0, 4)));
     case generate_kind::tangent: return degenerate_grasp(rng, 4);
+    case generate_kind::fc_tie: return tie_grasp(rng);
     case generate_kind::near: {
       // Every position coordinate and normal component moved by -1, 0 or +1
       // times 1e-14 of its magnitude: each exact coincidence is broken, by

@@ -38,6 +38,11 @@ if(CONCUR_BUILD_TOOLS AND PYTHON_EXECUTABLE)
   add_test(NAME cli_validation
            COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/validation)
   set_tests_properties(cli_validation PROPERTIES ENVIRONMENT "CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 900)
+  # The critical friction coefficient from the command line (judge
+  # --critical-mu, profile, generate --kind fc-tie).
+  add_test(NAME cli_critical
+           COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/critical)
+  set_tests_properties(cli_critical PROPERTIES ENVIRONMENT "CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 900)
 endif()
 if(CONCUR_BUILD_PYTHON AND CONCUR_BUILD_TOOLS)
   add_test(NAME pytest COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)

@@ -237,8 +237,8 @@ int main(int argc, char** argv) {
   std::string kind = "random";
   std::size_t count = 100;
   std::uint32_t seed = 1;
-  gen->add_option("--kind", kind, "random, degenerate, near or tangent")
-      ->check(CLI::IsMember({"random", "degenerate", "near", "tangent"}))
+  gen->add_option("--kind", kind, "random, degenerate, near, tangent or fc-tie (mu exactly the critical mu*)")
+      ->check(CLI::IsMember({"random", "degenerate", "near", "tangent", "fc-tie"}))
       ->capture_default_str();
   gen->add_option("--count", count, "how many grasps")->capture_default_str()->check(CLI::NonNegativeNumber);
   gen->add_option("--seed", seed, "random seed; the same seed gives the same file")->capture_default_str();
@@ -304,6 +304,7 @@ int main(int argc, char** argv) {
     const concur::generate_kind k = kind == "random"       ? concur::generate_kind::random
                                     : kind == "degenerate" ? concur::generate_kind::degenerate
                                     : kind == "near"       ? concur::generate_kind::near
+                                    : kind == "fc-tie"     ? concur::generate_kind::fc_tie
                                                            : concur::generate_kind::tangent;
     concur::generator source(k, seed);  // one grasp at a time: memory flat in the count
     for (std::size_t n = 0; n < count; ++n) {

@@ -15,7 +15,14 @@ enum class generate_kind {
   random,      ///< small rationals, normals roughly towards the centroid
   degenerate,  ///< exactly degenerate: a point of P_ij on a boundary, a tangent sector, T a point or a segment
   near,        ///< a degenerate grasp with one coordinate moved by a relative 1e-14 (rationally)
-  tangent      ///< one sector exactly tangent to the contact plane
+  tangent,     ///< one sector exactly tangent to the contact plane
+  /// A force-closure tie: mu equals the grasp's rational critical coefficient
+  /// mu* exactly (docs/critical-friction.md), so the grasp is not
+  /// force-closure and is for any larger mu.  Constructions with a known
+  /// closed form (tilted normals, a two-finger pinch, normals rotated by a
+  /// rational-tangent angle), placed in a random rational pose; mu* is
+  /// computed exactly (critical_mu) and must agree with the closed form.
+  fc_tie
 };
 
 /// The grasps of one kind from one seed, one at a time (memory flat in the

@@ -1,0 +1,92 @@
+"""concur.critical_mu, profile, critical_mu_batch and
+probability_force_closure (issue: the certified critical friction
+coefficient, items 3 and 4)."""
+
+import json
+import math
+import os
+import subprocess
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+import concur
+
+
+def tilted(t1, t2, t3, mu=1):
+    """Normals towards the origin, inside the triangle (5,0), (-3,4), (-3,-4),
+    tilted out of the plane by tan t_i: mu* = max t_i (docs/critical-friction.md)."""
+    return {"id": "tilted", "mu": mu, "contacts": [
+        {"position": [5, 0, 0], "normal": [-5, 0, 5 * t1]},
+        {"position": [-3, 4, 0], "normal": [3, -4, 5 * t2]},
+        {"position": [-3, -4, 0], "normal": [3, 4, 5 * t3]}]}
+
+
+def test_critical_mu_closed_form():
+    c = concur.critical_mu(tilted(Fraction(1, 3), Fraction(1, 2), Fraction(1, 4)))
+    fc = c["force_closure"]
+    assert fc["mu"] == "1/2" and fc["u"] == "1/4" and fc["approx"] == 0.5
+    assert fc["events"] == [{"event": "sector_appears", "contacts": [2]}]
+    assert c["margin"] == 2.0 and c["parameter"] == "mu"
+    # The same object as the command line's.
+    g = tilted(Fraction(1, 3), Fraction(1, 2), Fraction(1, 4))
+    for contact in g["contacts"]:
+        contact["normal"] = [str(x) for x in contact["normal"]]
+    line = json.dumps(g)
+    out = subprocess.run([os.environ["CONCUR_CLI"], "judge", "--critical-mu"], input=line + "\n",
+                         capture_output=True, text=True).stdout
+    assert json.loads(out)["critical_mu"] == c
+    with pytest.raises(TypeError):
+        concur.critical_mu([1, 2, 3])
+    with pytest.raises(ValueError):
+        concur.critical_mu(tilted(0.1, 0.2, 0.3), digits=0)
+
+
+def test_batch_matches_single_calls_and_per_contact():
+    rng = np.random.default_rng(5)
+    t = rng.integers(1, 16, size=(6, 3)) / 16.0
+    pos = np.array([[[5, 0, 0], [-3, 4, 0], [-3, -4, 0]]] * 6, float)
+    nor = np.array([[[-5, 0, 5 * a], [3, -4, 5 * b], [3, 4, 5 * c]] for a, b, c in t], float)
+    r = concur.critical_mu_batch(pos, nor, 1.0)
+    assert r["ok"].all() and r["rational"].all()
+    np.testing.assert_array_equal(r["force_closure"], t.max(axis=1))
+    for k in range(6):
+        single = concur.critical_mu(tilted(*t[k]))
+        assert single["force_closure"]["approx"] == r["force_closure"][k]
+        assert single["polygon"]["approx"] == r["polygon"][k]
+    np.testing.assert_array_equal(r["margin"], 1.0 / t.max(axis=1))
+    # Per-contact mu (N, 3): the common scale lambda* = max t_i / m_i.
+    m = np.array([[2.0, 1.0, 4.0]] * 6)
+    s = concur.critical_mu_batch(pos, nor, m)
+    np.testing.assert_array_equal(s["force_closure"], (t / m).max(axis=1))
+    # A bad row does not stop the others.
+    bad = pos.copy()
+    bad[2] = 0.0
+    b = concur.critical_mu_batch(bad, nor, 1.0)
+    assert not b["ok"][2] and b["ok"].sum() == 5 and "row 2" in b["error"][2] and math.isnan(b["force_closure"][2])
+
+
+def test_probabilities():
+    pos = np.array([[[5, 0, 0], [-3, 4, 0], [-3, -4, 0]]] * 2, float)
+    nor = np.array([[[-5, 0, 2.5], [3, -4, 1.25], [3, 4, 1.25]],   # mu* = 1/2
+                    [[0, 0, 1], [3, -4, 1.25], [3, 4, 1.25]]], float)  # normal along K: never
+    samples = [0.1, 0.5, 0.5000000000000001, 3.0]
+    r = concur.critical_mu_batch(pos, nor, 1.0, samples=samples)
+    assert r["force_closure"][0] == 0.5 and math.isinf(r["force_closure"][1])
+    np.testing.assert_array_equal(r["p_samples"], [0.5, 0.0])  # 0.5 itself is not above mu* (strict)
+    p = concur.probability_force_closure(r["force_closure"], "normal", 0.6, 0.1)
+    assert p[0] == pytest.approx(0.5 * math.erfc((0.5 - 0.6) / (0.1 * math.sqrt(2))), rel=1e-15) and p[1] == 0
+    u = concur.probability_force_closure(r["force_closure"], "uniform", 0.0, 2.0)
+    np.testing.assert_array_equal(u, [0.75, 0.0])
+    with pytest.raises(ValueError):
+        concur.probability_force_closure(r["force_closure"], "cauchy", 0, 1)
+
+
+def test_profile_flip_on_the_paper():
+    here = os.path.dirname(__file__)
+    with open(os.path.join(here, "..", "..", "examples", "data", "paper_ellipsoid.jsonl")) as f:
+        a = json.loads(f.readline())
+    p = concur.profile(a, digits=6)
+    crit = [x["verdicts"]["criterion"] for x in p["pieces"]]
+    assert True in crit and crit.index(True) < len(crit) - 1 and not all(crit[crit.index(True):])
