@@ -5,13 +5,16 @@
 //   near       `concur generate --kind near`: those moved by a relative 1e-14
 // and every method: the float reference (the paper in doubles), the exact
 // criterion alone, judge --fast (every field from the filtered exact layer),
-// the default judge (criterion, Boolean polygon, force closure), and the
-// criterion written plainly on CGAL's sqrt kernel.  Counters give per-grasp
+// the default judge (criterion, Boolean polygon, force closure), the
+// criterion written plainly on CGAL's sqrt kernel, and the critical friction
+// coefficient exactly (critical_mu) beside the float bisection a user would
+// otherwise write.  Counters give per-grasp
 // medians in microseconds.
 //
 //   ./build/bench/bench_judge --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 #include <concur/criterion.hpp>
+#include <concur/critical_friction.hpp>
 #include <concur/float_reference.hpp>
 #include <concur/generate.hpp>
 #include <concur/io.hpp>
@@ -143,12 +146,57 @@ void plain_cgal_criterion(benchmark::State& s) {
   });
 }
 
+/// mu* and mu_T* exactly (judge --critical-mu's object without the JSON).
+void critical_mu(benchmark::State& s) {
+  run(s, [](const input& g) { return concur::critical_mu(g.exact).force_closure.approx; });
+}
+/// mu* alone (critical_options::polygon = false).
+void critical_mu_force_closure(benchmark::State& s) {
+  run(s, [](const input& g) { return concur::critical_mu(g.exact, {false}).force_closure.approx; });
+}
+/// What a user would otherwise write: the float force-closure test bisected
+/// on mu to 1e-9 relative, from a bracket found by doubling from 1 (at most
+/// 2^20; beyond, "never").  Counts its float judgments per grasp too.
+double float_bisection_mu(const concur::float_reference::grasp& g, int& calls) {
+  auto fc = [&](double mu) {
+    concur::float_reference::grasp h = g;
+    h.mu = mu;
+    ++calls;
+    return concur::float_reference::judge(h).force_closure;
+  };
+  double lo = 0, hi = 1;
+  while (!fc(hi)) {
+    lo = hi;
+    hi *= 2;
+    if (hi > 1048576) return HUGE_VAL;
+  }
+  while (hi - lo > 1e-9 * hi) {
+    const double mid = 0.5 * (lo + hi);
+    (fc(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+void float_bisection(benchmark::State& s) {
+  const auto& in = inputs(static_cast<int>(s.range(0)));
+  long calls = 0;
+  run(s, [&](const input& g) {
+    int c = 0;
+    const double mu = float_bisection_mu(g.approx, c);
+    calls += c;
+    return mu;
+  });
+  s.counters["float_calls"] = static_cast<double>(calls) / static_cast<double>(in.size() * s.iterations());
+}
+
 }  // namespace
 
 BENCHMARK(float_reference)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(exact_criterion)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(judge_fast)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(judge_default)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(float_bisection)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(critical_mu_force_closure)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(critical_mu)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 // Two threads judging in memory at once (no JSON, no stream): each thread's
 // per-grasp median against the one-thread rows above.
 BENCHMARK(float_reference)->Arg(0)->Threads(2)->Unit(benchmark::kMillisecond);

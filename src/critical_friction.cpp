@@ -174,7 +174,7 @@ std::array<mpq_class, 3> directions(const grasp& g, friction_parameter& paramete
   return m;
 }
 
-grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m) {
+grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m, bool parallel) {
   // Positions by one common positive factor, each normal by its own: the
   // directions, the orientation c(a, b) = (a x b) . K and every event are
   // unchanged (docs/critical-friction.md).
@@ -237,7 +237,7 @@ grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m) {
     out.sources.push_back({friction_event::concurrent, {1, 2, 3}, normalised(x[0])});
   }
   // Parallel boundary lines of sectors i and j: c(d_i, d_j) = 0.
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; parallel && i < 3; ++i)
     for (int j = i + 1; j < 3; ++j) {
       const auto I = static_cast<std::size_t>(i), J = static_cast<std::size_t>(j);
       multilinear x;
@@ -521,9 +521,10 @@ void add_events(critical_value& v, const real_root& root, const grasp_events& ev
   }
 }
 
-candidate_set candidates_of(const grasp& g, const std::array<mpq_class, 3>& m, const mpq_class* at_least) {
+candidate_set candidates_of(const grasp& g, const std::array<mpq_class, 3>& m, const mpq_class* at_least,
+                            bool parallel = true) {
   candidate_set set;
-  set.events = events_of(g, m);
+  set.events = events_of(g, m, parallel);
   if (set.events.some_sector_never) return set;
   std::vector<int_polynomial> polys;
   for (const event_source& e : set.events.sources) polys.push_back(e.polynomial);
@@ -629,11 +630,11 @@ std::string critical_value::mu_decimal(int digits) const {
   }
 }
 
-critical_friction critical_mu(const grasp& g) {
+critical_friction critical_mu(const grasp& g, const critical_options& options) {
   using namespace detail;
   critical_friction out;
   const std::array<mpq_class, 3> m = directions(g, out.parameter);
-  const candidate_set set = candidates_of(g, m, nullptr);
+  const candidate_set set = candidates_of(g, m, nullptr, options.polygon);
   if (set.events.some_sector_never) {
     out.force_closure = infinite_value();
     out.polygon = infinite_value();
@@ -642,16 +643,26 @@ critical_friction critical_mu(const grasp& g) {
   const std::vector<std::size_t> fc = candidates_for(set, force_closure_events), all = candidates_for(set, all_events);
   const std::optional<std::size_t> fc_root = first_true(
       g, out.parameter, set, fc, [](const grasp& x) { return decide_force_closure(x).force_closure; }, out.judgments);
-  const std::optional<std::size_t> polygon_root = first_true(g, out.parameter, set, all, polygon_is_2d, out.judgments);
-  out.force_closure = fc_root ? describe(set.roots[*fc_root]) : infinite_value();
-  if (fc_root) add_events(out.force_closure, set.roots[*fc_root], set.events, force_closure_events);
-  if (polygon_root && polygon_root == fc_root) {
-    out.polygon = out.force_closure;  // the same number (described once)
-    out.polygon.events.clear();
+  const std::optional<std::size_t> polygon_root =
+      options.polygon ? first_true(g, out.parameter, set, all, polygon_is_2d, out.judgments) : std::nullopt;
+  if (fc_root) {
+    out.force_closure = describe(set.roots[*fc_root]);
+    add_events(out.force_closure, set.roots[*fc_root], set.events, force_closure_events);
   } else {
-    out.polygon = polygon_root ? describe(set.roots[*polygon_root]) : infinite_value();
+    out.force_closure = infinite_value();
   }
-  if (polygon_root) add_events(out.polygon, set.roots[*polygon_root], set.events, all_events);
+  if (!polygon_root) {
+    out.polygon = infinite_value();
+  } else {
+    const std::size_t k = *polygon_root;
+    if (fc_root && *fc_root == k) {
+      out.polygon = out.force_closure;  // the same number, described once
+      out.polygon.events.clear();
+    } else {
+      out.polygon = describe(set.roots[k]);
+    }
+    add_events(out.polygon, set.roots[k], set.events, all_events);
+  }
   return out;
 }
 

@@ -88,6 +88,13 @@ struct critical_friction {
   int judgments = 0;
 };
 
+/// What critical_mu computes.
+struct critical_options {
+  /// Also mu_T* (the parallel-boundary events and the polygon's judgments);
+  /// when false, `polygon` is left infinite with no events.
+  bool polygon = true;
+};
+
 /// Computes mu* and mu_T* of a grasp: every candidate value (the event
 /// theorem) is isolated exactly with CGAL's Algebraic_kernel_d_1, and the
 /// verdict on the gaps between them decided by the exact judge at the
@@ -96,7 +103,7 @@ struct critical_friction {
 /// coefficients give the directions of the scale).
 /// @throws std::runtime_error when the algebraic computation fails (CGAL
 ///         CORE reports an error); never for a valid grasp in tests.
-critical_friction critical_mu(const grasp& g);
+critical_friction critical_mu(const grasp& g, const critical_options& options = {});
 
 /// mu / mu*, the friction margin (for a per-contact grasp, 1 / lambda*):
 /// above 1 the grasp is force-closure, at or below it is not.  +inf when
