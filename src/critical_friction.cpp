@@ -757,20 +757,15 @@ friction_profile profile(const grasp& g) {
     add_events(v, *r, set.events, all_events);
     return v;
   };
-  auto point_verdicts = [&](const real_root* r) -> std::optional<profile_verdicts> {
-    if (!r) return std::nullopt;  // mu = 0: no sector, nothing to judge
-    mpq_class lam;
-    if (r->rational && is_square(r->lower, &lam)) return verdicts_at(at_parameter(g, out.parameter, lam));
-    return std::nullopt;
-  };
-  out.breakpoints.push_back({origin, std::nullopt});
+  out.breakpoints.push_back({origin, std::nullopt});  // mu = 0: no sector, nothing to judge
   for (std::size_t k = 0; k < raw.size(); ++k) {
     if (k > 0) {
-      const real_root* at = raw[k].from;
-      const std::optional<profile_verdicts> here = point_verdicts(at);
+      critical_value at = value_of(raw[k].from);
+      std::optional<profile_verdicts> here;  // judged when mu there is rational
+      if (at.mu) here = verdicts_at(at_parameter(g, out.parameter, *at.mu));
       const bool change = !(raw[k].v == raw[k - 1].v) || (here && !(*here == raw[k].v));
       if (!change) continue;  // nothing changes here: merged
-      out.breakpoints.push_back({value_of(at), here});
+      out.breakpoints.push_back({std::move(at), here});
     }
     profile_piece piece;
     piece.from = out.breakpoints.back().at;

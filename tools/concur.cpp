@@ -300,6 +300,10 @@ int main(int argc, char** argv) {
   options.progress = isatty(fileno(stderr)) != 0;  // count and rate on a terminal only
   if (paper_eq4) options.float_options.formula = concur::float_reference::half_angle_formula::paper;
   std::ios::sync_with_stdio(false);
+  if (gen->parsed() && gen_as_double && kind == "fc-tie") {
+    std::cerr << "concur generate: --kind fc-tie cannot be --as-double: rounding to binary64 moves mu* off the tie\n";
+    return 2;
+  }
   if (gen->parsed()) {
     const concur::generate_kind k = kind == "random"       ? concur::generate_kind::random
                                     : kind == "degenerate" ? concur::generate_kind::degenerate

@@ -169,7 +169,7 @@ def test_every_cli_flag_is_documented():
 
     cli = os.environ["CONCUR_CLI"]
     doc = (ROOT / "docs/cli.md").read_text()
-    for sub in ("judge", "draw", "generate", "validate"):
+    for sub in ("judge", "profile", "draw", "generate", "validate"):
         helptext = subprocess.run([cli, sub, "--help"], capture_output=True, text=True, check=True).stdout
         flags = set(re.findall(r"--[a-z][a-z0-9-]*", helptext)) - {"--help"}
         assert flags, sub
