@@ -192,22 +192,23 @@ grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m, bool p
   std::array<upoly, 3> radicand;
   out.threshold = 0;
   for (std::size_t i = 0; i < 3; ++i) {
-    s[i] = sub(scaled(kk, n[i]), scaled(dot(n[i], K), K));
-    w[i] = cross(K, s[i]);
-    const mpz_class sn = dot(s[i], n[i]), nn = dot(n[i], n[i]), ss = dot(s[i], s[i]), ww = dot(w[i], w[i]);
-    if (ss == 0 || m[i] == 0) {  // the normal along K, or no friction at this contact: never a sector
+    const mpz_class c = dot(n[i], K), nn = dot(n[i], n[i]);
+    s[i] = sub(scaled(kk, n[i]), scaled(c, K));  // k n - c K: the in-plane part of n, times k = |K|^2
+    w[i] = cross(K, n[i]);                       // (K x s) / k: s turned a quarter, shorter
+    const mpz_class sn = kk * nn - c * c;        // s . n = |s|^2 / k
+    if (sn == 0 || m[i] == 0) {  // the normal along K, or no friction at this contact: never a sector
       out.some_sector_never = true;
       continue;
     }
-    // D_i(u) = ((s.n)^2 (1 + m_i^2 u) - |n|^2 |s|^2) / (|n|^2 |w|^2) with
-    // m_i = p/q; d_i = s + sqrt(D_i) w is a positive multiple of
-    // q Q s + sqrt(R_i) w, Q = |n|^2 |w|^2, R_i = Q ((s.n)^2 (q^2 + p^2 u) - q^2 |n|^2 |s|^2).
+    // The spec's D_i (docs/design.md 1) with |s|^2 = k sn, |K x s|^2 = k^2 sn
+    // and u_i = m_i^2 u, m_i = p/q: D_i k^2 = (sn u_i - c^2) / |n|^2, so
+    // d_i = s + sqrt(D_i) (K x s) is a positive multiple of
+    // q |n|^2 s + sqrt(R_i) w with R_i(u) = |n|^2 (sn p^2 u - c^2 q^2).
     const mpz_class& p = m[i].get_num();
     const mpz_class& q = m[i].get_den();
-    const mpz_class Q = nn * ww;
-    radicand[i] = {Q * q * q * (sn * sn - nn * ss), Q * sn * sn * p * p};
+    radicand[i] = {-nn * c * c * q * q, nn * sn * p * p};
     trim(radicand[i]);
-    s[i] = scaled(q * Q, s[i]);
+    s[i] = scaled(q * nn, s[i]);
     mpq_class appears(-radicand[i][0], radicand[i][1]);
     appears.canonicalize();
     out.threshold = std::max(out.threshold, appears);
