@@ -110,7 +110,6 @@ void remove_content(multilinear& x) {
 }
 /// x times its conjugate in t_i: free of t_i (up to a positive factor).
 multilinear norm_in(multilinear x, int i, const std::array<upoly, 3>& radicand) {
-  remove_content(x);
   multilinear conj = x;
   for (unsigned m = 0; m < 8; ++m)
     if (m & (1u << i))

@@ -61,12 +61,41 @@ std::vector<real_root> real_roots(const std::vector<int_polynomial>& polynomials
     for (auto& r : roots)
       if (compare(r.first, floor_value) != CGAL::SMALLER) found.emplace_back(r.first, static_cast<int>(i));
   }
-  std::sort(found.begin(), found.end(),
-            [&](const auto& a, const auto& b) { return compare(a.first, b.first) == CGAL::SMALLER; });
+  // Sorted by the exact values; disjoint isolating intervals decide most
+  // comparisons without CGAL's (which refines, or takes a gcd for equal roots).
+  struct keyed {
+    algebraic x;
+    int source;
+    mpq_class low, high;
+  };
+  std::vector<keyed> keys;
+  keys.reserve(found.size());
+  for (auto& [x, source] : found) {
+    if (x.is_rational()) {
+      const mpq_class v = to_mpq(x.rational());
+      keys.push_back({x, source, v, v});
+    } else {
+      keys.push_back({x, source, to_mpq(x.low()), to_mpq(x.high())});
+    }
+  }
+  std::sort(keys.begin(), keys.end(), [&](const keyed& a, const keyed& b) {
+    if (a.high < b.low) return true;
+    if (b.high < a.low) return false;
+    return compare(a.x, b.x) == CGAL::SMALLER;
+  });
+  found.clear();
+  std::vector<bool> apart;  // apart[k]: keys k-1 and k have disjoint intervals (so differ)
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    apart.push_back(k > 0 && keys[k - 1].high < keys[k].low);
+    found.emplace_back(std::move(keys[k].x), keys[k].source);
+  }
   std::vector<real_root> out;
   std::vector<algebraic> values;
-  for (auto& [x, source] : found) {
-    if (!values.empty() && compare(values.back(), x) == CGAL::EQUAL) {
+  for (std::size_t k = 0; k < found.size(); ++k) {
+    const algebraic& x = found[k].first;
+    const int source = found[k].second;
+    // Equal to the last distinct value?  Not when the intervals are apart.
+    if (!values.empty() && !apart[k] && compare(values.back(), x) == CGAL::EQUAL) {
       real_root& last = out.back();
       if (std::find(last.sources.begin(), last.sources.end(), source) == last.sources.end())
         last.sources.push_back(source);
