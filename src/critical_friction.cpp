@@ -466,6 +466,59 @@ mpq_class sample_between(const real_root* a, const real_root* b) {
   }
 }
 
+/// Descartes' rule of signs on (a, b), 0 <= a < b: the sign variations of
+/// (1 + x)^d p((a + b x) / (1 + x)), an upper bound on the number of roots of
+/// p in the open interval (with their multiplicities) of the same parity.
+/// 0 proves there is none.  Exact (integer Taylor shifts).
+int sign_variations(const int_polynomial& p, const mpq_class& a, const mpq_class& b) {
+  const std::size_t d = p.size() - 1;
+  const mpz_class& an = a.get_num();
+  const mpz_class& ad = a.get_den();
+  // P1(z) = ad^d p(z / ad), then P2(z) = P1(z + an) = ad^d p(a + z / ad).
+  std::vector<mpz_class> c(p.size());
+  mpz_class power = 1;
+  for (std::size_t k = d + 1; k-- > 0;) {
+    c[k] = p[k] * power;
+    power *= ad;
+  }
+  if (an != 0)
+    for (std::size_t i = 0; i < d; ++i)
+      for (std::size_t j = d; j-- > i;) mpz_addmul(c[j].get_mpz_t(), an.get_mpz_t(), c[j + 1].get_mpz_t());
+  // u in (a, b) <=> z in (0, H), H = ad (b - a) = hn / hd; R(y) = hd^d P2(H y).
+  mpq_class h = ad * (b - a);
+  h.canonicalize();
+  const mpz_class& hn = h.get_num();
+  const mpz_class& hd = h.get_den();
+  mpz_class up = 1, down = 1;
+  for (std::size_t k = 0; k <= d; ++k) {
+    c[k] *= up;
+    up *= hn;
+  }
+  for (std::size_t k = d + 1; k-- > 0;) {
+    c[k] *= down;
+    down *= hd;
+  }
+  // T(x) = (1 + x)^d R(1 / (1 + x)): reversed, then shifted by 1.
+  std::reverse(c.begin(), c.end());
+  for (std::size_t i = 0; i < d; ++i)
+    for (std::size_t j = d; j-- > i;) c[j] += c[j + 1];
+  int changes = 0, last = 0;
+  for (const mpz_class& x : c) {
+    const int sg = sgn(x);
+    if (sg == 0) continue;
+    if (last != 0 && sg != last) ++changes;
+    last = sg;
+  }
+  return changes;
+}
+
+/// A rational bound above every real root of p (Cauchy: 1 + max |c_k / c_d|).
+mpq_class root_bound(const int_polynomial& p) {
+  mpq_class m = 0;
+  for (std::size_t k = 0; k + 1 < p.size(); ++k) m = std::max(m, mpq_class(abs(p[k]), abs(p.back())));
+  return m + 1;
+}
+
 /// The grasp at parameter lam: mu = lam, or every coefficient times lam.
 grasp at_parameter(const grasp& g, friction_parameter parameter, const mpq_class& lam) {
   std::array<contact, 3> contacts = g.contacts();
@@ -515,7 +568,9 @@ std::optional<std::size_t> first_true(const grasp& g, friction_parameter paramet
 
 void add_events(critical_value& v, const real_root& root, const grasp_events& events,
                 const std::vector<friction_event>& allowed) {
-  for (int s : root.sources) {
+  std::vector<int> sources = root.sources;
+  std::sort(sources.begin(), sources.end());  // in the order of the sources: appearances, pinches, ...
+  for (int s : sources) {
     const event_source& e = events.sources[static_cast<std::size_t>(s)];
     if (std::find(allowed.begin(), allowed.end(), e.kind) != allowed.end()) v.events.push_back({e.kind, e.contacts});
   }
@@ -548,6 +603,139 @@ const std::vector<friction_event> force_closure_events = {friction_event::sector
                                                           friction_event::concurrent};
 const std::vector<friction_event> all_events = {friction_event::sector_appears, friction_event::pinch,
                                                 friction_event::concurrent, friction_event::parallel};
+
+/// The critical value for the events of `allowed` and the monotone verdict
+/// `holds`.  First only the rational events: the exact judge on the gaps
+/// between them brackets the value, and when Descartes' rule shows that no
+/// other event polynomial has a root in the bracket, the rational event in it
+/// is the value (or, above every rational event, infinity).  Otherwise every
+/// candidate is isolated (`full`, CGAL's algebraic kernel) and the gaps
+/// between them are judged.
+template <class Holds, class Full>
+critical_value critical_value_for(const grasp& g, friction_parameter parameter, const grasp_events& ev,
+                                  const std::vector<friction_event>& allowed, Holds&& holds, Full&& full,
+                                  int& judgments) {
+  auto is_allowed = [&](const event_source& e) {
+    return std::find(allowed.begin(), allowed.end(), e.kind) != allowed.end();
+  };
+  std::vector<real_root> rationals;
+  std::vector<const int_polynomial*> others;
+  std::vector<int> other_sources;
+  for (std::size_t k = 0; k < ev.sources.size(); ++k) {
+    const event_source& e = ev.sources[k];
+    if (!is_allowed(e) || e.polynomial.size() < 2) continue;
+    if (e.polynomial.size() > 2) {
+      others.push_back(&e.polynomial);
+      other_sources.push_back(static_cast<int>(k));
+      continue;
+    }
+    mpq_class v(-e.polynomial[0], e.polynomial[1]);
+    v.canonicalize();
+    if (v < ev.threshold) continue;
+    rationals.push_back({e.polynomial, v, v, true, {static_cast<int>(k)}});
+  }
+  std::sort(rationals.begin(), rationals.end(), [](const real_root& a, const real_root& b) { return a.lower < b.lower; });
+  std::vector<real_root> merged;
+  for (real_root& r : rationals) {
+    if (!merged.empty() && merged.back().lower == r.lower) merged.back().sources.push_back(r.sources[0]);
+    else merged.push_back(std::move(r));
+  }
+  if (!merged.empty()) {
+    // Gap k: (merged[k], merged[k + 1]), the last to infinity.
+    std::vector<std::optional<mpq_class>> sample(merged.size());
+    auto gap_holds = [&](std::size_t k) {
+      const real_root* b = k + 1 < merged.size() ? &merged[k + 1] : nullptr;
+      sample[k] = sample_between(&merged[k], b);
+      ++judgments;
+      return holds(at_parameter(g, parameter, *sample[k]));
+    };
+    std::size_t lo = 0, hi = merged.size();  // the first true gap is in [lo, hi); hi: none
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      if (gap_holds(mid)) hi = mid;
+      else lo = mid + 1;
+    }
+    const std::size_t first = lo;
+    auto square = [](const mpq_class& x) { return mpq_class(x * x); };
+    // The bracket: the value lies in [low, high); `holds` is false at low
+    // (or low is the lowest candidate itself) and true at high.
+    std::optional<mpq_class> low, high;
+    std::optional<real_root> inside;  // the one rational candidate in [low, high), if any
+    bool low_is_candidate = false;
+    if (first < merged.size()) {
+      if (first > 0 && !sample[first - 1])  // false by monotonicity: only a bracket end
+        sample[first - 1] = sample_between(&merged[first - 1], &merged[first]);
+      low = first == 0 ? merged[0].lower : square(*sample[first - 1]);
+      low_is_candidate = first == 0;
+      high = square(*sample[first]);
+      inside = merged[first];
+    } else if (!others.empty()) {
+      // Not above every rational event: infinity unless another event
+      // polynomial has a root above, where `holds` then becomes true.
+      if (!sample.back()) sample.back() = sample_between(&merged.back(), nullptr);
+      low = square(*sample.back());
+      mpq_class bound = *low + 1;
+      for (const int_polynomial* p : others) bound = std::max(bound, root_bound(*p));
+      mpq_class lam = sqrt_bounds(bound, 8).second;
+      if (lam * lam <= bound) lam += 1;
+      ++judgments;
+      if (!holds(at_parameter(g, parameter, lam))) return infinite_value();  // above every candidate: never
+      high = lam * lam;
+    } else {
+      return infinite_value();
+    }
+    // Narrow the bracket (exact judge at rationals inside it) until Descartes'
+    // rule shows what it holds: only the rational candidate, or one simple
+    // root of one event polynomial and no rational candidate.
+    for (int round = 0; round < 24; ++round) {
+      int total = 0, which = -1;
+      bool root_at_low = false;
+      for (std::size_t k = 0; k < others.size(); ++k) {
+        if (!low_is_candidate && sign_at(*others[k], *low) == 0) root_at_low = true;
+        const int v = sign_variations(*others[k], *low, *high);
+        total += v;
+        if (v > 0) which = static_cast<int>(k);
+      }
+      if (root_at_low) break;  // a candidate on the bracket's end: the full isolation decides
+      if (total == 0 && inside) {
+        real_root& r = *inside;
+        for (std::size_t k = 0; k < others.size(); ++k)  // a polynomial vanishing at the value itself
+          if (sign_at(*others[k], r.lower) == 0) r.sources.push_back(other_sources[k]);
+        critical_value v = describe(r);
+        add_events(v, r, ev, allowed);
+        return v;
+      }
+      if (total == 1 && !inside) {
+        // Exactly one root in (low, high), a simple one, of polynomial `which`.
+        real_root r{squarefree(*others[static_cast<std::size_t>(which)]), *low, *high, false,
+                    {other_sources[static_cast<std::size_t>(which)]}};
+        critical_value v = describe(r);
+        add_events(v, r, ev, allowed);
+        return v;
+      }
+      if (total == 0) break;  // nothing in the bracket: cannot be (the theorem); the full isolation decides
+      // Split at a rational parameter whose square lies inside.
+      const mpq_class a = sqrt_bounds(*low, 64).second, b = sqrt_bounds(*high, 64).first;
+      if (!(a < b)) break;
+      const mpq_class lam = simplest_between(a + (b - a) / 4, b - (b - a) / 4);  // near the middle, short
+      ++judgments;
+      if (holds(at_parameter(g, parameter, lam))) {
+        high = lam * lam;
+      } else {
+        low = lam * lam;
+        low_is_candidate = false;
+      }
+      if (inside && !(*low <= inside->lower && inside->lower < *high)) inside.reset();
+    }
+  }
+  const candidate_set& set = full();
+  const std::vector<std::size_t> candidates = candidates_for(set, allowed);
+  const std::optional<std::size_t> root = first_true(g, parameter, set, candidates, holds, judgments);
+  if (!root) return infinite_value();
+  critical_value v = describe(set.roots[*root]);
+  add_events(v, set.roots[*root], set.events, allowed);
+  return v;
+}
 
 profile_verdicts verdicts_at(const grasp& g) {
   const judge_result r = judge(g, judge_settings{false});
@@ -634,35 +822,29 @@ critical_friction critical_mu(const grasp& g, const critical_options& options) {
   using namespace detail;
   critical_friction out;
   const std::array<mpq_class, 3> m = directions(g, out.parameter);
-  const candidate_set set = candidates_of(g, m, nullptr, options.polygon);
-  if (set.events.some_sector_never) {
+  const grasp_events events = events_of(g, m, options.polygon);
+  if (events.some_sector_never) {
     out.force_closure = infinite_value();
     out.polygon = infinite_value();
     return out;
   }
-  const std::vector<std::size_t> fc = candidates_for(set, force_closure_events), all = candidates_for(set, all_events);
-  const std::optional<std::size_t> fc_root = first_true(
-      g, out.parameter, set, fc, [](const grasp& x) { return decide_force_closure(x).force_closure; }, out.judgments);
-  const std::optional<std::size_t> polygon_root =
-      options.polygon ? first_true(g, out.parameter, set, all, polygon_is_2d, out.judgments) : std::nullopt;
-  if (fc_root) {
-    out.force_closure = describe(set.roots[*fc_root]);
-    add_events(out.force_closure, set.roots[*fc_root], set.events, force_closure_events);
-  } else {
-    out.force_closure = infinite_value();
-  }
-  if (!polygon_root) {
-    out.polygon = infinite_value();
-  } else {
-    const std::size_t k = *polygon_root;
-    if (fc_root && *fc_root == k) {
-      out.polygon = out.force_closure;  // the same number, described once
-      out.polygon.events.clear();
-    } else {
-      out.polygon = describe(set.roots[k]);
+  std::optional<candidate_set> full;  // every candidate isolated, on first need
+  auto full_set = [&]() -> const candidate_set& {
+    if (!full) {
+      full.emplace();
+      full->events = events;
+      std::vector<int_polynomial> polys;
+      for (const event_source& e : events.sources) polys.push_back(e.polynomial);
+      full->roots = real_roots(polys, events.threshold);
     }
-    add_events(out.polygon, set.roots[k], set.events, all_events);
-  }
+    return *full;
+  };
+  out.force_closure = critical_value_for(
+      g, out.parameter, events, force_closure_events,
+      [](const grasp& x) { return decide_force_closure(x).force_closure; }, full_set, out.judgments);
+  out.polygon = options.polygon ? critical_value_for(g, out.parameter, events, all_events, polygon_is_2d, full_set,
+                                                     out.judgments)
+                                : infinite_value();
   return out;
 }
 

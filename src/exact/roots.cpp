@@ -133,6 +133,13 @@ std::vector<real_root> real_roots(const std::vector<int_polynomial>& polynomials
   return out;
 }
 
+int_polynomial squarefree(const int_polynomial& p) {
+  std::vector<CORE::BigInt> coefficients;
+  for (const mpz_class& z : p) coefficients.emplace_back(z.get_mpz_t());
+  const polynomial_1 q(coefficients.begin(), coefficients.end());
+  return to_ints(kernel().make_square_free_1_object()(q));
+}
+
 int sign_at(const int_polynomial& p, const mpq_class& x) {
   // Horner over the common denominator: q^d p(n/q) = sum c_k n^k q^(d-k).
   if (p.empty()) return 0;

@@ -30,6 +30,10 @@ struct real_root {
 /// @throws concur::detail::cgal_core_failure when CGAL CORE reports an error.
 std::vector<real_root> real_roots(const std::vector<int_polynomial>& polynomials, const mpq_class& at_least);
 
+/// The squarefree part of p (CGAL's Make_square_free_1): primitive, positive
+/// leading coefficient.
+int_polynomial squarefree(const int_polynomial& p);
+
 /// The sign of p at x, exactly.
 int sign_at(const int_polynomial& p, const mpq_class& x);
 
