@@ -108,13 +108,36 @@ void remove_content(multilinear& x) {
     for (upoly& p : x)
       for (mpz_class& c : p) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), g.get_mpz_t());
 }
+/// x^2, multilinear again (t_j^2 = R_j): each product of two entries once.
+multilinear ml_square(const multilinear& x, const std::array<upoly, 3>& radicand) {
+  multilinear r;
+  for (unsigned m = 0; m < 8; ++m) {
+    if (x[m].empty()) continue;
+    for (unsigned n = m; n < 8; ++n) {
+      if (x[n].empty()) continue;
+      upoly term = mul(x[m], x[n]);
+      if (n != m)
+        for (mpz_class& c : term) c <<= 1;
+      for (int i = 0; i < 3; ++i)
+        if ((m & n) & (1u << i)) term = mul(term, radicand[static_cast<std::size_t>(i)]);
+      add_to(r[m ^ n], term);
+    }
+  }
+  return r;
+}
 /// x times its conjugate in t_i: free of t_i (up to a positive factor).
-multilinear norm_in(multilinear x, int i, const std::array<upoly, 3>& radicand) {
-  multilinear conj = x;
+/// With x = A + t_i B: A^2 - R_i B^2.
+multilinear norm_in(const multilinear& x, int i, const std::array<upoly, 3>& radicand) {
+  multilinear a, b;
+  const unsigned bit = 1u << i;
+  for (unsigned m = 0; m < 8; ++m) {
+    if (m & bit) b[m ^ bit] = x[m];
+    else a[m] = x[m];
+  }
+  multilinear r = ml_square(a, radicand);
+  const multilinear b2 = ml_square(b, radicand);
   for (unsigned m = 0; m < 8; ++m)
-    if (m & (1u << i))
-      for (mpz_class& c : conj[m]) c = -c;
-  multilinear r = ml_mul(x, conj, radicand);
+    if (!b2[m].empty()) add_to(r[m], mul(b2[m], radicand[static_cast<std::size_t>(i)]), true);
   remove_content(r);
   return r;
 }
