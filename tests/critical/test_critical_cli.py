@@ -200,3 +200,12 @@ def test_fc_tie_corpus_is_certified_ties(tmp_path):
     v.write_text("".join(json.dumps({"id": r["id"], "force_closure": True}) + "\n" for r in recs))
     rep = json.loads(run(["validate", str(g), str(v), "--json"]).stdout)
     assert rep["verdicts"]["force_closure"]["mismatches"] == {"exact_tie": 60, "near_tie": 0, "gross": 0}
+
+
+def test_docs_profile_figure_is_current():
+    root = Path(__file__).resolve().parents[2]
+    prof = run(["profile", "--digits", "8"], EXAMPLES.read_text().splitlines()[0] + "\n")
+    drawn = subprocess.run(["python3", str(root / "scripts" / "profile_figure.py")], input=prof.stdout,
+                           capture_output=True, text=True, check=True).stdout
+    assert drawn == (root / "docs" / "img" / "profile-a.svg").read_text(), \
+        "docs/img/profile-a.svg is stale: redraw it (scripts/profile_figure.py)"
