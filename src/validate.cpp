@@ -1,12 +1,15 @@
 // Validating float verdicts against the exact judgment (concur validate).
 #include "concur/validate.hpp"
 
+#include "concur/critical_friction.hpp"
 #include "concur/generate.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include "json_line.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <istream>
 #include <map>
 #include <set>
@@ -27,9 +30,20 @@ const char* to_string(mismatch_class c) {
   switch (c) {
     case mismatch_class::exact_tie: return "exact tie";
     case mismatch_class::near_tie: return "near tie";
+    case mismatch_class::fragile: return "fragile";
     case mismatch_class::gross: return "gross";
   }
   return "?";
+}
+
+int gravity(mismatch_class c) {
+  switch (c) {
+    case mismatch_class::exact_tie: return 0;
+    case mismatch_class::near_tie: return 1;
+    case mismatch_class::fragile: return 2;
+    case mismatch_class::gross: return 3;
+  }
+  return 3;
 }
 
 mismatch_class classify(tie_level level) {
@@ -53,12 +67,52 @@ void add_comparison(validation_report& report, const std::string& id, const judg
     ++report.tie_counts[v][static_cast<int>(cls)];
     if (truth[v] != *claims[v]) {
       ++report.mismatch_counts[v][static_cast<int>(cls)];
-      report.mismatches.push_back({id, static_cast<verdict_kind>(v), truth[v], *claims[v], cls});
+      report.mismatches.push_back({id, static_cast<verdict_kind>(v), truth[v], *claims[v], cls, std::nullopt});
     }
   }
 }
 
-validation_report validate_streams(std::istream& grasps, std::istream& verdicts, const read_options& options) {
+namespace {
+
+const char* class_key(mismatch_class c) {
+  switch (c) {
+    case mismatch_class::exact_tie: return "exact_tie";
+    case mismatch_class::near_tie: return "near_tie";
+    case mismatch_class::fragile: return "fragile";
+    case mismatch_class::gross: return "gross";
+  }
+  return "?";
+}
+
+/// The relative friction margins of g's verdicts (criterion, exists, force
+/// closure): the distance from g's mu (1 for a per-contact grasp's scale) to
+/// the nearest breakpoint of its friction profile where the verdict changes.
+std::array<double, 3> friction_margins(const grasp& g) {
+  const friction_profile p = profile(g);
+  const rational mu = p.parameter == friction_parameter::scale ? rational(1) : g.friction_coefficient();
+  std::array<double, 3> out = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
+  if (mu == 0) return out;
+  auto flags = [](const profile_verdicts& v) {
+    return std::array<bool, 3>{v.criterion, v.kind == polygon_kind::polygon, v.force_closure};
+  };
+  for (std::size_t k = 1; k < p.breakpoints.size(); ++k) {
+    const std::array<bool, 3> before = flags(p.pieces[k - 1].verdicts), after = flags(p.pieces[k].verdicts);
+    std::array<bool, 3> at = before;
+    if (p.breakpoints[k].verdicts) at = flags(*p.breakpoints[k].verdicts);
+    const auto [lo, hi] = p.breakpoints[k].at.mu_bounds(64);
+    // |mu - b| / mu from the bounds of b: the nearer end.
+    const rational d = mu < lo ? rational(lo - mu) : mu > hi ? rational(mu - hi) : rational(0);
+    const double margin = mpq_class(d / mu).get_d();
+    for (int v = 0; v < 3; ++v)
+      if (before[v] != after[v] || at[v] != before[v]) out[v] = std::min(out[v], margin);
+  }
+  return out;
+}
+
+}  // namespace
+
+validation_report validate_streams(std::istream& grasps, std::istream& verdicts, const read_options& options,
+                                   const validate_options& classes) {
   validation_report report;
   report.as_double = options.as_double;
   // Verdicts first (small records), keyed by the compact JSON of their id.
@@ -130,8 +184,31 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
       report.missing_ids.push_back(r.id);
       continue;
     }
+    const std::size_t before = report.mismatches.size();
     add_comparison(report, r.id, judge(*r.value), it->second);
     claims.erase(it);
+    if (classes.fragile_margin > 0 && report.mismatches.size() > before) {
+      // The friction margin of each mismatch; gross ones within the
+      // threshold are fragile.
+      std::optional<std::array<double, 3>> margins;
+      try {
+        margins = friction_margins(*r.value);
+      } catch (const std::exception& e) {
+        report.invalid.push_back("grasps line " + std::to_string(n) + " (id " + r.id + "): friction margin: " + e.what());
+      }
+      for (std::size_t k = before; margins && k < report.mismatches.size(); ++k) {
+        mismatch& m = report.mismatches[k];
+        const int v = static_cast<int>(m.verdict);
+        m.friction_margin = (*margins)[static_cast<std::size_t>(v)];
+        if (m.cls == mismatch_class::gross && *m.friction_margin < classes.fragile_margin) {
+          --report.mismatch_counts[v][static_cast<int>(mismatch_class::gross)];
+          ++report.mismatch_counts[v][static_cast<int>(mismatch_class::fragile)];
+          --report.tie_counts[v][static_cast<int>(mismatch_class::gross)];
+          ++report.tie_counts[v][static_cast<int>(mismatch_class::fragile)];
+          m.cls = mismatch_class::fragile;
+        }
+      }
+    }
   }
   for (const auto& [id, c] : claims) report.unknown_ids.push_back(id);
   report.duplicate_ids.assign(duplicates.begin(), duplicates.end());
@@ -139,8 +216,6 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
 }
 
 bool fails(const validation_report& r, mismatch_class threshold) {
-  // Gravity in the enum's order: exact tie 0, near tie 1, gross 2.
-  auto gravity = [](mismatch_class c) { return static_cast<int>(c); };
   for (const mismatch& m : r.mismatches)
     if (gravity(m.cls) >= gravity(threshold)) return true;
   return !r.unknown_ids.empty() || !r.missing_ids.empty() || !r.duplicate_ids.empty() || !r.invalid.empty() ||
@@ -162,7 +237,8 @@ std::string to_text(const validation_report& r, const report_options& options) {
     if (n == 0) continue;
     const auto& c = r.mismatch_counts[v];
     os << to_string(static_cast<verdict_kind>(v)) << ": " << n << " compared, " << (m[0][1] + m[1][0])
-       << " mismatches (exact tie " << c[0] << ", near tie " << c[1] << ", gross " << c[2] << ")\n"
+       << " mismatches (exact tie " << c[0] << ", near tie " << c[1] << ", gross " << c[2] << ", fragile " << c[3]
+       << ")\n"
        << "                 claimed true  claimed false\n"
        << "    exact true   " << std::string(12 - std::min<std::size_t>(12, std::to_string(m[1][1]).size()), ' ')
        << m[1][1] << "  " << std::string(13 - std::min<std::size_t>(13, std::to_string(m[1][0]).size()), ' ') << m[1][0]
@@ -171,14 +247,21 @@ std::string to_text(const validation_report& r, const report_options& options) {
        << m[0][1] << "  " << std::string(13 - std::min<std::size_t>(13, std::to_string(m[0][0]).size()), ' ') << m[0][0]
        << "\n";
     const auto& t = r.tie_counts[v];
-    os << "    compared by class: exact tie " << t[0] << ", near tie " << t[1] << ", gross " << t[2] << "\n";
+    os << "    compared by class: exact tie " << t[0] << ", near tie " << t[1] << ", gross " << t[2] << ", fragile "
+       << t[3] << "\n";
   }
   if (!r.mismatches.empty()) {
     os << "mismatches:\n";
     for (std::size_t i = 0; i < r.mismatches.size() && i < most; ++i) {
       const auto& x = r.mismatches[i];
       os << "  id " << x.id << ": " << to_string(x.verdict) << " exact " << (x.exact ? "true" : "false") << ", claimed "
-         << (x.claimed ? "true" : "false") << " (" << to_string(x.cls) << ")\n";
+         << (x.claimed ? "true" : "false") << " (" << to_string(x.cls);
+      if (x.friction_margin) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.3g", *x.friction_margin);
+        os << ", friction margin " << (std::isinf(*x.friction_margin) ? std::string("inf") : std::string(buf));
+      }
+      os << ")\n";
     }
     if (r.mismatches.size() > most) os << "  (+" << r.mismatches.size() - most << " more)\n";
   }
@@ -218,9 +301,12 @@ std::string to_json(const validation_report& r) {
                       {"exact_false_claimed_false", m[0][0]}};
     o["mismatches"] = {{"exact_tie", r.mismatch_counts[v][0]},
                        {"near_tie", r.mismatch_counts[v][1]},
-                       {"gross", r.mismatch_counts[v][2]}};
-    o["compared_by_class"] = {
-        {"exact_tie", r.tie_counts[v][0]}, {"near_tie", r.tie_counts[v][1]}, {"gross", r.tie_counts[v][2]}};
+                       {"gross", r.mismatch_counts[v][2]},
+                       {"fragile", r.mismatch_counts[v][3]}};
+    o["compared_by_class"] = {{"exact_tie", r.tie_counts[v][0]},
+                              {"near_tie", r.tie_counts[v][1]},
+                              {"gross", r.tie_counts[v][2]},
+                              {"fragile", r.tie_counts[v][3]}};
     verdicts[to_string(static_cast<verdict_kind>(v))] = o;
   }
   out["reading"] = r.as_double ? "as_double" : "exact";
@@ -241,10 +327,15 @@ std::string to_json(const validation_report& r) {
   };
   nlohmann::ordered_json ms = nlohmann::ordered_json::array();
   for (const auto& x : r.mismatches)
-    ms.push_back({{"id", id_value(x.id)}, {"verdict", to_string(x.verdict)}, {"exact", x.exact}, {"claimed", x.claimed},
-                  {"class", x.cls == mismatch_class::exact_tie ? "exact_tie"
-                            : x.cls == mismatch_class::near_tie ? "near_tie"
-                                                                : "gross"}});
+    ms.push_back({{"id", id_value(x.id)},
+                  {"verdict", to_string(x.verdict)},
+                  {"exact", x.exact},
+                  {"claimed", x.claimed},
+                  {"class", class_key(x.cls)},
+                  // null: not computed; a number beyond binary64 (never changes) as the string "inf"
+                  {"friction_margin", !x.friction_margin                 ? nlohmann::ordered_json(nullptr)
+                                      : std::isinf(*x.friction_margin) ? nlohmann::ordered_json("inf")
+                                                                       : nlohmann::ordered_json(*x.friction_margin)}});
   out["mismatches"] = ms;
   out["unknown_ids"] = id_values(r.unknown_ids);
   out["missing_ids"] = id_values(r.missing_ids);

@@ -271,9 +271,16 @@ int main(int argc, char** argv) {
   std::string fail_on = "exact";
   val->add_option("--fail-on", fail_on,
                   "exit 1 on mismatches of this class or graver: exact (every mismatch, the default), near "
-                  "(near ties and gross), gross (gross only); unknown, missing, repeated or unreadable lines always")
-      ->check(CLI::IsMember({"exact", "near", "gross"}))
+                  "(near ties, fragile and gross), fragile (fragile and gross), gross (gross only); unknown, "
+                  "missing, repeated or unreadable lines always")
+      ->check(CLI::IsMember({"exact", "near", "fragile", "gross"}))
       ->capture_default_str();
+  concur::validate_options classes;
+  val->add_option("--fragile-margin", classes.fragile_margin,
+                  "a would-be gross mismatch whose verdict changes within this relative change of mu is "
+                  "fragile (default 1e-6; 0: no fragile class)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e300));
 
   try {
     app.parse(argc, argv);
@@ -339,7 +346,7 @@ int main(int argc, char** argv) {
         std::cerr << "concur validate: " << why << "\n";
         return 2;
       }
-    const concur::validation_report r = concur::validate_streams(g, v, options.read);
+    const concur::validation_report r = concur::validate_streams(g, v, options.read, classes);
     std::cout << (as_json ? concur::to_json(r) + "\n" : concur::to_text(r, report));
     if (!std::cout.flush()) return output_failed("validate");
     if (r.verdict_lines == 0) {  // nothing compared: a gate must not pass on it
@@ -347,9 +354,10 @@ int main(int argc, char** argv) {
                 << " has no recognised verdict (criterion, exists or force_closure, true or false): nothing compared\n";
       return 2;
     }
-    const concur::mismatch_class threshold = fail_on == "gross"  ? concur::mismatch_class::gross
-                                             : fail_on == "near" ? concur::mismatch_class::near_tie
-                                                                 : concur::mismatch_class::exact_tie;
+    const concur::mismatch_class threshold = fail_on == "gross"     ? concur::mismatch_class::gross
+                                             : fail_on == "fragile" ? concur::mismatch_class::fragile
+                                             : fail_on == "near"    ? concur::mismatch_class::near_tie
+                                                                    : concur::mismatch_class::exact_tie;
     return concur::fails(r, threshold) ? 1 : 0;
   }
   std::size_t failures = 0;

@@ -26,8 +26,17 @@ const char* to_string(verdict_kind v);
 enum class mismatch_class {
   exact_tie,  ///< a sign the verdict depends on is exactly zero: a boundary case
   near_tie,   ///< a sign was settled only by the exact fallback: no double interval could
-  gross       ///< every sign was settled by a double interval: careful float code gets it right
+  gross,      ///< every sign settled by a double interval and far from any change in mu: a bug
+  /// Every sign was settled by a double interval, but the verdict changes
+  /// within a relative friction margin below the threshold
+  /// (validate_options::fragile_margin): a linearised cone or a tolerance
+  /// moves it.  Decided for mismatches only.  (Last in the enum so that the
+  /// other values keep their numbers; in gravity it lies between near_tie
+  /// and gross.)
+  fragile
 };
+/// How grave a class is: exact tie 0 < near tie 1 < fragile 2 < gross 3.
+int gravity(mismatch_class c);
 const char* to_string(mismatch_class c);
 
 struct mismatch {
@@ -35,6 +44,13 @@ struct mismatch {
   verdict_kind verdict;
   bool exact, claimed;
   mismatch_class cls;
+  /// min |mu - b| / mu over the values b of the friction profile where this
+  /// verdict changes (for force closure b = mu*); for a per-contact grasp the
+  /// same with the common scale (mu = 1).  +inf when the verdict never
+  /// changes.  Computed for the mismatches of validate_streams with a
+  /// fragile margin > 0.  Exactness: an approximation of an exact distance
+  /// (its classification against the threshold is exact).
+  std::optional<double> friction_margin;
 };
 
 /// [exact][claimed] counts, index 1 = true.
@@ -42,8 +58,10 @@ using confusion_matrix = std::array<std::array<std::size_t, 2>, 2>;
 
 struct validation_report {
   std::array<confusion_matrix, 3> matrices{};                  ///< per verdict_kind
-  std::array<std::array<std::size_t, 3>, 3> mismatch_counts{};  ///< [verdict][class]
-  std::array<std::array<std::size_t, 3>, 3> tie_counts{};       ///< [verdict][class]: all compared grasps by tie level
+  std::array<std::array<std::size_t, 4>, 3> mismatch_counts{};  ///< [verdict][class]
+  /// [verdict][class]: all compared grasps by tie level (fragile is decided
+  /// for mismatches only, so it counts the fragile mismatches here too).
+  std::array<std::array<std::size_t, 4>, 3> tie_counts{};
   std::vector<mismatch> mismatches;
   std::vector<std::string> unknown_ids;    ///< verdicts for grasps not given
   std::vector<std::string> missing_ids;    ///< grasps with no verdict
@@ -94,7 +112,15 @@ validation_report validate(const Range& grasps, Claims&& claims) {
 /// `concur validate`: judges every grasp of a JSON Lines stream and compares
 /// the verdicts of a second one, {"id": ..., "criterion": bool?, "exists":
 /// bool?, "force_closure": bool?}, matched by id in any order.
-validation_report validate_streams(std::istream& grasps, std::istream& verdicts, const read_options& options = {});
+/// How validate_streams classes mismatches.
+struct validate_options {
+  /// A mismatch that would be gross is fragile when its friction margin is
+  /// below this (relative; `--fragile-margin`, default 1e-6; 0 turns the
+  /// class off).  Costs one friction profile per such mismatch.
+  double fragile_margin = 1e-6;
+};
+validation_report validate_streams(std::istream& grasps, std::istream& verdicts, const read_options& options = {},
+                                   const validate_options& classes = {});
 
 /// How a report is printed.
 struct report_options {
@@ -110,7 +136,8 @@ std::string to_json(const validation_report& r);
 
 /// Whether a report fails a CI gate that tolerates mismatches below
 /// `threshold`: a mismatch of class `threshold` or graver (exact tie <
-/// near tie < gross), or anything unknown, missing, repeated or unreadable.
+/// near tie < fragile < gross), or anything unknown, missing, repeated or
+/// unreadable.
 /// clean() is fails(mismatch_class::exact_tie) negated.
 bool fails(const validation_report& r, mismatch_class threshold);
 

@@ -246,9 +246,11 @@ def test_fail_on_and_max_list(tmp_path, corpus):
     assert run(["validate", "--fail-on", "gross", str(g), str(some)]).returncode == 1
     text = run(["validate", "--max-list", "1", str(g), str(gross)]).stdout
     assert text.count("  id ") == 1 and "  (+3 more)" in text
-    assert "exists: 4 compared, 4 mismatches (exact tie 1, near tie 0, gross 3)" in text
-    assert "    compared by class: exact tie 1, near tie 0, gross 3" in text
-    assert run(["validate", "--fail-on", "fragile", str(g), str(gross)]).returncode == 2  # not a class (yet)
+    assert "exists: 4 compared, 4 mismatches (exact tie 1, near tie 0, gross 3, fragile 0)" in text
+    assert "    compared by class: exact tie 1, near tie 0, gross 3, fragile 0" in text
+    # Random grasps' verdicts are far from any change in mu: gross stays gross.
+    assert run(["validate", "--fail-on", "fragile", str(g), str(gross)]).returncode == 1
+    assert run(["validate", "--fail-on", "tiny", str(g), str(gross)]).returncode == 2
 
 
 def test_json_ids_are_the_values_as_written(tmp_path):
@@ -274,3 +276,75 @@ def test_a_number_beyond_binary64_is_not_a_double_and_stops_nothing(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "warning: 1 of 1 grasps hold numbers that are not binary64 values" in r.stdout
     assert "no mismatches" in r.stdout
+
+
+# --- item 3: fragile mismatches, by friction margin ---
+
+
+def _records(kind, count, seed):
+    r = run(["generate", "--kind", kind, "--count", str(count), "--seed", str(seed)])
+    assert r.returncode == 0, r.stderr
+    return lines(r.stdout), r.stdout
+
+
+def test_a_friction_nudge_is_fragile_never_gross(tmp_path):
+    # Claims are the exact verdicts at mu (1 + 1e-10): where they differ from
+    # the verdicts at mu, a breakpoint lies within 1e-10 of mu, so the
+    # mismatch is fragile (or a tie), and its margin at most 1e-10.
+    recs, text = _records("near", 60, 11)
+    nudged = []
+    for r in recs:
+        r = dict(r)
+        r.pop("certified")
+        per_contact = any("mu" in c for c in r["contacts"])
+        f = Fraction(1) + Fraction(1, 10**10)
+        r["mu"] = str(Fraction(r["mu"]) * f)
+        if per_contact:
+            r["contacts"] = [dict(c, mu=str(Fraction(c["mu"]) * f)) if "mu" in c else c for c in r["contacts"]]
+            # contacts without their own mu take the (scaled) grasp mu
+        nudged.append(json.dumps(r))
+    judged = lines(run(["judge", "--fast"], "\n".join(nudged) + "\n").stdout)
+    rows = [json.dumps({"id": j["id"], "exists": j["exists"], "force_closure": j["force_closure"]}) for j in judged]
+    g = tmp_path / "g.jsonl"
+    g.write_text(text)
+    v = verdicts(tmp_path, rows)
+    rep = json.loads(run(["validate", str(g), str(v), "--json"]).stdout)
+    assert rep["mismatches"], "the nudge changes some verdicts of the near corpus"
+    for m in rep["mismatches"]:
+        assert m["class"] != "gross", m
+        if m["class"] == "fragile":
+            assert m["friction_margin"] <= 1.0000001e-10, m
+    assert sum(x["mismatches"]["gross"] for x in rep["verdicts"].values()) == 0
+    r_gross = run(["validate", str(g), str(v), "--fail-on", "gross"])
+    assert r_gross.returncode == 0, r_gross.stdout
+    assert run(["validate", str(g), str(v), "--fail-on", "fragile"]).returncode == (
+        1 if any(m["class"] == "fragile" for m in rep["mismatches"]) else 0)
+
+
+def test_friction_margin_is_the_distance_to_mu_star(tmp_path):
+    recs, text = _records("random", 20, 12)
+    g = tmp_path / "g.jsonl"
+    g.write_text(text)
+    v = verdicts(tmp_path, [json.dumps({"id": r["id"], "force_closure": not r["certified"]["force_closure"]})
+                            for r in recs])
+    rep = json.loads(run(["validate", str(g), str(v), "--json"]).stdout)
+    stripped = []
+    for r in recs:
+        r = dict(r)
+        r.pop("certified")
+        stripped.append(json.dumps(r))
+    crit = {c["id"]: c["critical_mu"] for c in lines(run(["judge", "--critical-mu"], "\n".join(stripped) + "\n").stdout)}
+    mus = {r["id"]: Fraction(r["mu"]) for r in recs}
+    assert len(rep["mismatches"]) == 20
+    for m in rep["mismatches"]:
+        c = crit[m["id"]]
+        assert c["parameter"] == "mu"
+        mu_star = c["force_closure"]["approx"]
+        expected = abs(float(mus[m["id"]]) - mu_star) / float(mus[m["id"]])
+        assert m["friction_margin"] == pytest.approx(expected, rel=1e-9, abs=1e-15), m
+        assert m["class"] == ("fragile" if expected < 1e-6 else m["class"])
+    # --fragile-margin 0: no margins, no fragile class.
+    off = json.loads(run(["validate", str(g), str(v), "--json", "--fragile-margin", "0"]).stdout)
+    assert all(m["friction_margin"] is None and m["class"] != "fragile" for m in off["mismatches"])
+    text_report = run(["validate", str(g), str(v)]).stdout
+    assert "friction margin" in text_report and "fragile" in text_report
