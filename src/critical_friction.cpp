@@ -184,6 +184,11 @@ struct grasp_events {
   bool some_sector_never = false;  ///< s_i = 0 or mu_i = 0: no sector for any scale
   mpq_class threshold;             ///< max_i of the appearance values: no sector below it
   std::vector<event_source> sources;
+  // For naming the boundaries of an event: c(s_i, x), c(w_i, x) for x the
+  // edges e_ij (edge[i][j]) and the other sectors' s_j, w_j, and R_i(u).
+  std::array<std::array<mpz_class, 3>, 3> edge_alpha, edge_beta;  // [i][j]: c(s_i, e_ij), c(w_i, e_ij)
+  std::array<std::array<std::array<mpz_class, 4>, 3>, 3> pair;    // [i][j]: c(s_i,s_j), c(w_i,s_j), c(s_i,w_j), c(w_i,w_j)
+  std::array<upoly, 3> radicand;
 };
 
 /// The scale directions m_i: 1 for a grasp-wide mu, mu_i for per-contact grasps.
@@ -238,6 +243,15 @@ grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m, bool p
   }
   if (out.some_sector_never) return out;
   auto edge = [&](int i, int j) { return sub(r[static_cast<std::size_t>(j)], r[static_cast<std::size_t>(i)]); };
+  out.radicand = radicand;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t j = 0; j < 3; ++j) {
+      if (i == j) continue;
+      const z3 e = edge(static_cast<int>(i), static_cast<int>(j));
+      out.edge_alpha[i][j] = c(s[i], e);
+      out.edge_beta[i][j] = c(w[i], e);
+      out.pair[i][j] = {c(s[i], s[j]), c(w[i], s[j]), c(s[i], w[j]), c(w[i], w[j])};
+    }
   auto boundary_cross = [&](int i, const z3& e) {  // c(d_i, e) = c(s_i, e) + t_i c(w_i, e)
     return linear_in(i, c(s[static_cast<std::size_t>(i)], e), c(w[static_cast<std::size_t>(i)], e));
   };
@@ -589,13 +603,175 @@ std::optional<std::size_t> first_true(const grasp& g, friction_parameter paramet
   return candidates[lo];
 }
 
+/// A closed interval of MPFR numbers with outward rounding: enough to prove a
+/// value nonzero at an isolated root (naming the boundaries of an event).
+class mp_interval {
+ public:
+  explicit mp_interval(long prec) {
+    mpfr_init2(lo_, prec);
+    mpfr_init2(hi_, prec);
+  }
+  mp_interval(const mp_interval& o) : mp_interval(mpfr_get_prec(o.lo_)) {
+    mpfr_set(lo_, o.lo_, MPFR_RNDD);
+    mpfr_set(hi_, o.hi_, MPFR_RNDU);
+  }
+  mp_interval& operator=(const mp_interval&) = delete;
+  ~mp_interval() {
+    mpfr_clear(lo_);
+    mpfr_clear(hi_);
+  }
+  static mp_interval of(const mpz_class& z, long prec) {
+    mp_interval r(prec);
+    mpfr_set_z(r.lo_, z.get_mpz_t(), MPFR_RNDD);
+    mpfr_set_z(r.hi_, z.get_mpz_t(), MPFR_RNDU);
+    return r;
+  }
+  static mp_interval between(const mpq_class& a, const mpq_class& b, long prec) {
+    mp_interval r(prec);
+    mpfr_set_q(r.lo_, a.get_mpq_t(), MPFR_RNDD);
+    mpfr_set_q(r.hi_, b.get_mpq_t(), MPFR_RNDU);
+    return r;
+  }
+  friend mp_interval operator+(const mp_interval& a, const mp_interval& b) {
+    mp_interval r(mpfr_get_prec(a.lo_));
+    mpfr_add(r.lo_, a.lo_, b.lo_, MPFR_RNDD);
+    mpfr_add(r.hi_, a.hi_, b.hi_, MPFR_RNDU);
+    return r;
+  }
+  friend mp_interval operator-(const mp_interval& a) {
+    mp_interval r(mpfr_get_prec(a.lo_));
+    mpfr_neg(r.lo_, a.hi_, MPFR_RNDD);
+    mpfr_neg(r.hi_, a.lo_, MPFR_RNDU);
+    return r;
+  }
+  friend mp_interval operator-(const mp_interval& a, const mp_interval& b) { return a + (-b); }
+  friend mp_interval operator*(const mp_interval& a, const mp_interval& b) {
+    const long prec = mpfr_get_prec(a.lo_);
+    mp_interval r(prec);
+    mpfr_t t;
+    mpfr_init2(t, prec);
+    bool first = true;
+    for (const auto* x : {&a.lo_, &a.hi_})
+      for (const auto* y : {&b.lo_, &b.hi_}) {
+        mpfr_mul(t, *x, *y, MPFR_RNDD);
+        if (first || mpfr_less_p(t, r.lo_)) mpfr_set(r.lo_, t, MPFR_RNDD);
+        mpfr_mul(t, *x, *y, MPFR_RNDU);
+        if (first || mpfr_greater_p(t, r.hi_)) mpfr_set(r.hi_, t, MPFR_RNDU);
+        first = false;
+      }
+    mpfr_clear(t);
+    return r;
+  }
+  /// sqrt(max(x, 0)): the radicands are >= 0 at the values named.
+  mp_interval sqrt() const {
+    mp_interval r(mpfr_get_prec(lo_));
+    if (mpfr_sgn(lo_) <= 0) mpfr_set_ui(r.lo_, 0, MPFR_RNDD);
+    else mpfr_sqrt(r.lo_, lo_, MPFR_RNDD);
+    if (mpfr_sgn(hi_) <= 0) mpfr_set_ui(r.hi_, 0, MPFR_RNDU);
+    else mpfr_sqrt(r.hi_, hi_, MPFR_RNDU);
+    return r;
+  }
+  bool contains_zero() const { return mpfr_sgn(lo_) <= 0 && mpfr_sgn(hi_) >= 0; }
+
+ private:
+  mpfr_t lo_, hi_;
+};
+
+/// Narrows an isolated root's interval to about 2^-bits relative: Newton's
+/// method in MPFR proposes, and exact signs of the polynomial at the new ends
+/// (a sign change inside the isolating interval) certify; unchanged when
+/// they do not.
+void tighten(real_root& x, long bits) {
+  const int_polynomial& p = x.polynomial;
+  mpfr_t z, v, d, t;
+  mpfr_inits2(bits + 64, z, v, d, t, static_cast<mpfr_ptr>(nullptr));
+  const mpq_class mid = (x.lower + x.upper) / 2;
+  mpfr_set_q(z, mid.get_mpq_t(), MPFR_RNDN);
+  for (int step = 0; step < 40; ++step) {
+    evaluate(p, z, v, d);
+    if (mpfr_zero_p(d) || !mpfr_number_p(v)) break;
+    mpfr_div(t, v, d, MPFR_RNDN);
+    mpfr_sub(z, z, t, MPFR_RNDN);
+    if (mpfr_zero_p(t) || mpfr_get_exp(t) < mpfr_get_exp(z) - bits) break;
+  }
+  mpq_class c;
+  mpfr_get_q(c.get_mpq_t(), z);
+  mpq_class r = abs(c) / mpq_class(mpz_class(1) << static_cast<mp_bitcnt_t>(bits));
+  mpfr_clears(z, v, d, t, static_cast<mpfr_ptr>(nullptr));
+  if (r == 0) return;
+  const mpq_class lo = c - r, hi = c + r;
+  if (lo < x.lower || hi > x.upper) return;
+  const int a = sign_at(p, lo), b = sign_at(p, hi);
+  if (a != 0 && b != 0 && a != b) {
+    x.lower = lo;
+    x.upper = hi;
+  }
+}
+
+/// Which boundaries take part in event `e` at the root `root` (see
+/// friction_event_info::boundaries): the one sign pattern whose condition
+/// interval arithmetic cannot prove nonzero, or "" when not exactly one.
+std::string name_boundaries(const event_source& e, const real_root& root, const grasp_events& ev) {
+  if (e.kind == friction_event::sector_appears) return "";
+  real_root x = root;
+  for (long prec : {0L, 128L, 512L}) {
+    if (prec > 0 && !x.rational) tighten(x, prec);
+    const long p = prec + 4096 + 64;  // integers up to a few thousand bits enter exactly
+    const mp_interval u = mp_interval::between(x.lower, x.upper, p);
+    std::array<std::optional<mp_interval>, 3> t;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const upoly& r = ev.radicand[i];
+      if (r.size() < 2) continue;
+      t[i].emplace((mp_interval::of(r[0], p) + mp_interval::of(r[1], p) * u).sqrt());
+    }
+    auto c = [&](std::size_t i, const mpz_class& alpha, const mpz_class& beta, int sign) {
+      const mp_interval tb = *t[i] * mp_interval::of(beta, p);
+      return sign > 0 ? mp_interval::of(alpha, p) + tb : mp_interval::of(alpha, p) - tb;
+    };
+    std::vector<std::string> vanishing;
+    if (e.kind == friction_event::pinch) {
+      const auto j = static_cast<std::size_t>(e.contacts[0] - 1), k = static_cast<std::size_t>(e.contacts[1] - 1);
+      for (int sg : {+1, -1})
+        if (c(j, ev.edge_alpha[j][k], ev.edge_beta[j][k], sg).contains_zero()) vanishing.push_back(sg > 0 ? "+" : "-");
+    } else if (e.kind == friction_event::concurrent) {
+      // Delta = c1(e12) c2(e23) c3(e13) - c1(e13) c2(e12) c3(e23).
+      for (int s1 : {+1, -1})
+        for (int s2 : {+1, -1})
+          for (int s3 : {+1, -1}) {
+            const mp_interval d = c(0, ev.edge_alpha[0][1], ev.edge_beta[0][1], s1) *
+                                      c(1, ev.edge_alpha[1][2], ev.edge_beta[1][2], s2) *
+                                      c(2, -ev.edge_alpha[2][0], -ev.edge_beta[2][0], s3) -
+                                  c(0, ev.edge_alpha[0][2], ev.edge_beta[0][2], s1) *
+                                      c(1, -ev.edge_alpha[1][0], -ev.edge_beta[1][0], s2) *
+                                      c(2, -ev.edge_alpha[2][1], -ev.edge_beta[2][1], s3);
+            if (d.contains_zero())
+              vanishing.push_back(std::string(s1 > 0 ? "+" : "-") + (s2 > 0 ? "+" : "-") + (s3 > 0 ? "+" : "-"));
+          }
+    } else {  // parallel: c(d_i, d_j) = c(s_i,s_j) + t_i c(w_i,s_j) + t_j c(s_i,w_j) + t_i t_j c(w_i,w_j)
+      const auto i = static_cast<std::size_t>(e.contacts[0] - 1), j = static_cast<std::size_t>(e.contacts[1] - 1);
+      const auto& q = ev.pair[i][j];
+      for (int si : {+1, -1})
+        for (int sj : {+1, -1}) {
+          const mp_interval ti = si > 0 ? *t[i] : -*t[i], tj = sj > 0 ? *t[j] : -*t[j];
+          const mp_interval d = mp_interval::of(q[0], p) + ti * mp_interval::of(q[1], p) +
+                                tj * mp_interval::of(q[2], p) + ti * tj * mp_interval::of(q[3], p);
+          if (d.contains_zero()) vanishing.push_back(std::string(si > 0 ? "+" : "-") + (sj > 0 ? "+" : "-"));
+        }
+    }
+    if (vanishing.size() == 1) return vanishing[0];
+    if (vanishing.empty() || x.rational) return "";  // cannot be, or two patterns vanish exactly together
+  }
+  return "";
+}
+
 void add_events(critical_value& v, const real_root& root, const grasp_events& events,
                 const std::vector<friction_event>& allowed) {
   std::vector<int> sources = root.sources;
   std::sort(sources.begin(), sources.end());  // in the order of the sources: appearances, pinches, ...
   for (int s : sources) {
     const event_source& e = events.sources[static_cast<std::size_t>(s)];
-    if (std::find(allowed.begin(), allowed.end(), e.kind) != allowed.end()) v.events.push_back({e.kind, e.contacts});
+    if (std::find(allowed.begin(), allowed.end(), e.kind) != allowed.end())
+      v.events.push_back({e.kind, e.contacts, name_boundaries(e, root, events)});
   }
 }
 

@@ -32,7 +32,12 @@ ojson value_json(const critical_value& v, int digits) {
     o["u_interval"] = {to_string(v.lower), to_string(v.upper)};
   }
   ojson events = ojson::array();
-  for (const friction_event_info& e : v.events) events.push_back({{"event", to_string(e.kind)}, {"contacts", e.contacts}});
+  for (const friction_event_info& e : v.events) {
+    ojson x = {{"event", to_string(e.kind)}, {"contacts", e.contacts}};
+    if (e.kind != friction_event::sector_appears)
+      x["boundaries"] = e.boundaries.empty() ? ojson(nullptr) : ojson(e.boundaries);
+    events.push_back(x);
+  }
   o["events"] = events;
   return o;
 }

@@ -155,9 +155,18 @@ TEST(CriticalMu, TwoFingerPinchGivesCrossOverDot) {
   const critical_friction c = concur::critical_mu(g);
   ASSERT_TRUE(c.force_closure.mu.has_value());
   EXPECT_EQ(*c.force_closure.mu, q(1, 4));
-  bool pinch = false;
-  for (const auto& e : c.force_closure.events) pinch = pinch || e.kind == friction_event::pinch;
-  EXPECT_TRUE(pinch);
+  // Which boundaries, by hand: K = +z, so d+ is the normal turned
+  // counter-clockwise.  n1 = (4,-1) turned counter-clockwise by atan(1/4)
+  // runs along e12 (d1+); n2 = (-4,-1) turned clockwise along -e12 (d2-).
+  int pinches = 0;
+  for (const auto& e : c.force_closure.events) {
+    if (e.kind != friction_event::pinch) continue;
+    ++pinches;
+    if (e.contacts == std::vector<int>{1, 2}) EXPECT_EQ(e.boundaries, "+");
+    else if (e.contacts == std::vector<int>{2, 1}) EXPECT_EQ(e.boundaries, "-");
+    else ADD_FAILURE() << "unexpected pinch " << e.contacts[0] << e.contacts[1];
+  }
+  EXPECT_EQ(pinches, 2);
   expect_both(g, "pinch");
 }
 

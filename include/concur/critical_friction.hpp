@@ -39,6 +39,13 @@ const char* to_string(friction_event e);
 struct friction_event_info {
   friction_event kind = friction_event::sector_appears;
   std::vector<int> contacts;  ///< 1-based, as the paper numbers them
+  /// Which boundary of each sector in `contacts` takes part, '+' (d_i+) or
+  /// '-' (d_i-), for pinch (of sector j), concurrent (of sectors 1, 2, 3) and
+  /// parallel (of sectors i, j); empty for sector_appears, and when interval
+  /// arithmetic at the value (MPFR, directed rounding, the value's interval
+  /// refined to 2^-256) cannot single one pattern out.  Exactness: certified
+  /// (every other pattern is proved nonzero there; one must vanish).
+  std::string boundaries;
 };
 
 /// An exact real number x >= 0 (a critical value of u = mu^2, or of lambda^2

@@ -199,7 +199,7 @@ def test_fc_tie_corpus_is_certified_ties(tmp_path):
     v = tmp_path / "v.jsonl"
     v.write_text("".join(json.dumps({"id": r["id"], "force_closure": True}) + "\n" for r in recs))
     rep = json.loads(run(["validate", str(g), str(v), "--json"]).stdout)
-    assert rep["verdicts"]["force_closure"]["mismatches"] == {"exact_tie": 60, "near_tie": 0, "gross": 0}
+    assert rep["verdicts"]["force_closure"]["mismatches"] == {"exact_tie": 60, "near_tie": 0, "gross": 0, "fragile": 0}
 
 
 def test_docs_profile_figure_is_current():
