@@ -541,3 +541,31 @@ TEST(io, outward_normals_are_read_as_their_exact_negation) {
   const concur::grasp c = concur::parse_grasp(escaped, out_opt);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(c[i].inward_normal, a[i].inward_normal);
 }
+
+TEST(io, critical_mu_and_profile_lines_are_the_same_on_any_thread_count) {
+  // The algebraic kernel (CORE numbers) on several threads at once: the same
+  // lines as one thread gives, and (under TSan, scripts/sanitize.sh) no race.
+  std::string input;
+  int n = 0;
+  for (const auto kind : {concur::generate_kind::random, concur::generate_kind::near, concur::generate_kind::degenerate})
+    for (const concur::grasp& g : concur::generate(kind, 12, 4)) {
+      auto rec = nlohmann::json::parse(concur::certified_record("c" + std::to_string(n++), g));
+      rec.erase("certified");
+      input += rec.dump() + "\n";
+    }
+  for (const bool profile : {false, true}) {
+    concur::judge_options o;
+    o.settings.boolean_polygon = false;
+    o.critical_mu = !profile;
+    o.profile = profile;
+    std::istringstream one_in(input), many_in(input);
+    std::ostringstream one, many;
+    EXPECT_EQ(concur::judge_stream(one_in, one, o), 0u);
+    o.threads = 4;
+    EXPECT_EQ(concur::judge_stream(many_in, many, o), 0u);
+    const std::string text = one.str();
+    EXPECT_EQ(text, many.str());
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), n);
+    EXPECT_NE(text.find(profile ? "\"breakpoints\"" : "\"critical_mu\""), std::string::npos);
+  }
+}
