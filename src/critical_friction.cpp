@@ -177,7 +177,10 @@ int_polynomial normalised(upoly z) {
 struct event_source {
   friction_event kind;
   std::vector<int> contacts;  // 1-based
-  int_polynomial polynomial;
+  /// Its polynomial in u; the concurrency one is computed on first use
+  /// (polynomial_of): most grasps never need it.
+  mutable int_polynomial polynomial;
+  mutable bool pending = false;
 };
 
 struct grasp_events {
@@ -262,17 +265,10 @@ grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m, bool p
       const multilinear x = norm_in(boundary_cross(j, edge(j, k)), j, radicand);
       out.sources.push_back({friction_event::pinch, {j + 1, k + 1}, normalised(x[0])});
     }
-  // Three boundary lines concurrent: Delta = c1(e12) c2(e23) c3(e13) - c1(e13) c2(e12) c3(e23).
-  {
-    const z3 e12 = edge(0, 1), e13 = edge(0, 2), e23 = edge(1, 2);
-    multilinear x = ml_mul(ml_mul(boundary_cross(0, e12), boundary_cross(1, e23), radicand), boundary_cross(2, e13),
-                           radicand);
-    const multilinear second = ml_mul(ml_mul(boundary_cross(0, e13), boundary_cross(1, e12), radicand),
-                                      boundary_cross(2, e23), radicand);
-    for (unsigned mask = 0; mask < 8; ++mask) add_to(x[mask], second[mask], true);
-    for (int i = 0; i < 3; ++i) x = norm_in(x, i, radicand);
-    out.sources.push_back({friction_event::concurrent, {1, 2, 3}, normalised(x[0])});
-  }
+  // Three boundary lines concurrent: Delta = 0; its polynomial waits for
+  // polynomial_of (the rational events and interval arithmetic settle most
+  // grasps without it).
+  out.sources.push_back({friction_event::concurrent, {1, 2, 3}, {}, true});
   // Parallel boundary lines of sectors i and j: c(d_i, d_j) = 0.
   for (int i = 0; parallel && i < 3; ++i)
     for (int j = i + 1; j < 3; ++j) {
@@ -708,6 +704,58 @@ void tighten(real_root& x, long bits) {
   }
 }
 
+/// The norm of Delta = c1(e12) c2(e23) c3(e13) - c1(e13) c2(e12) c3(e23)
+/// over the 8 sign patterns: the concurrency polynomial P.
+int_polynomial concurrency_polynomial(const grasp_events& ev) {
+  auto factor = [&](std::size_t i, std::size_t j, bool reversed) {  // c(d_i, e_ij), or of -e_ij
+    const mpz_class a = reversed ? mpz_class(-ev.edge_alpha[i][j]) : ev.edge_alpha[i][j];
+    const mpz_class b = reversed ? mpz_class(-ev.edge_beta[i][j]) : ev.edge_beta[i][j];
+    return linear_in(static_cast<int>(i), a, b);
+  };
+  const auto& R = ev.radicand;
+  multilinear x = ml_mul(ml_mul(factor(0, 1, false), factor(1, 2, false), R), factor(2, 0, true), R);
+  const multilinear second = ml_mul(ml_mul(factor(0, 2, false), factor(1, 0, true), R), factor(2, 1, true), R);
+  for (unsigned mask = 0; mask < 8; ++mask) add_to(x[mask], second[mask], true);
+  for (int i = 0; i < 3; ++i) x = norm_in(x, i, R);
+  return normalised(x[0]);
+}
+
+const int_polynomial& polynomial_of(const grasp_events& ev, std::size_t k) {
+  const event_source& e = ev.sources[k];
+  if (e.pending) {
+    e.polynomial = concurrency_polynomial(ev);
+    e.pending = false;
+  }
+  return e.polynomial;
+}
+
+/// Whether interval arithmetic proves Delta nonzero for every sign pattern
+/// and every u in [low, high]: no concurrency there, without P.
+bool concurrency_excluded(const grasp_events& ev, const mpq_class& low, const mpq_class& high) {
+  const long p = 256;
+  const mp_interval u = mp_interval::between(low, high, p);
+  std::array<std::optional<mp_interval>, 3> t;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const upoly& r = ev.radicand[i];
+    if (r.size() < 2) return false;
+    t[i].emplace((mp_interval::of(r[0], p) + mp_interval::of(r[1], p) * u).sqrt());
+  }
+  auto c = [&](std::size_t i, std::size_t j, bool reversed, int sign) {
+    const mpz_class a = reversed ? mpz_class(-ev.edge_alpha[i][j]) : ev.edge_alpha[i][j];
+    const mpz_class b = reversed ? mpz_class(-ev.edge_beta[i][j]) : ev.edge_beta[i][j];
+    const mp_interval tb = *t[i] * mp_interval::of(b, p);
+    return sign > 0 ? mp_interval::of(a, p) + tb : mp_interval::of(a, p) - tb;
+  };
+  for (int s1 : {+1, -1})
+    for (int s2 : {+1, -1})
+      for (int s3 : {+1, -1}) {
+        const mp_interval d = c(0, 1, false, s1) * c(1, 2, false, s2) * c(2, 0, true, s3) -
+                              c(0, 2, false, s1) * c(1, 0, true, s2) * c(2, 1, true, s3);
+        if (d.contains_zero()) return false;
+      }
+  return true;
+}
+
 /// Which boundaries take part in event `e` at the root `root` (see
 /// friction_event_info::boundaries): the one sign pattern whose condition
 /// interval arithmetic cannot prove nonzero, or "" when not exactly one.
@@ -781,7 +829,7 @@ candidate_set candidates_of(const grasp& g, const std::array<mpq_class, 3>& m, c
   set.events = events_of(g, m, parallel);
   if (set.events.some_sector_never) return set;
   std::vector<int_polynomial> polys;
-  for (const event_source& e : set.events.sources) polys.push_back(e.polynomial);
+  for (std::size_t k = 0; k < set.events.sources.size(); ++k) polys.push_back(polynomial_of(set.events, k));
   set.roots = real_roots(polys, at_least ? *at_least : set.events.threshold);
   return set;
 }
@@ -820,9 +868,15 @@ critical_value critical_value_for(const grasp& g, friction_parameter parameter, 
   std::vector<real_root> rationals;
   std::vector<const int_polynomial*> others;
   std::vector<int> other_sources;
+  std::optional<std::size_t> concurrency;  // its source, while its polynomial waits
   for (std::size_t k = 0; k < ev.sources.size(); ++k) {
     const event_source& e = ev.sources[k];
-    if (!is_allowed(e) || e.polynomial.size() < 2) continue;
+    if (!is_allowed(e)) continue;
+    if (e.pending) {
+      concurrency = k;
+      continue;
+    }
+    if (e.polynomial.size() < 2) continue;
     if (e.polynomial.size() > 2) {
       others.push_back(&e.polynomial);
       other_sources.push_back(static_cast<int>(k));
@@ -868,9 +922,17 @@ critical_value critical_value_for(const grasp& g, friction_parameter parameter, 
       low_is_candidate = first == 0;
       high = square(*sample[first]);
       inside = merged[first];
-    } else if (!others.empty()) {
+    } else if (!others.empty() || concurrency) {
       // Not above every rational event: infinity unless another event
       // polynomial has a root above, where `holds` then becomes true.
+      if (concurrency) {
+        const int_polynomial& P = polynomial_of(ev, *concurrency);
+        if (P.size() >= 2) {
+          others.push_back(&P);
+          other_sources.push_back(static_cast<int>(*concurrency));
+        }
+        concurrency.reset();
+      }
       if (!sample.back()) sample.back() = sample_between(&merged.back(), nullptr);
       low = square(*sample.back());
       mpq_class bound = *low + 1;
@@ -887,6 +949,15 @@ critical_value critical_value_for(const grasp& g, friction_parameter parameter, 
     // rule shows what it holds: only the rational candidate, or one simple
     // root of one event polynomial and no rational candidate.
     for (int round = 0; round < 24; ++round) {
+      if (concurrency && (!inside || !concurrency_excluded(ev, *low, *high))) {
+        // Interval arithmetic cannot rule concurrency out here: its polynomial.
+        const int_polynomial& P = polynomial_of(ev, *concurrency);
+        if (P.size() >= 2) {
+          others.push_back(&P);
+          other_sources.push_back(static_cast<int>(*concurrency));
+        }
+        concurrency.reset();
+      }
       int total = 0, which = -1;
       bool root_at_low = false;
       for (std::size_t k = 0; k < others.size(); ++k) {
@@ -1033,7 +1104,7 @@ critical_friction critical_mu(const grasp& g, const critical_options& options) {
       full.emplace();
       full->events = events;
       std::vector<int_polynomial> polys;
-      for (const event_source& e : events.sources) polys.push_back(e.polynomial);
+      for (std::size_t k = 0; k < events.sources.size(); ++k) polys.push_back(polynomial_of(events, k));
       full->roots = real_roots(polys, events.threshold);
     }
     return *full;
