@@ -949,14 +949,18 @@ critical_value critical_value_for(const grasp& g, friction_parameter parameter, 
     // rule shows what it holds: only the rational candidate, or one simple
     // root of one event polynomial and no rational candidate.
     for (int round = 0; round < 24; ++round) {
-      if (concurrency && (!inside || !concurrency_excluded(ev, *low, *high))) {
-        // Interval arithmetic cannot rule concurrency out here: its polynomial.
+      // Concurrency is ruled out of the bracket by interval arithmetic, or
+      // (after a few narrowings, or when no rational event is inside) its
+      // polynomial joins the others.
+      bool clear = !concurrency || (inside && concurrency_excluded(ev, *low, *high));
+      if (!clear && (!inside || round >= 6)) {
         const int_polynomial& P = polynomial_of(ev, *concurrency);
         if (P.size() >= 2) {
           others.push_back(&P);
           other_sources.push_back(static_cast<int>(*concurrency));
         }
         concurrency.reset();
+        clear = true;
       }
       int total = 0, which = -1;
       bool root_at_low = false;
@@ -967,7 +971,7 @@ critical_value critical_value_for(const grasp& g, friction_parameter parameter, 
         if (v > 0) which = static_cast<int>(k);
       }
       if (root_at_low) break;  // a candidate on the bracket's end: the full isolation decides
-      if (total == 0 && inside) {
+      if (clear && total == 0 && inside) {
         real_root& r = *inside;
         for (std::size_t k = 0; k < others.size(); ++k)  // a polynomial vanishing at the value itself
           if (sign_at(*others[k], r.lower) == 0) r.sources.push_back(other_sources[k]);
@@ -975,7 +979,7 @@ critical_value critical_value_for(const grasp& g, friction_parameter parameter, 
         add_events(v, r, ev, allowed);
         return v;
       }
-      if (total == 1 && !inside) {
+      if (clear && total == 1 && !inside) {
         // Exactly one root in (low, high), a simple one, of polynomial `which`.
         real_root r{squarefree(*others[static_cast<std::size_t>(which)]), *low, *high, false,
                     {other_sources[static_cast<std::size_t>(which)]}};
@@ -983,7 +987,7 @@ critical_value critical_value_for(const grasp& g, friction_parameter parameter, 
         add_events(v, r, ev, allowed);
         return v;
       }
-      if (total == 0) break;  // nothing in the bracket: cannot be (the theorem); the full isolation decides
+      if (clear && total == 0 && !inside) break;  // nothing in the bracket: cannot be; the full isolation decides
       // Split at a rational parameter whose square lies inside.
       const mpq_class a = sqrt_bounds(*low, 64).second, b = sqrt_bounds(*high, 64).first;
       if (!(a < b)) break;
