@@ -732,7 +732,7 @@ const int_polynomial& polynomial_of(const grasp_events& ev, std::size_t k) {
 /// Whether interval arithmetic proves Delta nonzero for every sign pattern
 /// and every u in [low, high]: no concurrency there, without P.
 bool concurrency_excluded(const grasp_events& ev, const mpq_class& low, const mpq_class& high) {
-  const long p = 256;
+  const long p = 160;
   const mp_interval u = mp_interval::between(low, high, p);
   std::array<std::optional<mp_interval>, 3> t;
   for (std::size_t i = 0; i < 3; ++i) {
@@ -740,19 +740,32 @@ bool concurrency_excluded(const grasp_events& ev, const mpq_class& low, const mp
     if (r.size() < 2) return false;
     t[i].emplace((mp_interval::of(r[0], p) + mp_interval::of(r[1], p) * u).sqrt());
   }
-  auto c = [&](std::size_t i, std::size_t j, bool reversed, int sign) {
-    const mpz_class a = reversed ? mpz_class(-ev.edge_alpha[i][j]) : ev.edge_alpha[i][j];
-    const mpz_class b = reversed ? mpz_class(-ev.edge_beta[i][j]) : ev.edge_beta[i][j];
-    const mp_interval tb = *t[i] * mp_interval::of(b, p);
-    return sign > 0 ? mp_interval::of(a, p) + tb : mp_interval::of(a, p) - tb;
+  // The six factors c(d_i, e) of Delta, each for both boundaries: [factor][sign].
+  struct edge_ref {
+    std::size_t i, j;
+    bool reversed;
   };
-  for (int s1 : {+1, -1})
-    for (int s2 : {+1, -1})
-      for (int s3 : {+1, -1}) {
-        const mp_interval d = c(0, 1, false, s1) * c(1, 2, false, s2) * c(2, 0, true, s3) -
-                              c(0, 2, false, s1) * c(1, 0, true, s2) * c(2, 1, true, s3);
+  static const edge_ref refs[6] = {{0, 1, false}, {1, 2, false}, {2, 0, true},   // c1(e12) c2(e23) c3(e13)
+                                   {0, 2, false}, {1, 0, true},  {2, 1, true}};  // c1(e13) c2(e12) c3(e23)
+  std::vector<mp_interval> f;
+  f.reserve(12);
+  for (const edge_ref& r : refs) {
+    const mpz_class a = r.reversed ? mpz_class(-ev.edge_alpha[r.i][r.j]) : ev.edge_alpha[r.i][r.j];
+    const mpz_class b = r.reversed ? mpz_class(-ev.edge_beta[r.i][r.j]) : ev.edge_beta[r.i][r.j];
+    const mp_interval ia = mp_interval::of(a, p), tb = *t[r.i] * mp_interval::of(b, p);
+    f.push_back(ia + tb);
+    f.push_back(ia - tb);
+  }
+  for (int s1 = 0; s1 < 2; ++s1)
+    for (int s2 = 0; s2 < 2; ++s2) {
+      const mp_interval first = f[static_cast<std::size_t>(0 + s1)] * f[static_cast<std::size_t>(2 + s2)];
+      const mp_interval second = f[static_cast<std::size_t>(6 + s1)] * f[static_cast<std::size_t>(8 + s2)];
+      for (int s3 = 0; s3 < 2; ++s3) {
+        const mp_interval d =
+            first * f[static_cast<std::size_t>(4 + s3)] - second * f[static_cast<std::size_t>(10 + s3)];
         if (d.contains_zero()) return false;
       }
+    }
   return true;
 }
 
@@ -953,7 +966,10 @@ critical_value critical_value_for(const grasp& g, friction_parameter parameter, 
       // (after a few narrowings, or when no rational event is inside) its
       // polynomial joins the others.
       bool clear = !concurrency || (inside && concurrency_excluded(ev, *low, *high));
-      if (!clear && (!inside || round >= 6)) {
+      // Narrowing helps only when no concurrency sits on the rational event
+      // itself (exactly degenerate grasps): tested there first.
+      const bool hopeless = !clear && inside && round == 0 && !concurrency_excluded(ev, inside->lower, inside->lower);
+      if (!clear && (!inside || round >= 6 || hopeless)) {
         const int_polynomial& P = polynomial_of(ev, *concurrency);
         if (P.size() >= 2) {
           others.push_back(&P);
