@@ -253,7 +253,7 @@ grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m, bool p
       const z3 e = edge(static_cast<int>(i), static_cast<int>(j));
       out.edge_alpha[i][j] = c(s[i], e);
       out.edge_beta[i][j] = c(w[i], e);
-      out.pair[i][j] = {c(s[i], s[j]), c(w[i], s[j]), c(s[i], w[j]), c(w[i], w[j])};
+      if (parallel) out.pair[i][j] = {c(s[i], s[j]), c(w[i], s[j]), c(s[i], w[j]), c(w[i], w[j])};
     }
   auto boundary_cross = [&](int i, const z3& e) {  // c(d_i, e) = c(s_i, e) + t_i c(w_i, e)
     return linear_in(i, c(s[static_cast<std::size_t>(i)], e), c(w[static_cast<std::size_t>(i)], e));
@@ -732,7 +732,7 @@ const int_polynomial& polynomial_of(const grasp_events& ev, std::size_t k) {
 /// Whether interval arithmetic proves Delta nonzero for every sign pattern
 /// and every u in [low, high]: no concurrency there, without P.
 bool concurrency_excluded(const grasp_events& ev, const mpq_class& low, const mpq_class& high) {
-  const long p = 160;
+  const long p = 128;
   const mp_interval u = mp_interval::between(low, high, p);
   std::array<std::optional<mp_interval>, 3> t;
   for (std::size_t i = 0; i < 3; ++i) {
@@ -777,7 +777,7 @@ std::string name_boundaries(const event_source& e, const real_root& root, const 
   real_root x = root;
   for (long prec : {0L, 128L, 512L}) {
     if (prec > 0 && !x.rational) tighten(x, prec);
-    const long p = prec + 4096 + 64;  // integers up to a few thousand bits enter exactly
+    const long p = 2 * prec + 192;  // outward rounding keeps it rigorous at any precision
     const mp_interval u = mp_interval::between(x.lower, x.upper, p);
     std::array<std::optional<mp_interval>, 3> t;
     for (std::size_t i = 0; i < 3; ++i) {
