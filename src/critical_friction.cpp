@@ -330,29 +330,38 @@ bool is_square(const mpq_class& x, mpq_class* root) {
 
 /// The simplest rational (smallest denominator, then numerator) in the open
 /// interval (lo, hi), 0 <= lo < hi (continued fractions).
-mpq_class simplest_between(mpq_class lo, mpq_class hi) {
-  std::vector<mpz_class> terms;
+mpq_class simplest_between(const mpq_class& lo, const mpq_class& hi) {
+  // Over integer pairs (no gcd on the way): lo = a/b, hi = c/d.
+  mpz_class a = lo.get_num(), b = lo.get_den(), c = hi.get_num(), d = hi.get_den();
+  // Convergents h/k of the continued fraction [t0; t1, ...].
+  mpz_class h = 1, h1 = 0, k = 0, k1 = 1, fl, t, r;
+  auto push = [&](const mpz_class& term) {
+    t = term * h + h1;
+    h1 = h;
+    h = t;
+    t = term * k + k1;
+    k1 = k;
+    k = t;
+  };
   for (;;) {  // x = fl + 1 / x', x' in (1 / (hi - fl), 1 / (lo - fl))
-    mpz_class fl;
-    mpz_fdiv_q(fl.get_mpz_t(), lo.get_num_mpz_t(), lo.get_den_mpz_t());
-    if (mpq_class(fl + 1) < hi) {  // an integer lies inside
-      terms.push_back(fl + 1);
+    mpz_fdiv_q(fl.get_mpz_t(), a.get_mpz_t(), b.get_mpz_t());
+    if ((fl + 1) * d < c) {  // an integer lies inside
+      push(fl + 1);
       break;
     }
-    terms.push_back(fl);
-    const mpq_class next_lo = 1 / (hi - fl);
-    if (lo == fl) {  // x' in (next_lo, inf)
-      mpz_class c;
-      mpz_fdiv_q(c.get_mpz_t(), next_lo.get_num_mpz_t(), next_lo.get_den_mpz_t());
-      terms.push_back(c + 1);
+    push(fl);
+    const mpz_class ra = a - fl * b, rc = c - fl * d;  // lo - fl = ra / b, hi - fl = rc / d
+    if (ra == 0) {  // x' in (d / rc, inf)
+      mpz_fdiv_q(r.get_mpz_t(), d.get_mpz_t(), rc.get_mpz_t());
+      push(r + 1);
       break;
     }
-    hi = 1 / (lo - fl);
-    lo = next_lo;
+    a = d;  // next lo = d / rc
+    c = b;  // next hi = b / ra
+    b = rc;
+    d = ra;
   }
-  mpq_class x(terms.back());
-  for (std::size_t k = terms.size() - 1; k-- > 0;) x = mpq_class(terms[k]) + 1 / x;
-  x.canonicalize();
+  mpq_class x(h, k);  // convergents are in lowest terms
   return x;
 }
 
