@@ -242,7 +242,7 @@ grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m, bool p
     mpq_class appears(-radicand[i][0], radicand[i][1]);
     appears.canonicalize();
     out.threshold = std::max(out.threshold, appears);
-    out.sources.push_back({friction_event::sector_appears, {static_cast<int>(i) + 1}, normalised(radicand[i])});
+    out.sources.push_back({friction_event::sector_appears, {static_cast<int>(i) + 1}, radicand[i]});  // R_1 > 0
   }
   if (out.some_sector_never) return out;
   auto edge = [&](int i, int j) { return sub(r[static_cast<std::size_t>(j)], r[static_cast<std::size_t>(i)]); };
@@ -255,15 +255,21 @@ grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m, bool p
       out.edge_beta[i][j] = c(w[i], e);
       if (parallel) out.pair[i][j] = {c(s[i], s[j]), c(w[i], s[j]), c(s[i], w[j]), c(w[i], w[j])};
     }
-  auto boundary_cross = [&](int i, const z3& e) {  // c(d_i, e) = c(s_i, e) + t_i c(w_i, e)
-    return linear_in(i, c(s[static_cast<std::size_t>(i)], e), c(w[static_cast<std::size_t>(i)], e));
-  };
+
   // Pinches: a boundary of sector j along the edge towards contact k.
   for (int j = 0; j < 3; ++j)
     for (int k = 0; k < 3; ++k) {
       if (k == j) continue;
-      const multilinear x = norm_in(boundary_cross(j, edge(j, k)), j, radicand);
-      out.sources.push_back({friction_event::pinch, {j + 1, k + 1}, normalised(x[0])});
+      // (alpha + t beta)(alpha - t beta) = alpha^2 - beta^2 R_j(u), linear:
+      // its root is all that is used (no content taken out).
+      const z3 e = edge(j, k);
+      const mpz_class alpha = c(s[static_cast<std::size_t>(j)], e), beta = c(w[static_cast<std::size_t>(j)], e);
+      const upoly& R = radicand[static_cast<std::size_t>(j)];
+      upoly x = {alpha * alpha - beta * beta * R[0], -(beta * beta * R[1])};
+      trim(x);
+      if (!x.empty() && x.back() < 0)
+        for (mpz_class& v : x) v = -v;
+      out.sources.push_back({friction_event::pinch, {j + 1, k + 1}, x});
     }
   // Three boundary lines concurrent: Delta = 0; its polynomial waits for
   // polynomial_of (the rational events and interval arithmetic settle most
@@ -907,7 +913,7 @@ critical_value critical_value_for(const grasp& g, friction_parameter parameter, 
     mpq_class v(-e.polynomial[0], e.polynomial[1]);
     v.canonicalize();
     if (v < ev.threshold) continue;
-    rationals.push_back({e.polynomial, v, v, true, {static_cast<int>(k)}});
+    rationals.push_back({{-v.get_num(), v.get_den()}, v, v, true, {static_cast<int>(k)}});
   }
   std::sort(rationals.begin(), rationals.end(), [](const real_root& a, const real_root& b) { return a.lower < b.lower; });
   std::vector<real_root> merged;
