@@ -432,7 +432,7 @@ std::optional<mpq_class> rational_root(const real_root& root) {
     } else {
       mpfr_set_q(x, mid.get_mpq_t(), MPFR_RNDN);  // Newton left the interval: start again from its middle
     }
-    if (prec > enough || prec >= 4096) break;
+    if ((prec > enough && prec >= 256) || prec >= 4096) break;  // two precisions at least: the proposal must be stable
   }
   mpfr_clears(x, v, d, t, static_cast<mpfr_ptr>(nullptr));
   return found;
@@ -440,17 +440,18 @@ std::optional<mpq_class> rational_root(const real_root& root) {
 
 /// Turns an isolated root into the public description (events added by the caller).
 critical_value describe(real_root root) {
+  // A useful interval: relatively 2^-64 narrow (still isolating); it also
+  // starts the rational test's Newton iteration next to the root.
+  for (int step = 0; !root.rational && step < 20000; ++step) {
+    if (root.lower > 0 && log2_estimate(mpq_class((root.upper - root.lower) / root.lower)) < -64) break;
+    bisect(root);
+  }
   if (!root.rational)
     if (const std::optional<mpq_class> r = rational_root(root)) {
       root.rational = true;
       root.lower = root.upper = *r;
       root.polynomial = {-r->get_num(), r->get_den()};
     }
-  // A useful interval: relatively 2^-64 narrow (still isolating).
-  for (int step = 0; !root.rational && step < 20000; ++step) {
-    if (root.lower > 0 && log2_estimate(mpq_class((root.upper - root.lower) / root.lower)) < -64) break;
-    bisect(root);
-  }
   critical_value v;
   v.polynomial = root.polynomial;
   v.lower = root.lower;
@@ -844,10 +845,12 @@ void add_events(critical_value& v, const real_root& root, const grasp_events& ev
                 const std::vector<friction_event>& allowed) {
   std::vector<int> sources = root.sources;
   std::sort(sources.begin(), sources.end());  // in the order of the sources: appearances, pinches, ...
+  // The boundaries are named at v's (refined) description of the value.
+  const real_root at{v.polynomial, v.lower, v.upper, v.rational_value.has_value(), {}};
   for (int s : sources) {
     const event_source& e = events.sources[static_cast<std::size_t>(s)];
     if (std::find(allowed.begin(), allowed.end(), e.kind) != allowed.end())
-      v.events.push_back({e.kind, e.contacts, name_boundaries(e, root, events)});
+      v.events.push_back({e.kind, e.contacts, name_boundaries(e, v.infinite ? root : at, events)});
   }
 }
 
@@ -972,6 +975,31 @@ critical_value critical_value_for(const grasp& g, friction_parameter parameter, 
       high = lam * lam;
     } else {
       return infinite_value();
+    }
+    // Most often the rational event inside is the value: the judge just
+    // above it (and just below, unless it is the bracket's end) shrinks the
+    // bracket to a relative 2^-24 around it in one or two judgments.
+    if (inside) {
+      const mpq_class& r = inside->lower;
+      auto probe = [&](const mpq_class& u_target, bool above) {
+        // A rational lambda with lambda^2 on the given side of r, within the bracket.
+        const mpq_class lam = above ? sqrt_bounds(u_target, 40).second : sqrt_bounds(u_target, 40).first;
+        const mpq_class u = lam * lam;
+        if (!(*low < u && u < *high) || (above ? !(u > r) : !(u < r))) return;
+        ++judgments;
+        if (holds(at_parameter(g, parameter, lam))) {
+          high = u;
+        } else {
+          low = u;
+          low_is_candidate = false;
+        }
+      };
+      const mpq_class eps = r / mpq_class(mpz_class(1) << 24);
+      if (r > 0) {
+        probe(r + eps, true);
+        if (!low_is_candidate && *high <= r + 2 * eps) probe(r - eps, false);
+      }
+      if (!(*low <= r && r < *high)) inside.reset();
     }
     // Narrow the bracket (exact judge at rationals inside it) until Descartes'
     // rule shows what it holds: only the rational candidate, or one simple
