@@ -204,6 +204,21 @@ std::array<mpq_class, 3> directions(const grasp& g, friction_parameter& paramete
   return m;
 }
 
+/// The widest coefficient critical_mu works with (bits): beyond, numbers of
+/// widely mixed magnitudes (1e-400 beside 1e400) make every later step slow
+/// (seconds and hundreds of MB a grasp), so the computation stops with a
+/// clear error instead (docs/critical-friction.md).
+constexpr std::size_t max_polynomial_bits = 16384;
+
+void check_width(const int_polynomial& p, const char* what, std::size_t limit = max_polynomial_bits) {
+  std::size_t bits = 0;
+  for (const mpz_class& c : p) bits = std::max(bits, mpz_sizeinbase(c.get_mpz_t(), 2));
+  if (bits > limit)
+    throw std::invalid_argument(std::string("the ") + what + " polynomial has coefficients of " + std::to_string(bits) +
+                                " bits, beyond concur's limit of " + std::to_string(limit) +
+                                " for the critical friction coefficient (numbers of widely mixed magnitudes)");
+}
+
 grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m, bool parallel) {
   // Positions by one common positive factor, each normal by its own: the
   // directions, the orientation c(a, b) = (a x b) . K and every event are
@@ -289,6 +304,7 @@ grasp_events events_of(const grasp& g, const std::array<mpq_class, 3>& m, bool p
       put((1u << i) | (1u << j), c(w[I], w[J]));
       x = norm_in(norm_in(x, i, radicand), j, radicand);
       out.sources.push_back({friction_event::parallel, {i + 1, j + 1}, normalised(x[0])});
+      check_width(out.sources.back().polynomial, "parallel-boundary", 4 * max_polynomial_bits);  // degree <= 4
     }
   return out;
 }
@@ -741,6 +757,7 @@ const int_polynomial& polynomial_of(const grasp_events& ev, std::size_t k) {
   if (e.pending) {
     e.polynomial = concurrency_polynomial(ev);
     e.pending = false;
+    check_width(e.polynomial, "concurrency");
   }
   return e.polynomial;
 }

@@ -77,17 +77,19 @@ bool judge_line_into(std::string_view line, const judge_options& options, std::s
                                : as_judgment(float_reference::judge(to_doubles(g), options.float_options));
     if (options.critical_mu) {
       std::string critical;
+      bool critical_failed = false;
       try {
         critical = critical_mu_json(g, options.digits);
       } catch (const std::exception& e) {  // the judgment stands; the line says what failed
         critical.clear();
         detail::append_error(critical, "null", std::string("critical_mu: ") + e.what());
         critical.erase(1, 10);  // {"id":null,"error":...} -> {"error":...}
+        critical_failed = true;  // counts as a failed line (exit status 1)
       }
       detail::append_judgment(out, id, r);
       out.pop_back();  // the closing brace
       out.append(",\"critical_mu\":").append(critical).push_back('}');
-      return false;
+      return critical_failed;
     }
     detail::append_judgment(out, id, r);
     return false;

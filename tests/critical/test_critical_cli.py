@@ -209,3 +209,24 @@ def test_docs_profile_figure_is_current():
                            capture_output=True, text=True, check=True).stdout
     assert drawn == (root / "docs" / "img" / "profile-a.svg").read_text(), \
         "docs/img/profile-a.svg is stale: redraw it (scripts/profile_figure.py)"
+
+
+def test_widely_mixed_magnitudes_are_a_clear_bounded_error():
+    # 1e-400 beside 1e400: the concurrency polynomial would need ~100,000-bit
+    # coefficients (seconds and hundreds of MB a line); critical_mu stops with
+    # a message naming the limit, the judgment's fields stand, N lines out.
+    root = Path(__file__).resolve().parents[2]
+    hostile = (root / "tests" / "data" / "critical_hostile.jsonl").read_text()
+    good = strip_certified(generated("random", 1))
+    r = run(["judge", "--critical-mu"], hostile + good)
+    out = lines(r.stdout)
+    assert r.returncode == 1 and len(out) == 2  # a line not fully computed: exit status 1
+    assert "error" not in out[0] and "force_closure" in out[0]
+    err = out[0]["critical_mu"]["error"]
+    assert err.startswith("critical_mu: the concurrency polynomial has coefficients of ") and "limit of 16384" in err
+    assert out[1]["critical_mu"]["force_closure"]["events"]
+    plain = lines(run(["judge"], hostile).stdout)[0]
+    assert {k: v for k, v in out[0].items() if k != "critical_mu"} == plain
+    p = run(["profile"], hostile + good)
+    pl = lines(p.stdout)
+    assert p.returncode == 1 and "limit of 16384" in pl[0]["error"] and "breakpoints" in pl[1]
