@@ -348,3 +348,20 @@ def test_friction_margin_is_the_distance_to_mu_star(tmp_path):
     assert all(m["friction_margin"] is None and m["class"] != "fragile" for m in off["mismatches"])
     text_report = run(["validate", str(g), str(v)]).stdout
     assert "friction margin" in text_report and "fragile" in text_report
+
+
+# --- item 7: the numpy tutorial runs and its table is the one in the docs ---
+
+
+def test_tutorial_table_is_current():
+    root = Path(__file__).resolve().parents[2]
+    import sys
+    r = subprocess.run([sys.executable, str(root / "examples" / "float_fc_tutorial.py"), "--cli", CLI, "--markdown"],
+                       capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stderr
+    doc = (root / "docs" / "validation.md").read_text()
+    assert r.stdout in doc, "docs/validation.md's tutorial table is stale: rerun examples/float_fc_tutorial.py --markdown"
+    # The float test never claims force closure where the cone has none (an
+    # inscribed pyramid is narrower), and it does miss some.
+    rows = [l.split("|") for l in r.stdout.splitlines() if l.startswith("| `")]
+    assert all(int(row[5]) == 0 for row in rows) and any(int(row[4]) > 0 for row in rows)
