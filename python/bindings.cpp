@@ -97,22 +97,28 @@ concur::grasp to_grasp(const py::dict& d) {
 
 int kind_code(concur::polygon_kind k) { return static_cast<int>(k); }
 
-py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forcecast> positions,
-                     py::array_t<double, py::array::c_style | py::array::forcecast> normals,
-                     py::array_t<double, py::array::c_style | py::array::forcecast> mu) {
+using double_array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// The batch calls' shared check: positions and normals (N, 3, 3); returns N.
+py::ssize_t grasp_count(const double_array& positions, const double_array& normals) {
   if (positions.ndim() != 3 || positions.shape(1) != 3 || positions.shape(2) != 3)
     throw std::invalid_argument("positions: expected shape (N, 3, 3)");
   const py::ssize_t n = positions.shape(0);
   if (normals.ndim() != 3 || normals.shape(0) != n || normals.shape(1) != 3 || normals.shape(2) != 3)
     throw std::invalid_argument("normals: expected shape (N, 3, 3) with the positions' N");
+  return n;
+}
+
+py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forcecast> positions,
+                     py::array_t<double, py::array::c_style | py::array::forcecast> normals,
+                     py::array_t<double, py::array::c_style | py::array::forcecast> mu) {
+  const py::ssize_t n = grasp_count(positions, normals);
   if (!(mu.ndim() == 0 || (mu.ndim() == 1 && mu.shape(0) == n)))
     throw std::invalid_argument("mu: expected shape () or (N,)");
   py::array_t<bool> sector_exists({n, py::ssize_t(3)}), sector_tangent({n, py::ssize_t(3)}), criterion(n), exists(n),
       bounded(n), force_closure(n), ok(n);
   py::array_t<std::int8_t> kind(n), equilibrium_kind(n), failed_step(n);
   py::list errors;
-  auto p = positions.unchecked<3>();
-  auto q = normals.unchecked<3>();
   const double* m = mu.data();
   auto se = sector_exists.mutable_unchecked<2>();
   auto st = sector_tangent.mutable_unchecked<2>();
@@ -125,12 +131,8 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
   auto ek = equilibrium_kind.mutable_unchecked<1>();
   auto fs = failed_step.mutable_unchecked<1>();
   for (py::ssize_t r = 0; r < n; ++r) {
-    double pos[3][3], nor[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int d = 0; d < 3; ++d) {
-        pos[i][d] = p(r, i, d);
-        nor[i][d] = q(r, i, d);
-      }
+    const double* pos = positions.data() + 9 * r;  // C-contiguous (N, 3, 3): contact stride 3
+    const double* nor = normals.data() + 9 * r;
     for (int i = 0; i < 3; ++i) se(r, i) = st(r, i) = false;
     cr(r) = ex(r) = bd(r) = fc(r) = okv(r) = false;
     kd(r) = ek(r) = -1;
@@ -139,7 +141,7 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
       concur::judge_result j;
       {
         py::gil_scoped_release release;
-        j = concur::judge(concur::make_grasp(pos, nor, mu.ndim() == 0 ? m[0] : m[r]));
+        j = concur::judge(concur::make_grasp_strided(pos, nor, 3, 1, mu.ndim() == 0 ? m[0] : m[r]));
       }
       for (int i = 0; i < 3; ++i) {
         se(r, i) = j.sectors[i].exists;
@@ -180,11 +182,7 @@ py::dict critical_mu_batch(py::array_t<double, py::array::c_style | py::array::f
                            py::array_t<double, py::array::c_style | py::array::forcecast> normals,
                            py::array_t<double, py::array::c_style | py::array::forcecast> mu,
                            std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> samples) {
-  if (positions.ndim() != 3 || positions.shape(1) != 3 || positions.shape(2) != 3)
-    throw std::invalid_argument("positions: expected shape (N, 3, 3)");
-  const py::ssize_t n = positions.shape(0);
-  if (normals.ndim() != 3 || normals.shape(0) != n || normals.shape(1) != 3 || normals.shape(2) != 3)
-    throw std::invalid_argument("normals: expected shape (N, 3, 3) with the positions' N");
+  const py::ssize_t n = grasp_count(positions, normals);
   const bool per_contact = mu.ndim() == 2;
   if (!(mu.ndim() == 1 && mu.shape(0) == n) && !(per_contact && mu.shape(0) == n && mu.shape(1) == 3))
     throw std::invalid_argument("mu: expected shape (N,) or (N, 3)");
@@ -196,8 +194,6 @@ py::dict critical_mu_batch(py::array_t<double, py::array::c_style | py::array::f
   py::array_t<double> mu_star(n), mu_t_star(n), margin(n), p_samples(n);
   py::array_t<bool> ok(n), rational(n);
   py::list errors;
-  auto p = positions.unchecked<3>();
-  auto q = normals.unchecked<3>();
   const double* m = mu.data();
   auto fs = mu_star.mutable_unchecked<1>();
   auto ts = mu_t_star.mutable_unchecked<1>();
@@ -207,17 +203,14 @@ py::dict critical_mu_batch(py::array_t<double, py::array::c_style | py::array::f
   auto ra = rational.mutable_unchecked<1>();
   const double nan = std::nan("");
   for (py::ssize_t r = 0; r < n; ++r) {
-    double pos[3][3], nor[3][3];
-    for (int i = 0; i < 3; ++i)
-      for (int d = 0; d < 3; ++d) {
-        pos[i][d] = p(r, i, d);
-        nor[i][d] = q(r, i, d);
-      }
+    const double* pos = positions.data() + 9 * r;  // C-contiguous (N, 3, 3): contact stride 3
+    const double* nor = normals.data() + 9 * r;
     fs(r) = ts(r) = mg(r) = ps(r) = nan;
     okv(r) = ra(r) = false;
     try {
       py::gil_scoped_release release;
-      const concur::grasp g = per_contact ? concur::make_grasp(pos, nor, 1.0, m + 3 * r) : concur::make_grasp(pos, nor, m[r]);
+      const concur::grasp g = per_contact ? concur::make_grasp_strided(pos, nor, 3, 1, 1.0, m + 3 * r)
+                                          : concur::make_grasp_strided(pos, nor, 3, 1, m[r]);
       const concur::critical_friction c = concur::critical_mu(g);
       fs(r) = c.force_closure.approx;
       ts(r) = c.polygon.approx;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "concur/critical_friction.hpp"
+#include "concur/polygon.hpp"
 #include "concur/io.hpp"
 
 namespace concur {
@@ -42,19 +43,9 @@ ojson value_json(const critical_value& v, int digits) {
   return o;
 }
 
-const char* kind_name(polygon_kind k) {
-  switch (k) {
-    case polygon_kind::empty: return "empty";
-    case polygon_kind::point: return "point";
-    case polygon_kind::segment: return "segment";
-    case polygon_kind::polygon: return "polygon";
-  }
-  return "?";
-}
-
 ojson verdicts_json(const profile_verdicts& v) {
   return {{"criterion", v.criterion},
-          {"polygon_kind", kind_name(v.kind)},
+          {"polygon_kind", to_string(v.kind)},
           {"bounded", v.bounded},
           {"force_closure", v.force_closure}};
 }

@@ -87,6 +87,12 @@ def judge_batch(positions, normals, mu, outward_normals=False):
     ``polygon_bounded`` (N,), ``force_closure`` (N,).  A bad row does not stop
     the others.
     """
+    return _concur.judge_batch(*_batch_arrays(positions, normals, mu, outward_normals))
+
+
+def _batch_arrays(positions, normals, mu, outward_normals):
+    """The batch calls' arrays: float64, contiguous, normals made inward, a
+    scalar mu repeated for every grasp."""
     import numpy as np  # only the batch interface needs numpy
 
     for name, x in (("positions", positions), ("normals", normals), ("mu", mu)):
@@ -101,7 +107,7 @@ def judge_batch(positions, normals, mu, outward_normals=False):
     m = np.asarray(mu, dtype=np.float64)
     if m.ndim == 0:  # one mu for every grasp (ascontiguousarray would make it 1-d)
         m = np.full(p.shape[0] if p.ndim == 3 else 0, float(m))
-    return _concur.judge_batch(p, n, np.ascontiguousarray(m))
+    return p, n, np.ascontiguousarray(m)
 
 
 def critical_mu(grasp, outward_normals=False, digits=17):
@@ -147,20 +153,9 @@ def critical_mu_batch(positions, normals, mu, outward_normals=False, samples=Non
     """
     import numpy as np
 
-    for name, x in (("positions", positions), ("normals", normals), ("mu", mu)):
-        if x is None:
-            raise TypeError(f"{name}: expected an array of numbers, got None")
-        if np.iscomplexobj(x):
-            raise TypeError(f"{name}: expected real numbers, got complex values")
-    p = np.ascontiguousarray(positions, dtype=np.float64)
-    n = np.ascontiguousarray(normals, dtype=np.float64)
-    if outward_normals:
-        n = -n  # exact in binary64
-    m = np.asarray(mu, dtype=np.float64)
-    if m.ndim == 0:
-        m = np.full(p.shape[0] if p.ndim == 3 else 0, float(m))
+    p, n, m = _batch_arrays(positions, normals, mu, outward_normals)
     s = None if samples is None else np.ascontiguousarray(np.asarray(samples, dtype=np.float64).ravel())
-    return _concur.critical_mu_batch(p, n, np.ascontiguousarray(m), s)
+    return _concur.critical_mu_batch(p, n, m, s)
 
 
 def probability_force_closure(mu_star, distribution, *params):
