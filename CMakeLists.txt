@@ -131,6 +131,8 @@ if(CONCUR_BUILD_PYTHON)
   target_link_libraries(_concur PRIVATE concur)
   set_target_properties(_concur PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/concur)
   configure_file(python/concur/__init__.py ${PROJECT_BINARY_DIR}/python/concur/__init__.py COPYONLY)
+  configure_file(python/concur/__init__.pyi ${PROJECT_BINARY_DIR}/python/concur/__init__.pyi COPYONLY)
+  configure_file(python/concur/py.typed ${PROJECT_BINARY_DIR}/python/concur/py.typed COPYONLY)
 endif()
 
 if(CONCUR_BUILD_EXAMPLES)

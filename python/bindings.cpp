@@ -113,8 +113,9 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
                      py::array_t<double, py::array::c_style | py::array::forcecast> normals,
                      py::array_t<double, py::array::c_style | py::array::forcecast> mu) {
   const py::ssize_t n = grasp_count(positions, normals);
-  if (!(mu.ndim() == 0 || (mu.ndim() == 1 && mu.shape(0) == n)))
-    throw std::invalid_argument("mu: expected shape () or (N,)");
+  const bool per_contact = mu.ndim() == 2;
+  if (!(mu.ndim() == 0 || (mu.ndim() == 1 && mu.shape(0) == n) || (per_contact && mu.shape(0) == n && mu.shape(1) == 3)))
+    throw std::invalid_argument("mu: expected shape (), (N,) or (N, 3)");
   py::array_t<bool> sector_exists({n, py::ssize_t(3)}), sector_tangent({n, py::ssize_t(3)}), criterion(n), exists(n),
       bounded(n), force_closure(n), ok(n);
   py::array_t<std::int8_t> kind(n), equilibrium_kind(n), failed_step(n);
@@ -131,6 +132,7 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
   auto ek = equilibrium_kind.mutable_unchecked<1>();
   auto fs = failed_step.mutable_unchecked<1>();
   for (py::ssize_t r = 0; r < n; ++r) {
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C arrives between rows
     const double* pos = positions.data() + 9 * r;  // C-contiguous (N, 3, 3): contact stride 3
     const double* nor = normals.data() + 9 * r;
     for (int i = 0; i < 3; ++i) se(r, i) = st(r, i) = false;
@@ -141,7 +143,8 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
       concur::judge_result j;
       {
         py::gil_scoped_release release;
-        j = concur::judge(concur::make_grasp_strided(pos, nor, 3, 1, mu.ndim() == 0 ? m[0] : m[r]));
+        j = concur::judge(per_contact ? concur::make_grasp_strided(pos, nor, 3, 1, m[3 * r], m + 3 * r)
+                                      : concur::make_grasp_strided(pos, nor, 3, 1, mu.ndim() == 0 ? m[0] : m[r]));
       }
       for (int i = 0; i < 3; ++i) {
         se(r, i) = j.sectors[i].exists;
@@ -203,6 +206,7 @@ py::dict critical_mu_batch(py::array_t<double, py::array::c_style | py::array::f
   auto ra = rational.mutable_unchecked<1>();
   const double nan = std::nan("");
   for (py::ssize_t r = 0; r < n; ++r) {
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C arrives between rows
     const double* pos = positions.data() + 9 * r;  // C-contiguous (N, 3, 3): contact stride 3
     const double* nor = normals.data() + 9 * r;
     fs(r) = ts(r) = mg(r) = ps(r) = nan;

@@ -75,7 +75,8 @@ def judge_batch(positions, normals, mu, outward_normals=False):
     """Judge N grasps given as arrays.
 
     ``positions`` and ``normals`` have shape (N, 3, 3) (grasp, contact,
-    coordinate); ``mu`` has shape () or (N,).  Values are converted to float64
+    coordinate), or (3, 3) for one grasp (a batch of one); ``mu`` has shape
+    (), (N,) or (N, 3) (each contact's own coefficient).  Values are converted to float64
     and each is taken as its exact binary value.  Normals point into the
     object, or out of it with ``outward_normals=True`` (negated, exactly).
 
@@ -102,6 +103,10 @@ def _batch_arrays(positions, normals, mu, outward_normals):
             raise TypeError(f"{name}: expected real numbers, got complex values")
     p = np.ascontiguousarray(positions, dtype=np.float64)
     n = np.ascontiguousarray(normals, dtype=np.float64)
+    if p.ndim == 2 and n.ndim == 2:  # one grasp, (3, 3): a batch of one
+        p, n = p[np.newaxis], n[np.newaxis]
+        if np.ndim(mu) == 1 and np.shape(mu) == (3,):
+            mu = np.asarray(mu, dtype=np.float64)[np.newaxis]
     if outward_normals:
         n = -n  # exact in binary64
     m = np.asarray(mu, dtype=np.float64)

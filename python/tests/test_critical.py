@@ -90,3 +90,36 @@ def test_profile_flip_on_the_paper():
     p = concur.profile(a, digits=6)
     crit = [x["verdicts"]["criterion"] for x in p["pieces"]]
     assert True in crit and crit.index(True) < len(crit) - 1 and not all(crit[crit.index(True):])
+
+
+def test_batches_take_one_grasp_per_contact_mu_and_ctrl_c():
+    P = np.array([[0, 0, 0], [4, 0, 0], [2, 4, 0]], float)
+    N = np.array([[1, 1, 0], [-1, 1, 0], [0, -1, 0]], float)
+    # One (3, 3) grasp is a batch of one; (N, 3) mu gives each contact its own.
+    assert concur.judge_batch(P, N, 1.0)["force_closure"].tolist() == [True]
+    assert concur.judge_batch(P, N, [1.0, 0.0, 1.0])["force_closure"].tolist() == [False]  # contact 2: no friction
+    both = concur.judge_batch(np.stack([P, P]), np.stack([N, N]), [[1.0, 1.0, 1.0], [1.0, 0.0, 1.0]])
+    assert both["force_closure"].tolist() == [True, False]
+    assert concur.critical_mu_batch(P, N, 1.0)["force_closure"].tolist() == [0.0]  # normals concurrent inside
+    # Ctrl-C during a long batch arrives between rows, as KeyboardInterrupt.
+    code = (
+        "import os, signal, threading, numpy as np, concur\n"
+        "P = np.tile([[0,0,0],[4,0,0],[2,4,0]], (200000,1,1)).astype(float)\n"
+        "N = np.tile([[1,1,0],[-1,1,0],[0,-1,0]], (200000,1,1)).astype(float)\n"
+        "threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()\n"
+        "try:\n"
+        "    concur.judge_batch(P, N, 1.0)\n"
+        "    print('finished')\n"
+        "except KeyboardInterrupt:\n"
+        "    print('interrupted')\n")
+    import sys
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert r.stdout.strip() == "interrupted", (r.stdout, r.stderr)
+
+
+def test_type_stubs_name_every_public_function():
+    import ast, pathlib
+    stub = pathlib.Path(concur.__file__).with_suffix(".pyi")
+    names = {n.name for n in ast.parse(stub.read_text()).body if isinstance(n, ast.FunctionDef)}
+    assert set(concur.__all__) - {"KIND_NAMES", "__version__"} <= names
+    assert (stub.parent / "py.typed").exists()
