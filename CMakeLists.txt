@@ -63,6 +63,7 @@ add_library(concur
   src/validate.cpp
   src/generate.cpp
   src/critical_friction.cpp
+  src/critical_events.cpp
   src/io_read.cpp
   src/io_write.cpp
   src/io_critical.cpp
@@ -73,7 +74,8 @@ add_library(concur
   src/exact/planar.cpp
   src/exact/oracle.cpp
   src/exact/embedding.cpp
-  src/exact/roots.cpp)
+  src/exact/roots.cpp
+  src/exact/polynomial.cpp)
 add_library(concur::concur ALIAS concur)
 set_target_properties(concur PROPERTIES POSITION_INDEPENDENT_CODE ON)  # also linked into the Python module
 # The version, from project(VERSION) above: include/concur/version.hpp.
