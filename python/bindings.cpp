@@ -8,7 +8,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
 #include <cmath>
+#include <thread>
+#include <vector>
 #include <string>
 
 namespace py = pybind11;
@@ -109,9 +112,51 @@ py::ssize_t grasp_count(const double_array& positions, const double_array& norma
   return n;
 }
 
+/// Runs row(r) for every r in [0, n) on `threads` threads, the caller's
+/// among them; the caller takes the GIL back between its rows, so that
+/// Ctrl-C arrives (KeyboardInterrupt) after at most one row per thread.
+/// row() must not touch Python objects.
+template <class Row>
+void for_rows(py::ssize_t n, unsigned threads, Row&& row) {
+  if (threads < 1 || threads > 256) throw std::invalid_argument("threads: expected 1 to 256");
+  std::atomic<py::ssize_t> next{0};
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> pool;
+  auto join = [&] {
+    py::gil_scoped_release release;
+    for (std::thread& t : pool) t.join();
+  };
+  for (unsigned k = 1; k < threads; ++k)
+    pool.emplace_back([&] {
+      for (py::ssize_t r; !stop && (r = next++) < n;) row(r);
+    });
+  for (py::ssize_t r; (r = next++) < n;) {
+    {
+      py::gil_scoped_release release;
+      row(r);
+    }
+    if (PyErr_CheckSignals() != 0) {
+      stop = true;
+      join();
+      throw py::error_already_set();
+    }
+  }
+  join();
+}
+
+/// Row messages (empty: judged) as the Python list of str or None.
+py::list messages(const std::vector<std::string>& errors) {
+  py::list out;
+  for (const std::string& e : errors) {
+    if (e.empty()) out.append(py::none());
+    else out.append(e);
+  }
+  return out;
+}
+
 py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forcecast> positions,
                      py::array_t<double, py::array::c_style | py::array::forcecast> normals,
-                     py::array_t<double, py::array::c_style | py::array::forcecast> mu) {
+                     py::array_t<double, py::array::c_style | py::array::forcecast> mu, bool fast, unsigned threads) {
   const py::ssize_t n = grasp_count(positions, normals);
   const bool per_contact = mu.ndim() == 2;
   if (!(mu.ndim() == 0 || (mu.ndim() == 1 && mu.shape(0) == n) || (per_contact && mu.shape(0) == n && mu.shape(1) == 3)))
@@ -119,7 +164,7 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
   py::array_t<bool> sector_exists({n, py::ssize_t(3)}), sector_tangent({n, py::ssize_t(3)}), criterion(n), exists(n),
       bounded(n), force_closure(n), ok(n);
   py::array_t<std::int8_t> kind(n), equilibrium_kind(n), failed_step(n);
-  py::list errors;
+  std::vector<std::string> errors(static_cast<std::size_t>(n));
   const double* m = mu.data();
   auto se = sector_exists.mutable_unchecked<2>();
   auto st = sector_tangent.mutable_unchecked<2>();
@@ -131,21 +176,21 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
   auto kd = kind.mutable_unchecked<1>();
   auto ek = equilibrium_kind.mutable_unchecked<1>();
   auto fs = failed_step.mutable_unchecked<1>();
-  for (py::ssize_t r = 0; r < n; ++r) {
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C arrives between rows
-    const double* pos = positions.data() + 9 * r;  // C-contiguous (N, 3, 3): contact stride 3
-    const double* nor = normals.data() + 9 * r;
+  const double* P = positions.data();
+  const double* N = normals.data();
+  const int mu_dims = mu.ndim();
+  for_rows(n, threads, [&](py::ssize_t r) {
+    const double* pos = P + 9 * r;  // C-contiguous (N, 3, 3): contact stride 3
+    const double* nor = N + 9 * r;
     for (int i = 0; i < 3; ++i) se(r, i) = st(r, i) = false;
     cr(r) = ex(r) = bd(r) = fc(r) = okv(r) = false;
     kd(r) = ek(r) = -1;
     fs(r) = 0;
     try {
-      concur::judge_result j;
-      {
-        py::gil_scoped_release release;
-        j = concur::judge(per_contact ? concur::make_grasp_strided(pos, nor, 3, 1, m[3 * r], m + 3 * r)
-                                      : concur::make_grasp_strided(pos, nor, 3, 1, mu.ndim() == 0 ? m[0] : m[r]));
-      }
+      const concur::judge_result j =
+          concur::judge(per_contact ? concur::make_grasp_strided(pos, nor, 3, 1, m[3 * r], m + 3 * r)
+                                    : concur::make_grasp_strided(pos, nor, 3, 1, mu_dims == 0 ? m[0] : m[r]),
+                        concur::judge_settings{!fast});
       for (int i = 0; i < 3; ++i) {
         se(r, i) = j.sectors[i].exists;
         st(r, i) = j.sectors[i].tangent;
@@ -158,14 +203,13 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
       ek(r) = static_cast<std::int8_t>(kind_code(j.polygons.equilibrium.kind));
       fc(r) = j.forces.force_closure;
       okv(r) = true;
-      errors.append(py::none());
-    } catch (const std::invalid_argument& e) {
-      errors.append(std::string("row ") + std::to_string(r) + ": " + e.what());
+    } catch (const std::exception& e) {
+      errors[static_cast<std::size_t>(r)] = std::string("row ") + std::to_string(r) + ": " + e.what();
     }
-  }
+  });
   py::dict out;
   out["ok"] = ok;
-  out["error"] = errors;
+  out["error"] = messages(errors);
   out["sector_exists"] = sector_exists;
   out["sector_tangent"] = sector_tangent;
   out["criterion"] = criterion;
@@ -184,7 +228,8 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
 py::dict critical_mu_batch(py::array_t<double, py::array::c_style | py::array::forcecast> positions,
                            py::array_t<double, py::array::c_style | py::array::forcecast> normals,
                            py::array_t<double, py::array::c_style | py::array::forcecast> mu,
-                           std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> samples) {
+                           std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>> samples,
+                           unsigned threads) {
   const py::ssize_t n = grasp_count(positions, normals);
   const bool per_contact = mu.ndim() == 2;
   if (!(mu.ndim() == 1 && mu.shape(0) == n) && !(per_contact && mu.shape(0) == n && mu.shape(1) == 3))
@@ -196,7 +241,7 @@ py::dict critical_mu_batch(py::array_t<double, py::array::c_style | py::array::f
   }
   py::array_t<double> mu_star(n), mu_t_star(n), margin(n), p_samples(n);
   py::array_t<bool> ok(n), rational(n);
-  py::list errors;
+  std::vector<std::string> errors(static_cast<std::size_t>(n));
   const double* m = mu.data();
   auto fs = mu_star.mutable_unchecked<1>();
   auto ts = mu_t_star.mutable_unchecked<1>();
@@ -205,14 +250,14 @@ py::dict critical_mu_batch(py::array_t<double, py::array::c_style | py::array::f
   auto okv = ok.mutable_unchecked<1>();
   auto ra = rational.mutable_unchecked<1>();
   const double nan = std::nan("");
-  for (py::ssize_t r = 0; r < n; ++r) {
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C arrives between rows
-    const double* pos = positions.data() + 9 * r;  // C-contiguous (N, 3, 3): contact stride 3
-    const double* nor = normals.data() + 9 * r;
+  const double* P = positions.data();
+  const double* N = normals.data();
+  for_rows(n, threads, [&](py::ssize_t r) {
+    const double* pos = P + 9 * r;  // C-contiguous (N, 3, 3): contact stride 3
+    const double* nor = N + 9 * r;
     fs(r) = ts(r) = mg(r) = ps(r) = nan;
     okv(r) = ra(r) = false;
     try {
-      py::gil_scoped_release release;
       const concur::grasp g = per_contact ? concur::make_grasp_strided(pos, nor, 3, 1, 1.0, m + 3 * r)
                                           : concur::make_grasp_strided(pos, nor, 3, 1, m[r]);
       const concur::critical_friction c = concur::critical_mu(g);
@@ -223,14 +268,12 @@ py::dict critical_mu_batch(py::array_t<double, py::array::c_style | py::array::f
       if (!sample_values.empty()) ps(r) = concur::probability_samples(c.force_closure, sample_values);
       okv(r) = true;
     } catch (const std::exception& e) {
-      errors.append(std::string("row ") + std::to_string(r) + ": " + e.what());
-      continue;
+      errors[static_cast<std::size_t>(r)] = std::string("row ") + std::to_string(r) + ": " + e.what();
     }
-    errors.append(py::none());
-  }
+  });
   py::dict out;
   out["ok"] = ok;
-  out["error"] = errors;
+  out["error"] = messages(errors);
   out["force_closure"] = mu_star;
   out["polygon"] = mu_t_star;
   out["margin"] = margin;
@@ -291,7 +334,8 @@ PYBIND11_MODULE(_concur, m) {
       py::arg("grasp"), py::arg("outward_normals") = false, py::arg("digits") = 17,
       "The friction profile (docs/cli.md, concur profile) of one grasp dict, as JSON.");
   m.def("critical_mu_batch", &critical_mu_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"),
-        py::arg("samples") = py::none(), "mu* of N grasps given as float64 arrays; see concur.critical_mu_batch.");
-  m.def("judge_batch", &judge_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"),
-        "Judges N grasps given as float64 arrays; see concur.judge_batch.");
+        py::arg("samples") = py::none(), py::arg("threads") = 1u,
+        "mu* of N grasps given as float64 arrays; see concur.critical_mu_batch.");
+  m.def("judge_batch", &judge_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"), py::arg("fast") = false,
+        py::arg("threads") = 1u, "Judges N grasps given as float64 arrays; see concur.judge_batch.");
 }

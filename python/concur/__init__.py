@@ -71,7 +71,7 @@ def draw(grasp, name=None, outward_normals=False):
     return _concur.draw_svg(grasp, name, bool(outward_normals))
 
 
-def judge_batch(positions, normals, mu, outward_normals=False):
+def judge_batch(positions, normals, mu, outward_normals=False, fast=False, threads=1):
     """Judge N grasps given as arrays.
 
     ``positions`` and ``normals`` have shape (N, 3, 3) (grasp, contact,
@@ -86,9 +86,12 @@ def judge_batch(positions, normals, mu, outward_normals=False):
     ``failed_step`` (N,) (0 when the verdict is true), ``exists`` (N,),
     ``polygon_kind`` and ``equilibrium_kind`` (N,) codes (see KIND_NAMES),
     ``polygon_bounded`` (N,), ``force_closure`` (N,).  A bad row does not stop
-    the others.
+    the others.  ``fast=True`` is ``judge --fast`` (no CGAL Boolean polygon:
+    the same verdicts and kinds, several times faster); ``threads=N`` judges
+    on N threads (1 to 256; rows are independent, results in row order).
+    Ctrl-C arrives between rows.
     """
-    return _concur.judge_batch(*_batch_arrays(positions, normals, mu, outward_normals))
+    return _concur.judge_batch(*_batch_arrays(positions, normals, mu, outward_normals), bool(fast), int(threads))
 
 
 def _batch_arrays(positions, normals, mu, outward_normals):
@@ -142,7 +145,7 @@ def profile(grasp, outward_normals=False, digits=17):
     return json.loads(_concur.profile_json(grasp, bool(outward_normals), int(digits)))
 
 
-def critical_mu_batch(positions, normals, mu, outward_normals=False, samples=None):
+def critical_mu_batch(positions, normals, mu, outward_normals=False, samples=None, threads=1):
     """mu* of N grasps given as arrays (shapes as for ``judge_batch``; ``mu``
     has shape (), (N,) or (N, 3) for per-contact coefficients, whose results
     are then the common scale lambda*).  Only the directions of per-contact mu
@@ -160,7 +163,7 @@ def critical_mu_batch(positions, normals, mu, outward_normals=False, samples=Non
 
     p, n, m = _batch_arrays(positions, normals, mu, outward_normals)
     s = None if samples is None else np.ascontiguousarray(np.asarray(samples, dtype=np.float64).ravel())
-    return _concur.critical_mu_batch(p, n, m, s)
+    return _concur.critical_mu_batch(p, n, m, s, int(threads))
 
 
 def probability_force_closure(mu_star, distribution, *params):

@@ -108,7 +108,7 @@ def test_batches_take_one_grasp_per_contact_mu_and_ctrl_c():
         "N = np.tile([[1,1,0],[-1,1,0],[0,-1,0]], (200000,1,1)).astype(float)\n"
         "threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()\n"
         "try:\n"
-        "    concur.judge_batch(P, N, 1.0)\n"
+        "    concur.judge_batch(P, N, 1.0, threads=2)\n"
         "    print('finished')\n"
         "except KeyboardInterrupt:\n"
         "    print('interrupted')\n")
@@ -123,3 +123,26 @@ def test_type_stubs_name_every_public_function():
     names = {n.name for n in ast.parse(stub.read_text()).body if isinstance(n, ast.FunctionDef)}
     assert set(concur.__all__) - {"KIND_NAMES", "__version__"} <= names
     assert (stub.parent / "py.typed").exists()
+
+
+def test_batches_fast_and_threads_give_the_same_arrays():
+    rng = np.random.default_rng(9)
+    n = 300
+    ang = np.sort(rng.uniform(0, 2 * np.pi, size=(n, 3)), axis=1)
+    P = np.stack([3 * np.cos(ang), 4 * np.sin(ang), rng.uniform(-0.5, 0.5, size=(n, 3))], axis=2)
+    N = -P / np.array([9.0, 16.0, 9.0])
+    P[7] = 0.0  # a bad row: coincident contacts
+    mu = rng.uniform(0.1, 1.0, size=n)
+    base = concur.judge_batch(P, N, mu)
+    for kw in ({"fast": True}, {"threads": 3}, {"fast": True, "threads": 4}):
+        other = concur.judge_batch(P, N, mu, **kw)
+        for key in ("ok", "sector_exists", "sector_tangent", "criterion", "failed_step", "exists", "polygon_kind",
+                    "polygon_bounded", "equilibrium_kind", "force_closure"):
+            np.testing.assert_array_equal(base[key], other[key], err_msg=f"{key} {kw}")
+        assert other["error"] == base["error"] and other["error"][7].startswith("row 7: ")
+    c1 = concur.critical_mu_batch(P[:60], N[:60], mu[:60])
+    c3 = concur.critical_mu_batch(P[:60], N[:60], mu[:60], threads=3)
+    for key in ("ok", "force_closure", "polygon", "margin", "rational"):
+        np.testing.assert_array_equal(c1[key], c3[key], err_msg=key)
+    with pytest.raises(ValueError, match="threads"):
+        concur.judge_batch(P, N, mu, threads=0)
