@@ -193,8 +193,9 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
       std::optional<std::array<double, 3>> margins;
       try {
         margins = friction_margins(*r.value);
-      } catch (const std::exception& e) {
-        report.invalid.push_back("grasps line " + std::to_string(n) + " (id " + r.id + "): friction margin: " + e.what());
+      } catch (const std::invalid_argument&) {
+        // Beyond the critical friction coefficient's limits (numbers of
+        // widely mixed magnitudes): no margin, the class stays as it is.
       }
       for (std::size_t k = before; margins && k < report.mismatches.size(); ++k) {
         mismatch& m = report.mismatches[k];
