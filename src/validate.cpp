@@ -193,7 +193,7 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
       std::optional<std::array<double, 3>> margins;
       try {
         margins = friction_margins(*r.value);
-      } catch (const std::invalid_argument&) {
+      } catch (const std::exception&) {
         // Beyond the critical friction coefficient's limits (numbers of
         // widely mixed magnitudes): no margin, the class stays as it is.
       }
