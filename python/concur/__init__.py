@@ -11,7 +11,29 @@ fractions.Fraction is itself, a str holds an integer, a decimal ("0.1" is
 
 import json
 
-from . import _concur
+def _import_core():
+    """The C++ module, or an ImportError that says which interpreter it was
+    built for when this one cannot load it."""
+    try:
+        from . import _concur as core
+        return core
+    except ImportError as e:
+        import glob
+        import os
+        import sys
+
+        here = os.path.dirname(os.path.abspath(__file__))
+        built = sorted(os.path.basename(f) for f in glob.glob(os.path.join(here, "_concur*")))
+        mine = sys.implementation.cache_tag
+        if built and not any(mine in b for b in built):
+            raise ImportError(
+                f"concur's C++ module was built for another Python ({', '.join(built)}); this is "
+                f"{sys.executable} ({mine}): build concur with this interpreter "
+                f"(cmake -DPYTHON_EXECUTABLE={sys.executable}) or run the one it was built for") from e
+        raise
+
+
+_concur = _import_core()
 
 __all__ = ["judge", "judge_line", "judge_batch", "draw", "critical_mu", "profile", "critical_mu_batch",
            "probability_force_closure", "KIND_NAMES", "__version__"]

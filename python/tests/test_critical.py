@@ -146,3 +146,16 @@ def test_batches_fast_and_threads_give_the_same_arrays():
         np.testing.assert_array_equal(c1[key], c3[key], err_msg=key)
     with pytest.raises(ValueError, match="threads"):
         concur.judge_batch(P, N, mu, threads=0)
+
+
+def test_wrong_interpreter_says_so(tmp_path):
+    import shutil, sys, pathlib
+    pkg = pathlib.Path(concur.__file__).parent
+    copy = tmp_path / "concur"
+    shutil.copytree(pkg, copy)
+    for so in copy.glob("_concur*.so"):
+        so.rename(copy / "_concur.cpython-399-x86_64-linux-gnu.so")
+    r = subprocess.run([sys.executable, "-c", "import concur"], capture_output=True, text=True,
+                       env={**os.environ, "PYTHONPATH": str(tmp_path)})
+    assert r.returncode != 0
+    assert "built for another Python" in r.stderr and "cpython-399" in r.stderr and sys.executable in r.stderr
