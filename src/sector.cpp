@@ -16,6 +16,7 @@ std::array<sector_info, 3> sectors_of(const prepared& p) {
     sector_info& s = out[static_cast<std::size_t>(i)];
     s.exists = se.exists;
     s.tangent = se.tangent;
+    s.tie = se.tie;
     // Approximations only: the decisions above were made exactly.
     s.delta_deg = std::isinf(se.tan2_delta) ? 90.0 : std::atan(std::sqrt(se.tan2_delta)) * deg;
     if (se.exists) s.half_angle_deg = std::atan(std::sqrt(se.tan2_half_angle)) * deg;

@@ -70,6 +70,25 @@ void add_comparison(validation_report& report, const std::string& id, const judg
       report.mismatches.push_back({id, static_cast<verdict_kind>(v), truth[v], *claims[v], cls, std::nullopt});
     }
   }
+  if (claimed.sectors)
+    for (std::size_t i = 0; i < 3; ++i) {
+      const bool t = exact.sectors[i].exists, c = (*claimed.sectors)[i];
+      ++report.sector_matrix[t][c];
+      if (t == c) continue;
+      const mismatch_class cls = classify(exact.sectors[i].tie);
+      ++report.sector_mismatch_counts[static_cast<int>(cls)];
+      report.value_mismatches.push_back(
+          {id, "sectors[" + std::to_string(i) + "]", t ? "true" : "false", c ? "true" : "false", cls});
+    }
+  if (claimed.kind) {
+    const polygon_kind t = exact.polygons.concurrent.kind, c = *claimed.kind;
+    ++report.kind_matrix[static_cast<int>(t)][static_cast<int>(c)];
+    if (t != c) {
+      const mismatch_class cls = classify(exact.ties.polygon);
+      ++report.kind_mismatch_counts[static_cast<int>(cls)];
+      report.value_mismatches.push_back({id, "polygon_kind", to_string(t), to_string(c), cls});
+    }
+  }
 }
 
 namespace {
@@ -85,25 +104,25 @@ const char* class_key(mismatch_class c) {
 }
 
 /// The relative friction margins of g's verdicts (criterion, exists, force
-/// closure): the distance from g's mu (1 for a per-contact grasp's scale) to
+/// closure, the polygon's kind): the distance from g's mu (1 for a per-contact grasp's scale) to
 /// the nearest breakpoint of its friction profile where the verdict changes.
-std::array<double, 3> friction_margins(const grasp& g) {
+std::array<double, 4> friction_margins(const grasp& g) {  // criterion, exists, force closure, polygon kind
   const friction_profile p = profile(g);
   const rational mu = p.parameter == friction_parameter::scale ? rational(1) : g.friction_coefficient();
-  std::array<double, 3> out = {HUGE_VAL, HUGE_VAL, HUGE_VAL};
+  std::array<double, 4> out = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL};
   if (mu == 0) return out;
   auto flags = [](const profile_verdicts& v) {
-    return std::array<bool, 3>{v.criterion, v.kind == polygon_kind::polygon, v.force_closure};
+    return std::array<int, 4>{v.criterion, v.kind == polygon_kind::polygon, v.force_closure, static_cast<int>(v.kind)};
   };
   for (std::size_t k = 1; k < p.breakpoints.size(); ++k) {
-    const std::array<bool, 3> before = flags(p.pieces[k - 1].verdicts), after = flags(p.pieces[k].verdicts);
-    std::array<bool, 3> at = before;
+    const std::array<int, 4> before = flags(p.pieces[k - 1].verdicts), after = flags(p.pieces[k].verdicts);
+    std::array<int, 4> at = before;
     if (p.breakpoints[k].verdicts) at = flags(*p.breakpoints[k].verdicts);
     const auto [lo, hi] = p.breakpoints[k].at.mu_bounds(64);
     // |mu - b| / mu from the bounds of b: the nearer end.
     const rational d = mu < lo ? rational(lo - mu) : mu > hi ? rational(mu - hi) : rational(0);
     const double margin = mpq_class(d / mu).get_d();
-    for (int v = 0; v < 3; ++v)
+    for (std::size_t v = 0; v < 4; ++v)
       if (before[v] != after[v] || at[v] != before[v]) out[v] = std::min(out[v], margin);
   }
   return out;
@@ -125,7 +144,8 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
     try {
       // The grasps' reader: strict JSON (no duplicate keys, bounded nesting)
       // and the id in the canonical form read_record gives it.
-      static const std::vector<std::string_view> verdict_members = {"criterion", "exists", "force_closure", "error"};
+      static const std::vector<std::string_view> verdict_members = {"criterion", "exists", "force_closure", "error",
+                                                                    "sectors", "polygon_kind"};
       const detail::json_line parsed = detail::parse_json_line(line, verdict_members);
       const nlohmann::json& j = parsed.dom;
       if (!j.is_object() || parsed.id.empty()) throw std::invalid_argument("id: missing");
@@ -135,7 +155,7 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
       // a verdict line or a `concur judge` line has.
       static const std::set<std::string> known = {"id", "criterion", "exists", "force_closure", "error",
                                                   "sectors", "polygon", "cross_check", "equilibrium_polygon",
-                                                  "internal_force"};
+                                                  "internal_force", "polygon_kind", "critical_mu"};
       for (const auto& item : j.items())
         if (!known.count(item.key()))
           report.unknown_keys.push_back(at + "unknown key " + nlohmann::json(item.key()).dump() +
@@ -155,8 +175,36 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
       get("criterion", c.criterion);
       get("exists", c.exists);
       get("force_closure", c.force_closure);
-      if (!c.criterion && !c.exists && !c.force_closure)
-        throw std::invalid_argument("id " + parsed.id + ": no verdict (criterion, exists or force_closure, true or false)");
+      // Sectors as three booleans (the objects of `concur judge` output are
+      // not compared: a verdicts file says so explicitly).
+      if (j.contains("sectors") && j["sectors"].is_array() && !j["sectors"].empty() && !j["sectors"][0].is_object()) {
+        const auto& a = j["sectors"];
+        if (a.size() != 3 || !a[0].is_boolean() || !a[1].is_boolean() || !a[2].is_boolean())
+          throw std::invalid_argument("sectors: expected [true|false, true|false, true|false]");
+        c.sectors = std::array<bool, 3>{a[0].get<bool>(), a[1].get<bool>(), a[2].get<bool>()};
+      } else if (j.contains("sectors") && j["sectors"].is_null()) {
+        report.null_verdicts.push_back(at + "sectors is null: not compared");
+      }
+      if (j.contains("polygon_kind")) {
+        const auto& k = j["polygon_kind"];
+        if (k.is_null()) {
+          report.null_verdicts.push_back(at + "polygon_kind is null: not compared");
+        } else {
+          static const std::map<std::string, polygon_kind> kinds = {{"empty", polygon_kind::empty},
+                                                                    {"point", polygon_kind::point},
+                                                                    {"segment", polygon_kind::segment},
+                                                                    {"polygon", polygon_kind::polygon}};
+          const auto it = k.is_string() ? kinds.find(k.get<std::string>()) : kinds.end();
+          if (it == kinds.end())
+            throw std::invalid_argument("polygon_kind: expected \"empty\", \"point\", \"segment\" or \"polygon\", got " +
+                                        k.dump());
+          c.kind = it->second;
+        }
+      }
+      if (!c.criterion && !c.exists && !c.force_closure && !c.sectors && !c.kind)
+        throw std::invalid_argument("id " + parsed.id +
+                                    ": no verdict (criterion, exists or force_closure, true or false; sectors; "
+                                    "polygon_kind)");
       ++report.verdict_lines;
       if (!claims.emplace(parsed.id, c).second) duplicates.insert(parsed.id);
     } catch (const std::exception& e) {
@@ -184,13 +232,14 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
       report.missing_ids.push_back(r.id);
       continue;
     }
-    const std::size_t before = report.mismatches.size();
+    const std::size_t before = report.mismatches.size(), values_before = report.value_mismatches.size();
     add_comparison(report, r.id, judge(*r.value), it->second);
     claims.erase(it);
-    if (classes.fragile_margin > 0 && report.mismatches.size() > before) {
+    if (classes.fragile_margin > 0 &&
+        (report.mismatches.size() > before || report.value_mismatches.size() > values_before)) {
       // The friction margin of each mismatch; gross ones within the
       // threshold are fragile.
-      std::optional<std::array<double, 3>> margins;
+      std::optional<std::array<double, 4>> margins;
       try {
         margins = friction_margins(*r.value);
       } catch (const std::exception&) {
@@ -209,6 +258,14 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
           m.cls = mismatch_class::fragile;
         }
       }
+      for (std::size_t k = values_before; margins && k < report.value_mismatches.size(); ++k) {
+        value_mismatch& m = report.value_mismatches[k];
+        if (m.what != "polygon_kind" || m.cls != mismatch_class::gross || !((*margins)[3] < classes.fragile_margin))
+          continue;
+        --report.kind_mismatch_counts[static_cast<int>(mismatch_class::gross)];
+        ++report.kind_mismatch_counts[static_cast<int>(mismatch_class::fragile)];
+        m.cls = mismatch_class::fragile;
+      }
     }
   }
   for (const auto& [id, c] : claims) report.unknown_ids.push_back(id);
@@ -218,6 +275,8 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
 
 bool fails(const validation_report& r, mismatch_class threshold) {
   for (const mismatch& m : r.mismatches)
+    if (gravity(m.cls) >= gravity(threshold)) return true;
+  for (const value_mismatch& m : r.value_mismatches)
     if (gravity(m.cls) >= gravity(threshold)) return true;
   return !r.unknown_ids.empty() || !r.missing_ids.empty() || !r.duplicate_ids.empty() || !r.invalid.empty() ||
          !r.unknown_keys.empty();
@@ -251,7 +310,37 @@ std::string to_text(const validation_report& r, const report_options& options) {
     os << "    compared by class: exact tie " << t[0] << ", near tie " << t[1] << ", gross " << t[2] << ", fragile "
        << t[3] << "\n";
   }
-  if (!r.mismatches.empty()) {
+  auto classes_text = [](const std::array<std::size_t, 4>& c) {
+    return "(exact tie " + std::to_string(c[0]) + ", near tie " + std::to_string(c[1]) + ", gross " +
+           std::to_string(c[2]) + ", fragile " + std::to_string(c[3]) + ")";
+  };
+  {
+    const auto& m = r.sector_matrix;
+    const std::size_t n = m[0][0] + m[0][1] + m[1][0] + m[1][1];
+    if (n > 0)
+      os << "sectors: " << n << " compared (each sector), " << (m[0][1] + m[1][0]) << " mismatches "
+         << classes_text(r.sector_mismatch_counts) << "; exact true claimed false " << m[1][0]
+         << ", exact false claimed true " << m[0][1] << "\n";
+  }
+  {
+    std::size_t n = 0, wrong = 0;
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        n += r.kind_matrix[a][b];
+        if (a != b) wrong += r.kind_matrix[a][b];
+      }
+    if (n > 0) {
+      os << "polygon_kind: " << n << " compared, " << wrong << " mismatches " << classes_text(r.kind_mismatch_counts)
+         << "\n    exact \\ claimed   empty   point segment polygon\n";
+      for (int a = 0; a < 4; ++a) {
+        char row[96];
+        std::snprintf(row, sizeof row, "    %-16s%7zu %7zu %7zu %7zu\n", to_string(static_cast<polygon_kind>(a)),
+                      r.kind_matrix[a][0], r.kind_matrix[a][1], r.kind_matrix[a][2], r.kind_matrix[a][3]);
+        os << row;
+      }
+    }
+  }
+  if (!r.mismatches.empty() || !r.value_mismatches.empty()) {
     os << "mismatches:\n";
     for (std::size_t i = 0; i < r.mismatches.size() && i < most; ++i) {
       const auto& x = r.mismatches[i];
@@ -265,6 +354,12 @@ std::string to_text(const validation_report& r, const report_options& options) {
       os << ")\n";
     }
     if (r.mismatches.size() > most) os << "  (+" << r.mismatches.size() - most << " more)\n";
+    for (std::size_t i = 0; i < r.value_mismatches.size() && i < most; ++i) {
+      const auto& x = r.value_mismatches[i];
+      os << "  id " << x.id << ": " << x.what << " exact " << x.exact << ", claimed " << x.claimed << " ("
+         << to_string(x.cls) << ")\n";
+    }
+    if (r.value_mismatches.size() > most) os << "  (+" << r.value_mismatches.size() - most << " more)\n";
   }
   auto list = [&](const char* what, const std::vector<std::string>& ids) {
     if (ids.empty()) return;
@@ -310,6 +405,36 @@ std::string to_json(const validation_report& r) {
                               {"fragile", r.tie_counts[v][3]}};
     verdicts[to_string(static_cast<verdict_kind>(v))] = o;
   }
+  {
+    const auto& m = r.sector_matrix;
+    nlohmann::ordered_json o = nlohmann::ordered_json::object();
+    o["compared"] = m[0][0] + m[0][1] + m[1][0] + m[1][1];
+    o["confusion"] = {{"exact_true_claimed_true", m[1][1]},
+                      {"exact_true_claimed_false", m[1][0]},
+                      {"exact_false_claimed_true", m[0][1]},
+                      {"exact_false_claimed_false", m[0][0]}};
+    o["mismatches"] = {{"exact_tie", r.sector_mismatch_counts[0]},
+                       {"near_tie", r.sector_mismatch_counts[1]},
+                       {"gross", r.sector_mismatch_counts[2]},
+                       {"fragile", r.sector_mismatch_counts[3]}};
+    verdicts["sectors"] = o;
+    nlohmann::ordered_json k = nlohmann::ordered_json::object();
+    std::size_t n = 0;
+    nlohmann::ordered_json conf = nlohmann::ordered_json::object();
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) {
+        n += r.kind_matrix[a][b];
+        conf[std::string("exact_") + to_string(static_cast<polygon_kind>(a)) + "_claimed_" +
+             to_string(static_cast<polygon_kind>(b))] = r.kind_matrix[a][b];
+      }
+    k["compared"] = n;
+    k["confusion"] = conf;
+    k["mismatches"] = {{"exact_tie", r.kind_mismatch_counts[0]},
+                       {"near_tie", r.kind_mismatch_counts[1]},
+                       {"gross", r.kind_mismatch_counts[2]},
+                       {"fragile", r.kind_mismatch_counts[3]}};
+    verdicts["polygon_kind"] = k;
+  }
   out["reading"] = r.as_double ? "as_double" : "exact";
   out["not_double_grasps"] = r.not_double_grasps;
   out["verdicts"] = verdicts;
@@ -337,6 +462,14 @@ std::string to_json(const validation_report& r) {
                   {"friction_margin", !x.friction_margin                 ? nlohmann::ordered_json(nullptr)
                                       : std::isinf(*x.friction_margin) ? nlohmann::ordered_json("inf")
                                                                        : nlohmann::ordered_json(*x.friction_margin)}});
+  for (const auto& x : r.value_mismatches)  // after the verdicts' (additive): sectors and polygon kinds
+    ms.push_back({{"id", id_value(x.id)},
+                  {"verdict", x.what},
+                  {"exact", x.what == "polygon_kind" ? nlohmann::ordered_json(x.exact) : nlohmann::ordered_json(x.exact == "true")},
+                  {"claimed", x.what == "polygon_kind" ? nlohmann::ordered_json(x.claimed)
+                                                      : nlohmann::ordered_json(x.claimed == "true")},
+                  {"class", class_key(x.cls)},
+                  {"friction_margin", nullptr}});
   out["mismatches"] = ms;
   out["unknown_ids"] = id_values(r.unknown_ids);
   out["missing_ids"] = id_values(r.missing_ids);

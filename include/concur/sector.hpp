@@ -4,6 +4,7 @@
 /// contact plane.
 
 #include "concur/grasp.hpp"
+#include "concur/tie_level.hpp"
 
 #include <array>
 #include <optional>
@@ -24,6 +25,9 @@ struct sector_info {
   /// psi_i, the sector's half-angle in degrees (cos psi = cos alpha / cos delta),
   /// empty when the sector does not exist.  Exactness: double approximation.
   std::optional<double> half_angle_deg;
+  /// How close existence came to a tie: exact when tangent, near when no
+  /// double evaluation could settle it (judge_result::ties).
+  tie_level tie = tie_level::none;
 };
 
 /// The three sectors of a grasp, contact order.

@@ -17,6 +17,10 @@ namespace concur {
 /// The verdicts a float implementation claims for one grasp (any may be absent).
 struct claimed_verdicts {
   std::optional<bool> criterion, exists, force_closure;
+  /// Each sector's existence (`"sectors": [bool, bool, bool]`) and the
+  /// concurrent polygon's kind (`"polygon_kind": "empty|point|segment|polygon"`).
+  std::optional<std::array<bool, 3>> sectors;
+  std::optional<polygon_kind> kind;
 };
 
 enum class verdict_kind { criterion = 0, exists = 1, force_closure = 2 };
@@ -56,6 +60,15 @@ struct mismatch {
 /// [exact][claimed] counts, index 1 = true.
 using confusion_matrix = std::array<std::array<std::size_t, 2>, 2>;
 
+/// A mismatch on a sector's existence ("sectors[i]", i 0-based) or on the
+/// polygon's kind ("polygon_kind"): the values as text ("true", "segment").
+struct value_mismatch {
+  std::string id;
+  std::string what;
+  std::string exact, claimed;
+  mismatch_class cls;
+};
+
 struct validation_report {
   std::array<confusion_matrix, 3> matrices{};                  ///< per verdict_kind
   std::array<std::array<std::size_t, 4>, 3> mismatch_counts{};  ///< [verdict][class]
@@ -63,6 +76,13 @@ struct validation_report {
   /// for mismatches only, so it counts the fragile mismatches here too).
   std::array<std::array<std::size_t, 4>, 3> tie_counts{};
   std::vector<mismatch> mismatches;
+  /// Sector existence: one comparison per sector claimed; [class] counts.
+  confusion_matrix sector_matrix{};
+  std::array<std::size_t, 4> sector_mismatch_counts{};
+  /// Polygon kinds: [exact kind][claimed kind] (polygon_kind's order); [class] counts.
+  std::array<std::array<std::size_t, 4>, 4> kind_matrix{};
+  std::array<std::size_t, 4> kind_mismatch_counts{};
+  std::vector<value_mismatch> value_mismatches;
   std::vector<std::string> unknown_ids;    ///< verdicts for grasps not given
   std::vector<std::string> missing_ids;    ///< grasps with no verdict
   std::vector<std::string> duplicate_ids;  ///< ids given more than once
@@ -86,7 +106,8 @@ struct validation_report {
   /// No mismatch, nothing unknown, missing, repeated or unreadable; null
   /// verdicts are listed but do not make a report unclean.
   bool clean() const {
-    return mismatches.empty() && unknown_ids.empty() && missing_ids.empty() && duplicate_ids.empty() &&
+    return mismatches.empty() && value_mismatches.empty() && unknown_ids.empty() && missing_ids.empty() &&
+           duplicate_ids.empty() &&
            invalid.empty() && unknown_keys.empty();
   }
 };

@@ -365,3 +365,49 @@ def test_tutorial_table_is_current():
     # inscribed pyramid is narrower), and it does miss some.
     rows = [l.split("|") for l in r.stdout.splitlines() if l.startswith("| `")]
     assert all(int(row[5]) == 0 for row in rows) and any(int(row[4]) > 0 for row in rows)
+
+
+# --- item 6: sector existence and polygon kinds compared too ---
+
+
+def test_sectors_and_polygon_kinds_are_compared(tmp_path):
+    recs, text = _records("tangent", 30, 3)
+    g = tmp_path / "g.jsonl"
+    g.write_text(text)
+    truth = [([s["exists"] for s in r["certified"]["sectors"]], r["certified"]["polygon"]["kind"]) for r in recs]
+    same = verdicts(tmp_path, [json.dumps({"id": r["id"], "sectors": s, "polygon_kind": k})
+                               for r, (s, k) in zip(recs, truth)], "same.jsonl")
+    rep = json.loads(run(["validate", str(g), str(same), "--json"]).stdout)
+    assert rep["verdicts"]["sectors"]["compared"] == 90 and rep["verdicts"]["polygon_kind"]["compared"] == 30
+    assert rep["mismatches"] == []
+    assert run(["validate", str(g), str(same)]).returncode == 0
+    # Every first sector flipped; the kind claimed "polygon" everywhere.  The
+    # tangent corpus' first contact has the exactly tangent sector: an exact tie.
+    flipped = verdicts(tmp_path, [json.dumps({"id": r["id"], "sectors": [not s[0], s[1], s[2]], "polygon_kind": "polygon"})
+                                  for r, (s, k) in zip(recs, truth)], "flipped.jsonl")
+    rep = json.loads(run(["validate", str(g), str(flipped), "--json"]).stdout)
+    sec = [m for m in rep["mismatches"] if m["verdict"] == "sectors[0]"]
+    assert len(sec) == 30 and all(m["class"] == "exact_tie" and m["exact"] is False for m in sec)
+    kinds = [m for m in rep["mismatches"] if m["verdict"] == "polygon_kind"]
+    assert len(kinds) == sum(1 for _, k in truth if k != "polygon")
+    assert all(m["claimed"] == "polygon" and m["exact"] != "polygon" for m in kinds)
+    assert rep["verdicts"]["polygon_kind"]["confusion"]["exact_empty_claimed_polygon"] == sum(
+        1 for _, k in truth if k == "empty")
+    txt = run(["validate", str(g), str(flipped)])
+    assert txt.returncode == 1 and "sectors: 90 compared (each sector), 30 mismatches" in txt.stdout
+    assert "polygon_kind: 30 compared" in txt.stdout and "sectors[0] exact false, claimed true (exact tie)" in txt.stdout
+    # Sector mismatches alone are exact ties: --fail-on near lets them pass.
+    only_sectors = verdicts(tmp_path, [json.dumps({"id": r["id"], "sectors": [not s[0], s[1], s[2]]})
+                                       for r, (s, k) in zip(recs, truth)], "only.jsonl")
+    assert run(["validate", "--fail-on", "near", str(g), str(only_sectors)]).returncode == 0
+    # Bad values name the key; `concur judge` output's sector objects are not compared.
+    bad = verdicts(tmp_path, [json.dumps({"id": recs[0]["id"], "sectors": [True, 1, False]}),
+                              json.dumps({"id": recs[1]["id"], "polygon_kind": "square"})], "bad.jsonl")
+    rep = json.loads(run(["validate", str(g), str(bad), "--json"]).stdout)
+    assert any("sectors: expected" in x for x in rep["invalid"]) and any('polygon_kind: expected' in x and '"square"' in x
+                                                                         for x in rep["invalid"])
+    judged = tmp_path / "judged.jsonl"
+    stripped = "".join(json.dumps({k: v for k, v in r.items() if k != "certified"}) + "\n" for r in recs)
+    judged.write_text(run(["judge"], stripped).stdout)
+    rep = json.loads(run(["validate", str(g), str(judged), "--json"]).stdout)
+    assert rep["verdicts"]["sectors"]["compared"] == 0 and rep["verdicts"]["polygon_kind"]["compared"] == 0
