@@ -177,9 +177,10 @@ validation_report validate_streams(std::istream& grasps, std::istream& verdicts,
       get("force_closure", c.force_closure);
       // Sectors as three booleans (the objects of `concur judge` output are
       // not compared: a verdicts file says so explicitly).
-      if (j.contains("sectors") && j["sectors"].is_array() && !j["sectors"].empty() && !j["sectors"][0].is_object()) {
+      if (j.contains("sectors") && !j["sectors"].is_null() &&
+          !(j["sectors"].is_array() && !j["sectors"].empty() && j["sectors"][0].is_object())) {
         const auto& a = j["sectors"];
-        if (a.size() != 3 || !a[0].is_boolean() || !a[1].is_boolean() || !a[2].is_boolean())
+        if (!a.is_array() || a.size() != 3 || !a[0].is_boolean() || !a[1].is_boolean() || !a[2].is_boolean())
           throw std::invalid_argument("sectors: expected [true|false, true|false, true|false]");
         c.sectors = std::array<bool, 3>{a[0].get<bool>(), a[1].get<bool>(), a[2].get<bool>()};
       } else if (j.contains("sectors") && j["sectors"].is_null()) {

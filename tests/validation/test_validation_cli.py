@@ -402,10 +402,12 @@ def test_sectors_and_polygon_kinds_are_compared(tmp_path):
     assert run(["validate", "--fail-on", "near", str(g), str(only_sectors)]).returncode == 0
     # Bad values name the key; `concur judge` output's sector objects are not compared.
     bad = verdicts(tmp_path, [json.dumps({"id": recs[0]["id"], "sectors": [True, 1, False]}),
-                              json.dumps({"id": recs[1]["id"], "polygon_kind": "square"})], "bad.jsonl")
+                              json.dumps({"id": recs[1]["id"], "polygon_kind": "square"}),
+                              json.dumps({"id": recs[2]["id"], "sectors": []}),
+                              json.dumps({"id": recs[3]["id"], "sectors": True})], "bad.jsonl")
     rep = json.loads(run(["validate", str(g), str(bad), "--json"]).stdout)
-    assert any("sectors: expected" in x for x in rep["invalid"]) and any('polygon_kind: expected' in x and '"square"' in x
-                                                                         for x in rep["invalid"])
+    assert sum("sectors: expected" in x for x in rep["invalid"]) == 3
+    assert any('polygon_kind: expected' in x and '"square"' in x for x in rep["invalid"])
     judged = tmp_path / "judged.jsonl"
     stripped = "".join(json.dumps({k: v for k, v in r.items() if k != "certified"}) + "\n" for r in recs)
     judged.write_text(run(["judge"], stripped).stdout)
