@@ -313,26 +313,20 @@ PYBIND11_MODULE(_concur, m) {
         return concur::draw(outward_normals ? concur::with_normals_reversed(given) : given, {name, {}}).svg;
       },
       py::arg("grasp"), py::arg("name") = "", py::arg("outward_normals") = false, "The SVG picture of one grasp dict (concur draw).");
-  m.def(
-      "critical_mu_json",
-      [](const py::dict& grasp, bool outward_normals, int digits) {
-        if (digits < 1 || digits > 1000) throw std::invalid_argument("digits: expected 1 to 1000");
-        const concur::grasp given = to_grasp(grasp);
-        py::gil_scoped_release release;
-        return concur::critical_mu_json(outward_normals ? concur::with_normals_reversed(given) : given, digits);
-      },
-      py::arg("grasp"), py::arg("outward_normals") = false, py::arg("digits") = 17,
-      "The critical_mu object (docs/cli.md) of one grasp dict, as JSON.");
-  m.def(
-      "profile_json",
-      [](const py::dict& grasp, bool outward_normals, int digits) {
-        if (digits < 1 || digits > 1000) throw std::invalid_argument("digits: expected 1 to 1000");
-        const concur::grasp given = to_grasp(grasp);
-        py::gil_scoped_release release;
-        return concur::profile_json(outward_normals ? concur::with_normals_reversed(given) : given, digits);
-      },
-      py::arg("grasp"), py::arg("outward_normals") = false, py::arg("digits") = 17,
-      "The friction profile (docs/cli.md, concur profile) of one grasp dict, as JSON.");
+  // One grasp dict in, one JSON text out (the critical coefficient, the profile).
+  auto critical_text = [](std::string (*write)(const concur::grasp&, int)) {
+    return [write](const py::dict& grasp, bool outward_normals, int digits) {
+      if (digits < 1 || digits > 1000) throw std::invalid_argument("digits: expected 1 to 1000");
+      const concur::grasp given = to_grasp(grasp);
+      py::gil_scoped_release release;
+      return write(outward_normals ? concur::with_normals_reversed(given) : given, digits);
+    };
+  };
+  m.def("critical_mu_json", critical_text(&concur::critical_mu_json), py::arg("grasp"),
+        py::arg("outward_normals") = false, py::arg("digits") = 17,
+        "The critical_mu object (docs/cli.md) of one grasp dict, as JSON.");
+  m.def("profile_json", critical_text(&concur::profile_json), py::arg("grasp"), py::arg("outward_normals") = false,
+        py::arg("digits") = 17, "The friction profile (docs/cli.md, concur profile) of one grasp dict, as JSON.");
   m.def("critical_mu_batch", &critical_mu_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"),
         py::arg("samples") = py::none(), py::arg("threads") = 1u,
         "mu* of N grasps given as float64 arrays; see concur.critical_mu_batch.");

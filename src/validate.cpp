@@ -386,38 +386,33 @@ std::string to_text(const validation_report& r, const report_options& options) {
 }
 
 std::string to_json(const validation_report& r) {
+  // Counts by class, in the order the JSON has always had (fragile last).
+  auto classes_json = [](const std::array<std::size_t, 4>& c) {
+    return nlohmann::ordered_json{{"exact_tie", c[0]}, {"near_tie", c[1]}, {"gross", c[2]}, {"fragile", c[3]}};
+  };
+  auto confusion_json = [](const confusion_matrix& m) {
+    return nlohmann::ordered_json{{"exact_true_claimed_true", m[1][1]},
+                                  {"exact_true_claimed_false", m[1][0]},
+                                  {"exact_false_claimed_true", m[0][1]},
+                                  {"exact_false_claimed_false", m[0][0]}};
+  };
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
   nlohmann::ordered_json verdicts = nlohmann::ordered_json::object();
   for (int v = 0; v < 3; ++v) {
     const auto& m = r.matrices[v];
     nlohmann::ordered_json o = nlohmann::ordered_json::object();
     o["compared"] = m[0][0] + m[0][1] + m[1][0] + m[1][1];
-    o["confusion"] = {{"exact_true_claimed_true", m[1][1]},
-                      {"exact_true_claimed_false", m[1][0]},
-                      {"exact_false_claimed_true", m[0][1]},
-                      {"exact_false_claimed_false", m[0][0]}};
-    o["mismatches"] = {{"exact_tie", r.mismatch_counts[v][0]},
-                       {"near_tie", r.mismatch_counts[v][1]},
-                       {"gross", r.mismatch_counts[v][2]},
-                       {"fragile", r.mismatch_counts[v][3]}};
-    o["compared_by_class"] = {{"exact_tie", r.tie_counts[v][0]},
-                              {"near_tie", r.tie_counts[v][1]},
-                              {"gross", r.tie_counts[v][2]},
-                              {"fragile", r.tie_counts[v][3]}};
+    o["confusion"] = confusion_json(m);
+    o["mismatches"] = classes_json(r.mismatch_counts[v]);
+    o["compared_by_class"] = classes_json(r.tie_counts[v]);
     verdicts[to_string(static_cast<verdict_kind>(v))] = o;
   }
   {
     const auto& m = r.sector_matrix;
     nlohmann::ordered_json o = nlohmann::ordered_json::object();
     o["compared"] = m[0][0] + m[0][1] + m[1][0] + m[1][1];
-    o["confusion"] = {{"exact_true_claimed_true", m[1][1]},
-                      {"exact_true_claimed_false", m[1][0]},
-                      {"exact_false_claimed_true", m[0][1]},
-                      {"exact_false_claimed_false", m[0][0]}};
-    o["mismatches"] = {{"exact_tie", r.sector_mismatch_counts[0]},
-                       {"near_tie", r.sector_mismatch_counts[1]},
-                       {"gross", r.sector_mismatch_counts[2]},
-                       {"fragile", r.sector_mismatch_counts[3]}};
+    o["confusion"] = confusion_json(m);
+    o["mismatches"] = classes_json(r.sector_mismatch_counts);
     verdicts["sectors"] = o;
     nlohmann::ordered_json k = nlohmann::ordered_json::object();
     std::size_t n = 0;
@@ -430,10 +425,7 @@ std::string to_json(const validation_report& r) {
       }
     k["compared"] = n;
     k["confusion"] = conf;
-    k["mismatches"] = {{"exact_tie", r.kind_mismatch_counts[0]},
-                       {"near_tie", r.kind_mismatch_counts[1]},
-                       {"gross", r.kind_mismatch_counts[2]},
-                       {"fragile", r.kind_mismatch_counts[3]}};
+    k["mismatches"] = classes_json(r.kind_mismatch_counts);
     verdicts["polygon_kind"] = k;
   }
   out["reading"] = r.as_double ? "as_double" : "exact";
