@@ -72,6 +72,7 @@ add_library(concur
   src/json_line.cpp
   src/exact/field.cpp
   src/exact/planar.cpp
+  src/exact/pyramid.cpp
   src/exact/oracle.cpp
   src/exact/embedding.cpp
   src/exact/roots.cpp

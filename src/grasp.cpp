@@ -49,6 +49,41 @@ bool surely_not_collinear(const std::array<contact, 3>& cs) {
   return false;
 }
 
+rational dot(const vector_3& a, const vector_3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+vector_3 cross(const vector_3& a, const vector_3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+/// A pyramid's checks (contact::edges), in O(m): the count, each edge
+/// non-zero, in lowest terms and into the object (edge . normal > 0, which
+/// also makes the cone pointed), and not all in one plane (a flat pyramid
+/// has no interior, and force closure asks for forces inside the cones).
+template <class Lowest>
+void check_pyramid(contact& c, const std::string& at, Lowest&& lowest) {
+  const std::size_t m = c.edges.size();
+  if (m < 3 || m > max_pyramid_edges)
+    fail(at + ".edges", "a pyramid needs 3 to " + std::to_string(max_pyramid_edges) + " edges, got " +
+                            std::to_string(m));
+  for (std::size_t j = 0; j < m; ++j) {
+    const std::string field = at + ".edges[" + std::to_string(j) + "]";
+    vector_3& e = c.edges[j];
+    for (int d = 0; d < 3; ++d) lowest(e[static_cast<std::size_t>(d)], [&] { return field + "[" + std::to_string(d) + "]"; });
+    if (is_zero(e)) fail(field, "edge must be non-zero, got " + show(e));
+    if (sgn(dot(e, c.inward_normal)) <= 0)
+      fail(field, "edge " + show(e) + " does not point into the object (edge . normal = " +
+                      to_string(dot(e, c.inward_normal)) + ", must be > 0; edges take the normal's convention)");
+  }
+  // Not all in one plane: a first edge not parallel to e_0, then one off their plane.
+  std::size_t b = 1;
+  while (b < m && is_zero(cross(c.edges[0], c.edges[b]))) ++b;
+  bool solid = false;
+  if (b < m) {
+    const vector_3 plane = cross(c.edges[0], c.edges[b]);
+    for (std::size_t j = 1; j < m && !solid; ++j) solid = sgn(dot(plane, c.edges[j])) != 0;
+  }
+  if (!solid) fail(at + ".edges", "the edges lie in one plane: a flat pyramid has no interior");
+}
+
 }  // namespace
 
 std::string to_string(const rational& value) { return value.get_str(); }
@@ -87,6 +122,7 @@ void grasp::validate(bool canonical) {
         fail("contacts[" + std::to_string(i) + "].mu",
              "friction coefficient must be >= 0, got " + to_string(*c.friction_coefficient));
     }
+    if (!c.edges.empty()) check_pyramid(c, at, lowest);
   }
   if (!surely_not_collinear(contacts_)) check_not_collinear();
 }
@@ -158,8 +194,11 @@ grasp make_grasp(const std::array<std::array<double, 3>, 3>& positions,
 
 grasp with_normals_reversed(const grasp& g) {
   std::array<contact, 3> cs = g.contacts();
-  for (contact& c : cs)
+  for (contact& c : cs) {
     for (rational& x : c.inward_normal) x = -x;
+    for (vector_3& e : c.edges)
+      for (rational& x : e) x = -x;
+  }
   return grasp(std::move(cs), g.friction_coefficient());
 }
 

@@ -64,6 +64,19 @@ struct reader {
     return r;
   }
 
+  /// A pyramid's edges: an array of 3-vectors, at most max_pyramid_edges
+  /// read (the count is checked before any is).
+  std::vector<vector_3> edges(const json& v, const std::string& field) const {
+    if (!v.is_array()) fail(field, "expected an array of [x, y, z] edge directions, got " + render(v));
+    if (v.size() < 3 || v.size() > max_pyramid_edges)
+      fail(field, "a pyramid needs 3 to " + std::to_string(max_pyramid_edges) + " edges, got " +
+                      std::to_string(v.size()));
+    std::vector<vector_3> out;
+    out.reserve(v.size());
+    for (std::size_t j = 0; j < v.size(); ++j) out.push_back(vector(v[j], field + "[" + std::to_string(j) + "]"));
+    return out;
+  }
+
   grasp record() const {
     const json& root = doc.dom;
     if (!root.is_object()) fail("record", "expected a JSON object, got " + render(root));
@@ -81,6 +94,7 @@ struct reader {
       contacts[i].position = vector(member(c, "position", at), at + ".position");
       contacts[i].inward_normal = vector(member(c, "normal", at), at + ".normal");
       if (auto it = c.find("mu"); it != c.end()) contacts[i].friction_coefficient = number(*it, at + ".mu");
+      if (auto it = c.find("edges"); it != c.end()) contacts[i].edges = edges(*it, at + ".edges");
     }
     return grasp(std::move(contacts), mu);
   }
@@ -200,6 +214,7 @@ class plain_reader {
         return false;
       if (!position || !normal) return false;
       if (!mu) c.friction_coefficient.reset();  // a grasp used before may have had one
+      c.edges.clear();                          // this reader leaves pyramids to the full one
     }
     return eat(']');
   }
@@ -220,8 +235,11 @@ void detail::read_grasp(std::string_view line, const read_options& options, gras
     g = reader{doc, options}.record();
   }
   if (options.outward_normals)  // exact; a valid grasp stays valid
-    for (contact& c : detail::grasp_access::contacts(g))
+    for (contact& c : detail::grasp_access::contacts(g)) {
       for (rational& x : c.inward_normal) mpq_neg(x.get_mpq_t(), x.get_mpq_t());
+      for (vector_3& e : c.edges)  // in the normals' convention
+        for (rational& x : e) mpq_neg(x.get_mpq_t(), x.get_mpq_t());
+    }
 }
 
 record read_record(std::string_view line, const read_options& options) {

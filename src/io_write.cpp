@@ -108,6 +108,23 @@ void write_judgment(json_text& o, const judge_result& r) {
     o.key("tangent").boolean(s.tangent);
     o.key("delta_deg").number(s.delta_deg);
     o.key("half_angle_deg").number(s.half_angle_deg);
+    if (s.pyramid_edges > 0) {  // additive, for pyramid contacts only
+      o.key("model").string("pyramid");
+      o.key("edges").integer(static_cast<int>(s.pyramid_edges));
+      o.key("boundary");
+      if (s.boundary) {
+        o.open('[');
+        for (const vector_3& b : *s.boundary) {
+          o.open('[');
+          for (const rational& x : b) o.string(to_string(x));
+          o.close(']');
+        }
+        o.close(']');
+      } else {
+        o.null();
+      }
+      o.key("cone_half_angle_deg").number(s.cone_half_angle_deg);
+    }
     o.close('}');
   }
   o.close(']');

@@ -11,6 +11,7 @@ planar_input input_of(const grasp& g) {
     in.position[k] = &g[i].position;
     in.normal[k] = &g[i].inward_normal;
     in.mu[k] = &g.friction_coefficient(i);
+    if (!g[i].edges.empty()) in.edges[k] = &g[i].edges;
   }
   return in;
 }

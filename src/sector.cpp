@@ -20,6 +20,16 @@ std::array<sector_info, 3> sectors_of(const prepared& p) {
     // Approximations only: the decisions above were made exactly.
     s.delta_deg = std::isinf(se.tan2_delta) ? 90.0 : std::atan(std::sqrt(se.tan2_delta)) * deg;
     if (se.exists) s.half_angle_deg = std::atan(std::sqrt(se.tan2_half_angle)) * deg;
+    if (se.pyramid_edges > 0) {
+      s.pyramid_edges = se.pyramid_edges;
+      if (se.cone_tan2_half_angle >= 0) s.cone_half_angle_deg = std::atan(std::sqrt(se.cone_tan2_half_angle)) * deg;
+      if (se.exists) {
+        std::array<vector_3, 2> b;
+        for (int sd = 0; sd < 2; ++sd)
+          for (int d = 0; d < 3; ++d) b[sd][d] = rational(se.boundary3[sd][d]);
+        s.boundary = b;
+      }
+    }
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace concur {
 
@@ -23,7 +24,17 @@ struct contact {
   vector_3 inward_normal;  ///< surface normal pointing into the object; any length > 0
   /// Per-contact friction coefficient; overrides the grasp's when set.
   std::optional<rational> friction_coefficient;
+  /// The pyramid model (docs/pyramids.md): the friction cone's edge
+  /// directions, given in the same convention as the normal (each with
+  /// edge . normal > 0), 3 to max_pyramid_edges of them, not all in one
+  /// plane.  The contact's forces are then the cone they span, and the
+  /// friction coefficient serves only the comparison with the circular
+  /// cone.  Empty: the circular cone of the contact's friction coefficient.
+  std::vector<vector_3> edges = {};
 };
+
+/// The most edges a pyramid may have (the wedge costs O(m^2) per contact).
+constexpr std::size_t max_pyramid_edges = 64;
 
 namespace detail {
 struct grasp_access;
@@ -45,8 +56,10 @@ constexpr std::size_t max_number_bits = 1536;
 ///
 /// @throws std::invalid_argument (from the constructor) naming the field and
 ///         its value when a normal is zero, a friction coefficient is
-///         negative, a number needs more than max_number_bits, or the
-///         contacts are coincident or collinear (K = 0).
+///         negative, a number needs more than max_number_bits, the
+///         contacts are coincident or collinear (K = 0), or a pyramid is
+///         invalid (fewer than 3 or more than max_pyramid_edges edges, an
+///         edge zero or not pointing into the object, all edges in one plane).
 /// Exactness: exact (all data are rationals).
 class grasp {
  public:
@@ -58,6 +71,10 @@ class grasp {
   const rational& friction_coefficient() const { return mu_; }
   /// The friction coefficient in force at contact i (0-based): its own, else mu.
   const rational& friction_coefficient(int i) const;
+  /// Whether some contact has a pyramid cone (contact::edges).
+  bool has_pyramid() const {
+    return !contacts_[0].edges.empty() || !contacts_[1].edges.empty() || !contacts_[2].edges.empty();
+  }
 
  private:
   friend struct detail::grasp_access;
@@ -90,9 +107,10 @@ grasp make_grasp_strided(const double* positions, const double* inward_normals, 
                          std::ptrdiff_t coord_stride, double friction_coefficient,
                          const double* per_contact_mu = nullptr);
 
-/// The same contacts with every normal negated: a grasp given with outward
-/// normals (as most mesh and grasp libraries store them) made inward, and
-/// back.  Exactness: exact.
+/// The same contacts with every normal negated (and every pyramid edge, given
+/// in the normals' convention): a grasp given with outward normals (as most
+/// mesh and grasp libraries store them) made inward, and back.
+/// Exactness: exact.
 grasp with_normals_reversed(const grasp& g);
 
 /// The exact value of a finite double.

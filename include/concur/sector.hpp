@@ -28,6 +28,20 @@ struct sector_info {
   /// How close existence came to a tie: exact when tangent, near when no
   /// double evaluation could settle it (judge_result::ties).
   tie_level tie = tie_level::none;
+
+  // The pyramid model (contact::edges, docs/pyramids.md): the sector is the
+  // wedge the pyramid leaves in the contact plane, `half_angle_deg` half its
+  // opening angle.
+  /// The pyramid's number of edges; 0 for the circular cone.
+  std::size_t pyramid_edges = 0;
+  /// The wedge's boundary directions in the object frame, clockwise (d-) then
+  /// counter-clockwise (d+) seen from K, when the sector exists: integer
+  /// vectors, each in lowest terms.  Exactness: exact.
+  std::optional<std::array<vector_3, 2>> boundary;
+  /// The circular cone's sector half-angle at the contact's friction
+  /// coefficient, for comparison (how much the pyramid narrows it); empty
+  /// when that sector does not exist.  Exactness: double approximation.
+  std::optional<double> cone_half_angle_deg;
 };
 
 /// The three sectors of a grasp, contact order.

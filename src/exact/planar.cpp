@@ -2,6 +2,8 @@
 // interval frame (from doubles directly when it can), and the embedding back.
 #include "exact/planar.hpp"
 
+#include "exact/pyramid.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -43,7 +45,7 @@ bool sector_near_tie(long bits_num, long bits_a2, long bits_b2) { return bits_nu
 }  // namespace
 
 planar_data::planar_data(const planar_input& in, bool from_doubles, plane_embedding& embedding) {
-  if (!from_doubles || !set_up_from_doubles(in, embedding)) integers(in, &embedding);
+  if (!from_doubles || in.has_pyramid() || !set_up_from_doubles(in, embedding)) integers(in, &embedding);
 }
 
 namespace {
@@ -391,6 +393,13 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
     if (full) {
       mpz_mul(tmp.get_mpz_t(), c.get_mpz_t(), c.get_mpz_t());
       se.tan2_delta = sgn(perp) == 0 ? HUGE_VAL : approx(tmp, perp);
+    }
+    if (g.edges[i]) {  // the pyramid model: the wedge, and the circular cone's angle beside it
+      assert(full);    // a pyramid never takes the double setup
+      mpz_class cone_num = p * p * perp - q * q * c * c;
+      se.cone_tan2_half_angle = sgn(perp) > 0 && sgn(cone_num) > 0 ? approx(cone_num, q * q * nn * kk) : -1;
+      pyramid_sector(*g.edges[i], k, kk, u, v, iso, se);
+      continue;
     }
     if (sgn(perp) == 0) continue;  // normal along K: the plane meets the cone at the apex only
     // D_spec = (mu^2 (N k - c^2) - c^2) / (N k^2) = num / (q^2 N k^2).

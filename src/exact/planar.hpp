@@ -25,6 +25,7 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "concur/tie_level.hpp"
 #include "exact/embedding.hpp"
@@ -38,6 +39,9 @@ namespace concur::detail {
 struct planar_input {
   std::array<const std::array<mpq_class, 3>*, 3> position, normal;
   std::array<const mpq_class*, 3> mu;  ///< the friction coefficient at each contact
+  /// Contact i's pyramid edges (contact::edges), or null for its circular cone.
+  std::array<const std::vector<std::array<mpq_class, 3>>*, 3> edges{};
+  bool has_pyramid() const { return edges[0] || edges[1] || edges[2]; }
 };
 
 /// Exact, integer planar data of one sector (meaningful when it exists).
@@ -51,6 +55,11 @@ struct sector_exact {
   /// How close existence was: exact when tangent (D = 0), near when a double
   /// evaluation of D's numerator could not know its sign (sector_near_tie).
   tie_level tie = tie_level::none;
+  // The pyramid model (src/exact/pyramid.cpp): s and w are M(b+) + M(b-) and
+  // M(b+) - M(b-), D = 1, so that the boundaries are 2 M(b-+).
+  std::size_t pyramid_edges = 0;                      ///< m for a pyramid, 0 for the circular cone
+  std::array<std::array<mpz_class, 3>, 2> boundary3;  ///< pyramid: b-, b+ in the object frame (integers), when exists
+  double cone_tan2_half_angle = -1;                   ///< pyramid: the circular cone's tan^2 psi (-1: no sector)
 };
 
 class planar_data {

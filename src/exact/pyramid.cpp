@@ -1,0 +1,142 @@
+// The pyramid model's sector: the wedge a polyhedral friction cone leaves in
+// the contact plane, exactly (docs/pyramids.md).
+#include "exact/pyramid.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace concur::detail {
+namespace {
+
+using z3 = std::array<mpz_class, 3>;
+using z2 = std::array<mpz_class, 2>;
+
+mpz_class dot(const z3& a, const z3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+int cross_sign(const z2& a, const z2& b) { return sgn(mpz_class(a[0] * b[1] - a[1] * b[0])); }
+long bits(const mpz_class& z) { return sgn(z) == 0 ? 0 : static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2)); }
+
+/// The positive integer multiple l x of a rational vector (l the lcm of its denominators).
+z3 cleared(const std::array<mpq_class, 3>& x) {
+  mpz_class l = x[0].get_den();
+  for (int d = 1; d < 3; ++d) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x[d].get_den_mpz_t());
+  z3 z;
+  for (int d = 0; d < 3; ++d) z[d] = l / x[d].get_den() * x[d].get_num();
+  return z;
+}
+
+/// x divided by the gcd of its coordinates (a positive factor: the same direction).
+void reduce(z3& x) {
+  mpz_class g;
+  mpz_gcd(g.get_mpz_t(), x[0].get_mpz_t(), x[1].get_mpz_t());
+  mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), x[2].get_mpz_t());
+  if (sgn(g) > 0 && g != 1)
+    for (mpz_class& c : x) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), g.get_mpz_t());
+}
+
+/// x scaled to unit size in long double: an approximation only.
+std::array<long double, 3> approx_unit(const z3& x) {
+  long e = 0;
+  for (const mpz_class& c : x) e = std::max(e, bits(c));
+  std::array<long double, 3> a;
+  long double n = 0;
+  for (int d = 0; d < 3; ++d) {
+    long ec = 0;
+    const long double m = sgn(x[d]) == 0 ? 0.0L : mpz_get_d_2exp(&ec, x[d].get_mpz_t());
+    a[d] = std::ldexp(m, static_cast<int>(std::max(ec - e, -16000L)));
+    n += a[d] * a[d];
+  }
+  n = std::sqrt(n);
+  for (long double& c : a) c /= n;
+  return a;
+}
+
+}  // namespace
+
+void pyramid_sector(const std::vector<std::array<mpq_class, 3>>& edges, const z3& k, const mpz_class& kk, const z3& u,
+                    const z3& v, long iso, sector_exact& se) {
+  const std::size_t m = edges.size();
+  se.pyramid_edges = m;
+  std::vector<z3> e(m);
+  std::vector<mpz_class> c(m);  // e_j . K
+  bool positive = false, negative = false, zero = false;
+  // A near tie: every edge on one side is within 2^-50 of the plane
+  // (relative to |e| |K|), where double evaluation could not tell its side.
+  bool positive_far = false, negative_far = false;
+  for (std::size_t j = 0; j < m; ++j) {
+    e[j] = cleared(edges[j]);
+    c[j] = dot(e[j], k);
+    const int s = sgn(c[j]);
+    const bool far = 2 * bits(c[j]) + 100 >= bits(dot(e[j], e[j])) + bits(kk);
+    positive = positive || s > 0;
+    negative = negative || s < 0;
+    zero = zero || s == 0;
+    positive_far = positive_far || (s > 0 && far);
+    negative_far = negative_far || (s < 0 && far);
+  }
+  const bool near = (positive && !positive_far) || (negative && !negative_far);
+  auto map = [&](const z3& x) { return z2{mpz_class(dot(x, u) << static_cast<mp_bitcnt_t>(iso)), dot(x, v)}; };
+
+  // The candidates: edges in the plane, and the plane's crossings of the
+  // pairs on opposite sides (positive combinations of edges, never 0: the
+  // pyramid is pointed).
+  std::vector<z3> candidates;
+  for (std::size_t j = 0; j < m; ++j)
+    if (sgn(c[j]) == 0) candidates.push_back(e[j]);
+  if (positive && negative)
+    for (std::size_t a = 0; a < m; ++a) {
+      if (sgn(c[a]) <= 0) continue;
+      for (std::size_t b = 0; b < m; ++b) {
+        if (sgn(c[b]) >= 0) continue;
+        z3 x;
+        for (int d = 0; d < 3; ++d) x[d] = c[a] * e[b][d] - c[b] * e[a][d];
+        candidates.push_back(std::move(x));
+      }
+    }
+
+  se.d = 0;
+  if (!(positive && negative)) {  // the plane misses the interior: it touches P (tangent) or meets only the apex
+    se.exists = false;
+    se.tangent = zero;
+    se.tie = zero ? tie_level::exact : near ? tie_level::near : tie_level::none;
+    if (zero) {  // the ray (or a direction inside the face) it touches P along
+      z3 sum = {0, 0, 0};
+      for (const z3& x : candidates)
+        for (int d = 0; d < 3; ++d) sum[d] += x[d];
+      reduce(sum);
+      se.s = map(sum);
+    }
+    return;
+  }
+  // The wedge is pointed (inside P), so orientation orders its directions:
+  // one pass keeps the clockwise-most (b-) and the counter-clockwise-most (b+).
+  std::vector<z2> planar;
+  planar.reserve(candidates.size());
+  for (const z3& x : candidates) planar.push_back(map(x));
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t t = 1; t < planar.size(); ++t) {
+    if (cross_sign(planar[hi], planar[t]) > 0) hi = t;
+    if (cross_sign(planar[t], planar[lo]) > 0) lo = t;
+  }
+  z3 minus_dir = candidates[lo], plus_dir = candidates[hi];
+  reduce(minus_dir);
+  reduce(plus_dir);
+  const z2 mm = map(minus_dir), mp = map(plus_dir);
+  // A solid pyramid crossed by the plane leaves a 2-dimensional wedge.
+  assert(cross_sign(mm, mp) > 0);
+  se.exists = true;
+  se.tangent = false;
+  se.tie = near ? tie_level::near : tie_level::none;
+  for (int d = 0; d < 2; ++d) {
+    se.s[d] = mp[d] + mm[d];
+    se.w[d] = mp[d] - mm[d];
+  }
+  se.d = 1;
+  se.boundary3 = {minus_dir, plus_dir};
+  // tan^2 of half the wedge's opening angle theta: (1 - cos theta) / (1 + cos theta).
+  const auto a = approx_unit(minus_dir), b = approx_unit(plus_dir);
+  const long double cos_theta = std::clamp(a[0] * b[0] + a[1] * b[1] + a[2] * b[2], -1.0L, 1.0L);
+  se.tan2_half_angle = static_cast<double>((1 - cos_theta) / (1 + cos_theta));
+}
+
+}  // namespace concur::detail
