@@ -55,6 +55,13 @@ void check_width(const int_polynomial& p, const char* what, std::size_t limit = 
 
 /// The scale directions m_i: 1 for a grasp-wide mu, mu_i for per-contact grasps.
 std::array<mpq_class, 3> directions(const grasp& g, friction_parameter& parameter) {
+  // Under the pyramid model friction is a cone of given edges, with no
+  // coefficient to vary (docs/pyramids.md).
+  for (int i = 0; i < 3; ++i)
+    if (!g[i].edges.empty())
+      throw std::invalid_argument("contacts[" + std::to_string(i) +
+                                  "].edges: the critical friction coefficient is defined for circular cones, "
+                                  "and this contact has a pyramid");
   bool per_contact = false;
   for (int i = 0; i < 3; ++i) per_contact = per_contact || g[i].friction_coefficient.has_value();
   parameter = per_contact ? friction_parameter::scale : friction_parameter::mu;

@@ -15,6 +15,12 @@ float_reference::grasp to_doubles(const grasp& g) {
       f.inward_normal[i][d] = nearest_double(g[i].inward_normal[d], at + ".normal[" + std::to_string(d) + "]");
     }
     if (g[i].friction_coefficient) f.contact_mu[i] = nearest_double(*g[i].friction_coefficient, at + ".mu");
+    for (std::size_t j = 0; j < g[i].edges.size(); ++j) {
+      std::array<double, 3> e;
+      for (int d = 0; d < 3; ++d)
+        e[d] = nearest_double(g[i].edges[j][d], at + ".edges[" + std::to_string(j) + "][" + std::to_string(d) + "]");
+      f.edges[i].push_back(e);
+    }
   }
   f.mu = nearest_double(g.friction_coefficient(), "mu");
   return f;

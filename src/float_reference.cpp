@@ -88,6 +88,35 @@ region intersect(const std::vector<half_plane>& hs, const std::vector<v2>& rays,
   return out;
 }
 
+/// A pyramid's wedge in the plane of unit normal k, the way float code does
+/// it: edges within eps of the plane count as in it; the crossings of the
+/// faces' pairs and the edges in the plane, and the two extreme of them
+/// (by the angle about k).  False when the plane misses the interior.
+bool pyramid_wedge(const std::vector<v3>& edges, const v3& k, double eps, v3& cw, v3& ccw) {
+  std::vector<v3> e;
+  std::vector<double> c;
+  bool pos = false, neg = false;
+  for (const v3& x : edges) {
+    e.push_back(unit(x));
+    c.push_back(dot(e.back(), k));
+    pos = pos || c.back() > eps;
+    neg = neg || c.back() < -eps;
+  }
+  if (!(pos && neg)) return false;
+  std::vector<v3> cand;
+  for (std::size_t j = 0; j < e.size(); ++j)
+    if (std::abs(c[j]) <= eps) cand.push_back(unit(sub(e[j], mul(c[j], k))));
+  for (std::size_t a = 0; a < e.size(); ++a)
+    for (std::size_t b = 0; b < e.size(); ++b)
+      if (c[a] > eps && c[b] < -eps) cand.push_back(unit(sub(mul(c[a], e[b]), mul(c[b], e[a]))));
+  cw = ccw = cand[0];
+  for (const v3& x : cand) {
+    if (dot(cross(ccw, x), k) > 0) ccw = x;
+    if (dot(cross(x, cw), k) > 0) cw = x;
+  }
+  return dot(cross(cw, ccw), k) > eps;
+}
+
 }  // namespace
 
 result judge(const grasp& g, const options& opt) {
@@ -119,20 +148,30 @@ result judge(const grasp& g, const options& opt) {
     const double lambda = std::acos(std::max(-1.0, std::min(1.0, dot(k, nb))));
     const double delta = std::abs(pi / 2 - lambda), alpha = std::atan(mu);
     s.delta_deg = delta * 180 / pi;
-    if (!(delta < alpha)) {  // Step 1
-      all = false;
-      continue;
+    v3 ns, n1, n2;  // the sector's axis and its counter-clockwise and clockwise boundaries
+    if (!g.edges[i].empty()) {  // Step 1 under the pyramid model: the wedge
+      if (!pyramid_wedge(g.edges[i], k, eps, n2, n1)) {
+        all = false;
+        continue;
+      }
+      ns = unit(add(n1, n2));
+      psi[i] = std::acos(std::max(-1.0, std::min(1.0, dot(n1, n2)))) / 2;
+    } else {
+      if (!(delta < alpha)) {  // Step 1
+        all = false;
+        continue;
+      }
+      if (opt.formula == half_angle_formula::corrected)
+        psi[i] = std::acos(std::min(1.0, std::cos(alpha) / std::cos(delta)));
+      else
+        psi[i] = std::asin(std::sqrt(std::max(0.0, 1 - std::pow(std::tan(delta) / std::tan(alpha), 2))));
+      ns = unit(sub(nb, mul(dot(nb, k), k)));
+      const v3 ks = cross(k, ns);
+      n1 = unit(add(mul(std::cos(psi[i]), ns), mul(std::sin(psi[i]), ks)));
+      n2 = unit(sub(mul(std::cos(psi[i]), ns), mul(std::sin(psi[i]), ks)));
     }
     s.exists = true;
-    if (opt.formula == half_angle_formula::corrected)
-      psi[i] = std::acos(std::min(1.0, std::cos(alpha) / std::cos(delta)));
-    else
-      psi[i] = std::asin(std::sqrt(std::max(0.0, 1 - std::pow(std::tan(delta) / std::tan(alpha), 2))));
     s.half_angle_deg = psi[i] * 180 / pi;
-    const v3 ns = unit(sub(nb, mul(dot(nb, k), k)));
-    const v3 ks = cross(k, ns);
-    const v3 n1 = unit(add(mul(std::cos(psi[i]), ns), mul(std::sin(psi[i]), ks)));
-    const v3 n2 = unit(sub(mul(std::cos(psi[i]), ns), mul(std::sin(psi[i]), ks)));
     apex[i] = to2(sub(g.position[i], g.position[0]));
     axis[i] = to2(ns);
     dir[i] = {to2(n1), to2(n2)};

@@ -240,6 +240,12 @@ std::string certified_record(const std::string& id, const grasp& g, bool outward
     j["normal"] = {to_string(sense * c.inward_normal[0]), to_string(sense * c.inward_normal[1]),
                    to_string(sense * c.inward_normal[2])};
     if (c.friction_coefficient) j["mu"] = to_string(*c.friction_coefficient);
+    if (!c.edges.empty()) {
+      ojson es = ojson::array();
+      for (const vector_3& e : c.edges)
+        es.push_back({to_string(sense * e[0]), to_string(sense * e[1]), to_string(sense * e[2])});
+      j["edges"] = es;
+    }
     cs.push_back(j);
   }
   o["contacts"] = cs;
@@ -257,6 +263,9 @@ grasp rounded_to_doubles(const grasp& g) {
       c.inward_normal[d] = rational(nearest_double(c.inward_normal[d], at + ".normal[" + std::to_string(d) + "]"));
     }
     if (c.friction_coefficient) c.friction_coefficient = rational(nearest_double(*c.friction_coefficient, at + ".mu"));
+    for (std::size_t j = 0; j < c.edges.size(); ++j)
+      for (int d = 0; d < 3; ++d)
+        c.edges[j][d] = rational(nearest_double(c.edges[j][d], at + ".edges[" + std::to_string(j) + "][" + std::to_string(d) + "]"));
   }
   return grasp(std::move(cs), rational(nearest_double(g.friction_coefficient(), "mu")));
 }
@@ -290,8 +299,48 @@ bool holds_only_doubles(const grasp& g) {
     for (int d = 0; d < 3; ++d)
       if (!is_double(c.position[d]) || !is_double(c.inward_normal[d])) return false;
     if (c.friction_coefficient && !is_double(*c.friction_coefficient)) return false;
+    for (const vector_3& e : c.edges)
+      for (const rational& x : e)
+        if (!is_double(x)) return false;
   }
   return true;
+}
+
+grasp with_pyramids(const grasp& g, std::size_t m) {
+  if (m < 3 || m > max_pyramid_edges)
+    throw std::invalid_argument("pyramid: 3 to " + std::to_string(max_pyramid_edges) + " edges, got " + std::to_string(m));
+  constexpr double two_pi = 6.28318530717958647692;
+  std::array<contact, 3> cs = g.contacts();
+  for (int i = 0; i < 3; ++i) {
+    contact& c = cs[static_cast<std::size_t>(i)];
+    std::array<double, 3> n;
+    for (int d = 0; d < 3; ++d) n[d] = c.inward_normal[d].get_d();
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& x : n) x /= len;
+    // a: n x (the axis n is least along), b = n x a.
+    int least = 0;
+    for (int d = 1; d < 3; ++d)
+      if (std::fabs(n[d]) < std::fabs(n[least])) least = d;
+    std::array<double, 3> axis = {0, 0, 0};
+    axis[least] = 1;
+    auto cross = [](const std::array<double, 3>& x, const std::array<double, 3>& y) {
+      return std::array<double, 3>{x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+    };
+    std::array<double, 3> a = cross(n, axis);
+    const double la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    for (double& x : a) x /= la;
+    const std::array<double, 3> b = cross(n, a);
+    const double mu = std::min(g.friction_coefficient(i).get_d(), 1e6);
+    c.edges.clear();
+    for (std::size_t j = 0; j < m; ++j) {
+      const double t = two_pi * static_cast<double>(j) / static_cast<double>(m);
+      const double ct = std::cos(t), st = std::sin(t);
+      vector_3 e;
+      for (int d = 0; d < 3; ++d) e[d] = rational(n[d] + mu * (ct * a[d] + st * b[d]));
+      c.edges.push_back(e);
+    }
+  }
+  return grasp(std::move(cs), g.friction_coefficient());
 }
 
 std::string certified_double_record(const std::string& id, const grasp& g, bool outward_normals) {
@@ -309,6 +358,14 @@ std::string certified_double_record(const std::string& id, const grasp& g, bool 
     o += std::string(i ? "," : "") + "{\"position\":" + vec(c.position, at + ".position") +
          ",\"normal\":" + vec(normal, at + ".normal");
     if (c.friction_coefficient) o += ",\"mu\":" + shortest(*c.friction_coefficient, at + ".mu");
+    if (!c.edges.empty()) {
+      o += ",\"edges\":[";
+      for (std::size_t j = 0; j < c.edges.size(); ++j) {
+        const vector_3& e = c.edges[j];
+        o += std::string(j ? "," : "") + vec({sense * e[0], sense * e[1], sense * e[2]}, at + ".edges[" + std::to_string(j) + "]");
+      }
+      o += "]";
+    }
     o += "}";
   }
   o += "],\"certified\":" + judgment_json(judge(g)) + "}";

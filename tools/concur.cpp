@@ -243,6 +243,11 @@ int main(int argc, char** argv) {
   gen->add_option("--count", count, "how many grasps")->capture_default_str()->check(CLI::NonNegativeNumber);
   gen->add_option("--seed", seed, "random seed; the same seed gives the same file")->capture_default_str();
   bool gen_as_double = false, gen_outward = false;
+  std::size_t gen_pyramid = 0;
+  gen->add_option("--pyramid", gen_pyramid,
+                  "give every contact an M-edge friction pyramid inscribed in its cone (doubles, as float code builds "
+                  "it), judged under the pyramid model")
+      ->check(CLI::Range(std::size_t{3}, concur::max_pyramid_edges));
   gen->add_flag("--outward-normals", gen_outward, "write every normal pointing out of the object (read with --outward-normals)");
   gen->add_flag("--as-double", gen_as_double,
                 "every number a binary64 value (the grasp rounded as float code reads it), written as its shortest "
@@ -307,6 +312,10 @@ int main(int argc, char** argv) {
   options.progress = isatty(fileno(stderr)) != 0;  // count and rate on a terminal only
   if (paper_eq4) options.float_options.formula = concur::float_reference::half_angle_formula::paper;
   std::ios::sync_with_stdio(false);
+  if (gen->parsed() && gen_pyramid > 0 && kind == "fc-tie") {
+    std::cerr << "concur generate: --kind fc-tie cannot take --pyramid: the tie is of the circular cones' mu*\n";
+    return 2;
+  }
   if (gen->parsed() && gen_as_double && kind == "fc-tie") {
     std::cerr << "concur generate: --kind fc-tie cannot be --as-double: rounding to binary64 moves mu* off the tie\n";
     return 2;
@@ -320,20 +329,21 @@ int main(int argc, char** argv) {
     concur::generator source(k, seed);  // one grasp at a time: memory flat in the count
     for (std::size_t n = 0; n < count; ++n) {
       const std::string id = kind + "-" + std::to_string(seed) + "-" + std::to_string(n);
-      if (!gen_as_double) {
-        std::cout << concur::certified_record(id, source.next(), gen_outward) << '\n';
-      } else {
-        // A grasp whose rounding is not a valid grasp (contacts rounded onto
-        // one line) is replaced by the next one: `count` lines all the same.
-        std::optional<concur::grasp> g;
-        while (!g) {
-          try {
-            g = concur::rounded_to_doubles(source.next());
-          } catch (const std::invalid_argument&) {
-          }
+      // A grasp whose rounding is not a valid grasp (contacts rounded onto
+      // one line) or whose pyramid is not is replaced by the next one:
+      // `count` lines all the same.
+      std::optional<concur::grasp> g;
+      while (!g) {
+        try {
+          concur::grasp x = source.next();
+          if (gen_as_double) x = concur::rounded_to_doubles(x);
+          g = gen_pyramid > 0 ? concur::with_pyramids(x, gen_pyramid) : std::move(x);
+        } catch (const std::invalid_argument&) {
         }
-        std::cout << concur::certified_double_record(id, *g, gen_outward) << '\n';
       }
+      std::cout << (gen_as_double ? concur::certified_double_record(id, *g, gen_outward)
+                                  : concur::certified_record(id, *g, gen_outward))
+                << '\n';
       if (!std::cout) return output_failed("generate");
     }
     std::cout.flush();

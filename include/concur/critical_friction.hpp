@@ -110,6 +110,8 @@ struct critical_options {
 /// coefficients give the directions of the scale).
 /// @throws std::runtime_error when the algebraic computation fails (CGAL
 ///         CORE reports an error); never for a valid grasp in tests.
+/// @throws std::invalid_argument naming `contacts[i].edges` for a grasp with
+///         a pyramid cone (no friction coefficient to vary), as profile() does.
 critical_friction critical_mu(const grasp& g, const critical_options& options = {});
 
 /// mu / mu*, the friction margin (for a per-contact grasp, 1 / lambda*):

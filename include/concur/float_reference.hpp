@@ -21,6 +21,8 @@ struct grasp {
   std::array<std::array<double, 3>, 3> position, inward_normal;
   double mu = 0;
   std::array<double, 3> contact_mu = {-1, -1, -1};
+  /// Contact i's pyramid edges (the pyramid model), empty for its circular cone.
+  std::array<std::vector<std::array<double, 3>>, 3> edges;
 };
 
 struct sector {

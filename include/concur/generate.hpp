@@ -55,6 +55,16 @@ std::string certified_record(const std::string& id, const grasp& g, bool outward
 /// rounded onto one line, a normal rounded to zero).
 grasp rounded_to_doubles(const grasp& g);
 
+/// g with an m-edge pyramid at every contact (the pyramid model, docs/pyramids.md),
+/// as float code builds one: edge j is n + mu (cos t_j a + sin t_j b),
+/// t_j = 2 pi j / m, for the unit normal n and an orthonormal a, b across it
+/// (mu the contact's, capped at 1e6), computed in doubles.  The edges are
+/// those doubles exactly, so the pyramid is inscribed in the circular cone
+/// only approximately; the judgment is of the pyramid as written.
+/// @throws std::invalid_argument when m is outside [3, max_pyramid_edges], or
+///         naming the field when an edge comes out invalid.
+grasp with_pyramids(const grasp& g, std::size_t m);
+
 /// Whether every number of g is a binary64 value exactly.
 bool holds_only_doubles(const grasp& g);
 
