@@ -43,6 +43,10 @@ if(CONCUR_BUILD_TOOLS AND PYTHON_EXECUTABLE)
   add_test(NAME cli_critical
            COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/critical)
   set_tests_properties(cli_critical PROPERTIES ENVIRONMENT "CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 900)
+  # The pyramid model against the face planes and the 6-D wrench test (exact rationals).
+  add_test(NAME cli_pyramid
+           COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/pyramid)
+  set_tests_properties(cli_pyramid PROPERTIES ENVIRONMENT "CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 900)
 endif()
 if(CONCUR_BUILD_PYTHON AND CONCUR_BUILD_TOOLS)
   add_test(NAME pytest COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
