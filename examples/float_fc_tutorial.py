@@ -26,10 +26,13 @@ import numpy as np
 from scipy.optimize import linprog
 
 
-def pyramid_wrenches(position, normal, mu, edges=8):
+def pyramid_wrenches(position, normal, mu, edges=8, given=None):
     """The primitive wrenches of one contact: unit inward normal n, two unit
     tangents, edge forces n + mu (cos a t1 + sin a t2) (on the cone's
-    surface: the pyramid is inscribed in the cone)."""
+    surface: the pyramid is inscribed in the cone), or the `given` edge
+    forces (a corpus of `generate --pyramid`)."""
+    if given is not None:
+        return [np.concatenate([f, np.cross(position, f)]) for f in np.asarray(given, float)]
     n = normal / np.linalg.norm(normal)
     helper = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
     t1 = np.cross(n, helper)
@@ -43,12 +46,12 @@ def pyramid_wrenches(position, normal, mu, edges=8):
     return out
 
 
-def force_closure(positions, normals, mus, edges=8, tol=1e-9):
+def force_closure(positions, normals, mus, edges=8, tol=1e-9, given=(None, None, None)):
     """Float force closure: W (6 x 3*edges) has rank 6 and W lambda = 0 for
     some lambda > tol with sum(lambda) = 1 (maximise the smallest lambda)."""
     columns = []
-    for p, n, mu in zip(positions, normals, mus):
-        columns += pyramid_wrenches(np.asarray(p, float), np.asarray(n, float), float(mu), edges)
+    for p, n, mu, e in zip(positions, normals, mus, given):
+        columns += pyramid_wrenches(np.asarray(p, float), np.asarray(n, float), float(mu), edges, e)
     W = np.array(columns).T
     if np.linalg.matrix_rank(W, tol=1e-9) < 6:
         return False
@@ -74,15 +77,22 @@ def run(cli, *args, stdin=None):
     return r
 
 
-def validate_corpus(cli, kind, count, seed, fragile_margin):
-    corpus = run(cli, "generate", "--kind", kind, "--count", str(count), "--seed", str(seed), "--as-double").stdout
+def validate_corpus(cli, kind, count, seed, fragile_margin, pyramid=False):
+    """With `pyramid`, the corpus carries the 8-edge pyramids themselves
+    (generate --pyramid 8): the test uses those edges, and concur judges the
+    same pyramids exactly (the test under its own model)."""
+    extra = ["--pyramid", "8"] if pyramid else []
+    corpus = run(cli, "generate", "--kind", kind, "--count", str(count), "--seed", str(seed), "--as-double",
+                 *extra).stdout
     verdicts = []
     for line in corpus.splitlines():
         g = json.loads(line)
         positions = [c["position"] for c in g["contacts"]]
         normals = [c["normal"] for c in g["contacts"]]
         mus = [c.get("mu", g["mu"]) for c in g["contacts"]]
-        verdicts.append(json.dumps({"id": g["id"], "force_closure": force_closure(positions, normals, mus)}))
+        given = [c.get("edges") for c in g["contacts"]]
+        verdicts.append(json.dumps({"id": g["id"], "force_closure": force_closure(positions, normals, mus,
+                                                                                   given=given)}))
     with tempfile.TemporaryDirectory() as d:
         gpath, vpath = os.path.join(d, "g.jsonl"), os.path.join(d, "v.jsonl")
         with open(gpath, "w") as f:
@@ -117,6 +127,9 @@ def main():
         for margin in (1e-6, 0.1):
             rows.append((f"`{kind}` (seed {seed}, {args.count}, `--as-double`)", margin,
                          validate_corpus(args.cli, kind, args.count, seed, margin)))
+    for kind, seed in (("random", 1), ("near", 1)):  # the same test under its own model
+        rows.append((f"`{kind}` (seed {seed}, {args.count}, `--as-double --pyramid 8`)", 1e-6,
+                     validate_corpus(args.cli, kind, args.count, seed, 1e-6, pyramid=True)))
     text = table(rows)
     if args.markdown:
         print("<!-- tutorial table: python3 examples/float_fc_tutorial.py --markdown -->")
