@@ -94,6 +94,21 @@ concur::grasp to_grasp(const py::dict& d) {
     contacts[i].position = to_vector(member(c, "position", at), at + ".position");
     contacts[i].inward_normal = to_vector(member(c, "normal", at), at + ".normal");
     if (c.contains("mu")) contacts[i].friction_coefficient = to_rational(c["mu"], at + ".mu");
+    if (c.contains("edges")) {  // the pyramid model (docs/pyramids.md)
+      const py::handle es = c["edges"];
+      const std::string field = at + ".edges";
+      const bool text = py::isinstance<py::str>(es) || py::isinstance<py::bytes>(es);
+      if (text || !py::isinstance<py::sequence>(es))
+        throw std::invalid_argument(field + ": expected a sequence of [x, y, z] edge directions, got " +
+                                    py::repr(es).cast<std::string>().substr(0, 80));
+      const py::sequence eseq = py::reinterpret_borrow<py::sequence>(es);
+      const std::size_t m = static_cast<std::size_t>(py::len(eseq));
+      if (m < 3 || m > concur::max_pyramid_edges)  // before any is read
+        throw std::invalid_argument(field + ": a pyramid needs 3 to " + std::to_string(concur::max_pyramid_edges) +
+                                    " edges, got " + std::to_string(m));
+      for (std::size_t j = 0; j < m; ++j)
+        contacts[i].edges.push_back(to_vector(eseq[j], field + "[" + std::to_string(j) + "]"));
+    }
   }
   return concur::grasp(std::move(contacts), mu);
 }

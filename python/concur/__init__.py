@@ -49,9 +49,10 @@ def judge(grasp, outward_normals=False):
     """Judge one grasp, given as the JSON contract's dict.
 
     ``grasp`` is ``{"id": any, "mu": NUM, "contacts": [{"position": [x, y, z],
-    "normal": [x, y, z], "mu": NUM (optional)} x 3]}`` with NUM a float, int,
-    Fraction or str; normals point into the object, or out of it with
-    ``outward_normals=True`` (each is then negated, exactly).
+    "normal": [x, y, z], "mu": NUM (optional), "edges": [[x, y, z], ...]
+    (optional: a pyramid cone, docs/pyramids.md)} x 3]}`` with NUM a float,
+    int, Fraction or str; normals point into the object, or out of it with
+    ``outward_normals=True`` (each is then negated, exactly, with the edges).
 
     Returns the contract's dict (docs/cli.md): ``id``; ``exists`` (the paper's
     "the polygon exists", exact); ``sectors`` (``exists``, ``tangent`` exact;

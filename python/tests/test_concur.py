@@ -209,3 +209,28 @@ def test_one_version_everywhere():
     assert concur.__version__ == version
     cli = subprocess.run([os.environ["CONCUR_CLI"], "--version"], capture_output=True, text=True, check=True)
     assert cli.stdout.strip() == "concur " + version
+
+
+def test_pyramid_contacts_from_python():
+    # The pyramid model through the dict: the wedge of hand-derived edges
+    # (docs/pyramids.md), the same as the CLI's line, and errors naming the field.
+    g = {"id": "pyr", "mu": "1/2", "contacts": [
+        {"position": [0, 0, 0], "normal": [1, 1, 0], "edges": [[2, 2, 1], [2, 2, -1], [3, 1, 0], [1, 3, 0]]},
+        {"position": [4, 0, 0], "normal": [-1, 1, 0]},
+        {"position": [2, 3, 0], "normal": [0, -1, 0]}]}
+    r = concur.judge(g)
+    assert r["sectors"][0]["model"] == "pyramid"
+    assert r["sectors"][0]["boundary"] == [["3", "1", "0"], ["1", "3", "0"]]
+    assert json.loads(concur.judge_line(json.dumps(g))) == r
+    flipped = json.loads(json.dumps(g))
+    for c in flipped["contacts"]:
+        c["normal"] = [-x for x in c["normal"]]
+        if "edges" in c:
+            c["edges"] = [[-x for x in e] for e in c["edges"]]
+    assert concur.judge(flipped, outward_normals=True) == r
+    g["contacts"][0]["edges"] = [[2, 2, 1], [2, 2, -1]]
+    with pytest.raises(ValueError, match=r"contacts\[0\]\.edges: a pyramid needs 3 to 64 edges, got 2"):
+        concur.judge(g)
+    g["contacts"][0]["edges"] = "abc"
+    with pytest.raises(ValueError, match=r"contacts\[0\]\.edges: expected a sequence"):
+        concur.judge(g)
