@@ -60,6 +60,13 @@ void add_comparison(validation_report& report, const std::string& id, const judg
   const std::array<std::optional<bool>, 3> claims = {claimed.criterion, claimed.exists, claimed.force_closure};
   const std::array<bool, 3> truth = {exact.criterion.verdict, exact.exists(), exact.forces.force_closure};
   const std::array<tie_level, 3> ties = {exact.ties.criterion, exact.ties.polygon, exact.ties.force_closure};
+  for (const sector_info& s : exact.sectors)
+    if (s.pyramid_edges > 0 && s.half_angle_deg && s.cone_half_angle_deg && *s.cone_half_angle_deg > 0) {
+      const double narrowing = 1 - *s.half_angle_deg / *s.cone_half_angle_deg;
+      ++report.pyramid_sectors;
+      report.pyramid_narrowing_sum += narrowing;
+      report.pyramid_narrowing_max = std::max(report.pyramid_narrowing_max, narrowing);
+    }
   for (int v = 0; v < 3; ++v) {
     if (!claims[v]) continue;
     const mismatch_class cls = classify(ties[v]);
@@ -292,6 +299,12 @@ std::string to_text(const validation_report& r, const report_options& options) {
     os << "warning: " << r.not_double_grasps << " of " << r.grasps_read
        << " grasps hold numbers that are not binary64 values: float code judged their roundings, these verdicts "
           "are for the exact values; validate with --as-double (or a corpus from generate --as-double)\n";
+  if (r.pyramid_sectors > 0) {
+    os << "pyramids: " << r.pyramid_sectors
+       << " sectors beside their circular cones' (docs/pyramids.md): half-angle narrowed by "
+       << 100 * r.pyramid_narrowing_sum / static_cast<double>(r.pyramid_sectors) << "% on average, at most "
+       << 100 * r.pyramid_narrowing_max << "%\n";
+  }
   for (int v = 0; v < 3; ++v) {
     const auto& m = r.matrices[v];
     const std::size_t n = m[0][0] + m[0][1] + m[1][0] + m[1][1];
@@ -430,6 +443,10 @@ std::string to_json(const validation_report& r) {
   }
   out["reading"] = r.as_double ? "as_double" : "exact";
   out["not_double_grasps"] = r.not_double_grasps;
+  if (r.pyramid_sectors > 0)  // additive: only when there are pyramids
+    out["pyramid"] = {{"sectors", r.pyramid_sectors},
+                      {"narrowing_mean", r.pyramid_narrowing_sum / static_cast<double>(r.pyramid_sectors)},
+                      {"narrowing_max", r.pyramid_narrowing_max}};
   out["verdicts"] = verdicts;
   // Ids are JSON text in canonical form (valid JSON): they go into the
   // output as values, verbatim (a tree would turn 1e400 into null), through

@@ -103,6 +103,12 @@ struct validation_report {
   /// (0.1, "1/3"): float code judged their roundings, not these values.
   std::size_t not_double_grasps = 0;
   std::size_t grasps_read = 0;  ///< grasp lines read (judged or not compared)
+  /// How much the pyramids (contact::edges, docs/pyramids.md) of the
+  /// compared grasps narrow their sectors: 1 - half_angle / cone_half_angle
+  /// over the pyramid sectors where both exist, as a count, a sum (for the
+  /// mean) and the largest.  Exactness: double approximations.
+  std::size_t pyramid_sectors = 0;
+  double pyramid_narrowing_sum = 0, pyramid_narrowing_max = 0;
   /// No mismatch, nothing unknown, missing, repeated or unreadable; null
   /// verdicts are listed but do not make a report unclean.
   bool clean() const {

@@ -470,3 +470,66 @@ def test_hand_derived_force_closure_tie():
         assert force_closure_6d(pos, edges) == closed  # the independent judge
         assert j["force_closure"] == closed, rec
         assert j["polygon"]["kind"] == ("polygon" if closed else "point"), j["polygon"]
+
+
+def test_validate_reports_how_much_pyramids_narrow_the_sectors(tmp_path):
+    import math
+    # Normals in the contact plane (delta = 0): an inscribed 8-edge pyramid's
+    # cut lies between the inscribed octagon's inradius and the cone, so each
+    # half-angle is in [atan(mu cos(pi/8)), atan(mu)].
+    mu = 0.5
+    base = {"mu": mu, "contacts": [
+        {"position": [0, 0, 0], "normal": [1, 1, 0]},
+        {"position": [4, 0, 0], "normal": [-1, 1, 0]},
+        {"position": [2, 3, 0], "normal": [0, -1, 0]}]}
+    src = tmp_path / "g.jsonl"
+    lines = []
+    for n in range(5):  # turned in the plane: other cuts of the octagon
+        g = json.loads(json.dumps(base))
+        g["id"] = f"turn{n}"
+        g["contacts"][0]["normal"] = [1, 1 + n / 4, 0]
+        lines.append(json.dumps(g))
+    src.write_text("\n".join(lines) + "\n")
+    # generate --pyramid builds the pyramids of generated grasps only; these
+    # use the same construction through a tiny corpus: take a generated
+    # corpus for the report, and check the bound on hand-built ones below.
+    corpus = run(["generate", "--kind", "random", "--count", "80", "--pyramid", "8", "--as-double"]).stdout
+    (tmp_path / "c.jsonl").write_text(corpus)
+    verdicts = run(["judge", "--engine", "float", "--as-double", str(tmp_path / "c.jsonl")]).stdout
+    (tmp_path / "v.jsonl").write_text(verdicts)
+    rep = run(["validate", str(tmp_path / "c.jsonl"), str(tmp_path / "v.jsonl"), "--as-double", "--json"])
+    report = json.loads(rep.stdout)
+    p = report["pyramid"]
+    sectors = [s for l in corpus.splitlines() for s in json.loads(l)["certified"]["sectors"]
+               if s["exists"] and s["cone_half_angle_deg"] is not None]
+    assert p["sectors"] == len(sectors) > 0
+    ratios = [1 - s["half_angle_deg"] / s["cone_half_angle_deg"] for s in sectors]
+    assert abs(p["narrowing_mean"] - sum(ratios) / len(ratios)) < 1e-12
+    assert abs(p["narrowing_max"] - max(ratios)) < 1e-12 and 0 < p["narrowing_max"] < 1
+    text = run(["validate", str(tmp_path / "c.jsonl"), str(tmp_path / "v.jsonl"), "--as-double"]).stdout
+    assert f"pyramids: {len(sectors)} sectors beside their circular cones'" in text
+    # No pyramids, no "pyramid" key (the report's bytes stay as they were).
+    plain = run(["generate", "--kind", "random", "--count", "5"]).stdout
+    (tmp_path / "p.jsonl").write_text(plain)
+    (tmp_path / "pv.jsonl").write_text(run(["judge", str(tmp_path / "p.jsonl")]).stdout)
+    rep = json.loads(run(["validate", str(tmp_path / "p.jsonl"), str(tmp_path / "pv.jsonl"), "--json"]).stdout)
+    assert "pyramid" not in rep
+    # The bound, on in-plane normals with 8-edge pyramids built as generate builds them.
+    import random as _r
+    for line in lines:
+        g = json.loads(line)
+        for c in g["contacts"]:
+            n = [float(x) for x in c["normal"]]
+            ln = math.sqrt(sum(x * x for x in n))
+            n = [x / ln for x in n]
+            a = [0.0, 0.0, 1.0]  # across n, in this plane: z and z x n
+            b = [n[1] * a[2] - n[2] * a[1], n[2] * a[0] - n[0] * a[2], n[0] * a[1] - n[1] * a[0]]
+            phase = _r.Random(line).random()
+            c["edges"] = [[n[d] + mu * (math.cos(2 * math.pi * (j + phase) / 8) * a[d]
+                                        + math.sin(2 * math.pi * (j + phase) / 8) * b[d]) for d in range(3)]
+                          for j in range(8)]
+        [j] = judge_lines([g])
+        lo, hi = math.degrees(math.atan(mu * math.cos(math.pi / 8))), math.degrees(math.atan(mu))
+        for s in j["sectors"]:
+            assert lo - 1e-6 <= s["half_angle_deg"] <= hi + 1e-6, (s, lo, hi)
+            assert abs(s["cone_half_angle_deg"] - hi) < 1e-9
