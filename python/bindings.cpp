@@ -297,6 +297,36 @@ py::dict critical_mu_batch(py::array_t<double, py::array::c_style | py::array::f
   return out;
 }
 
+/// FNV-1a, 64 bits, of an id's text; 0 means "no id" (an id hashing to 0
+/// is given 1).  The caller compares the texts of equal hashes.
+std::uint64_t id_hash(const std::string& id) {
+  if (id.empty()) return 0;
+  std::uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : id) h = (h ^ c) * 1099511628211ull;
+  return h == 0 ? 1 : h;
+}
+
+/// concur::judge_block over a bytes block: (output bytes, error lines, each
+/// line's id hash as uint64), the judging without the GIL.
+py::tuple judge_block(const py::bytes& data, bool as_double, bool outward_normals, bool fast) {
+  concur::judge_options options;
+  options.read = concur::read_options{as_double, outward_normals};
+  options.settings.boolean_polygon = !fast;
+  std::string out;
+  std::vector<std::string> ids;
+  std::size_t failed = 0;
+  {
+    const std::string_view text(data);  // the bytes object outlives the call
+    py::gil_scoped_release release;
+    out.reserve(text.size() * 4);
+    failed = concur::judge_block(text, options, out, &ids);
+  }
+  py::array_t<std::uint64_t> hashes(static_cast<py::ssize_t>(ids.size()));
+  auto h = hashes.mutable_unchecked<1>();
+  for (std::size_t j = 0; j < ids.size(); ++j) h(static_cast<py::ssize_t>(j)) = id_hash(ids[j]);
+  return py::make_tuple(py::bytes(out), failed, hashes);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_concur, m) {
@@ -347,4 +377,6 @@ PYBIND11_MODULE(_concur, m) {
         "mu* of N grasps given as float64 arrays; see concur.critical_mu_batch.");
   m.def("judge_batch", &judge_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"), py::arg("fast") = false,
         py::arg("threads") = 1u, "Judges N grasps given as float64 arrays; see concur.judge_batch.");
+  m.def("judge_block", &judge_block, py::arg("data"), py::arg("as_double") = false, py::arg("outward_normals") = false,
+        py::arg("fast") = false, "Judges a block of JSON Lines bytes; see concur.judge_block.");
 }

@@ -207,6 +207,23 @@ std::string judge_line(std::string_view line, const judge_options& options, bool
   return out;
 }
 
+std::size_t judge_block(std::string_view text, const judge_options& options, std::string& out,
+                        std::vector<std::string>* ids) {
+  std::size_t failed = 0, from = 0;
+  std::string id;
+  while (from < text.size()) {
+    std::size_t to = text.find('\n', from);
+    const std::size_t next = to == std::string_view::npos ? text.size() : to + 1;
+    if (to == std::string_view::npos) to = text.size();
+    const std::string_view line = text.substr(from, detail::line_end(text, from, to) - from);
+    failed += static_cast<std::size_t>(judge_line_into(line, options, ids ? &id : nullptr, out));
+    out.push_back('\n');
+    if (ids) ids->push_back(id);
+    from = next;
+  }
+  return failed;
+}
+
 std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options) {
   judge_options o;
   o.read = options;

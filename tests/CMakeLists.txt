@@ -55,6 +55,14 @@ if(CONCUR_BUILD_PYTHON AND CONCUR_BUILD_TOOLS)
     TIMEOUT 600)
 endif()
 
+if(CONCUR_BUILD_PYTHON AND CONCUR_BUILD_TOOLS)
+  # The Dask scale-out on a 2-worker LocalCluster, byte for byte the CLI's output.
+  add_test(NAME dask_scaleout
+           COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/scaleout)
+  set_tests_properties(dask_scaleout PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 900)
+endif()
+
 if(CONCUR_BUILD_EXAMPLES)
   add_test(NAME example_validate_float COMMAND validate_float 300 1)
   set_tests_properties(example_validate_float PROPERTIES PASS_REGULAR_EXPRESSION "force_closure +[0-9.]+%")

@@ -35,7 +35,7 @@ def _import_core():
 
 _concur = _import_core()
 
-__all__ = ["judge", "judge_line", "judge_batch", "draw", "critical_mu", "profile", "critical_mu_batch",
+__all__ = ["judge", "judge_line", "judge_block", "judge_batch", "draw", "critical_mu", "profile", "critical_mu_batch",
            "probability_force_closure", "KIND_NAMES", "__version__"]
 
 #: The library's version (one source: CMakeLists.txt's project(VERSION)).
@@ -81,6 +81,25 @@ def judge_line(line, as_double=False, outward_normals=False):
     ``--as-double``, ``--outward-normals`` as asked) and return its output
     line (an error object for a bad record, never an exception)."""
     return _concur.judge_line(line, bool(as_double), bool(outward_normals))
+
+
+def judge_block(data, as_double=False, outward_normals=False, fast=False):
+    """Judge a block of JSON Lines (bytes: whole lines, one partition of a
+    larger file) in one call into C++, without holding the GIL: the way
+    examples/dask_judge.py scales out (docs/scale-out.md).
+
+    Returns ``(output, failed, id_hashes)``: the output lines as bytes, one
+    '\\n'-terminated line per input line, each exactly as ``concur judge``
+    writes it (``fast=True`` as ``--fast``) except that ids are not checked
+    for uniqueness (the caller sees the whole stream); the number of error
+    lines; and a uint64 array of each line's id hash (64-bit FNV-1a of the
+    id's canonical JSON text, 0 for a line without a readable id), so that
+    the caller can find repeated ids across blocks (equal hashes: compare the
+    ids' texts, which start each output line).
+    """
+    if not isinstance(data, (bytes, bytearray, memoryview)):
+        raise TypeError("data: expected bytes (whole JSON Lines), got " + type(data).__name__)
+    return _concur.judge_block(bytes(data), bool(as_double), bool(outward_normals), bool(fast))
 
 
 def draw(grasp, name=None, outward_normals=False):
