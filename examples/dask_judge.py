@@ -7,10 +7,10 @@
 
 The input is cut into byte ranges of --block-size bytes at line boundaries
 (the driver reads only a few bytes around each cut).  Each task reads its
-range, judges it with one call into C++ (concur.judge_block: the GIL is
-released, --fast available) and writes its output as
-OUT_DIR/part-NNNNN.jsonl; it returns only its line count, error count and
-the lines' 64-bit id hashes.  The driver then finds ids repeated anywhere in
+range, judges it and writes its output as OUT_DIR/part-NNNNN.jsonl in one
+call into C++ (concur.judge_file_range: the GIL released, --fast
+available); it returns only its line count, error count and the lines'
+64-bit id hashes.  The driver then finds ids repeated anywhere in
 the stream (equal hashes, confirmed on the ids' texts) and turns each repeat
 into the error line `concur judge` writes, so the part files, read in order,
 are byte for byte `concur judge`'s output (with --allow-duplicate-ids, the
@@ -18,8 +18,8 @@ repeats are left alone, as the CLI leaves them).  With -o they are
 concatenated into one file (streamed: memory does not grow with the input)
 and the part directory removed unless --out-dir was given.
 
-Memory: a worker holds one block's input and output (about 5 times
---block-size); the driver 8 bytes per line (the hashes).  Workers must see
+Memory: a worker holds one block's input (--block-size) and the CLI's
+bounded output buffers; the driver 8 bytes per line (the hashes).  Workers must see
 the input file and the output directory at the same paths (one machine, or
 a shared filesystem).  The exit status is 1 if any line could not be
 judged, as for the CLI; docs/scale-out.md has the measurements.
@@ -64,17 +64,12 @@ def cut_points(path, block_size):
 
 
 def judge_range(path, start, end, part_path, as_double, outward_normals, fast):
-    """One task: judge bytes [start, end) of path into part_path."""
+    """One task: judge bytes [start, end) of path into part_path (in C++,
+    without the GIL); returns (lines, error lines, id hashes)."""
     import concur  # imported on the worker
 
-    with open(path, "rb") as f:
-        f.seek(start)
-        data = f.read(end - start)
-    out, failed, hashes = concur.judge_block(data, as_double=as_double, outward_normals=outward_normals, fast=fast)
-    del data
-    with open(part_path, "wb") as f:
-        f.write(out)
-    return len(hashes), failed, hashes
+    return concur.judge_file_range(path, start, end, part_path, as_double=as_double,
+                                   outward_normals=outward_normals, fast=fast)
 
 
 def output_id(line):

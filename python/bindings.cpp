@@ -9,6 +9,7 @@
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <fstream>
 #include <cmath>
 #include <thread>
 #include <vector>
@@ -306,25 +307,45 @@ std::uint64_t id_hash(const std::string& id) {
   return h == 0 ? 1 : h;
 }
 
-/// concur::judge_block over a bytes block: (output bytes, error lines, each
-/// line's id hash as uint64), the judging without the GIL.
-py::tuple judge_block(const py::bytes& data, bool as_double, bool outward_normals, bool fast) {
+/// A read-only streambuf over memory (no copy).
+struct memory_buffer : std::streambuf {
+  memory_buffer(char* begin, char* end) { setg(begin, begin, end); }
+};
+
+/// concur::judge_block over bytes [start, end) of the file `input`, written
+/// to the file `output`: (lines, error lines, each line's id hash as uint64),
+/// all of it without the GIL.
+py::tuple judge_file_range(const std::string& input, std::uint64_t start, std::uint64_t end, const std::string& output,
+                           bool as_double, bool outward_normals, bool fast, unsigned threads) {
+  if (end < start) throw std::invalid_argument("end: before start");
+  if (threads < 1 || threads > 256) throw std::invalid_argument("threads: expected 1 to 256");
   concur::judge_options options;
   options.read = concur::read_options{as_double, outward_normals};
   options.settings.boolean_polygon = !fast;
-  std::string out;
+  options.threads = threads;
   std::vector<std::string> ids;
   std::size_t failed = 0;
   {
-    const std::string_view text(data);  // the bytes object outlives the call
     py::gil_scoped_release release;
-    out.reserve(text.size() * 4);
-    failed = concur::judge_block(text, options, out, &ids);
+    std::ifstream in(input, std::ios::binary);
+    if (!in) throw std::invalid_argument("input: cannot open " + input);
+    std::string data(static_cast<std::size_t>(end - start), '\0');
+    in.seekg(static_cast<std::streamoff>(start));
+    if (!in.read(data.data(), static_cast<std::streamsize>(data.size())))
+      throw std::runtime_error("input: cannot read bytes " + std::to_string(start) + " to " + std::to_string(end) +
+                               " of " + input);
+    memory_buffer buffer(data.data(), data.data() + data.size());
+    std::istream text(&buffer);
+    std::ofstream out(output, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::invalid_argument("output: cannot write " + output);
+    failed = concur::judge_block(text, out, options, ids);
+    out.close();
+    if (!out) throw std::runtime_error("output: writing " + output + " failed");
   }
   py::array_t<std::uint64_t> hashes(static_cast<py::ssize_t>(ids.size()));
   auto h = hashes.mutable_unchecked<1>();
   for (std::size_t j = 0; j < ids.size(); ++j) h(static_cast<py::ssize_t>(j)) = id_hash(ids[j]);
-  return py::make_tuple(py::bytes(out), failed, hashes);
+  return py::make_tuple(ids.size(), failed, hashes);
 }
 
 }  // namespace
@@ -377,6 +398,7 @@ PYBIND11_MODULE(_concur, m) {
         "mu* of N grasps given as float64 arrays; see concur.critical_mu_batch.");
   m.def("judge_batch", &judge_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"), py::arg("fast") = false,
         py::arg("threads") = 1u, "Judges N grasps given as float64 arrays; see concur.judge_batch.");
-  m.def("judge_block", &judge_block, py::arg("data"), py::arg("as_double") = false, py::arg("outward_normals") = false,
-        py::arg("fast") = false, "Judges a block of JSON Lines bytes; see concur.judge_block.");
+  m.def("judge_file_range", &judge_file_range, py::arg("input"), py::arg("start"), py::arg("end"), py::arg("output"),
+        py::arg("as_double") = false, py::arg("outward_normals") = false, py::arg("fast") = false,
+        py::arg("threads") = 1u, "Judges bytes [start, end) of a JSON Lines file; see concur.judge_file_range.");
 }

@@ -207,30 +207,32 @@ std::string judge_line(std::string_view line, const judge_options& options, bool
   return out;
 }
 
-std::size_t judge_block(std::string_view text, const judge_options& options, std::string& out,
-                        std::vector<std::string>* ids) {
-  std::size_t failed = 0, from = 0;
-  std::string id;
-  while (from < text.size()) {
-    std::size_t to = text.find('\n', from);
-    const std::size_t next = to == std::string_view::npos ? text.size() : to + 1;
-    if (to == std::string_view::npos) to = text.size();
-    const std::string_view line = text.substr(from, detail::line_end(text, from, to) - from);
-    failed += static_cast<std::size_t>(judge_line_into(line, options, ids ? &id : nullptr, out));
-    out.push_back('\n');
-    if (ids) ids->push_back(id);
-    from = next;
-  }
-  return failed;
-}
-
 std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options) {
   judge_options o;
   o.read = options;
   return judge_stream(in, out, o);
 }
 
+namespace {
+std::size_t stream(std::istream& in, std::ostream& out, const judge_options& options, std::vector<std::string>* ids);
+}  // namespace
+
 std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_options& options) {
+  return stream(in, out, options, nullptr);
+}
+
+std::size_t judge_block(std::istream& in, std::ostream& out, const judge_options& options,
+                        std::vector<std::string>& ids) {
+  judge_options o = options;
+  o.unique_ids = false;  // the caller's, over the whole stream
+  return stream(in, out, o, &ids);
+}
+
+namespace {
+
+/// judge_stream, and with `ids` judge_block: each line's id collected in
+/// input order (by the writing thread).
+std::size_t stream(std::istream& in, std::ostream& out, const judge_options& options, std::vector<std::string>* ids) {
   // Every thread (the caller and threads - 1 more) takes the next block of
   // the input (whole lines, about `block` bytes), splits and judges it into a
   // buffer of its own and commits it; committed chunks are written in input
@@ -432,6 +434,7 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
       ++written;
       failures += static_cast<std::size_t>(b.failed[j]);
       const std::string& id = b.ids[j];
+      if (ids) ids->push_back(id);
       if (!options.unique_ids || id.empty()) continue;
       const auto first = seen.insert(id, written);
       if (!first) continue;
@@ -519,7 +522,7 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
             b->failed[j] = true;
           } else {
             b->failed[j] = judge_line_into(std::string_view(b->input.data() + from, to - from), options,
-                                           options.unique_ids ? &b->ids[j] : nullptr, b->text);
+                                           options.unique_ids || ids ? &b->ids[j] : nullptr, b->text);
           }
           b->text += '\n';
           b->ends[j] = b->text.size();
@@ -571,4 +574,5 @@ std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_option
   return failures;
 }
 
+}  // namespace
 }  // namespace concur

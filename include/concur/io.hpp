@@ -129,15 +129,13 @@ struct output_error : std::runtime_error {
 std::size_t judge_stream(std::istream& in, std::ostream& out, const read_options& options);
 std::size_t judge_stream(std::istream& in, std::ostream& out, const judge_options& options);
 
-/// Judges a block of JSON Lines held in memory, one partition of a larger
-/// stream (docs/scale-out.md): appends to `out` one '\n'-terminated output
-/// line per input line, lines split as read_line splits them, each as
-/// judge_stream writes it, except that ids are not checked for uniqueness:
-/// the caller sees the whole stream and does that.  `ids`, when given,
-/// receives each line's id as judge_stream compares them (its canonical JSON
-/// text, "" when it has none or it is unreadable).  One thread (the
-/// caller's; `options.threads` is not used).  Returns the number of error lines.
-std::size_t judge_block(std::string_view text, const judge_options& options, std::string& out,
-                        std::vector<std::string>* ids = nullptr);
+/// judge_stream for one partition of a larger stream (docs/scale-out.md):
+/// the same output lines, threads and memory bound, except that ids are not
+/// checked for uniqueness (the caller sees the whole stream and does that):
+/// `ids` receives, in input order, each line's id as judge_stream compares
+/// them (its canonical JSON text, "" when it has none or it is unreadable).
+/// Throws as judge_stream does.  Returns the number of error lines.
+std::size_t judge_block(std::istream& in, std::ostream& out, const judge_options& options,
+                        std::vector<std::string>& ids);
 
 }  // namespace concur

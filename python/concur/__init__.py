@@ -10,6 +10,7 @@ fractions.Fraction is itself, a str holds an integer, a decimal ("0.1" is
 """
 
 import json
+import os
 
 def _import_core():
     """The C++ module, or an ImportError that says which interpreter it was
@@ -35,7 +36,7 @@ def _import_core():
 
 _concur = _import_core()
 
-__all__ = ["judge", "judge_line", "judge_block", "judge_batch", "draw", "critical_mu", "profile", "critical_mu_batch",
+__all__ = ["judge", "judge_line", "judge_file_range", "judge_batch", "draw", "critical_mu", "profile", "critical_mu_batch",
            "probability_force_closure", "KIND_NAMES", "__version__"]
 
 #: The library's version (one source: CMakeLists.txt's project(VERSION)).
@@ -83,23 +84,31 @@ def judge_line(line, as_double=False, outward_normals=False):
     return _concur.judge_line(line, bool(as_double), bool(outward_normals))
 
 
-def judge_block(data, as_double=False, outward_normals=False, fast=False):
-    """Judge a block of JSON Lines (bytes: whole lines, one partition of a
-    larger file) in one call into C++, without holding the GIL: the way
-    examples/dask_judge.py scales out (docs/scale-out.md).
+def judge_file_range(input, start, end, output, as_double=False, outward_normals=False, fast=False, threads=1):
+    """Judge bytes ``[start, end)`` of the JSON Lines file ``input`` (whole
+    lines: ``start`` at a line's beginning, ``end`` after a newline or at the
+    end of the file) into the file ``output``, in one call into C++ without
+    the GIL: one partition of a larger file, the way examples/dask_judge.py
+    scales out (docs/scale-out.md).
 
-    Returns ``(output, failed, id_hashes)``: the output lines as bytes, one
-    '\\n'-terminated line per input line, each exactly as ``concur judge``
-    writes it (``fast=True`` as ``--fast``) except that ids are not checked
-    for uniqueness (the caller sees the whole stream); the number of error
-    lines; and a uint64 array of each line's id hash (64-bit FNV-1a of the
-    id's canonical JSON text, 0 for a line without a readable id), so that
-    the caller can find repeated ids across blocks (equal hashes: compare the
-    ids' texts, which start each output line).
+    ``output`` gets one line per input line, each exactly as ``concur judge``
+    writes it (``fast=True`` as ``--fast``, ``threads`` as ``--threads``),
+    except that ids are not checked for uniqueness: the caller sees the whole
+    stream.  Returns ``(lines, failed, id_hashes)``: the line count, the
+    number of error lines, and a uint64 array of each line's id hash (64-bit
+    FNV-1a of the id's canonical JSON text, 0 for a line without a readable
+    id) for finding repeated ids across partitions (equal hashes: compare the
+    ids' texts, which start each output line).  Memory: the range's bytes
+    and judge_stream's bounded buffers.
     """
-    if not isinstance(data, (bytes, bytearray, memoryview)):
-        raise TypeError("data: expected bytes (whole JSON Lines), got " + type(data).__name__)
-    return _concur.judge_block(bytes(data), bool(as_double), bool(outward_normals), bool(fast))
+    for name, v in (("input", input), ("output", output)):
+        if not isinstance(v, (str, os.PathLike)):
+            raise TypeError(f"{name}: expected a path, got " + type(v).__name__)
+    for name, v in (("start", start), ("end", end), ("threads", threads)):
+        if isinstance(v, bool) or not isinstance(v, int):
+            raise TypeError(f"{name}: expected an int, got " + type(v).__name__)
+    return _concur.judge_file_range(os.fspath(input), start, end, os.fspath(output), bool(as_double),
+                                    bool(outward_normals), bool(fast), threads)
 
 
 def draw(grasp, name=None, outward_normals=False):

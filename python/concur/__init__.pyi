@@ -1,6 +1,7 @@
 # Type stubs for concur (the Python face of the C++ library); see __init__.py
 # for what each function returns.
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+import os
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -14,8 +15,9 @@ ArrayLike = npt.ArrayLike
 
 def judge(grasp: Grasp, outward_normals: bool = ...) -> Dict[str, Any]: ...
 def judge_line(line: str, as_double: bool = ..., outward_normals: bool = ...) -> str: ...
-def judge_block(data: Union[bytes, bytearray, memoryview], as_double: bool = ..., outward_normals: bool = ...,
-                fast: bool = ...) -> Tuple[bytes, int, np.ndarray]: ...
+def judge_file_range(input: Union[str, os.PathLike], start: int, end: int, output: Union[str, os.PathLike],
+                     as_double: bool = ..., outward_normals: bool = ..., fast: bool = ...,
+                     threads: int = ...) -> Tuple[int, int, np.ndarray]: ...
 def draw(grasp: Grasp, name: Optional[str] = ..., outward_normals: bool = ...) -> str: ...
 def judge_batch(positions: ArrayLike, normals: ArrayLike, mu: ArrayLike, outward_normals: bool = ...,
                 fast: bool = ..., threads: int = ...) -> Dict[str, Union[np.ndarray, List[Optional[str]]]]: ...
