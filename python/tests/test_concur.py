@@ -234,3 +234,29 @@ def test_pyramid_contacts_from_python():
     g["contacts"][0]["edges"] = "abc"
     with pytest.raises(ValueError, match=r"contacts\[0\]\.edges: expected a sequence"):
         concur.judge(g)
+
+
+def test_judge_file_range_is_the_clis_stream_without_the_id_check(tmp_path):
+    import subprocess
+    lines = [json.dumps({"id": f"g{k % 3}", "mu": 0.5, "contacts": [
+        {"position": [0, 0, 0], "normal": [1, 1, 0]}, {"position": [4, 0, 0], "normal": [-1, 1, 0]},
+        {"position": [2, 3, k % 5 - 2], "normal": [0, -1, 0]}]}) for k in range(7)] + ["nope", '{"mu": 1}']
+    src = tmp_path / "in.jsonl"
+    src.write_text("\n".join(lines) + "\n")
+    data = src.read_bytes()
+    # A range starting at the third line, to the end.
+    start = sum(len(l) + 1 for l in lines[:2])
+    n, failed, hashes = concur.judge_file_range(src, start, len(data), tmp_path / "out.jsonl", fast=True)
+    assert n == len(lines) - 2 and failed == 2
+    cli = subprocess.run([os.environ["CONCUR_CLI"], "judge", "--fast", "--allow-duplicate-ids"],
+                         input="\n".join(lines[2:]) + "\n", capture_output=True, text=True).stdout
+    assert (tmp_path / "out.jsonl").read_text() == cli
+    # Hashes: equal ids equal, a line without a readable id 0.
+    assert hashes.dtype == np.uint64 and len(hashes) == n
+    assert hashes[0] == hashes[3] and hashes[0] != hashes[1] and hashes[-1] == 0 and hashes[-2] == 0
+    with pytest.raises(TypeError, match="start: expected an int"):
+        concur.judge_file_range(src, 0.0, 10, tmp_path / "x")
+    with pytest.raises(TypeError, match="input: expected a path"):
+        concur.judge_file_range(3, 0, 10, tmp_path / "x")
+    with pytest.raises(ValueError, match="input: cannot open"):
+        concur.judge_file_range(tmp_path / "missing", 0, 10, tmp_path / "x")

@@ -18,7 +18,7 @@ def test_dask_matches_the_cli(tmp_path):
     assert expected.returncode == 1  # the corpus has bad lines
     out = tmp_path / "out.jsonl"
     got = subprocess.run([sys.executable, str(ROOT / "examples/dask_judge.py"), str(corpus), "-o", str(out),
-                          "--workers", "2", "--partition", "4"], capture_output=True, text=True, timeout=300)
+                          "--workers", "2", "--block-size", "2000"], capture_output=True, text=True, timeout=300)
     assert got.returncode == 1, got.stderr
     assert out.read_text().splitlines() == expected.stdout.splitlines()
     assert len(out.read_text().splitlines()) == len(lines) * 3
