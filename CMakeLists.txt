@@ -122,13 +122,27 @@ if(CONCUR_BUILD_TOOLS)
   install(TARGETS concur_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT tools)
 endif()
 
-# Debian's interpreter, where python3-numpy and friends are installed (the
-# Python module and the Python-driven tests).
-if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
-  set(PYTHON_EXECUTABLE /usr/bin/python3)
+# The Python interpreter (the module, the Python-driven tests): found with
+# FindPython3, -DPython3_EXECUTABLE=... to choose one.  When none is chosen,
+# Debian's /usr/bin/python3 (where python3-numpy and friends are) is
+# preferred to whatever python3 comes first on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND DEFINED PYTHON_EXECUTABLE)
+  set(Python3_EXECUTABLE ${PYTHON_EXECUTABLE})  # the older spelling still works
+endif()
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+if(CONCUR_BUILD_PYTHON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+else()
+  find_package(Python3 COMPONENTS Interpreter)
+endif()
+if(Python3_Interpreter_FOUND)
+  set(PYTHON_EXECUTABLE ${Python3_EXECUTABLE})  # the tests' runner, and pybind11's
 endif()
 
 if(CONCUR_BUILD_PYTHON)
+  set(PYBIND11_FINDPYTHON ON)  # pybind11 takes the Python3 found above
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(_concur python/bindings.cpp)
   target_link_libraries(_concur PRIVATE concur)
@@ -136,6 +150,29 @@ if(CONCUR_BUILD_PYTHON)
   configure_file(python/concur/__init__.py ${PROJECT_BINARY_DIR}/python/concur/__init__.py COPYONLY)
   configure_file(python/concur/__init__.pyi ${PROJECT_BINARY_DIR}/python/concur/__init__.pyi COPYONLY)
   configure_file(python/concur/py.typed ${PROJECT_BINARY_DIR}/python/concur/py.typed COPYONLY)
+  # cmake --install puts the package into the interpreter's site-packages,
+  # taken relative to its prefix (so that --prefix moves it along): a venv's
+  # lib/python3.X/site-packages stays itself under the venv; Debian's
+  # /usr/lib/python3/dist-packages becomes PREFIX/lib/python3.X/dist-packages.
+  if(NOT DEFINED CONCUR_PYTHON_INSTALL_DIR)
+    execute_process(
+      COMMAND ${Python3_EXECUTABLE} -c
+              "import os, sys; print(os.path.relpath(os.path.realpath(sys.argv[1]), os.path.realpath(sys.prefix)))"
+              ${Python3_SITEARCH}
+      OUTPUT_VARIABLE concur_site OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE concur_site_rc)
+    if(NOT concur_site_rc EQUAL 0 OR concur_site MATCHES "^\\.\\.")
+      set(concur_site lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
+    elseif(concur_site STREQUAL "lib/python3/dist-packages")
+      # Debian's: PREFIX/lib/python3.X/dist-packages is on its path for /usr
+      # and /usr/local alike, PREFIX/lib/python3/dist-packages only for /usr.
+      set(concur_site lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages)
+    endif()
+    set(CONCUR_PYTHON_INSTALL_DIR ${concur_site} CACHE STRING
+        "Where cmake --install puts the concur Python package, relative to the install prefix")
+  endif()
+  install(TARGETS _concur LIBRARY DESTINATION ${CONCUR_PYTHON_INSTALL_DIR}/concur COMPONENT python)
+  install(FILES python/concur/__init__.py python/concur/__init__.pyi python/concur/py.typed
+          DESTINATION ${CONCUR_PYTHON_INSTALL_DIR}/concur COMPONENT python)
 endif()
 
 if(CONCUR_BUILD_EXAMPLES)
