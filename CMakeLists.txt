@@ -1,4 +1,5 @@
-cmake_minimum_required(VERSION 3.25)
+# 3.22: Ubuntu 22.04 / ROS 2 Humble; policies up to 3.25 where the CMake has them.
+cmake_minimum_required(VERSION 3.22...3.25)
 project(concur VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -31,6 +32,12 @@ if(CONCUR_SANITIZE)
   add_link_options(-fsanitize=${CONCUR_SANITIZE})
 endif()
 
+# CGAL warns when the build type is empty; concur's use of CGAL is private,
+# so as a subproject the parent's (perhaps empty) choice is not CGAL's to
+# question.  A parent that wants the warning sets the variable FALSE first.
+if(NOT concur_top_level AND NOT DEFINED CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE)
+  set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE CACHE BOOL "concur: no CGAL build-type warning in a parent project")
+endif()
 find_package(CGAL REQUIRED COMPONENTS Core)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
@@ -40,11 +47,18 @@ find_package(nlohmann_json 3.10 REQUIRED)
 # The Boolean polygon (CGAL arrangements, CORE numbers) allocates heavily; the
 # programs concur builds link tcmalloc, which halves judge's time.  The library
 # itself leaves the allocator to its user.
+# Looked up only when a program is built; without it the programs use the
+# default allocator (a warning says so).
 option(CONCUR_USE_TCMALLOC "Link the concur programs with tcmalloc_minimal" ON)
 set(concur_program_libs "")
-if(CONCUR_USE_TCMALLOC)
-  pkg_check_modules(TCMALLOC REQUIRED IMPORTED_TARGET libtcmalloc_minimal)
-  set(concur_program_libs PkgConfig::TCMALLOC)
+if(CONCUR_USE_TCMALLOC AND (CONCUR_BUILD_TOOLS OR CONCUR_BUILD_EXAMPLES OR CONCUR_BUILD_BENCHMARKS))
+  pkg_check_modules(TCMALLOC IMPORTED_TARGET libtcmalloc_minimal)
+  if(TCMALLOC_FOUND)
+    set(concur_program_libs PkgConfig::TCMALLOC)
+  else()
+    message(WARNING "concur: tcmalloc_minimal not found (libgoogle-perftools-dev): the programs use the default "
+                    "allocator, and the Boolean polygon takes about twice as long")
+  endif()
 endif()
 
 add_library(concur

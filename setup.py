@@ -62,4 +62,5 @@ setup(
     version=version(),
     ext_modules=[Extension("concur._concur", sources=[])],
     cmdclass={"build_ext": cmake_build_ext},
+    options={"build": {"build_base": "build/setuptools"}},  # beside CMake's build/, not in it
 )

@@ -179,8 +179,15 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
     throw std::invalid_argument("mu: expected shape (), (N,) or (N, 3)");
   py::array_t<bool> sector_exists({n, py::ssize_t(3)}), sector_tangent({n, py::ssize_t(3)}), criterion(n), exists(n),
       bounded(n), force_closure(n), ok(n);
-  py::array_t<std::int8_t> kind(n), equilibrium_kind(n), failed_step(n);
+  py::array_t<std::int8_t> kind(n), equilibrium_kind(n), failed_step(n), tie_criterion(n), tie_polygon(n),
+      tie_force_closure(n);
+  py::array_t<double> area(n), forces({n, py::ssize_t(3), py::ssize_t(3)});
   std::vector<std::string> errors(static_cast<std::size_t>(n));
+  auto tc = tie_criterion.mutable_unchecked<1>();
+  auto tp = tie_polygon.mutable_unchecked<1>();
+  auto tf = tie_force_closure.mutable_unchecked<1>();
+  auto ar = area.mutable_unchecked<1>();
+  auto fo = forces.mutable_unchecked<3>();
   const double* m = mu.data();
   auto se = sector_exists.mutable_unchecked<2>();
   auto st = sector_tangent.mutable_unchecked<2>();
@@ -200,8 +207,11 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
     const double* nor = N + 9 * r;
     for (int i = 0; i < 3; ++i) se(r, i) = st(r, i) = false;
     cr(r) = ex(r) = bd(r) = fc(r) = okv(r) = false;
-    kd(r) = ek(r) = -1;
+    kd(r) = ek(r) = tc(r) = tp(r) = tf(r) = -1;
     fs(r) = 0;
+    ar(r) = std::nan("");
+    for (int i = 0; i < 3; ++i)
+      for (int d = 0; d < 3; ++d) fo(r, i, d) = std::nan("");
     try {
       const concur::judge_result j =
           concur::judge(per_contact ? concur::make_grasp_strided(pos, nor, 3, 1, m[3 * r], m + 3 * r)
@@ -218,6 +228,13 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
       bd(r) = j.polygons.concurrent.bounded;
       ek(r) = static_cast<std::int8_t>(kind_code(j.polygons.equilibrium.kind));
       fc(r) = j.forces.force_closure;
+      tc(r) = static_cast<std::int8_t>(j.ties.criterion);
+      tp(r) = static_cast<std::int8_t>(j.ties.polygon);
+      tf(r) = static_cast<std::int8_t>(j.ties.force_closure);
+      if (j.polygons.concurrent.area) ar(r) = *j.polygons.concurrent.area;
+      if (j.forces.witness)
+        for (int i = 0; i < 3; ++i)
+          for (int d = 0; d < 3; ++d) fo(r, i, d) = j.forces.witness->forces[i][d];
       okv(r) = true;
     } catch (const std::exception& e) {
       errors[static_cast<std::size_t>(r)] = std::string("row ") + std::to_string(r) + ": " + e.what();
@@ -235,6 +252,11 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
   out["polygon_bounded"] = bounded;
   out["equilibrium_kind"] = equilibrium_kind;
   out["force_closure"] = force_closure;
+  out["tie_criterion"] = tie_criterion;
+  out["tie_polygon"] = tie_polygon;
+  out["tie_force_closure"] = tie_force_closure;
+  out["area"] = area;
+  out["forces"] = forces;
   return out;
 }
 

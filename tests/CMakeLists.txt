@@ -30,6 +30,12 @@ if(CONCUR_PACKAGE_TEST)
 add_test(NAME cmake_package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
+# concur by add_subdirectory: the library alone, no tcmalloc lookup, no
+# build-type warning (it compiles the library again: a few minutes).
+add_test(NAME cmake_subdirectory_consumer
+         COMMAND ${CMAKE_COMMAND} -DCONCUR=${PROJECT_SOURCE_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer_subdir
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_subdir.cmake)
+set_tests_properties(cmake_subdirectory_consumer PROPERTIES TIMEOUT 2400)
 endif()
 
 if(CONCUR_BUILD_TOOLS AND PYTHON_EXECUTABLE)
@@ -51,8 +57,8 @@ endif()
 if(CONCUR_BUILD_PYTHON AND CONCUR_BUILD_TOOLS)
   add_test(NAME pytest COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
   set_tests_properties(pytest PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CONCUR_CLI=$<TARGET_FILE:concur_cli>"
-    TIMEOUT 600)
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;CONCUR_CLI=$<TARGET_FILE:concur_cli>;CONCUR_BUILD_DIR=${PROJECT_BINARY_DIR}"
+    TIMEOUT 900)
 endif()
 
 if(CONCUR_BUILD_PYTHON AND CONCUR_BUILD_TOOLS)

@@ -37,13 +37,16 @@ def _import_core():
 _concur = _import_core()
 
 __all__ = ["judge", "judge_line", "judge_file_range", "judge_batch", "draw", "critical_mu", "profile", "critical_mu_batch",
-           "probability_force_closure", "KIND_NAMES", "__version__"]
+           "probability_force_closure", "KIND_NAMES", "TIE_NAMES", "__version__"]
 
 #: The library's version (one source: CMakeLists.txt's project(VERSION)).
 __version__ = _concur.__version__
 
 #: polygon_kind / equilibrium_kind codes of judge_batch.
 KIND_NAMES = {-1: "error", 0: "empty", 1: "point", 2: "segment", 3: "polygon"}
+
+#: tie_criterion / tie_polygon / tie_force_closure codes of judge_batch.
+TIE_NAMES = {-1: "error", 0: "none", 1: "near", 2: "exact"}
 
 
 def judge(grasp, outward_normals=False):
@@ -136,7 +139,12 @@ def judge_batch(positions, normals, mu, outward_normals=False, fast=False, threa
     ``sector_exists`` and ``sector_tangent`` (N, 3), ``criterion`` (N,),
     ``failed_step`` (N,) (0 when the verdict is true), ``exists`` (N,),
     ``polygon_kind`` and ``equilibrium_kind`` (N,) codes (see KIND_NAMES),
-    ``polygon_bounded`` (N,), ``force_closure`` (N,).  A bad row does not stop
+    ``polygon_bounded`` (N,), ``force_closure`` (N,); ``tie_criterion``,
+    ``tie_polygon``, ``tie_force_closure`` (N,) int8, how close each verdict
+    came to a tie (TIE_NAMES: 0 none, 1 near, 2 exact; -1 for an error row);
+    ``area`` (N,) the concurrent polygon's area and ``forces`` (N, 3, 3) the
+    force-closure witness (contact, coordinate; largest of length 1), both
+    double approximations, NaN where there is none.  A bad row does not stop
     the others.  ``fast=True`` is ``judge --fast`` (no CGAL Boolean polygon:
     the same verdicts and kinds, several times faster); ``threads=N`` judges
     on N threads (1 to 256; rows are independent, results in row order).

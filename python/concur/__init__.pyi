@@ -8,6 +8,7 @@ import numpy.typing as npt
 
 __version__: str
 KIND_NAMES: Dict[int, str]
+TIE_NAMES: Dict[int, str]
 
 Number = Union[int, float, str, Any]  # also fractions.Fraction and numpy scalars
 Grasp = Mapping[str, Any]  # {"id": any, "mu": Number, "contacts": [{"position", "normal", "mu"?} x 3]}

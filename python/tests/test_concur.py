@@ -260,3 +260,37 @@ def test_judge_file_range_is_the_clis_stream_without_the_id_check(tmp_path):
         concur.judge_file_range(3, 0, 10, tmp_path / "x")
     with pytest.raises(ValueError, match="input: cannot open"):
         concur.judge_file_range(tmp_path / "missing", 0, 10, tmp_path / "x")
+
+
+def test_judge_batch_areas_forces_and_tie_levels_match_judge():
+    # Row 0: the triangle with normals towards the inside (force-closure, a
+    # polygon); row 1: contact 1's normal (4, 0, 3) against the plane z = 0
+    # at mu = 3/4 (tan delta = 3/4): its sector is exactly tangent, an exact
+    # tie for every verdict; row 2: a bad row.
+    pos = np.array([[[0, 0, 0], [4, 0, 0], [2, 3, 0]]] * 3, float)
+    nor = np.array([[[1, 1, 0], [-1, 1, 0], [0, -1, 0]], [[4, 0, 3], [-1, 1, 0], [0, -1, 0]],
+                    [[0, 0, 0], [-1, 1, 0], [0, -1, 0]]], float)
+    mu = np.array([0.5, 0.75, 0.5])
+    b = concur.judge_batch(pos, nor, mu)
+    assert list(b["ok"]) == [True, True, False]
+    for r in range(2):
+        g = {"id": r, "mu": mu[r], "contacts": [{"position": list(pos[r, i]), "normal": list(nor[r, i])} for i in range(3)]}
+        j = concur.judge(g)
+        if j["polygon"]["area"] is None:
+            assert np.isnan(b["area"][r])
+        else:
+            assert b["area"][r] == j["polygon"]["area"]
+        if j["internal_force"] is None:
+            assert np.isnan(b["forces"][r]).all()
+        else:
+            assert b["forces"][r].tolist() == j["internal_force"]["forces"]
+    assert b["forces"].shape == (3, 3, 3) and np.isnan(b["forces"][2]).all() and np.isnan(b["area"][2])
+    assert b["force_closure"][0] and np.abs(b["forces"][0]).max() > 0
+    assert [b["tie_criterion"][1], b["tie_polygon"][1], b["tie_force_closure"][1]] == [2, 2, 2]
+    assert [b["tie_criterion"][0], b["tie_polygon"][0], b["tie_force_closure"][0]] == [0, 0, 0]
+    assert b["tie_force_closure"][2] == -1 and concur.TIE_NAMES[2] == "exact"
+    # The fast path gives the same arrays.
+    f = concur.judge_batch(pos, nor, mu, fast=True)
+    for k in ("tie_criterion", "tie_polygon", "tie_force_closure", "force_closure"):
+        assert (f[k] == b[k]).all()
+    assert np.allclose(f["area"][:2], b["area"][:2], equal_nan=True)

@@ -121,7 +121,7 @@ def test_type_stubs_name_every_public_function():
     import ast, pathlib
     stub = pathlib.Path(concur.__file__).with_suffix(".pyi")
     names = {n.name for n in ast.parse(stub.read_text()).body if isinstance(n, ast.FunctionDef)}
-    assert set(concur.__all__) - {"KIND_NAMES", "__version__"} <= names
+    assert set(concur.__all__) - {"KIND_NAMES", "TIE_NAMES", "__version__"} <= names
     assert (stub.parent / "py.typed").exists()
 
 
