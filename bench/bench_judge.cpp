@@ -25,6 +25,8 @@
 #include "cgal_reference.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -202,4 +204,40 @@ BENCHMARK(critical_mu)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(float_reference)->Arg(0)->Threads(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(judge_fast)->Arg(0)->Threads(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(plain_cgal_criterion)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
+// The Python comparison (bench/bench_python.py): the grasps of a raw
+// float64 file of N x 19 numbers (positions 3x3, normals 3x3, mu) named by
+// CONCUR_BENCH_ARRAYS, each made from its doubles and judged with the fast
+// path, as concur.judge_batch(fast=True) does: the mean per grasp.
+void arrays_fast(benchmark::State& state) {
+  static const std::vector<double> data = [] {
+    std::vector<double> d;
+    const char* path = std::getenv("CONCUR_BENCH_ARRAYS");
+    if (!path) return d;
+    std::FILE* f = std::fopen(path, "rb");
+    if (!f) return d;
+    double x;
+    while (std::fread(&x, sizeof x, 1, f) == 1) d.push_back(x);
+    std::fclose(f);
+    return d;
+  }();
+  const std::size_t n = data.size() / 19;
+  if (n == 0) {
+    state.SkipWithError("CONCUR_BENCH_ARRAYS names no file of N x 19 doubles");
+    return;
+  }
+  double seconds = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t r = 0; r < n; ++r) {
+      const double* row = data.data() + 19 * r;
+      benchmark::DoNotOptimize(
+          concur::judge(concur::make_grasp_strided(row, row + 9, 3, 1, row[18]), concur::judge_settings{false}).exists());
+    }
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  state.counters["mean_us"] = seconds * 1e6 / (static_cast<double>(n) * static_cast<double>(state.iterations()));
+  state.counters["grasps"] = static_cast<double>(n);
+}
+BENCHMARK(arrays_fast)->Unit(benchmark::kMillisecond);
+
 BENCHMARK_MAIN();

@@ -9,6 +9,7 @@
 #include <pybind11/stl.h>
 
 #include <atomic>
+#include <chrono>
 #include <fstream>
 #include <cmath>
 #include <thread>
@@ -146,10 +147,17 @@ void for_rows(py::ssize_t n, unsigned threads, Row&& row) {
     pool.emplace_back([&] {
       for (py::ssize_t r; !stop && (r = next++) < n;) row(r);
     });
-  for (py::ssize_t r; (r = next++) < n;) {
+  // The caller's thread takes rows without the GIL and takes it back to look
+  // for Ctrl-C every 20 ms (not every row: that cost ~40% on fast rows).
+  for (bool more = true; more;) {
     {
       py::gil_scoped_release release;
-      row(r);
+      const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(20);
+      py::ssize_t r = 0;
+      while ((more = (r = next++) < n)) {
+        row(r);
+        if (std::chrono::steady_clock::now() >= until) break;
+      }
     }
     if (PyErr_CheckSignals() != 0) {
       stop = true;
