@@ -239,8 +239,17 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
     if (!members.empty()) {
       recession_dim = 1;
       ray = members.front();
-      for (const auto& m : members)
+      std::array<double, 2> sum = {0, 0};
+      for (const auto& m : members) {
         if (tie(pr.sign(rays_orientation{ray->first, ray->second, m.first, m.second})) != 0) recession_dim = 2;
+        // Each member's direction, approximated from the interval frame and
+        // made unit (contacts' directions have scales of their own): their
+        // sum is inside the cone they span.
+        const vec2<interval>& d = pr.interval_frame().dir[m.first][m.second];
+        const double x = midpoint(d.x), y = midpoint(d.y), l = std::hypot(x, y);
+        if (l > 0 && std::isfinite(l)) sum = {sum[0] + x / l, sum[1] + y / l};
+      }
+      out.recession = sum;
     }
   }
 

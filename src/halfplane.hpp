@@ -5,6 +5,7 @@
 /// vertices (docs/polygon.md).
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "concur/polygon.hpp"
@@ -25,6 +26,11 @@ struct region {
   polygon_kind kind = polygon_kind::empty;
   bool bounded = true;
   std::vector<vertex> vertices;  ///< distinct vertices (unordered)
+  /// For an unbounded region, a direction inside its recession cone (the sum
+  /// of the unit approximations of the sector directions it holds): the
+  /// output lists the finite vertices from the start of the boundary chain
+  /// by it.  Exactness: approximation (an order, never a decision).
+  std::optional<std::array<double, 2>> recession;
   /// The tie level of the signs the kind rests on: which crossings are
   /// feasible, the recession cone and the affine dimension (not the
   /// parallel and duplicate tests, which are about coincident structure).

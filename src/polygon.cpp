@@ -84,6 +84,34 @@ std::vector<std::array<double, 2>> drop_clipping(const prepared& pr, const std::
   return out;
 }
 
+/// The finite vertices of an unbounded region from the start of its boundary
+/// chain (docs/cli.md): a polygon's, counter-clockwise, are rotated so that
+/// the one pair of consecutive vertices not joined by an edge is (last,
+/// first) -- the pair with the recession direction `d` on its right, which
+/// every edge has on its left; a ray's are sorted along `d`.  An order only.
+void start_of_chain(std::vector<std::array<double, 2>>& pts, const std::array<double, 2>& d, polygon_kind kind) {
+  const std::size_t n = pts.size();
+  if (kind != polygon_kind::polygon) {
+    std::sort(pts.begin(), pts.end(), [&](const auto& p, const auto& q) {
+      return p[0] * d[0] + p[1] * d[1] < q[0] * d[0] + q[1] * d[1];
+    });
+    return;
+  }
+  std::size_t gap = 0;
+  double lowest = HUGE_VAL;
+  for (std::size_t j = 0; j < n; ++j) {
+    const auto& p = pts[j];
+    const auto& q = pts[(j + 1) % n];
+    const double ex = q[0] - p[0], ey = q[1] - p[1], l = std::hypot(ex, ey);
+    const double side = l > 0 ? (ex * d[1] - ey * d[0]) / l : HUGE_VAL;  // cross(q - p, d), per unit edge
+    if (side < lowest) {
+      lowest = side;
+      gap = j;
+    }
+  }
+  std::rotate(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>((gap + 1) % n), pts.end());
+}
+
 polygon_result to_result(const prepared& pr, const region& r, const std::vector<std::array<double, 2>>* ordered) {
   const int a = static_cast<int>(pr.apex_exponent());  // coordinates are in the interval frame's scale
   polygon_result out;
@@ -113,6 +141,7 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
     pts.reserve(keyed.size());
     for (const auto& k : keyed) pts.push_back(k.second);
   }
+  if (!r.bounded && r.recession && pts.size() >= 2) start_of_chain(pts, *r.recession, r.kind);
   out.vertices.reserve(pts.size());
   for (const auto& p : pts) out.vertices.push_back(pr.embedding().approx_3d(p[0], p[1], a));
   if (r.kind == polygon_kind::polygon && r.bounded) out.area = pr.embedding().approx_area(shoelace(pts), 2 * a);

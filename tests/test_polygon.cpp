@@ -2,6 +2,7 @@
 // configuration (a) against an independent long-double construction, CGAL's
 // Boolean polygon against the exact vertex enumeration, and the criterion's
 // soundness on random grasps.
+#include <concur/generate.hpp>
 #include <concur/io.hpp>
 #include <concur/judge.hpp>
 #include <concur/polygon.hpp>
@@ -10,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <optional>
+#include <random>
 
 #include "internals.hpp"
 #include "support.hpp"
@@ -333,4 +336,86 @@ TEST(polygon, numbers_beyond_the_lazy_kernels_range_take_the_exact_vertices) {
   EXPECT_TRUE(concur::detail::cgal_frame_fits(concur::detail::prepared(concur::parse_grasp(
       R"({"id":1,"mu":1,"contacts":[{"position":[0,0,0],"normal":[1,1,0]},{"position":[4,0,0],"normal":[-1,1,0]},)"
       R"({"position":[2,4,0],"normal":[0,-1,0]}]})"))));
+}
+
+// Unbounded polygons list their finite vertices from the start of the
+// boundary chain (counter-clockwise: the last and the first are not joined
+// by an edge), in the default and the fast path alike (docs/cli.md).
+namespace {
+
+void expect_chain(const concur::grasp& g, const std::vector<std::array<double, 2>>& want) {
+  for (const bool boolean : {true, false}) {
+    const concur::judge_result j = concur::judge(g, concur::judge_settings{boolean});
+    ASSERT_EQ(j.polygons.concurrent.vertices.size(), want.size()) << boolean;
+    EXPECT_FALSE(j.polygons.concurrent.bounded);
+    for (std::size_t t = 0; t < want.size(); ++t) {
+      EXPECT_NEAR(j.polygons.concurrent.vertices[t][0], want[t][0], 1e-12) << "vertex " << t << " boolean " << boolean;
+      EXPECT_NEAR(j.polygons.concurrent.vertices[t][1], want[t][1], 1e-12) << "vertex " << t << " boolean " << boolean;
+    }
+  }
+}
+
+}  // namespace
+
+TEST(polygon, unbounded_vertices_start_the_chain) {
+  // A 2-D recession cone: normals (0,1) at (0,0) and (6,0) with mu = 1
+  // (y >= |x|, y >= |x - 6|) and at (3,4) with mu = 4 (y >= 4 + |x - 3|/4).
+  // T = {y >= max(6 - x, 4 + |x - 3|/4, x)}: the chain comes down 6 - x to
+  // (5/3, 13/3), runs by (3, 4) to (13/3, 13/3) and leaves up y = x.
+  expect_chain(concur::grasp({planar(0, 0, 0, 1), planar(6, 0, 0, 1), planar(3, 4, 0, 1, q(4))}, q(1)),
+               {{5.0 / 3, 13.0 / 3}, {3, 4}, {13.0 / 3, 13.0 / 3}});
+  // A half-strip: S1 = {x >= 0, y >= 0}, S2 = {x <= 2, y >= 0} (normals
+  // (1,1), (-1,1) at (0,0), (2,0), mu = 1), cut by y >= 1 + 2|x - 1| (normal
+  // (0,1) at (1,1), mu = 1/2): down x = 0 to (0,3), by (1,1) to (2,3), up x = 2.
+  expect_chain(concur::grasp({planar(0, 0, 1, 1), planar(2, 0, -1, 1), planar(1, 1, 0, 1, q(1, 2))}, q(1)),
+               {{0, 3}, {1, 1}, {2, 3}});
+  // The strip itself (a third sector, at (1,-5), that does not cut it; the
+  // contacts ordered so that K = +z): two vertices, (0,0) before (2,0)
+  // whichever way they were found.  With K = -z the chain runs the other way.
+  expect_chain(concur::grasp({planar(2, 0, -1, 1), planar(0, 0, 1, 1), planar(1, -5, 0, 1)}, q(1)), {{0, 0}, {2, 0}});
+  expect_chain(concur::grasp({planar(0, 0, 1, 1), planar(2, 0, -1, 1), planar(1, -5, 0, 1)}, q(1)), {{2, 0}, {0, 0}});
+  // A ray: its one vertex.
+  expect_chain(concur::grasp({planar(0, 0, 1, 1), planar(0, -2, -1, 1), planar(2, -2, -1, 1)}, q(1)), {{0, 0}});
+}
+
+TEST(polygon, unbounded_chains_agree_between_default_and_fast) {
+  // Planar grasps whose normals all lean one way (so that T is often
+  // unbounded), small integers (so that vertices often coincide): every
+  // unbounded polygon lists the same vertices in the same order on both paths.
+  std::mt19937 rng(11);
+  auto pick = [&](int lo, int hi) { return static_cast<long>(std::uniform_int_distribution<int>(lo, hi)(rng)); };
+  int unbounded = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    std::array<concur::contact, 3> cs;
+    for (auto& c : cs) c = planar(q(pick(-5, 5)), q(pick(-5, 5)), q(pick(-3, 3)), q(pick(1, 3)), q(pick(1, 6), 2));
+    std::optional<concur::grasp> made;
+    try {
+      made.emplace(cs, q(1));
+    } catch (const std::invalid_argument&) {
+      continue;  // collinear contacts
+    }
+    {
+      const concur::grasp& g = *made;
+      const auto a = concur::judge(g, concur::judge_settings{true}).polygons.concurrent;
+      const auto b = concur::judge(g, concur::judge_settings{false}).polygons.concurrent;
+      if (a.bounded || a.kind != polygon_kind::polygon) continue;
+      ++unbounded;
+      ASSERT_EQ(a.vertices.size(), b.vertices.size());
+      for (std::size_t t = 0; t < a.vertices.size(); ++t) {
+        // the same vertex at the same place (nearest of b's is b's t-th)
+        std::size_t best = 0;
+        double dist = HUGE_VAL;
+        for (std::size_t s = 0; s < b.vertices.size(); ++s) {
+          double d2 = 0;
+          for (int c = 0; c < 3; ++c) d2 += (a.vertices[t][c] - b.vertices[s][c]) * (a.vertices[t][c] - b.vertices[s][c]);
+          if (d2 < dist) {
+            dist = d2;
+            best = s;
+          }
+        }
+        EXPECT_EQ(best, t) << "vertex " << t << " of " << a.vertices.size();
+      }
+    }
+  }
+  EXPECT_GE(unbounded, 20);
 }
