@@ -484,9 +484,19 @@ std::string svg_of(const scene& s, const judge_result& r, const std::array<doubl
       << (si.tangent ? " stroke-dasharray=\"4,2\"" : "") << "/>\n";
     const std::string a = "α = " + four_digits(alpha_deg[i]) + "°", d = "δ = " + four_digits(si.delta_deg) + "°";
     std::string t = "S" + std::to_string(i + 1);
-    if (si.exists) t += ": ψ = " + four_digits(*si.half_angle_deg) + "°  (" + a + ", " + d + ")";
-    else if (si.tangent) t += " tangent: " + d + " = α, one ray";
-    else t += " absent: " + d + " > " + a;
+    if (si.pyramid_edges > 0) {  // a pyramid: its wedge, beside the circular cone's sector at its mu
+      const std::string m = std::to_string(si.pyramid_edges) + "-edge pyramid";
+      const std::string cone = si.cone_half_angle_deg ? "cone ψ = " + four_digits(*si.cone_half_angle_deg) + "°" : "no cone sector";
+      if (si.exists) t += ": ψ = " + four_digits(*si.half_angle_deg) + "°  (" + m + "; " + cone + ")";
+      else if (si.tangent) t += " tangent: the plane touches the " + m;
+      else t += " absent: the plane misses the " + m;
+    } else if (si.exists) {
+      t += ": ψ = " + four_digits(*si.half_angle_deg) + "°  (" + a + ", " + d + ")";
+    } else if (si.tangent) {
+      t += " tangent: " + d + " = α, one ray";
+    } else {
+      t += " absent: " + d + " > " + a;
+    }
     text(legend_x + 30, t);
     y += 20;
   }

@@ -305,3 +305,25 @@ def test_docs_pictures_are_current(tmp_path):
         assert committed.exists(), f"{committed.name} is missing: run concur draw docs/img/grasps.jsonl --out docs/img"
         assert committed.read_text() == Path(l["svg"]).read_text(), (
             f"{committed.name} is stale: run concur draw docs/img/grasps.jsonl --out docs/img")
+
+
+def test_pyramid_sectors_are_drawn_and_named(tmp_path):
+    # A 4-edge pyramid whose wedge is (3,1)-(1,3) at contact 1, and one the
+    # plane touches along an edge (tangent: drawn as its one ray).
+    base = {"mu": "1/2", "contacts": [
+        {"position": [0, 0, 0], "normal": [1, 1, 0], "edges": [[2, 2, 1], [2, 2, -1], [3, 1, 0], [1, 3, 0]]},
+        {"position": [4, 0, 0], "normal": [-1, 1, 0]},
+        {"position": [2, 3, 0], "normal": [0, -1, 0]}]}
+    touching = json.loads(json.dumps(base))
+    touching["contacts"][0]["edges"] = [[1, 1, 1], [2, 1, 0], [1, 2, 1], [1, 1, 2]]
+    src = tmp_path / "in.jsonl"
+    src.write_text(json.dumps(dict(base, id="wedge")) + "\n" + json.dumps(dict(touching, id="touch")) + "\n")
+    out = tmp_path / "pics"
+    result, lines = draw(src, out)
+    assert result.returncode == 0 and [l["id"] for l in lines] == ["wedge", "touch"]
+    wedge = (out / "wedge.svg").read_text()
+    assert "S1: ψ = 26.57°  (4-edge pyramid; cone ψ = 26.57°)" in wedge
+    assert "S2: ψ = 26.57°  (α = 26.57°" in wedge  # the circular contact beside it is unchanged
+    touch = (out / "touch.svg").read_text()
+    assert "S1 tangent: the plane touches the 4-edge pyramid" in touch
+    assert 'class="ray tangent" data-contact="1"' in touch
