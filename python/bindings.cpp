@@ -180,7 +180,8 @@ py::list messages(const std::vector<std::string>& errors) {
 
 py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forcecast> positions,
                      py::array_t<double, py::array::c_style | py::array::forcecast> normals,
-                     py::array_t<double, py::array::c_style | py::array::forcecast> mu, bool fast, unsigned threads) {
+                     py::array_t<double, py::array::c_style | py::array::forcecast> mu, bool fast, unsigned threads,
+                     bool critical) {
   const py::ssize_t n = grasp_count(positions, normals);
   const bool per_contact = mu.ndim() == 2;
   if (!(mu.ndim() == 0 || (mu.ndim() == 1 && mu.shape(0) == n) || (per_contact && mu.shape(0) == n && mu.shape(1) == 3)))
@@ -189,7 +190,8 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
       bounded(n), force_closure(n), ok(n);
   py::array_t<std::int8_t> kind(n), equilibrium_kind(n), failed_step(n), tie_criterion(n), tie_polygon(n),
       tie_force_closure(n);
-  py::array_t<double> area(n), forces({n, py::ssize_t(3), py::ssize_t(3)});
+  py::array_t<double> area(n), forces({n, py::ssize_t(3), py::ssize_t(3)}), critical_mu(critical ? n : 0);
+  auto cm = critical_mu.mutable_unchecked<1>();
   std::vector<std::string> errors(static_cast<std::size_t>(n));
   auto tc = tie_criterion.mutable_unchecked<1>();
   auto tp = tie_polygon.mutable_unchecked<1>();
@@ -218,13 +220,13 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
     kd(r) = ek(r) = tc(r) = tp(r) = tf(r) = -1;
     fs(r) = 0;
     ar(r) = std::nan("");
+    if (critical) cm(r) = std::nan("");
     for (int i = 0; i < 3; ++i)
       for (int d = 0; d < 3; ++d) fo(r, i, d) = std::nan("");
     try {
-      const concur::judge_result j =
-          concur::judge(per_contact ? concur::make_grasp_strided(pos, nor, 3, 1, m[3 * r], m + 3 * r)
-                                    : concur::make_grasp_strided(pos, nor, 3, 1, mu_dims == 0 ? m[0] : m[r]),
-                        concur::judge_settings{!fast});
+      const concur::grasp g = per_contact ? concur::make_grasp_strided(pos, nor, 3, 1, m[3 * r], m + 3 * r)
+                                          : concur::make_grasp_strided(pos, nor, 3, 1, mu_dims == 0 ? m[0] : m[r]);
+      const concur::judge_result j = concur::judge(g, concur::judge_settings{!fast});
       for (int i = 0; i < 3; ++i) {
         se(r, i) = j.sectors[i].exists;
         st(r, i) = j.sectors[i].tangent;
@@ -243,6 +245,11 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
       if (j.forces.witness)
         for (int i = 0; i < 3; ++i)
           for (int d = 0; d < 3; ++d) fo(r, i, d) = j.forces.witness->forces[i][d];
+      if (critical) {  // mu* alone (no mu_T*), correctly rounded
+        concur::critical_options o;
+        o.polygon = false;
+        cm(r) = concur::critical_mu(g, o).force_closure.approx;
+      }
       okv(r) = true;
     } catch (const std::exception& e) {
       errors[static_cast<std::size_t>(r)] = std::string("row ") + std::to_string(r) + ": " + e.what();
@@ -265,6 +272,7 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
   out["tie_force_closure"] = tie_force_closure;
   out["area"] = area;
   out["forces"] = forces;
+  if (critical) out["critical_mu"] = critical_mu;
   return out;
 }
 
@@ -427,7 +435,8 @@ PYBIND11_MODULE(_concur, m) {
         py::arg("samples") = py::none(), py::arg("threads") = 1u,
         "mu* of N grasps given as float64 arrays; see concur.critical_mu_batch.");
   m.def("judge_batch", &judge_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"), py::arg("fast") = false,
-        py::arg("threads") = 1u, "Judges N grasps given as float64 arrays; see concur.judge_batch.");
+        py::arg("threads") = 1u, py::arg("critical") = false,
+        "Judges N grasps given as float64 arrays; see concur.judge_batch.");
   m.def("judge_file_range", &judge_file_range, py::arg("input"), py::arg("start"), py::arg("end"), py::arg("output"),
         py::arg("as_double") = false, py::arg("outward_normals") = false, py::arg("fast") = false,
         py::arg("threads") = 1u, "Judges bytes [start, end) of a JSON Lines file; see concur.judge_file_range.");

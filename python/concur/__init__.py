@@ -125,7 +125,7 @@ def draw(grasp, name=None, outward_normals=False):
     return _concur.draw_svg(grasp, name, bool(outward_normals))
 
 
-def judge_batch(positions, normals, mu, outward_normals=False, fast=False, threads=1):
+def judge_batch(positions, normals, mu, outward_normals=False, fast=False, threads=1, critical=False):
     """Judge N grasps given as arrays.
 
     ``positions`` and ``normals`` have shape (N, 3, 3) (grasp, contact,
@@ -148,9 +148,14 @@ def judge_batch(positions, normals, mu, outward_normals=False, fast=False, threa
     the others.  ``fast=True`` is ``judge --fast`` (no CGAL Boolean polygon:
     the same verdicts and kinds, several times faster); ``threads=N`` judges
     on N threads (1 to 256; rows are independent, results in row order).
-    Ctrl-C arrives between rows.
+    Ctrl-C arrives within 20 ms of a row's end.  ``critical=True`` adds
+    ``critical_mu`` (N,): each grasp's exact critical friction coefficient
+    mu* (of the common scale for per-contact mu), as its nearest double,
+    inf when never force-closure, NaN for an error row (critical_mu_batch
+    has mu_T*, margins and samples too).
     """
-    return _concur.judge_batch(*_batch_arrays(positions, normals, mu, outward_normals), bool(fast), int(threads))
+    return _concur.judge_batch(*_batch_arrays(positions, normals, mu, outward_normals), bool(fast), int(threads),
+                               bool(critical))
 
 
 def _batch_arrays(positions, normals, mu, outward_normals):

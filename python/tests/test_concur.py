@@ -294,3 +294,21 @@ def test_judge_batch_areas_forces_and_tie_levels_match_judge():
     for k in ("tie_criterion", "tie_polygon", "tie_force_closure", "force_closure"):
         assert (f[k] == b[k]).all()
     assert np.allclose(f["area"][:2], b["area"][:2], equal_nan=True)
+
+
+def test_judge_batch_critical_mu_is_critical_mu_batchs():
+    rng = np.random.default_rng(5)
+    n = 40
+    pos = rng.integers(-4, 5, size=(n, 3, 3)).astype(float)
+    nor = -pos + rng.integers(-1, 2, size=(n, 3, 3))
+    mu = rng.integers(1, 8, size=n) / 4
+    b = concur.judge_batch(pos, nor, mu, critical=True)
+    c = concur.critical_mu_batch(pos, nor, mu)
+    assert (b["ok"] == c["ok"]).all() and b["ok"].sum() > 20
+    ok = b["ok"]
+    assert (b["critical_mu"][ok] == c["force_closure"][ok]).all()
+    assert np.isnan(b["critical_mu"][~ok]).all()
+    # The verdict and mu* agree: force-closure exactly when mu > mu* (at mu* itself not).
+    fin = ok & np.isfinite(b["critical_mu"])
+    assert ((b["force_closure"][fin]) <= (mu[fin] >= b["critical_mu"][fin])).all()
+    assert "critical_mu" not in concur.judge_batch(pos, nor, mu)
