@@ -2,6 +2,7 @@
 // extreme rays, a witness, and its lines of action (docs/forces.md).
 #include "concur/forces.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -44,6 +45,96 @@ struct make_witness {
 };
 using rows_cache = frame_cache<six_rows, make_rows>;
 using witness_cache = frame_cache<row3, make_witness>;
+
+/// x as an integer times 2^-shift for every x of `xs` (finite doubles are
+/// dyadic): the exact values of printed doubles, over one common scale.
+std::array<mpz_class, 3> dyadic(const std::array<double, 3>& f, long& shift) {
+  long lowest = 0;
+  for (double x : f) {
+    if (x == 0) continue;
+    int e = 0;
+    std::frexp(x, &e);
+    lowest = std::min(lowest, static_cast<long>(e) - 53);
+  }
+  shift = -lowest;
+  std::array<mpz_class, 3> out;
+  for (int d = 0; d < 3; ++d) {
+    mpq_class q(f[static_cast<std::size_t>(d)]);
+    mpz_mul_2exp(q.get_num_mpz_t(), q.get_num_mpz_t(), static_cast<mp_bitcnt_t>(shift));
+    q.canonicalize();
+    out[static_cast<std::size_t>(d)] = q.get_num();  // exact: the denominator divides 2^shift
+  }
+  return out;
+}
+
+mpq_class dot(const vector_3& a, const std::array<mpz_class, 3>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/// Whether the exact value of the doubles f lies strictly inside contact c's
+/// friction cone (mu its coefficient): circular, |f x n|^2 < mu^2 (f.n)^2
+/// with f.n > 0, i.e. |f|^2 |n|^2 < (1 + mu^2) (f.n)^2; a pyramid, strictly
+/// inside every plane through two edges that supports it.
+bool strictly_inside(const contact& c, const rational& mu, const std::array<double, 3>& f) {
+  for (double x : f)
+    if (!std::isfinite(x)) return false;  // (GMP cannot take it, and it is no witness)
+  long shift = 0;
+  const std::array<mpz_class, 3> z = dyadic(f, shift);  // f 2^shift, the same direction
+  if (c.edges.empty()) {
+    const mpq_class fn = dot(c.inward_normal, z);
+    if (sgn(fn) <= 0) return false;
+    const mpz_class ff = z[0] * z[0] + z[1] * z[1] + z[2] * z[2];
+    const mpq_class nn = c.inward_normal[0] * c.inward_normal[0] + c.inward_normal[1] * c.inward_normal[1] +
+                         c.inward_normal[2] * c.inward_normal[2];
+    return mpq_class(ff * nn) < (1 + mu * mu) * fn * fn;
+  }
+  const std::size_t m = c.edges.size();
+  for (std::size_t a = 0; a < m; ++a)
+    for (std::size_t b = a + 1; b < m; ++b) {
+      const vector_3& ea = c.edges[a];
+      const vector_3& eb = c.edges[b];
+      const vector_3 h = {ea[1] * eb[2] - ea[2] * eb[1], ea[2] * eb[0] - ea[0] * eb[2], ea[0] * eb[1] - ea[1] * eb[0]};
+      if (sgn(h[0]) == 0 && sgn(h[1]) == 0 && sgn(h[2]) == 0) continue;
+      int side = 0;  // the sign every edge takes, when the plane supports P
+      bool supporting = true;
+      for (std::size_t j = 0; j < m && supporting; ++j) {
+        const int s = sgn(mpq_class(h[0] * c.edges[j][0] + h[1] * c.edges[j][1] + h[2] * c.edges[j][2]));
+        if (s != 0 && side != 0 && s != side) supporting = false;
+        if (s != 0) side = s;
+      }
+      if (supporting && side != 0 && sgn(dot(h, z)) != side) return false;
+    }
+  return true;
+}
+
+/// The witness's forces from its edge coefficients a (f_1 = a0 e12 + a1 e13,
+/// f_2 = -a0 e12 + a2 e23, f_3 = -a1 e13 - a2 e23, the e's between the
+/// approximate contacts), scaled so that the largest has length 1; the
+/// coefficients take the same scale.  std::hypot keeps the lengths finite
+/// and non-zero at any input scale.
+void unit_forces(const std::array<std::array<double, 3>, 3>& r, std::array<double, 3>& a,
+                 std::array<std::array<double, 3>, 3>& f) {
+  // A power-of-two prescale brings the coefficients to about 1 first (exact).
+  double big_a = std::max({std::fabs(a[0]), std::fabs(a[1]), std::fabs(a[2])});
+  if (big_a > 0 && std::isfinite(big_a)) {
+    int e = 0;
+    std::frexp(big_a, &e);
+    for (double& x : a) x = std::ldexp(x, -e);
+  }
+  for (int d = 0; d < 3; ++d) {
+    const double e12 = r[1][d] - r[0][d], e13 = r[2][d] - r[0][d], e23 = r[2][d] - r[1][d];
+    f[0][d] = a[0] * e12 + a[1] * e13;
+    f[1][d] = -a[0] * e12 + a[2] * e23;
+    f[2][d] = -a[1] * e13 - a[2] * e23;
+  }
+  double largest = 0;
+  for (const auto& v : f) largest = std::max(largest, std::hypot(v[0], v[1], v[2]));
+  if (largest > 0 && std::isfinite(largest)) {
+    for (auto& v : f)
+      for (auto& x : v) x /= largest;
+    for (auto& x : a) x /= largest;
+  }
+}
 
 }  // namespace
 
@@ -123,18 +214,25 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   std::array<std::array<double, 3>, 3> r;
   for (int i = 0; i < 3; ++i) r[i] = pr.approx_position(i);
   std::array<std::array<double, 3>, 3> f;
-  double largest = 0;
-  for (int d = 0; d < 3; ++d) {
-    const double e12 = r[1][d] - r[0][d], e13 = r[2][d] - r[0][d], e23 = r[2][d] - r[1][d];
-    f[0][d] = a[0] * e12 + a[1] * e13;
-    f[1][d] = -a[0] * e12 + a[2] * e23;
-    f[2][d] = -a[1] * e13 - a[2] * e23;
-  }
-  for (const auto& v : f) largest = std::max(largest, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
-  if (largest > 0 && std::isfinite(largest)) {
-    for (auto& v : f)
-      for (auto& x : v) x /= largest;
-    for (auto& x : a) x /= largest;
+  unit_forces(r, a, f);
+  // The printed doubles are checked exactly against the cones; when the
+  // filter's witness rounds out of one (a near tie), the exact witness
+  // rounded to doubles is tried next.
+  const grasp& g = pr.source();
+  auto inside = [&](const std::array<std::array<double, 3>, 3>& x) {
+    for (int i = 0; i < 3; ++i)
+      if (!strictly_inside(g[i], g.friction_coefficient(i), x[static_cast<std::size_t>(i)])) return false;
+    return true;
+  };
+  wit.forces_inside = inside(f);
+  if (!wit.forces_inside) {
+    const auto w = witness(pr.exact_frame(), kept);
+    for (int t = 0; t < 3; ++t) {
+      const auto e = enclose(w[t]);
+      a[t] = 0.5 * e.inf() + 0.5 * e.sup();
+    }
+    unit_forces(r, a, f);
+    wit.forces_inside = inside(f);
   }
   wit.forces = f;
   wit.coefficients = a;

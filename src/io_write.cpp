@@ -158,14 +158,22 @@ void write_judgment(json_text& o, const judge_result& r) {
   o.key("internal_force");
   if (const auto& w = r.forces.witness) {
     o.open('{');
-    o.key("forces").open('[');
-    for (const auto& f : w->forces) o.point(f);
-    o.close(']');
+    o.key("forces");
+    if (w->forces_inside) {
+      o.open('[');
+      for (const auto& f : w->forces) o.point(f);
+      o.close(']');
+    } else {
+      o.null();  // no double triple strictly inside the cones: not printed (docs/cli.md)
+    }
     o.key("lines_meet").string(w->meet == lines_meet::point ? "point" : "parallel");
     o.key("point");
     w->point ? o.point(*w->point) : o.null();
     o.key("point_in_triangle");
     w->point_in_triangle ? o.boolean(*w->point_in_triangle) : o.null();
+    if (!w->forces_inside)
+      o.key("forces_note").string("no triple of doubles found strictly inside the cones (narrower than double "
+                                  "resolution there); force closure itself is exact");
     o.close('}');
   } else {
     o.null();

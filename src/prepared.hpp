@@ -63,6 +63,8 @@ class prepared {
   /// Contact i's position as doubles: the inputs themselves when they are
   /// doubles, else nearest doubles of the grasp's.  Exactness: approximation.
   std::array<double, 3> approx_position(int i) const;
+  /// The grasp prepared.
+  const grasp& source() const { return grasp_; }
 
  private:
   const grasp& grasp_;

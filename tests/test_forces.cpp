@@ -4,6 +4,7 @@
 // double on generic random grasps).
 #include <concur/criterion.hpp>
 #include <concur/forces.hpp>
+#include <concur/generate.hpp>
 #include <concur/judge.hpp>
 #include <gtest/gtest.h>
 
@@ -285,4 +286,86 @@ TEST(forces_property, long_double_fourier_motzkin_agrees_on_generic_3d_grasps) {
   }
   EXPECT_GT(compared, 200);
   EXPECT_GT(fc, 30);
+}
+
+// The printed witness (issue: certified approximations, item 2): each force,
+// read as the exact value of its doubles, lies strictly inside its cone, and
+// the largest has length 1 at any input scale.
+namespace {
+
+/// Independent of the library's check: |f x n|^2 < mu^2 (f.n)^2 and f.n > 0
+/// over the exact values of the doubles.
+bool inside_cone(const std::array<double, 3>& f, const concur::vector_3& n, const rational& mu) {
+  const rational fx(f[0]), fy(f[1]), fz(f[2]);
+  const rational fn = fx * n[0] + fy * n[1] + fz * n[2];
+  const rational cx = fy * n[2] - fz * n[1], cy = fz * n[0] - fx * n[2], cz = fx * n[1] - fy * n[0];
+  return fn > 0 && cx * cx + cy * cy + cz * cz < mu * mu * fn * fn;
+}
+
+concur::grasp scaled(const concur::grasp& g, const rational& s) {
+  std::array<concur::contact, 3> cs = g.contacts();
+  for (auto& c : cs)
+    for (auto& x : c.position) x *= s;
+  return concur::grasp(cs, g.friction_coefficient());
+}
+
+}  // namespace
+
+TEST(forces, printed_witnesses_lie_strictly_inside_their_cones) {
+  // The near tie of the issue: contact 2's normal 1e-40 from a tie.
+  const concur::grasp near(
+      {concur::contact{{q(-977, 75), q(256, 75), 0}, {1, q(-4, 15), q(1, 5)}, std::nullopt},
+       concur::contact{{q(1, 3), q(8, 5), 0},
+                       {q(-13, 15), rational(mpz_class("29999999999999999999999999999999999999997"),
+                                             mpz_class("50000000000000000000000000000000000000000")),
+                        0},
+                       std::nullopt},
+       concur::contact{{q(-91, 15), q(52, 15), 0}, {q(13, 15), q(-3, 5), 0}, std::nullopt}},
+      q(1, 3));
+  for (const bool boolean : {true, false}) {
+    const auto j = concur::judge(near, concur::judge_settings{boolean});
+    ASSERT_TRUE(j.forces.force_closure);
+    ASSERT_TRUE(j.forces.witness.has_value());
+    ASSERT_TRUE(j.forces.witness->forces_inside);
+    for (int i = 0; i < 3; ++i)
+      EXPECT_TRUE(inside_cone(j.forces.witness->forces[i], near[i].inward_normal, near.friction_coefficient(i))) << i;
+  }
+  // Generated corpora: every printed witness passes the independent check.
+  for (const auto kind : {concur::generate_kind::random, concur::generate_kind::degenerate, concur::generate_kind::near})
+    for (const concur::grasp& g : concur::generate(kind, 300, 3)) {
+      const auto j = concur::judge(g);
+      if (!j.forces.witness) continue;
+      if (!j.forces.witness->forces_inside) continue;  // said so, not printed
+      for (int i = 0; i < 3; ++i)
+        EXPECT_TRUE(inside_cone(j.forces.witness->forces[i], g[i].inward_normal, g.friction_coefficient(i)));
+    }
+}
+
+TEST(forces, witness_is_unit_at_any_scale) {
+  // The triangle (0,0), (4,0), (2,3), normals towards the inside, scaled by
+  // 10^+-200 and 2^+-300: the largest printed force has length 1, every force
+  // is strictly inside its cone, and the meeting point is finite (it was null
+  // beyond ~1e154, and the forces ~1e-199 or ~1e201).  (The witness itself
+  // may differ from scale to scale: any interior solution is one.)
+  const concur::grasp g({planar(0, 0, 1, 1), planar(4, 0, -1, 1), planar(2, 3, 0, -1)}, q(1, 2));
+  mpz_class ten200, two300;
+  mpz_ui_pow_ui(ten200.get_mpz_t(), 10, 200);
+  mpz_ui_pow_ui(two300.get_mpz_t(), 2, 300);
+  for (const rational& s : std::vector<rational>{rational(1), rational(ten200), rational(1) / rational(ten200),
+                                                 rational(two300), rational(1) / rational(two300)}) {
+    const concur::grasp h = scaled(g, s);
+    const auto w = concur::judge(h).forces.witness;
+    ASSERT_TRUE(w.has_value());
+    ASSERT_TRUE(w->forces_inside);
+    double largest = 0;
+    for (int i = 0; i < 3; ++i) {
+      largest = std::max(largest, std::hypot(w->forces[i][0], w->forces[i][1], w->forces[i][2]));
+      EXPECT_TRUE(inside_cone(w->forces[i], h[i].inward_normal, h.friction_coefficient(i)));
+    }
+    EXPECT_NEAR(largest, 1.0, 1e-15) << s.get_d();
+    ASSERT_TRUE(w->point.has_value());
+    for (int d = 0; d < 3; ++d) EXPECT_TRUE(std::isfinite((*w->point)[d])) << s.get_d();
+    // The point is where the lines of action meet: inside the scaled triangle's plane z = 0 here.
+    EXPECT_EQ((*w->point)[2], 0.0);
+  }
 }

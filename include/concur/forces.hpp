@@ -21,9 +21,17 @@ enum class lines_meet { point, parallel };
 /// they balance in force and moment by construction.  The witness is the sum
 /// of the extreme rays of the closed cone of admissible a, hence well inside.
 struct internal_force_witness {
-  /// f_1, f_2, f_3 in the object frame, scaled so the largest has length 1.
-  /// Exactness: double approximation of an exact interior solution.
+  /// f_1, f_2, f_3 in the object frame, scaled so the largest has length 1
+  /// (at any input scale).  Exactness: double approximation of an exact
+  /// interior solution; each f_i, read as the exact value of its doubles, is
+  /// checked exactly to lie strictly inside contact i's friction cone
+  /// (circular: |f|^2 |n|^2 < (1 + mu^2) (f.n)^2 and f.n > 0; pyramid:
+  /// strictly inside every face plane) before it is given.
   std::array<std::array<double, 3>, 3> forces;
+  /// False when no double triple passing that check was found (a cone
+  /// narrower than double resolution around the solution): `forces` is then
+  /// not a witness and is not printed (docs/cli.md).  Exactness: exact.
+  bool forces_inside = true;
   /// The edge coefficients (a12, a13, a23) of the same solution, same scale.
   /// Exactness: double approximation.
   std::array<double, 3> coefficients;
