@@ -73,11 +73,46 @@ mpq_class dot(const vector_3& a, const std::array<mpz_class, 3>& b) {
 
 /// Whether the exact value of the doubles f lies strictly inside contact c's
 /// friction cone (mu its coefficient): circular, |f x n|^2 < mu^2 (f.n)^2
-/// with f.n > 0, i.e. |f|^2 |n|^2 < (1 + mu^2) (f.n)^2; a pyramid, strictly
-/// inside every plane through two edges that supports it.
+/// with f.n > 0, i.e. |f|^2 |n|^2 < (1 + mu^2) (f.n)^2 (decided by interval
+/// arithmetic when it can, exactly otherwise); a pyramid, strictly inside
+/// every plane through two edges that supports it (exactly).
+/// An interval enclosing the rational x (mpq_get_d truncates: x lies
+/// between d and the next double away from zero), or nothing when x is
+/// beyond the doubles' normal range.
+std::optional<interval> enclosure(const mpq_class& x) {
+  const double d = x.get_d();
+  if (sgn(x) == 0) return interval(0);
+  if (!std::isfinite(d) || std::fabs(d) < 0x1p-1000 || std::fabs(d) > 0x1p1000) return std::nullopt;
+  return interval(std::nextafter(d, -HUGE_VAL), std::nextafter(d, HUGE_VAL));
+}
+
+/// The circular cone's test in interval arithmetic: +1 or -1 when the
+/// intervals decide it, 0 when the exact test must.
+int inside_by_intervals(const contact& c, const rational& mu, const std::array<double, 3>& f) {
+  std::array<interval, 3> n;
+  for (int d = 0; d < 3; ++d) {
+    const auto e = enclosure(c.inward_normal[static_cast<std::size_t>(d)]);
+    if (!e) return 0;
+    n[static_cast<std::size_t>(d)] = *e;
+  }
+  const auto m = enclosure(mu);
+  if (!m) return 0;
+  CGAL::Protect_FPU_rounding<true> guard;
+  const interval f0(f[0]), f1(f[1]), f2(f[2]);
+  const interval fn = f0 * n[0] + f1 * n[1] + f2 * n[2];
+  const interval lhs = (f0 * f0 + f1 * f1 + f2 * f2) * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  const interval rhs = (interval(1) + *m * *m) * (fn * fn);
+  if (fn.sup() <= 0) return -1;
+  if (fn.inf() > 0 && lhs.sup() < rhs.inf()) return 1;
+  if (lhs.inf() >= rhs.sup()) return -1;
+  return 0;
+}
+
 bool strictly_inside(const contact& c, const rational& mu, const std::array<double, 3>& f) {
   for (double x : f)
     if (!std::isfinite(x)) return false;  // (GMP cannot take it, and it is no witness)
+  if (c.edges.empty())
+    if (const int s = inside_by_intervals(c, mu, f); s != 0) return s > 0;
   long shift = 0;
   const std::array<mpz_class, 3> z = dyadic(f, shift);  // f 2^shift, the same direction
   if (c.edges.empty()) {
