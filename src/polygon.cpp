@@ -119,7 +119,30 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
   out.bounded = r.bounded;
   std::vector<std::array<double, 2>> pts;
   if (ordered) {
-    pts = *ordered;  // CGAL's counter-clockwise boundary
+    // CGAL's counter-clockwise boundary, each point replaced by the exact
+    // vertex it constructs, approximated as the fast path approximates it:
+    // both paths then print the same numbers.  (Kept as CGAL gave it if the
+    // nearest exact vertices are not one per point.)
+    pts = *ordered;
+    std::vector<std::array<double, 2>> exact_pts;
+    std::vector<bool> used(r.vertices.size(), false);
+    bool one_to_one = pts.size() == r.vertices.size();
+    for (std::size_t t = 0; t < pts.size() && one_to_one; ++t) {
+      std::size_t best = 0;
+      double dist = HUGE_VAL;
+      for (std::size_t k = 0; k < r.vertices.size(); ++k) {
+        const double dx = r.vertices[k].approx[0] - pts[t][0], dy = r.vertices[k].approx[1] - pts[t][1];
+        const double d2 = dx * dx + dy * dy;
+        if (d2 < dist) {
+          dist = d2;
+          best = k;
+        }
+      }
+      one_to_one = !used[best];
+      used[best] = true;
+      exact_pts.push_back(r.vertices[best].approx);
+    }
+    if (one_to_one) pts = std::move(exact_pts);
   } else {
     // The exact vertices, approximated, in angular order about their centroid
     // from angle -pi up (by a pseudo-angle in (-2, 2] that increases with the
@@ -140,6 +163,14 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
     std::sort(keyed.begin(), keyed.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
     pts.reserve(keyed.size());
     for (const auto& k : keyed) pts.push_back(k.second);
+  }
+  // One first vertex whichever path ordered them: the lowest (then leftmost)
+  // in the frame for a bounded polygon, the chain's start when unbounded.
+  if (r.kind == polygon_kind::polygon && r.bounded && pts.size() >= 2) {
+    const auto first = std::min_element(pts.begin(), pts.end(), [](const auto& p, const auto& q) {
+      return p[1] < q[1] || (p[1] == q[1] && p[0] < q[0]);
+    });
+    std::rotate(pts.begin(), first, pts.end());
   }
   if (!r.bounded && r.recession && pts.size() >= 2) start_of_chain(pts, *r.recession, r.kind);
   out.vertices.reserve(pts.size());

@@ -419,3 +419,23 @@ TEST(polygon, unbounded_chains_agree_between_default_and_fast) {
   }
   EXPECT_GE(unbounded, 20);
 }
+
+TEST(polygon, default_and_fast_print_the_same_numbers) {
+  // The default path takes CGAL's boundary only for its order and prints the
+  // exact vertices' approximations, as --fast does, from the same first
+  // vertex: whole output lines are byte for byte the same.  Near corpora
+  // keep a few differences: vertices 1e-14 apart whose approximate angles
+  // about the centroid cannot order them (--fast), listed in another order.
+  for (const auto kind : {concur::generate_kind::random, concur::generate_kind::degenerate,
+                          concur::generate_kind::tangent, concur::generate_kind::fc_tie, concur::generate_kind::near}) {
+    int same = 0, total = 0;
+    for (const concur::grasp& g : concur::generate(kind, 200, 5)) {
+      const std::string a = concur::judgment_json(concur::judge(g, concur::judge_settings{true}));
+      const std::string b = concur::judgment_json(concur::judge(g, concur::judge_settings{false}));
+      ++total;
+      same += a == b;
+    }
+    if (kind == concur::generate_kind::near) EXPECT_GE(same, total * 9 / 10);
+    else EXPECT_EQ(same, total) << static_cast<int>(kind);
+  }
+}
