@@ -126,14 +126,12 @@ bool strictly_inside(const contact& c, const rational& mu, const std::array<doub
   const std::size_t m = c.edges.size();
   for (std::size_t a = 0; a < m; ++a)
     for (std::size_t b = a + 1; b < m; ++b) {
-      const vector_3& ea = c.edges[a];
-      const vector_3& eb = c.edges[b];
-      const vector_3 h = {ea[1] * eb[2] - ea[2] * eb[1], ea[2] * eb[0] - ea[0] * eb[2], ea[0] * eb[1] - ea[1] * eb[0]};
+      const vector_3 h = cross3(c.edges[a], c.edges[b]);
       if (sgn(h[0]) == 0 && sgn(h[1]) == 0 && sgn(h[2]) == 0) continue;
       int side = 0;  // the sign every edge takes, when the plane supports P
       bool supporting = true;
       for (std::size_t j = 0; j < m && supporting; ++j) {
-        const int s = sgn(mpq_class(h[0] * c.edges[j][0] + h[1] * c.edges[j][1] + h[2] * c.edges[j][2]));
+        const int s = sgn(dot3(h, c.edges[j]));
         if (s != 0 && side != 0 && s != side) supporting = false;
         if (s != 0) side = s;
       }

@@ -49,11 +49,6 @@ bool surely_not_collinear(const std::array<contact, 3>& cs) {
   return false;
 }
 
-rational dot(const vector_3& a, const vector_3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-vector_3 cross(const vector_3& a, const vector_3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
 /// A pyramid's checks (contact::edges), in O(m): the count, each edge
 /// non-zero, in lowest terms and into the object (edge . normal > 0, which
 /// also makes the cone pointed), and not all in one plane (a flat pyramid
@@ -69,17 +64,17 @@ void check_pyramid(contact& c, const std::string& at, Lowest&& lowest) {
     vector_3& e = c.edges[j];
     for (int d = 0; d < 3; ++d) lowest(e[static_cast<std::size_t>(d)], [&] { return field + "[" + std::to_string(d) + "]"; });
     if (is_zero(e)) fail(field, "edge must be non-zero, got " + show(e));
-    if (sgn(dot(e, c.inward_normal)) <= 0)
+    if (sgn(detail::dot3(e, c.inward_normal)) <= 0)
       fail(field, "edge " + show(e) + " does not point into the object (edge . normal = " +
-                      to_string(dot(e, c.inward_normal)) + ", must be > 0; edges take the normal's convention)");
+                      to_string(detail::dot3(e, c.inward_normal)) + ", must be > 0; edges take the normal's convention)");
   }
   // Not all in one plane: a first edge not parallel to e_0, then one off their plane.
   std::size_t b = 1;
-  while (b < m && is_zero(cross(c.edges[0], c.edges[b]))) ++b;
+  while (b < m && is_zero(detail::cross3(c.edges[0], c.edges[b]))) ++b;
   bool solid = false;
   if (b < m) {
-    const vector_3 plane = cross(c.edges[0], c.edges[b]);
-    for (std::size_t j = 1; j < m && !solid; ++j) solid = sgn(dot(plane, c.edges[j])) != 0;
+    const vector_3 plane = detail::cross3(c.edges[0], c.edges[b]);
+    for (std::size_t j = 1; j < m && !solid; ++j) solid = sgn(detail::dot3(plane, c.edges[j])) != 0;
   }
   if (!solid) fail(at + ".edges", "the edges lie in one plane: a flat pyramid has no interior");
 }

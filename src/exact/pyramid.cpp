@@ -2,6 +2,8 @@
 // the contact plane, exactly (docs/pyramids.md).
 #include "exact/pyramid.hpp"
 
+#include "exact/predicates.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -12,7 +14,6 @@ namespace {
 using z3 = std::array<mpz_class, 3>;
 using z2 = std::array<mpz_class, 2>;
 
-mpz_class dot(const z3& a, const z3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 int cross_sign(const z2& a, const z2& b) { return sgn(mpz_class(a[0] * b[1] - a[1] * b[0])); }
 long bits(const mpz_class& z) { return sgn(z) == 0 ? 0 : static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2)); }
 
@@ -65,9 +66,9 @@ void pyramid_sector(const std::vector<std::array<mpq_class, 3>>& edges, const z3
   bool positive_far = false, negative_far = false;
   for (std::size_t j = 0; j < m; ++j) {
     e[j] = cleared(edges[j]);
-    c[j] = dot(e[j], k);
+    c[j] = dot3(e[j], k);
     const int s = sgn(c[j]);
-    const bool far = 2 * bits(c[j]) + 100 >= bits(dot(e[j], e[j])) + bits(kk);
+    const bool far = 2 * bits(c[j]) + 100 >= bits(dot3(e[j], e[j])) + bits(kk);
     positive = positive || s > 0;
     negative = negative || s < 0;
     zero = zero || s == 0;
@@ -75,7 +76,7 @@ void pyramid_sector(const std::vector<std::array<mpq_class, 3>>& edges, const z3
     negative_far = negative_far || (s < 0 && far);
   }
   const bool near = (positive && !positive_far) || (negative && !negative_far);
-  auto map = [&](const z3& x) { return z2{mpz_class(dot(x, u) << static_cast<mp_bitcnt_t>(iso)), dot(x, v)}; };
+  auto map = [&](const z3& x) { return z2{mpz_class(dot3(x, u) << static_cast<mp_bitcnt_t>(iso)), dot3(x, v)}; };
 
   // The candidates: edges in the plane, and the plane's crossings of the
   // pairs on opposite sides (positive combinations of edges, never 0: the
