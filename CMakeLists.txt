@@ -68,6 +68,7 @@ add_library(concur
   src/judge.cpp
   src/draw.cpp
   src/forces.cpp
+  src/certificate.cpp
   src/polygon.cpp
   src/halfplane.cpp
   src/explain.cpp

@@ -1,6 +1,7 @@
 // The JSON Lines stream: lines judged by several threads, written in input
 // order, with bounded memory and unique ids (docs/reliability.md).
 #include "concur/io.hpp"
+#include "concur/certificate.hpp"
 
 #include "concur/float_reference.hpp"
 
@@ -75,21 +76,29 @@ bool judge_line_into(std::string_view line, const judge_options& options, std::s
     const judge_result r = options.engine == engine::exact
                                ? judge(g, options.settings)
                                : as_judgment(float_reference::judge(to_doubles(g), options.float_options));
-    if (options.critical_mu) {
-      std::string critical;
-      bool critical_failed = false;
-      try {
-        critical = critical_mu_json(g, options.digits);
-      } catch (const std::exception& e) {  // the judgment stands; the line says what failed
-        critical.clear();
-        detail::append_error(critical, "null", std::string("critical_mu: ") + e.what());
-        critical.erase(1, 10);  // {"id":null,"error":...} -> {"error":...}
-        critical_failed = true;  // counts as a failed line (exit status 1)
-      }
+    if (options.critical_mu || options.certificate) {
+      // Extra objects after the judgment; one that fails gives its own
+      // {"error": ...} object, the judgment stands, and the line counts as
+      // failed (exit status 1).
+      bool extra_failed = false;
+      auto extra = [&](const char* name, auto&& compute) {
+        std::string text;
+        try {
+          text = compute();
+        } catch (const std::exception& e) {
+          text.clear();
+          detail::append_error(text, "null", std::string(name) + ": " + e.what());
+          text.erase(1, 10);  // {"id":null,"error":...} -> {"error":...}
+          extra_failed = true;
+        }
+        out.pop_back();  // the closing brace
+        out.append(",\"").append(name).append("\":").append(text).push_back('}');
+      };
       detail::append_judgment(out, id, r);
-      out.pop_back();  // the closing brace
-      out.append(",\"critical_mu\":").append(critical).push_back('}');
-      return critical_failed;
+      if (options.critical_mu) extra("critical_mu", [&] { return critical_mu_json(g, options.digits); });
+      if (options.certificate)
+        extra("certificate", [&] { return certificate_json(certify_force_closure(g, r)); });
+      return extra_failed;
     }
     detail::append_judgment(out, id, r);
     return false;

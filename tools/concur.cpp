@@ -215,6 +215,8 @@ int main(int argc, char** argv) {
 
   judge->add_flag("--critical-mu", options.critical_mu,
                   "add the exact critical friction coefficients mu* and mu_T* to each line (\"critical_mu\")");
+  judge->add_flag("--certificate", options.certificate,
+                  "add an exact certificate of the force-closure verdict, checkable in rationals (\"certificate\")");
   judge->add_option("--digits", options.digits, "significant digits of the critical values' \"decimal\" (1-1000)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
@@ -301,6 +303,10 @@ int main(int argc, char** argv) {
   if (engine == "float") options.engine = concur::engine::float_reference;
   if (options.critical_mu && options.engine != concur::engine::exact) {
     std::cerr << "concur judge: --critical-mu needs the exact engine (it is computed exactly)\n";
+    return 2;
+  }
+  if (options.certificate && options.engine != concur::engine::exact) {
+    std::cerr << "concur judge: --certificate needs the exact engine (it certifies the exact verdict)\n";
     return 2;
   }
   if (prof->parsed()) {  // the judge pipeline, each line's profile instead of its judgment

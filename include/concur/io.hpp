@@ -53,6 +53,10 @@ struct judge_options {
   /// (docs/cli.md, docs/critical-friction.md), computed exactly (the exact
   /// engine only).
   bool critical_mu = false;
+  /// `judge --certificate`: each judged line also gets a "certificate"
+  /// object, an exact certificate of the force-closure verdict checkable in
+  /// rationals (certificate.hpp, docs/certificates.md; the exact engine only).
+  bool certificate = false;
   /// `concur profile`: each line is the friction profile instead of the
   /// judgment (same reading, errors, threads and order).
   bool profile = false;

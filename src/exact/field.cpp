@@ -111,7 +111,6 @@ std::pair<double, double> enclose(const mpz_class& z, long shift) {
   return {-hi, -lo};
 }
 
-namespace {
 void evaluate(mpfr_t out, const element& x) {
   mpfr_t term, root;
   mpfr_inits2(mpfr_get_prec(out), term, root, (mpfr_ptr) nullptr);
@@ -131,7 +130,6 @@ void evaluate(mpfr_t out, const element& x) {
   }
   mpfr_clears(term, root, (mpfr_ptr) nullptr);
 }
-}  // namespace
 
 double approx_ratio(const element& x, const element& y, long shift) {
   mpfr_t a, b;

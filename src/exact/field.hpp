@@ -15,6 +15,7 @@
 #include <CGAL/Interval_nt.h>
 #include <CGAL/Mpzf.h>
 #include <gmpxx.h>
+#include <mpfr.h>
 
 #include <array>
 #include <cmath>
@@ -69,6 +70,10 @@ int sign(const element& x);
 
 /// Rigorous enclosure of the value of `x`; call in default rounding mode.
 CGAL::Interval_nt<false> enclose(const element& x);
+
+/// The value of x to about out's precision (every operation rounded to
+/// nearest): an approximation, not an enclosure.
+void evaluate(mpfr_t out, const element& x);
 
 /// x / y * 2^shift to about double precision, evaluated with 1024-bit MPFR
 /// (for approximations of exact constructions whose double interval is wide).
