@@ -1,5 +1,6 @@
 // Python bindings: concur._concur, wrapped by the concur package (python/concur).
 #include <concur/version.hpp>
+#include <concur/certificate.hpp>
 #include <concur/critical_friction.hpp>
 #include <concur/draw.hpp>
 #include <concur/io.hpp>
@@ -181,7 +182,7 @@ py::list messages(const std::vector<std::string>& errors) {
 py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forcecast> positions,
                      py::array_t<double, py::array::c_style | py::array::forcecast> normals,
                      py::array_t<double, py::array::c_style | py::array::forcecast> mu, bool fast, unsigned threads,
-                     bool critical) {
+                     bool critical, bool certificate) {
   const py::ssize_t n = grasp_count(positions, normals);
   const bool per_contact = mu.ndim() == 2;
   if (!(mu.ndim() == 0 || (mu.ndim() == 1 && mu.shape(0) == n) || (per_contact && mu.shape(0) == n && mu.shape(1) == 3)))
@@ -192,7 +193,7 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
       tie_force_closure(n);
   py::array_t<double> area(n), forces({n, py::ssize_t(3), py::ssize_t(3)}), critical_mu(critical ? n : 0);
   auto cm = critical_mu.mutable_unchecked<1>();
-  std::vector<std::string> errors(static_cast<std::size_t>(n));
+  std::vector<std::string> errors(static_cast<std::size_t>(n)), certificates(certificate ? errors.size() : 0);
   auto tc = tie_criterion.mutable_unchecked<1>();
   auto tp = tie_polygon.mutable_unchecked<1>();
   auto tf = tie_force_closure.mutable_unchecked<1>();
@@ -250,6 +251,8 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
         o.polygon = false;
         cm(r) = concur::critical_mu(g, o).force_closure.approx;
       }
+      if (certificate)
+        certificates[static_cast<std::size_t>(r)] = concur::certificate_json(concur::certify_force_closure(g, j));
       okv(r) = true;
     } catch (const std::exception& e) {
       errors[static_cast<std::size_t>(r)] = std::string("row ") + std::to_string(r) + ": " + e.what();
@@ -273,6 +276,7 @@ py::dict judge_batch(py::array_t<double, py::array::c_style | py::array::forceca
   out["area"] = area;
   out["forces"] = forces;
   if (critical) out["critical_mu"] = critical_mu;
+  if (certificate) out["certificate"] = messages(certificates);  // JSON texts, None for an error row
   return out;
 }
 
@@ -393,12 +397,19 @@ PYBIND11_MODULE(_concur, m) {
   m.attr("__version__") = concur::version;
   m.def(
       "judge_json",
-      [](const py::dict& grasp, bool outward_normals) {
+      [](const py::dict& grasp, bool outward_normals, bool certificate) {
         const concur::grasp given = to_grasp(grasp);
         py::gil_scoped_release release;
-        return concur::judgment_json(concur::judge(outward_normals ? concur::with_normals_reversed(given) : given));
+        const concur::grasp g = outward_normals ? concur::with_normals_reversed(given) : given;
+        const concur::judge_result r = concur::judge(g);
+        std::string text = concur::judgment_json(r);
+        if (certificate) {
+          text.pop_back();  // the closing brace
+          text += ",\"certificate\":" + concur::certificate_json(concur::certify_force_closure(g, r)) + "}";
+        }
+        return text;
       },
-      py::arg("grasp"), py::arg("outward_normals") = false,
+      py::arg("grasp"), py::arg("outward_normals") = false, py::arg("certificate") = false,
       "The contract's JSON object (without the id) for one grasp dict.");
   m.def(
       "judge_line",
@@ -435,7 +446,7 @@ PYBIND11_MODULE(_concur, m) {
         py::arg("samples") = py::none(), py::arg("threads") = 1u,
         "mu* of N grasps given as float64 arrays; see concur.critical_mu_batch.");
   m.def("judge_batch", &judge_batch, py::arg("positions"), py::arg("normals"), py::arg("mu"), py::arg("fast") = false,
-        py::arg("threads") = 1u, py::arg("critical") = false,
+        py::arg("threads") = 1u, py::arg("critical") = false, py::arg("certificate") = false,
         "Judges N grasps given as float64 arrays; see concur.judge_batch.");
   m.def("judge_file_range", &judge_file_range, py::arg("input"), py::arg("start"), py::arg("end"), py::arg("output"),
         py::arg("as_double") = false, py::arg("outward_normals") = false, py::arg("fast") = false,

@@ -49,7 +49,7 @@ KIND_NAMES = {-1: "error", 0: "empty", 1: "point", 2: "segment", 3: "polygon"}
 TIE_NAMES = {-1: "error", 0: "none", 1: "near", 2: "exact"}
 
 
-def judge(grasp, outward_normals=False):
+def judge(grasp, outward_normals=False, certificate=False):
     """Judge one grasp, given as the JSON contract's dict.
 
     ``grasp`` is ``{"id": any, "mu": NUM, "contacts": [{"position": [x, y, z],
@@ -66,12 +66,16 @@ def judge(grasp, outward_normals=False):
     ``equilibrium_polygon`` (``kind``, ``bounded`` exact; ``area``,
     ``vertices`` approximations); ``cross_check`` (``agree``, ``reason``);
     ``force_closure`` (exact); ``internal_force`` (a witness, or None).
+    ``certificate=True`` adds ``certificate``, an exact certificate of the
+    force-closure verdict in rationals ("p/q" strings) that anyone can check
+    without concur (``judge --certificate``, docs/certificates.md;
+    examples/verify_certificate.py checks it).
 
     Raises ValueError, with the C++ message naming the field, for bad input.
     """
     _expect_dict(grasp)
     out = {"id": grasp.get("id")}
-    out.update(json.loads(_concur.judge_json(grasp, bool(outward_normals))))
+    out.update(json.loads(_concur.judge_json(grasp, bool(outward_normals), bool(certificate))))
     return out
 
 
@@ -125,7 +129,8 @@ def draw(grasp, name=None, outward_normals=False):
     return _concur.draw_svg(grasp, name, bool(outward_normals))
 
 
-def judge_batch(positions, normals, mu, outward_normals=False, fast=False, threads=1, critical=False):
+def judge_batch(positions, normals, mu, outward_normals=False, fast=False, threads=1, critical=False,
+                certificate=False):
     """Judge N grasps given as arrays.
 
     ``positions`` and ``normals`` have shape (N, 3, 3) (grasp, contact,
@@ -152,10 +157,15 @@ def judge_batch(positions, normals, mu, outward_normals=False, fast=False, threa
     ``critical_mu`` (N,): each grasp's exact critical friction coefficient
     mu* (of the common scale for per-contact mu), as its nearest double,
     inf when never force-closure, NaN for an error row (critical_mu_batch
-    has mu_T*, margins and samples too).
+    has mu_T*, margins and samples too).  ``certificate=True`` adds
+    ``certificate``, a list of N dicts (None for an error row): each row's
+    exact certificate of its force-closure verdict, as ``judge`` gives it.
     """
-    return _concur.judge_batch(*_batch_arrays(positions, normals, mu, outward_normals), bool(fast), int(threads),
-                               bool(critical))
+    out = _concur.judge_batch(*_batch_arrays(positions, normals, mu, outward_normals), bool(fast), int(threads),
+                              bool(critical), bool(certificate))
+    if certificate:
+        out["certificate"] = [None if t is None else json.loads(t) for t in out["certificate"]]
+    return out
 
 
 def _batch_arrays(positions, normals, mu, outward_normals):
