@@ -70,6 +70,7 @@ add_library(concur
   src/forces.cpp
   src/certificate.cpp
   src/polygon.cpp
+  src/area.cpp
   src/halfplane.cpp
   src/explain.cpp
   src/prepared.cpp

@@ -90,7 +90,9 @@ void write_polygon(json_text& o, const polygon_result& p) {
   o.open('{');
   o.key("kind").string(to_string(p.kind));
   o.key("bounded").boolean(p.bounded);
-  o.key("area").number(p.area);
+  o.key("area");
+  if (!p.area_decimal.empty()) o.string(p.area_decimal);  // beyond binary64's normal range (docs/cli.md)
+  else o.number(p.area);
   o.key("vertices").open('[');
   for (const auto& v : p.vertices) o.point(v);
   o.close(']');

@@ -6,9 +6,11 @@
 #include <cassert>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <type_traits>
 
+#include "area.hpp"
 #include "cgal_core_report.hpp"
 #include "explain.hpp"
 #include "halfplane.hpp"
@@ -112,70 +114,105 @@ void start_of_chain(std::vector<std::array<double, 2>>& pts, const std::array<do
   std::rotate(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>((gap + 1) % n), pts.end());
 }
 
+/// r's vertex indices in angular order about their centroid from angle -pi
+/// up (by a pseudo-angle in (-2, 2] that increases with the angle, computed
+/// once each from the approximations).
+std::vector<std::size_t> angular_order(const region& r) {
+  double cx = 0, cy = 0;
+  for (const vertex& v : r.vertices) {
+    cx += v.approx[0] / static_cast<double>(r.vertices.size());
+    cy += v.approx[1] / static_cast<double>(r.vertices.size());
+  }
+  std::vector<std::pair<double, std::size_t>> keyed;
+  keyed.reserve(r.vertices.size());
+  for (std::size_t k = 0; k < r.vertices.size(); ++k) {
+    const auto& v = r.vertices[k].approx;
+    const double dx = v[0] - cx, dy = v[1] - cy, l1 = std::abs(dx) + std::abs(dy);
+    const double t = l1 > 0 ? dy / l1 : 0;  // sin-like in [-1, 1]
+    keyed.push_back({dx >= 0 ? t : (t >= 0 ? 2 - t : -2 - t), k});
+  }
+  std::sort(keyed.begin(), keyed.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
+  std::vector<std::size_t> out;
+  out.reserve(keyed.size());
+  for (const auto& k : keyed) out.push_back(k.second);
+  return out;
+}
+
+/// CGAL's counter-clockwise boundary as r's vertex indices (each point the
+/// exact vertex nearest it), or nothing when they are not one per point.
+std::optional<std::vector<std::size_t>> matched(const region& r, const std::vector<std::array<double, 2>>& pts) {
+  std::vector<std::size_t> out;
+  std::vector<bool> used(r.vertices.size(), false);
+  for (const auto& p : pts) {
+    std::size_t best = 0;
+    double dist = HUGE_VAL;
+    for (std::size_t k = 0; k < r.vertices.size(); ++k) {
+      const double dx = r.vertices[k].approx[0] - p[0], dy = r.vertices[k].approx[1] - p[1];
+      const double d2 = dx * dx + dy * dy;
+      if (d2 < dist) {
+        dist = d2;
+        best = k;
+      }
+    }
+    if (used[best]) return std::nullopt;
+    used[best] = true;
+    out.push_back(best);
+  }
+  return out;
+}
+
+/// A bounded polygon's order from its lowest (then leftmost) vertex in the frame.
+void from_lowest(const region& r, std::vector<std::size_t>& order) {
+  const auto first = std::min_element(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+    const auto &p = r.vertices[i].approx, &q = r.vertices[j].approx;
+    return p[1] < q[1] || (p[1] == q[1] && p[0] < q[0]);
+  });
+  std::rotate(order.begin(), first, order.end());
+}
+
 polygon_result to_result(const prepared& pr, const region& r, const std::vector<std::array<double, 2>>* ordered) {
   const int a = static_cast<int>(pr.apex_exponent());  // coordinates are in the interval frame's scale
   polygon_result out;
   out.kind = r.kind;
   out.bounded = r.bounded;
-  std::vector<std::array<double, 2>> pts;
-  if (ordered) {
-    // CGAL's counter-clockwise boundary, each point replaced by the exact
-    // vertex it constructs, approximated as the fast path approximates it:
-    // both paths then print the same numbers.  (Kept as CGAL gave it if the
-    // nearest exact vertices are not one per point.)
-    pts = *ordered;
-    std::vector<std::array<double, 2>> exact_pts;
-    std::vector<bool> used(r.vertices.size(), false);
-    bool one_to_one = pts.size() == r.vertices.size();
-    for (std::size_t t = 0; t < pts.size() && one_to_one; ++t) {
-      std::size_t best = 0;
-      double dist = HUGE_VAL;
-      for (std::size_t k = 0; k < r.vertices.size(); ++k) {
-        const double dx = r.vertices[k].approx[0] - pts[t][0], dy = r.vertices[k].approx[1] - pts[t][1];
-        const double d2 = dx * dx + dy * dy;
-        if (d2 < dist) {
-          dist = d2;
-          best = k;
-        }
+  // The exact vertices in CGAL's counter-clockwise boundary order (default
+  // path) or in angular order (fast path): both paths then print the same
+  // numbers, the exact vertices' approximations.  (CGAL's own points are
+  // kept if the nearest exact vertices are not one per point.)
+  std::optional<std::vector<std::size_t>> order = ordered ? matched(r, *ordered) : angular_order(r);
+  const bool polygon = r.kind == polygon_kind::polygon && r.bounded;
+  if (polygon && order && order->size() >= 2) from_lowest(r, *order);
+  if (polygon) {
+    // The area from the exact vertices (which may correct the order).
+    std::vector<std::size_t> by_area = order ? *order : angular_order(r);
+    const std::vector<std::size_t> before = by_area;
+    const certified_area area = area_of(pr, r, by_area);
+    if (area.certified) {
+      out.area = area.value;
+      out.area_decimal = area.decimal;
+      if (by_area != before) {  // the exact signs put the vertices in another order
+        from_lowest(r, by_area);
+        order = by_area;
       }
-      one_to_one = !used[best];
-      used[best] = true;
-      exact_pts.push_back(r.vertices[best].approx);
     }
-    if (one_to_one) pts = std::move(exact_pts);
-  } else {
-    // The exact vertices, approximated, in angular order about their centroid
-    // from angle -pi up (by a pseudo-angle in (-2, 2] that increases with the
-    // angle, computed once each).
-    double cx = 0, cy = 0;
-    for (const vertex& v : r.vertices) {
-      cx += v.approx[0] / static_cast<double>(r.vertices.size());
-      cy += v.approx[1] / static_cast<double>(r.vertices.size());
-    }
-    std::vector<std::pair<double, std::array<double, 2>>> keyed;
-    keyed.reserve(r.vertices.size());
-    for (const vertex& v : r.vertices) {
-      const double dx = v.approx[0] - cx, dy = v.approx[1] - cy, l1 = std::abs(dx) + std::abs(dy);
-      const double t = l1 > 0 ? dy / l1 : 0;  // sin-like in [-1, 1]
-      const double key = dx >= 0 ? t : (t >= 0 ? 2 - t : -2 - t);
-      keyed.push_back({key, v.approx});
-    }
-    std::sort(keyed.begin(), keyed.end(), [](const auto& p, const auto& q) { return p.first < q.first; });
-    pts.reserve(keyed.size());
-    for (const auto& k : keyed) pts.push_back(k.second);
   }
-  // One first vertex whichever path ordered them: the lowest (then leftmost)
-  // in the frame for a bounded polygon, the chain's start when unbounded.
-  if (r.kind == polygon_kind::polygon && r.bounded && pts.size() >= 2) {
-    const auto first = std::min_element(pts.begin(), pts.end(), [](const auto& p, const auto& q) {
-      return p[1] < q[1] || (p[1] == q[1] && p[0] < q[0]);
-    });
-    std::rotate(pts.begin(), first, pts.end());
+  std::vector<std::array<double, 2>> pts;
+  if (order) {
+    pts.reserve(order->size());
+    for (std::size_t k : *order) pts.push_back(r.vertices[k].approx);
+  } else {
+    pts = *ordered;
+    if (polygon && pts.size() >= 2) {
+      const auto first = std::min_element(pts.begin(), pts.end(), [](const auto& p, const auto& q) {
+        return p[1] < q[1] || (p[1] == q[1] && p[0] < q[0]);
+      });
+      std::rotate(pts.begin(), first, pts.end());
+    }
   }
   if (!r.bounded && r.recession && pts.size() >= 2) start_of_chain(pts, *r.recession, r.kind);
   out.vertices.reserve(pts.size());
   for (const auto& p : pts) out.vertices.push_back(pr.embedding().approx_3d(p[0], p[1], a));
-  if (r.kind == polygon_kind::polygon && r.bounded) out.area = pr.embedding().approx_area(shoelace(pts), 2 * a);
+  if (polygon && !out.area) out.area = pr.embedding().approx_area(shoelace(pts), 2 * a);  // never expected
   return out;
 }
 

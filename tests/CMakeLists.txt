@@ -53,6 +53,9 @@ if(CONCUR_BUILD_TOOLS AND PYTHON_EXECUTABLE)
   add_test(NAME cli_pyramid
            COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/pyramid)
   set_tests_properties(cli_pyramid PROPERTIES ENVIRONMENT "CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 900)
+  # The concurrent polygon's certified area against exact shoelace areas (fractions).
+  add_test(NAME cli_area COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/area)
+  set_tests_properties(cli_area PROPERTIES ENVIRONMENT "CONCUR_CLI=$<TARGET_FILE:concur_cli>" TIMEOUT 900)
   # judge --certificate against the independent verifier (examples/verify_certificate.py).
   add_test(NAME cli_certificate
            COMMAND ${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/certificate)

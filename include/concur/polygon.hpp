@@ -22,9 +22,18 @@ enum class polygon_kind { empty, point, segment, polygon };
 struct polygon_result {
   polygon_kind kind = polygon_kind::empty;  ///< Exactness: exact.
   bool bounded = true;                      ///< Exactness: exact (the empty set is bounded).
-  /// Area in the object frame's units, for bounded polygons only.
-  /// Exactness: double approximation.
+  /// Area in the object frame's units, for bounded polygons only, computed
+  /// from the exact area (docs/cli.md, "area"): within 2^-49 of it
+  /// relatively, correctly rounded whenever the double interval stage could
+  /// not certify that; never 0 for a polygon within binary64's range.
+  /// Beyond binary64's normal range it is the nearest double (0 or inf, or
+  /// a subnormal) and `area_decimal` holds the value.
+  /// Exactness: certified approximation.
   std::optional<double> area;
+  /// The area as a decimal with 17 significant digits ("6.6581693696864714e-421"),
+  /// only when it is beyond binary64's normal range [2^-1022, DBL_MAX];
+  /// empty otherwise.
+  std::string area_decimal;
   /// The finite vertices, object frame.  Bounded polygon: counter-clockwise
   /// about K.  Point: the point.  Segment: its endpoints (one for a ray).
   /// Unbounded polygon: the finite vertices along the boundary.

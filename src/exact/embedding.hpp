@@ -15,6 +15,14 @@ class plane_embedding {
   std::array<double, 3> approx_3d(double x, double y, int e) const;
   /// Converts an area a * 2^e of the exact frame to the object frame.
   double approx_area(double a, int e) const;
+  /// An enclosure [lo, hi] * 2^exponent of the factor X that divides an
+  /// exact-frame area to give the object frame's (X = L^2 |u|^2 2^iso |K|
+  /// of the integer setup, docs/math.md 6).
+  struct interval_power {
+    double lo = 0, hi = 0;
+    long exponent = 0;
+  };
+  const interval_power& area_divisor() const { return area_divisor_; }
   /// The frame stretches its second axis against the first by a factor
   /// 2^iso / |K| in [2^-1/2, 2^1/2]: (x * stretch(), y) is a similarity image of
   /// the contact plane (for pictures).
@@ -28,6 +36,7 @@ class plane_embedding {
   // Back-map p = r1 + (x u / |u|^2 + y v / |v|^2) / L, approximated.
   std::array<long double, 3> origin_, u_, v_;  // long double: a wider exponent range
   long double area_factor_ = 0;
+  interval_power area_divisor_;
   double stretch_ = 1;
   mutable int scale_exponent_ = 0;  ///< approx_3d's last exponent and its power of two
   mutable long double scale_ = 1;

@@ -20,7 +20,14 @@ class mp_interval {
     mpfr_set(lo_, o.lo_, MPFR_RNDD);
     mpfr_set(hi_, o.hi_, MPFR_RNDU);
   }
-  mp_interval& operator=(const mp_interval&) = delete;
+  mp_interval& operator=(const mp_interval& o) {
+    if (this == &o) return *this;
+    mpfr_set_prec(lo_, mpfr_get_prec(o.lo_));
+    mpfr_set_prec(hi_, mpfr_get_prec(o.hi_));
+    mpfr_set(lo_, o.lo_, MPFR_RNDD);
+    mpfr_set(hi_, o.hi_, MPFR_RNDU);
+    return *this;
+  }
   ~mp_interval() {
     mpfr_clear(lo_);
     mpfr_clear(hi_);
@@ -77,6 +84,24 @@ class mp_interval {
     return r;
   }
   bool contains_zero() const { return mpfr_sgn(lo_) <= 0 && mpfr_sgn(hi_) >= 0; }
+  /// +1 or -1 when the interval proves the sign, 0 when it contains zero.
+  int sign() const { return mpfr_sgn(lo_) > 0 ? 1 : mpfr_sgn(hi_) < 0 ? -1 : 0; }
+  /// a / b for b not containing zero (check contains_zero() first).
+  friend mp_interval operator/(const mp_interval& a, const mp_interval& b) {
+    mp_interval inverse(mpfr_get_prec(b.lo_));
+    mpfr_ui_div(inverse.lo_, 1, b.hi_, MPFR_RNDD);  // 1/x decreases on each side of 0
+    mpfr_ui_div(inverse.hi_, 1, b.lo_, MPFR_RNDU);
+    return a * inverse;
+  }
+  /// x 2^e (exact but for MPFR's own exponent range).
+  mp_interval times_power_of_two(long e) const {
+    mp_interval r(mpfr_get_prec(lo_));
+    mpfr_mul_2si(r.lo_, lo_, e, MPFR_RNDD);
+    mpfr_mul_2si(r.hi_, hi_, e, MPFR_RNDU);
+    return r;
+  }
+  mpfr_srcptr lo() const { return lo_; }
+  mpfr_srcptr hi() const { return hi_; }
 
  private:
   mpfr_t lo_, hi_;

@@ -249,6 +249,11 @@ bool planar_data::set_up_from_doubles(const planar_input& g, plane_embedding& em
     emb.v_[d] = static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i) * p_m;
   }
   emb.area_factor_ = 1.0L / (static_cast<long double>(midpoint(uu_i)) * std::sqrt(k_mid)) * (p_m * p_m * p_iso);
+  {  // L^2 |u|^2 2^iso |K| = 2^(8m + iso_r) |u_r|^2 |K_r| (L = 2^m), enclosed
+    CGAL::Protect_FPU_rounding<true> guard;
+    const interval x = uu_i * CGAL::sqrt(kk_i);
+    emb.area_divisor_ = {x.inf(), x.sup(), 8 * m + iso_r};
+  }
   emb.stretch_ = static_cast<double>(std::sqrt(k_mid) * p_iso);
   doubles_ = std::move(in);
   return true;
@@ -376,6 +381,19 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
     mpz_mul(tmp.get_mpz_t(), tmp.get_mpz_t(), uu.get_mpz_t());
     mpz_mul_2exp(tmp.get_mpz_t(), tmp.get_mpz_t(), iso_bits);
     emb->area_factor_ = 1.0L / (approx_ld(tmp) * std::sqrt(approx_ld(kk)));
+    {  // tmp |K| enclosed: mpz_get_d_2exp truncates, so each mantissa lies in [m, next(m)]
+      long e1 = 0, e2 = 0;
+      const double m1 = mpz_get_d_2exp(&e1, tmp.get_mpz_t());
+      const double m2 = mpz_get_d_2exp(&e2, kk.get_mpz_t());
+      CGAL::Protect_FPU_rounding<true> guard;
+      interval k2(m2, std::nextafter(m2, HUGE_VAL));
+      if (e2 % 2 != 0) {  // an even exponent for the square root (doubling is exact)
+        k2 = k2 * interval(2);
+        --e2;
+      }
+      const interval x = interval(m1, std::nextafter(m1, HUGE_VAL)) * CGAL::sqrt(k2);
+      emb->area_divisor_ = {x.inf(), x.sup(), e1 + e2 / 2};
+    }
   }
 
   for (int i = 0; i < 3; ++i) {

@@ -98,6 +98,8 @@ class planar_data {
   /// h = radicand_exponent(i).
   const frame<interval>& interval_frame() const { return interval_frame_; }
   long apex_exponent() const { return apex_exponent_; }
+  /// The frame's first axis is scaled by 2^iso() (docs/math.md 3).
+  long iso() const { return iso_; }
   long direction_exponent(int i) const { return direction_exponent_[static_cast<std::size_t>(i)]; }
   long radicand_exponent(int i) const {
     ensure_integers();

@@ -1,0 +1,194 @@
+// The concurrent polygon's area from its exact vertices: double intervals
+// first, MPFR intervals on the exact frame when they cannot certify it
+// (docs/math.md 6).
+#include "area.hpp"
+
+#include <mpfr.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <optional>
+
+#include "exact/mp_interval.hpp"
+
+namespace concur::detail {
+namespace {
+
+/// The integer setup's L^2 |u|^2 and |K|^2 (planar.cpp): the frame maps
+/// object areas to frame areas by the factor L^2 |u|^2 2^iso sqrt(|K|^2).
+struct area_scale {
+  mpz_class luu, kk;
+  long iso = 0;
+};
+
+area_scale scale_of(const prepared& pr) {
+  const grasp& g = pr.source();
+  mpz_class l = 1;
+  for (int i = 0; i < 3; ++i)
+    for (const rational& x : g[i].position) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den_mpz_t());
+  std::array<std::array<mpz_class, 3>, 3> R;
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) R[i][d] = mpq_class(g[i].position[d] * l).get_num();  // exact: l clears them
+  std::array<mpz_class, 3> u, t;
+  for (int d = 0; d < 3; ++d) {
+    u[d] = R[1][d] - R[0][d];
+    t[d] = R[2][d] - R[1][d];
+  }
+  const std::array<mpz_class, 3> k = cross3(u, t);
+  area_scale s;
+  s.kk = dot3(k, k);
+  s.luu = l * l * dot3(u, u);
+  s.iso = pr.data().iso();
+  return s;
+}
+
+/// Stage 1: the vertices of the interval frame (the exact frame times powers
+/// of two), the shoelace and the scale in double intervals.  Certifies the
+/// area to 2^-42 relatively when the order's turns are all proved left and
+/// the interval is that narrow, within the normal range.
+std::optional<double> by_doubles(const prepared& pr, const region& r, const std::vector<std::size_t>& order) {
+  const plane_embedding::interval_power& x = pr.embedding().area_divisor();
+  const frame<interval>& f = pr.interval_frame();
+  CGAL::Protect_FPU_rounding<true> guard;
+  std::vector<vec2<interval>> p;
+  p.reserve(order.size());
+  for (std::size_t i : order) {
+    const homogeneous_point<interval> h = point_of(f, r.vertices[i]);
+    if (!(h.w.inf() > 0 || h.w.sup() < 0)) return std::nullopt;
+    p.push_back({h.x / h.w, h.y / h.w});
+  }
+  const std::size_t n = p.size();
+  if (n < 3) return std::nullopt;
+  for (std::size_t k = 0; k < n; ++k) {
+    const interval turn = cross(p[(k + 1) % n] - p[k], p[(k + 2) % n] - p[(k + 1) % n]);
+    if (!(turn.inf() > 0)) return std::nullopt;
+  }
+  interval twice(0);
+  for (std::size_t k = 1; k + 1 < n; ++k) twice += cross(p[k] - p[0], p[k + 1] - p[0]);
+  if (!(twice.inf() > 0)) return std::nullopt;
+  if (!(x.lo > 0)) return std::nullopt;
+  const interval a = twice / interval(x.lo, x.hi) * interval(0.5);
+  const long e = 2 * pr.apex_exponent() - x.exponent;
+  if (e > 4000 || e < -4000) return std::nullopt;
+  const double lo = std::ldexp(a.inf(), static_cast<int>(e)), hi = std::ldexp(a.sup(), static_cast<int>(e));
+  if (!(lo >= DBL_MIN && hi <= DBL_MAX)) return std::nullopt;  // out of the normal range (also NaN)
+  if (!(hi - lo <= 0x1p-42 * lo)) return std::nullopt;
+  return 0.5 * lo + 0.5 * hi;  // in [lo, hi]: both halves are exact
+}
+
+mp_interval enclose_mp(const element& x, const std::array<std::optional<mp_interval>, 3>& roots, long prec) {
+  mp_interval sum = mp_interval::of(mpz_class(0), prec);
+  for (int m = 0; m < 8; ++m) {
+    if (!(x.used & (1u << m))) continue;
+    mp_interval term = mp_interval::of(static_cast<mpq_class>(x.c[m]).get_num(), prec);
+    for (int k = 0; k < 3; ++k)
+      if (m & (1 << k)) term = term * *roots[k];
+    sum = sum + term;
+  }
+  return sum;
+}
+
+struct mp_point {
+  mp_interval x, y;
+};
+
+mp_interval cross_mp(const mp_point& o, const mp_point& a, const mp_point& b) {  // cross(a - o, b - o)
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
+
+std::string decimal_of(mpfr_srcptr x) {
+  mpfr_exp_t e = 0;
+  char* s = mpfr_get_str(nullptr, &e, 10, 17, x, MPFR_RNDN);
+  std::string digits(s);
+  mpfr_free_str(s);
+  std::string sign;
+  if (!digits.empty() && digits[0] == '-') {
+    sign = "-";
+    digits.erase(0, 1);
+  }
+  return sign + digits.substr(0, 1) + "." + digits.substr(1) + "e" + std::to_string(static_cast<long>(e) - 1);
+}
+
+/// Whether hi - lo < 2^-bits lo (lo > 0).
+bool narrow(const mp_interval& v, long bits) {
+  mpfr_t w;
+  mpfr_init2(w, 64);
+  mpfr_sub(w, v.hi(), v.lo(), MPFR_RNDU);
+  mpfr_div(w, w, v.lo(), MPFR_RNDU);
+  const bool ok = mpfr_cmp_si_2exp(w, 1, -bits) < 0;
+  mpfr_clear(w);
+  return ok;
+}
+
+}  // namespace
+
+certified_area area_of(const prepared& pr, const region& r, std::vector<std::size_t>& order) {
+  if (const auto v = by_doubles(pr, r, order)) return {*v, "", true};
+  const area_scale sc = scale_of(pr);
+  const frame<element>& f = pr.exact_frame();
+  const radicands* rad = f.apex[0].x.r;
+  for (long prec = 128; prec <= 16384; prec *= 2) {
+    std::array<std::optional<mp_interval>, 3> roots;
+    for (int k = 0; k < 3; ++k)
+      roots[k] = mp_interval::of(static_cast<mpq_class>(rad->product[1 << k]).get_num(), prec).sqrt();
+    std::vector<mp_point> p;
+    p.reserve(r.vertices.size());
+    bool ok = true;
+    for (std::size_t i = 0; i < r.vertices.size() && ok; ++i) {
+      const homogeneous_point<element> h = point_of(f, r.vertices[i]);
+      const mp_interval w = enclose_mp(h.w, roots, prec);
+      ok = !w.contains_zero();
+      if (ok) p.push_back({enclose_mp(h.x, roots, prec) / w, enclose_mp(h.y, roots, prec) / w});
+    }
+    if (!ok) continue;
+    const std::size_t n = order.size();
+    auto left_turns = [&](int& undecided) {
+      bool all = true;
+      for (std::size_t k = 0; k < n; ++k) {
+        const int s = cross_mp(p[order[k]], p[order[(k + 1) % n]], p[order[(k + 2) % n]]).sign();
+        if (s == 0) ++undecided;
+        all = all && s > 0;
+      }
+      return all;
+    };
+    int undecided = 0;
+    if (!left_turns(undecided)) {
+      if (undecided > 0) continue;
+      // A wrong order (vertices closer than their approximations' error):
+      // sort about the first vertex by proved turns (a convex polygon).
+      bool sorted = true;
+      for (std::size_t a = 2; a < n && sorted; ++a)
+        for (std::size_t b = a; b > 1 && sorted; --b) {
+          const int s = cross_mp(p[order[0]], p[order[b - 1]], p[order[b]]).sign();
+          if (s == 0) sorted = false;
+          if (s < 0) std::swap(order[b - 1], order[b]);
+          else break;
+        }
+      undecided = 0;
+      if (!sorted || !left_turns(undecided)) continue;
+    }
+    mp_interval twice = mp_interval::of(mpz_class(0), prec);
+    for (std::size_t k = 1; k + 1 < n; ++k) twice = twice + cross_mp(p[order[0]], p[order[k]], p[order[k + 1]]);
+    const mp_interval denominator =
+        mp_interval::of(sc.luu, prec) * mp_interval::of(sc.kk, prec).sqrt();
+    const mp_interval a = (twice / denominator).times_power_of_two(-1 - sc.iso);
+    if (a.sign() <= 0) continue;
+    const bool normal = mpfr_cmp_d(a.lo(), DBL_MIN) >= 0 && mpfr_cmp_d(a.hi(), DBL_MAX) <= 0;
+    if (normal) {
+      const double lo = mpfr_get_d(a.lo(), MPFR_RNDN), hi = mpfr_get_d(a.hi(), MPFR_RNDN);
+      if (lo == hi) return {lo, "", true};  // correctly rounded
+      if (narrow(a, 80)) return {0.5 * lo + 0.5 * hi, "", true};  // a hair from a rounding tie
+      continue;
+    }
+    if (!narrow(a, 64)) continue;
+    certified_area out;
+    out.value = mpfr_get_d(a.lo(), MPFR_RNDN);
+    out.decimal = decimal_of(a.lo());
+    out.certified = true;
+    return out;
+  }
+  return {};
+}
+
+}  // namespace concur::detail

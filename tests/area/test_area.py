@@ -1,0 +1,204 @@
+"""The concurrent polygon's area against exact areas computed here with
+fractions alone (nothing from concur):
+
+- planar grasps (contact plane z = 0, in-plane normals, rational mu) have
+  rational sector boundaries n +- mu Jn, so T is a rational polygon: it is
+  clipped out of a box exactly (Sutherland-Hodgman over Q) and its shoelace
+  area is exact.  concur's printed area must be within 2^-42 of it
+  (docs/cli.md), in the default and the --fast path alike, with the same
+  bytes in both;
+- the same grasps turned by rational rotations (the area is unchanged);
+- thin and tiny polygons: the issue's sliver (exact area 6.658e-21 where a
+  double shoelace printed 3.951e-13), slivers of ever smaller mu, and
+  positions scaled by 2^+-300 (area exactly scaled by 2^+-600) and
+  10^+-200 (areas beyond binary64, printed as decimal strings).
+
+Run by ctest with CONCUR_CLI set to the program."""
+
+import json
+import os
+import random
+import subprocess
+from fractions import Fraction as Q
+
+CLI = os.environ["CONCUR_CLI"]
+BOUND = Q(1, 2 ** 42)
+
+
+def judge(records, *flags):
+    r = subprocess.run([CLI, "judge", *flags], input="".join(json.dumps(x) + "\n" for x in records),
+                       capture_output=True, text=True, timeout=600)
+    out = [json.loads(l) for l in r.stdout.splitlines()]
+    assert len(out) == len(records), r.stderr
+    return out
+
+
+def cross(a, b):
+    return a[0] * b[1] - a[1] * b[0]
+
+
+def sector_halfplanes(r, n, mu):
+    """The sector {r + a (n + mu Jn) + b (n - mu Jn)} as two half-planes (p, d): cross(d, x - p) >= 0."""
+    jn = (-n[1], n[0])
+    d1 = (n[0] - mu * jn[0], n[1] - mu * jn[1])
+    d2 = (n[0] + mu * jn[0], n[1] + mu * jn[1])
+    assert cross(d1, d2) > 0
+    return [(r, d1), (r, (-d2[0], -d2[1]))]  # cross(d1, v) >= 0 and cross(v, d2) >= 0
+
+
+def clip(poly, p, d):
+    out = []
+    side = lambda x: cross(d, (x[0] - p[0], x[1] - p[1]))
+    for k in range(len(poly)):
+        a, b = poly[k], poly[(k + 1) % len(poly)]
+        sa, sb = side(a), side(b)
+        if sa >= 0:
+            out.append(a)
+        if (sa > 0 > sb) or (sa < 0 < sb):
+            t = sa / (sa - sb)
+            out.append((a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])))
+    return out
+
+
+def exact_area(contacts, mu, box):
+    poly = [(-box, -box), (box, -box), (box, box), (-box, box)]
+    for r, n in contacts:
+        for p, d in sector_halfplanes(r, n, mu):
+            poly = clip(poly, p, d)
+            if not poly:
+                return None
+    if any(abs(x) == box or abs(y) == box for x, y in poly):
+        return None  # reaches the box: unbounded (or too large for it)
+    twice = sum(cross(poly[k], poly[(k + 1) % len(poly)]) for k in range(len(poly)))
+    return abs(twice) / 2
+
+
+def record(name, contacts, mu):
+    return {"id": name, "mu": str(mu),
+            "contacts": [{"position": [str(r[0]), str(r[1]), "0"], "normal": [str(n[0]), str(n[1]), "0"]}
+                         for r, n in contacts]}
+
+
+def area_value(p):
+    a = p["area"]
+    return Q(a) if isinstance(a, str) else Q(a)  # a decimal string beyond binary64, else a double
+
+
+def random_planar(rng):
+    while True:
+        pos = [(Q(rng.randint(-6, 6)), Q(rng.randint(-6, 6))) for _ in range(3)]
+        if cross((pos[1][0] - pos[0][0], pos[1][1] - pos[0][1]), (pos[2][0] - pos[0][0], pos[2][1] - pos[0][1])) == 0:
+            continue
+        cx = sum(p[0] for p in pos) / 3
+        cy = sum(p[1] for p in pos) / 3
+        normals = [(cx - p[0] + rng.randint(-2, 2), cy - p[1] + rng.randint(-2, 2)) for p in pos]
+        if any(n == (0, 0) for n in normals):
+            continue
+        mu = rng.choice([Q(1, 3), Q(1, 2), Q(3, 4), Q(1), Q(2), Q(1, 10)])
+        return list(zip(pos, normals)), mu
+
+
+def test_areas_of_rational_polygons_match_the_exact_shoelace():
+    rng = random.Random(5)
+    recs, exact = [], []
+    while len(recs) < 150:
+        contacts, mu = random_planar(rng)
+        a = exact_area(contacts, mu, Q(10 ** 6))
+        if a is None or a == 0:
+            continue
+        recs.append(record(f"p{len(recs)}", contacts, mu))
+        exact.append(a)
+    default, fast = judge(recs), judge(recs, "--fast")
+    for j, f, a in zip(default, fast, exact):
+        assert j["polygon"]["kind"] == "polygon" and j["polygon"]["bounded"], j["id"]
+        assert j["polygon"] == f["polygon"]  # the same numbers in both paths
+        assert abs(area_value(j["polygon"]) / a - 1) <= BOUND, (j["id"], j["polygon"]["area"], float(a))
+
+
+def rotation(a, b, c, d):
+    s = Q(a * a + b * b + c * c + d * d)
+    return [[(a * a + b * b - c * c - d * d) / s, 2 * (b * c - a * d) / s, 2 * (b * d + a * c) / s],
+            [2 * (b * c + a * d) / s, (a * a - b * b + c * c - d * d) / s, 2 * (c * d - a * b) / s],
+            [2 * (b * d - a * c) / s, 2 * (c * d + a * b) / s, (a * a - b * b - c * c + d * d) / s]]
+
+
+def transformed(rec, turn=None, scale=Q(1)):
+    out = json.loads(json.dumps(rec))
+    for c in out["contacts"]:
+        for key, s in (("position", scale), ("normal", Q(1))):
+            v = [Q(x) for x in c[key]]
+            if turn:
+                v = [sum(row[k] * v[k] for k in range(3)) for row in turn]
+            c[key] = [str(s * x) for x in v]
+    return out
+
+
+def test_rotations_keep_the_area():
+    rng = random.Random(8)
+    recs, exact = [], []
+    while len(recs) < 60:
+        contacts, mu = random_planar(rng)
+        a = exact_area(contacts, mu, Q(10 ** 6))
+        if a:
+            recs.append(record(f"q{len(recs)}", contacts, mu))
+            exact.append(a)
+    for q in [(1, 2, 3, 4), (5, -1, 2, 7)]:
+        turned = [transformed(r, rotation(*q)) for r in recs]
+        for j, a in zip(judge(turned), exact):
+            assert abs(area_value(j["polygon"]) / a - 1) <= BOUND, j["id"]
+
+
+SLIVER = {"id": "angles-narrow-28", "mu": "1/1099511627776", "contacts": [
+    {"position": ["1935/8", "-227/4", "0"], "normal": ["-43980465111031", "9895604650024", "0"]},
+    {"position": ["-265/8", "-59/4", "0"], "normal": ["38482906972148", "13194139533347", "0"]},
+    {"position": ["-209/8", "169/4", "0"], "normal": ["30786325577773", "-49478023249892", "0"]}]}
+
+
+def contacts_of(rec):
+    return [((Q(c["position"][0]), Q(c["position"][1])), (Q(c["normal"][0]), Q(c["normal"][1])))
+            for c in rec["contacts"]], Q(rec["mu"])
+
+
+def test_thin_and_tiny_polygons():
+    contacts, mu = contacts_of(SLIVER)
+    a = exact_area(contacts, mu, Q(10 ** 6))
+    assert abs(float(a) / 6.6581693696864714e-21 - 1) < 1e-15  # the issue's exact value
+    recs, exact = [SLIVER], [a]
+    # Slivers: the same grasp with ever narrower cones (area ~ mu^2 there).
+    for k in (20, 30, 50, 60):
+        r = json.loads(json.dumps(SLIVER))
+        r["id"], r["mu"] = f"mu-2^-{k}", f"1/{2 ** k}"
+        e = exact_area(contacts, Q(1, 2 ** k), Q(10 ** 6))
+        if e:
+            recs.append(r)
+            exact.append(e)
+    assert len(recs) >= 3
+    for flags in ((), ("--fast",)):
+        for j, e in zip(judge(recs, *flags), exact):
+            got = area_value(j["polygon"])
+            assert got > 0 and abs(got / e - 1) <= BOUND, (j["id"], j["polygon"]["area"], float(e))
+
+
+def test_scaled_positions_scale_the_area():
+    rng = random.Random(11)
+    recs, exact = [], []
+    while len(recs) < 30:
+        contacts, mu = random_planar(rng)
+        a = exact_area(contacts, mu, Q(10 ** 6))
+        if a:
+            recs.append(record(f"s{len(recs)}", contacts, mu))
+            exact.append(a)
+    for s in (Q(2) ** 300, Q(2) ** -300):
+        # The exact area scales by s^2; the printed one is within the bound
+        # of it (the same double when both scales take the same setup: the
+        # small-integer grasps take the double setup, the scaled ones the
+        # integer setup, whose intervals differ).
+        for j, a in zip(judge([transformed(r, scale=s) for r in recs]), exact):
+            assert abs(area_value(j["polygon"]) / (a * s * s) - 1) <= BOUND, j["id"]
+    for s in (Q(10) ** 200, Q(10) ** -200):
+        for flags in ((), ("--fast",)):
+            out = judge([transformed(r, scale=s) for r in recs], *flags)
+            for j, a in zip(out, exact):
+                text = j["polygon"]["area"]
+                assert isinstance(text, str) and "e" in text, text  # beyond binary64: a decimal string
+                assert abs(Q(text) / (a * s * s) - 1) <= Q(1, 10 ** 15), (j["id"], text)
