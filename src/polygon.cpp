@@ -177,14 +177,16 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
   out.bounded = r.bounded;
   // The exact vertices in CGAL's counter-clockwise boundary order (default
   // path) or in angular order (fast path): both paths then print the same
-  // numbers, the exact vertices' approximations.  (CGAL's own points are
-  // kept if the nearest exact vertices are not one per point.)
+  // numbers, the exact vertices' approximations.  (When the nearest exact
+  // vertices are not one per CGAL point, the angular order is taken, and
+  // for a bounded polygon area_of checks it with exact signs.)
   std::optional<std::vector<std::size_t>> order = ordered ? matched(r, *ordered) : angular_order(r);
+  if (!order) order = angular_order(r);  // CGAL's points closer than the approximations tell apart
   const bool polygon = r.kind == polygon_kind::polygon && r.bounded;
-  if (polygon && order && order->size() >= 2) from_lowest(r, *order);
+  if (polygon && order->size() >= 2) from_lowest(r, *order);
   if (polygon) {
     // The area from the exact vertices (which may correct the order).
-    std::vector<std::size_t> by_area = order ? *order : angular_order(r);
+    std::vector<std::size_t> by_area = *order;
     const std::vector<std::size_t> before = by_area;
     const certified_area area = area_of(pr, r, by_area);
     if (area.certified) {
@@ -197,18 +199,8 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
     }
   }
   std::vector<std::array<double, 2>> pts;
-  if (order) {
-    pts.reserve(order->size());
-    for (std::size_t k : *order) pts.push_back(r.vertices[k].approx);
-  } else {
-    pts = *ordered;
-    if (polygon && pts.size() >= 2) {
-      const auto first = std::min_element(pts.begin(), pts.end(), [](const auto& p, const auto& q) {
-        return p[1] < q[1] || (p[1] == q[1] && p[0] < q[0]);
-      });
-      std::rotate(pts.begin(), first, pts.end());
-    }
-  }
+  pts.reserve(order->size());
+  for (std::size_t k : *order) pts.push_back(r.vertices[k].approx);
   if (!r.bounded && r.recession && pts.size() >= 2) start_of_chain(pts, *r.recession, r.kind);
   out.vertices.reserve(pts.size());
   for (const auto& p : pts) out.vertices.push_back(pr.embedding().approx_3d(p[0], p[1], a));

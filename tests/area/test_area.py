@@ -202,3 +202,23 @@ def test_scaled_positions_scale_the_area():
                 text = j["polygon"]["area"]
                 assert isinstance(text, str) and "e" in text, text  # beyond binary64: a decimal string
                 assert abs(Q(text) / (a * s * s) - 1) <= Q(1, 10 ** 15), (j["id"], text)
+
+
+def test_default_and_fast_print_the_same_bytes_on_every_generated_kind():
+    # Both paths print the exact vertices' approximations in one order and
+    # the certified area: whole lines must be identical (docs/cli.md).
+    kinds = [(k, ()) for k in ("random", "degenerate", "near", "tangent", "fc-tie")]
+    kinds += [(k, ("--pyramid", "8")) for k in ("random", "degenerate", "near")]
+    kinds += [("random", ("--as-double",)), ("near", ("--as-double",)), ("near", ("--outward-normals",))]
+    polygons = 0
+    for seed, (kind, flags) in enumerate(kinds, start=21):
+        gen = subprocess.run([CLI, "generate", "--kind", kind, "--count", "300", "--seed", str(seed), *flags],
+                             capture_output=True, text=True, check=True).stdout
+        read = [f for f in flags if f in ("--as-double", "--outward-normals")]
+        runs = [subprocess.run([CLI, "judge", *read, *mode], input=gen, capture_output=True, text=True).stdout
+                for mode in ((), ("--fast",))]
+        assert runs[0].count("\n") == 300
+        for a, b in zip(runs[0].splitlines(), runs[1].splitlines()):
+            assert a == b, (kind, flags, a[:120])
+        polygons += runs[0].count('"kind":"polygon","bounded":true')
+    assert polygons > 1000
