@@ -369,3 +369,54 @@ TEST(forces, witness_is_unit_at_any_scale) {
     EXPECT_EQ((*w->point)[2], 0.0);
   }
 }
+
+// The printed witness balances to within its rounding (docs/cli.md,
+// "internal_force"): with A = sum |a_t| of the witness's (normalised) edge
+// coefficients and R = max |r_i| (max norm), the exact values of the
+// printed doubles satisfy |sum f_i| <= 2^-49 (A R + 1) and
+// |sum r_i x f_i| <= 2^-46 (A R^2 + R), componentwise, and the largest has
+// length 1 to within 2^-48.  (Derivation: the forces are a_t times edges of
+// the rounded positions, which cancel exactly in the force sum; each of the
+// two products, the sum and the final division rounds once, unit 2^-53, and
+// the positions' rounding moves each edge by at most 4 * 2^-53 R.)
+TEST(forces, printed_witnesses_balance_to_within_their_rounding) {
+  mpz_class two300, ten200;
+  mpz_ui_pow_ui(two300.get_mpz_t(), 2, 300);
+  mpz_ui_pow_ui(ten200.get_mpz_t(), 10, 200);
+  int checked = 0;
+  for (const auto kind : {concur::generate_kind::random, concur::generate_kind::degenerate,
+                          concur::generate_kind::near, concur::generate_kind::fc_tie})
+    for (const concur::grasp& base : concur::generate(kind, 120, 9))
+      for (const rational& s : std::vector<rational>{rational(1), rational(two300), rational(1) / rational(two300),
+                                                   rational(ten200), rational(1) / rational(ten200)}) {
+        const concur::grasp g = scaled(base, s);
+        const auto j = concur::judge(g);
+        if (!j.forces.witness || !j.forces.witness->forces_inside) continue;
+        const auto& w = *j.forces.witness;
+        rational A = 0, R = 0;
+        for (double a : w.coefficients) A += abs(rational(a));
+        for (int i = 0; i < 3; ++i)
+          for (const rational& x : g[i].position) R = std::max(R, rational(abs(x)));
+        std::array<rational, 3> force{0, 0, 0}, moment{0, 0, 0};
+        rational longest = 0;
+        for (int i = 0; i < 3; ++i) {
+          const concur::vector_3 f = {rational(w.forces[i][0]), rational(w.forces[i][1]), rational(w.forces[i][2])};
+          const concur::vector_3& r = g[i].position;
+          longest = std::max(longest, rational(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]));
+          for (int d = 0; d < 3; ++d) force[d] += f[d];
+          moment[0] += r[1] * f[2] - r[2] * f[1];
+          moment[1] += r[2] * f[0] - r[0] * f[2];
+          moment[2] += r[0] * f[1] - r[1] * f[0];
+        }
+        const rational u49 = rational(1) / rational(mpz_class(1) << 49), u46 = rational(1) / rational(mpz_class(1) << 46),
+                       u48 = rational(1) / rational(mpz_class(1) << 48);
+        for (int d = 0; d < 3; ++d) {
+          EXPECT_LE(abs(force[d]), u49 * (A * R + 1)) << static_cast<int>(kind) << " scale " << s.get_d();
+          EXPECT_LE(abs(moment[d]), u46 * (A * R * R + R)) << static_cast<int>(kind) << " scale " << s.get_d();
+        }
+        EXPECT_LE(longest, (1 + u48) * (1 + u48));
+        EXPECT_GE(longest, (1 - u48) * (1 - u48));
+        ++checked;
+      }
+  EXPECT_GT(checked, 600);
+}
