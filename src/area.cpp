@@ -191,4 +191,109 @@ certified_area area_of(const prepared& pr, const region& r, std::vector<std::siz
   return {};
 }
 
+namespace {
+
+std::optional<std::array<double, 3>> vertex_by_doubles(const prepared& pr, const vertex& v) {
+  const plane_embedding& emb = pr.embedding();
+  const long a = pr.apex_exponent();
+  CGAL::Protect_FPU_rounding<true> guard;
+  const homogeneous_point<interval> h = point_of(pr.interval_frame(), v);
+  if (!(h.w.inf() > 0 || h.w.sup() < 0)) return std::nullopt;
+  const interval x = h.x / h.w, y = h.y / h.w;
+  // t 2^e, exactly (ldexp is exact away from overflow and underflow).
+  auto scaled = [](const interval& t, long e) -> std::optional<interval> {
+    if (t.inf() == 0 && t.sup() == 0) return t;
+    if (e > 3000 || e < -3000) return std::nullopt;
+    const double lo = std::ldexp(t.inf(), static_cast<int>(e)), hi = std::ldexp(t.sup(), static_cast<int>(e));
+    auto fine = [](double z) { return z == 0 || (std::isfinite(z) && std::fabs(z) >= 0x1p-1000); };
+    if (!fine(lo) || !fine(hi) || (lo == 0 && t.inf() != 0) || (hi == 0 && t.sup() != 0)) return std::nullopt;
+    return interval(lo, hi);
+  };
+  std::array<interval, 3> c;
+  double bound = 0;
+  for (int d = 0; d < 3; ++d) {
+    const auto& U = emb.u_enclosure()[d];
+    const auto& V = emb.v_enclosure()[d];
+    const auto& O = emb.origin_enclosure()[d];
+    if (!std::isfinite(O[0]) || !std::isfinite(O[1])) return std::nullopt;
+    const auto tx = scaled(x * interval(U.lo, U.hi), a + U.exponent);
+    const auto ty = scaled(y * interval(V.lo, V.hi), a + V.exponent);
+    if (!tx || !ty) return std::nullopt;
+    c[d] = interval(O[0], O[1]) + *tx + *ty;
+    bound = std::max({bound, std::fabs(c[d].inf()), std::fabs(c[d].sup()), std::fabs(O[0]), std::fabs(O[1])});
+  }
+  if (!std::isfinite(bound)) return std::nullopt;
+  std::array<double, 3> out;
+  for (int d = 0; d < 3; ++d) {
+    if (!(c[d].sup() - c[d].inf() <= 0x1p-45 * bound)) return std::nullopt;
+    out[d] = 0.5 * c[d].inf() + 0.5 * c[d].sup();
+  }
+  return out;
+}
+
+}  // namespace
+
+std::array<double, 3> vertex_of(const prepared& pr, const vertex& v) {
+  if (const auto p = vertex_by_doubles(pr, v)) return *p;
+  // The exact map: r_1 + x u / (|u|^2 L 2^iso) + y v / (|v|^2 L) over the
+  // integer positions R_i = L r_i, u = R_2 - R_1, v = K x u (planar.cpp).
+  const grasp& g = pr.source();
+  mpz_class l = 1;
+  for (int i = 0; i < 3; ++i)
+    for (const rational& x : g[i].position) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den_mpz_t());
+  std::array<std::array<mpz_class, 3>, 3> R;
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) R[i][d] = mpq_class(g[i].position[d] * l).get_num();
+  std::array<mpz_class, 3> u, t;
+  for (int d = 0; d < 3; ++d) {
+    u[d] = R[1][d] - R[0][d];
+    t[d] = R[2][d] - R[1][d];
+  }
+  const std::array<mpz_class, 3> k = cross3(u, t), w = cross3(k, u);
+  const mpz_class u_den = (dot3(u, u) * l) << static_cast<mp_bitcnt_t>(pr.data().iso()), w_den = dot3(w, w) * l;
+  const frame<element>& f = pr.exact_frame();
+  const radicands* rad = f.apex[0].x.r;
+  const homogeneous_point<element> h = point_of(f, v);
+  for (long prec = 128; prec <= 16384; prec *= 2) {
+    std::array<std::optional<mp_interval>, 3> roots;
+    for (int j = 0; j < 3; ++j)
+      roots[j] = mp_interval::of(static_cast<mpq_class>(rad->product[1 << j]).get_num(), prec).sqrt();
+    const mp_interval hw = enclose_mp(h.w, roots, prec);
+    if (hw.contains_zero()) continue;
+    const mp_interval x = enclose_mp(h.x, roots, prec) / hw, y = enclose_mp(h.y, roots, prec) / hw;
+    const mp_interval ud = mp_interval::of(u_den, prec), wd = mp_interval::of(w_den, prec);
+    std::array<std::optional<mp_interval>, 3> c;
+    mpfr_t bound, width;
+    mpfr_inits2(64, bound, width, (mpfr_ptr) nullptr);
+    mpfr_set_ui(bound, 0, MPFR_RNDU);
+    for (int d = 0; d < 3; ++d) {
+      const mp_interval o = mp_interval::between(g[0].position[d], g[0].position[d], prec);
+      c[d] = o + x * mp_interval::of(u[d], prec) / ud + y * mp_interval::of(w[d], prec) / wd;
+      for (mpfr_srcptr e : {c[d]->lo(), c[d]->hi(), o.lo(), o.hi()}) {
+        mpfr_abs(width, e, MPFR_RNDU);
+        if (mpfr_greater_p(width, bound)) mpfr_set(bound, width, MPFR_RNDU);
+      }
+    }
+    bool ok = true;
+    for (int d = 0; d < 3 && ok; ++d) {
+      mpfr_sub(width, c[d]->hi(), c[d]->lo(), MPFR_RNDU);
+      mpfr_mul_2si(width, width, 80, MPFR_RNDU);
+      ok = mpfr_lessequal_p(width, bound);
+    }
+    std::array<double, 3> out{};
+    if (ok)
+      for (int d = 0; d < 3; ++d) {
+        mpfr_t mid;
+        mpfr_init2(mid, prec + 1);
+        mpfr_add(mid, c[d]->lo(), c[d]->hi(), MPFR_RNDN);  // exact at prec + 1 bits
+        mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
+        out[d] = mpfr_get_d(mid, MPFR_RNDN);
+        mpfr_clear(mid);
+      }
+    mpfr_clears(bound, width, (mpfr_ptr) nullptr);
+    if (ok) return out;
+  }
+  return pr.embedding().approx_3d(v.approx[0], v.approx[1], static_cast<int>(pr.apex_exponent()));
+}
+
 }  // namespace concur::detail

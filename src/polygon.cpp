@@ -202,8 +202,19 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
   pts.reserve(order->size());
   for (std::size_t k : *order) pts.push_back(r.vertices[k].approx);
   if (!r.bounded && r.recession && pts.size() >= 2) start_of_chain(pts, *r.recession, r.kind);
+  // Each printed vertex from its exact value (pts hold copies of the vertices' approximations).
+  std::vector<bool> taken(r.vertices.size(), false);
   out.vertices.reserve(pts.size());
-  for (const auto& p : pts) out.vertices.push_back(pr.embedding().approx_3d(p[0], p[1], a));
+  for (const auto& p : pts) {
+    std::size_t k = 0;
+    while (k < r.vertices.size() && (taken[k] || r.vertices[k].approx != p)) ++k;
+    if (k == r.vertices.size()) {  // never expected
+      out.vertices.push_back(pr.embedding().approx_3d(p[0], p[1], a));
+      continue;
+    }
+    taken[k] = true;
+    out.vertices.push_back(vertex_of(pr, r.vertices[k]));
+  }
   if (polygon && !out.area) out.area = pr.embedding().approx_area(shoelace(pts), 2 * a);  // never expected
   return out;
 }

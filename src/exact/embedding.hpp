@@ -23,6 +23,13 @@ class plane_embedding {
     long exponent = 0;
   };
   const interval_power& area_divisor() const { return area_divisor_; }
+  /// Enclosures of the same map for certified vertices: a point (x, y) 2^e
+  /// of the interval frame is origin + x 2^e u + y 2^e v, each coordinate
+  /// of u and v enclosed as [lo, hi] 2^exponent, the origin's as [lo, hi]
+  /// (unbounded when it is beyond binary64).
+  const std::array<interval_power, 3>& u_enclosure() const { return u_enclosure_; }
+  const std::array<interval_power, 3>& v_enclosure() const { return v_enclosure_; }
+  const std::array<std::array<double, 2>, 3>& origin_enclosure() const { return origin_enclosure_; }
   /// The frame stretches its second axis against the first by a factor
   /// 2^iso / |K| in [2^-1/2, 2^1/2]: (x * stretch(), y) is a similarity image of
   /// the contact plane (for pictures).
@@ -37,6 +44,8 @@ class plane_embedding {
   std::array<long double, 3> origin_, u_, v_;  // long double: a wider exponent range
   long double area_factor_ = 0;
   interval_power area_divisor_;
+  std::array<interval_power, 3> u_enclosure_{}, v_enclosure_{};
+  std::array<std::array<double, 2>, 3> origin_enclosure_{};
   double stretch_ = 1;
   mutable int scale_exponent_ = 0;  ///< approx_3d's last exponent and its power of two
   mutable long double scale_ = 1;

@@ -28,6 +28,29 @@ long double approx_ld(const mpz_class& z, const mpz_class& d = 1) {
 }
 double approx(const mpz_class& z, const mpz_class& d = 1) { return static_cast<double>(approx_ld(z, d)); }
 
+/// z / d (d > 0) enclosed as [lo, hi] 2^exponent: mpz_get_d_2exp truncates
+/// towards zero, so each mantissa lies between it and the next double away
+/// from zero.
+plane_embedding::interval_power enclose_ratio(const mpz_class& z, const mpz_class& d) {
+  if (sgn(z) == 0) return {0, 0, 0};
+  long ez = 0, ed = 0;
+  const double mz = mpz_get_d_2exp(&ez, z.get_mpz_t()), md = mpz_get_d_2exp(&ed, d.get_mpz_t());
+  CGAL::Protect_FPU_rounding<true> guard;
+  const interval zi = mz > 0 ? interval(mz, std::nextafter(mz, HUGE_VAL)) : interval(std::nextafter(mz, -HUGE_VAL), mz);
+  const interval q = zi / interval(md, std::nextafter(md, HUGE_VAL));
+  return {q.inf(), q.sup(), ez - ed};
+}
+
+/// A rational's enclosure by two doubles (unbounded beyond binary64's
+/// normal range).
+std::array<double, 2> enclose_rational(const mpq_class& x) {
+  if (sgn(x) == 0) return {0, 0};
+  const double d = x.get_d();  // truncated towards zero
+  if (!std::isfinite(d) || std::fabs(d) < 0x1p-1000 || std::fabs(d) > 0x1p1000) return {-HUGE_VAL, HUGE_VAL};
+  if (mpq_class(d) == x) return {d, d};
+  return d > 0 ? std::array<double, 2>{d, std::nextafter(d, HUGE_VAL)} : std::array<double, 2>{std::nextafter(d, -HUGE_VAL), d};
+}
+
 long bits(const mpz_class& z) { return sgn(z) == 0 ? 0 : static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2)); }
 
 interval make_interval(const std::pair<double, double>& e) { return interval(e.first, e.second); }
@@ -253,6 +276,12 @@ bool planar_data::set_up_from_doubles(const planar_input& g, plane_embedding& em
     CGAL::Protect_FPU_rounding<true> guard;
     const interval x = uu_i * CGAL::sqrt(kk_i);
     emb.area_divisor_ = {x.inf(), x.sup(), 8 * m + iso_r};
+    for (int d = 0; d < 3; ++d) {  // the map above, enclosed
+      const interval ue = u_i[d] / uu_i, ve = v_i[d] / vv_i;
+      emb.u_enclosure_[d] = {ue.inf(), ue.sup(), -4 * m - iso_r};
+      emb.v_enclosure_[d] = {ve.inf(), ve.sup(), -4 * m};
+      emb.origin_enclosure_[d] = {in->position[0][d], in->position[0][d]};
+    }
   }
   emb.stretch_ = static_cast<double>(std::sqrt(k_mid) * p_iso);
   doubles_ = std::move(in);
@@ -373,6 +402,9 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
       emb->origin_[d] = static_cast<long double>((*g.position[0])[d].get_d());
       emb->u_[d] = approx_ld(u[d], u_den);
       emb->v_[d] = approx_ld(v[d], v_den);
+      emb->u_enclosure_[d] = enclose_ratio(u[d], u_den);
+      emb->v_enclosure_[d] = enclose_ratio(v[d], v_den);
+      emb->origin_enclosure_[d] = enclose_rational((*g.position[0])[d]);
     }
     // frame area = |u|^2 |v|^2 (alpha, beta)-area, integer-space area = |u| |v|
     // (alpha, beta)-area, object area = integer-space area / L^2, |v| = |K| |u|:

@@ -222,3 +222,43 @@ def test_default_and_fast_print_the_same_bytes_on_every_generated_kind():
             assert a == b, (kind, flags, a[:120])
         polygons += runs[0].count('"kind":"polygon","bounded":true')
     assert polygons > 1000
+
+
+def exact_vertices(contacts, mu, box):
+    poly = [(-box, -box), (box, -box), (box, box), (-box, box)]
+    for r, n in contacts:
+        for p, d in sector_halfplanes(r, n, mu):
+            poly = clip(poly, p, d)
+            if not poly:
+                return None
+    if any(abs(x) == box or abs(y) == box for x, y in poly):
+        return None
+    out = []
+    for v in poly:
+        if v not in out:
+            out.append(v)
+    return out
+
+
+def test_vertices_are_within_their_stated_bound_of_the_exact_ones():
+    # docs/cli.md: each coordinate within 2^-46 max(|v|, |r_1|) (max norms).
+    rng = random.Random(13)
+    recs, exact = [], []
+    while len(recs) < 200:
+        contacts, mu = random_planar(rng)
+        vs = exact_vertices(contacts, mu, Q(10 ** 6))
+        if vs and len(vs) >= 3:
+            recs.append(record(f"v{len(recs)}", contacts, mu))
+            exact.append((vs, contacts[0][0]))
+    recs.append(SLIVER)
+    contacts, mu = contacts_of(SLIVER)
+    exact.append((exact_vertices(contacts, mu, Q(10 ** 6)), contacts[0][0]))
+    for j, (vs, r1) in zip(judge(recs), exact):
+        printed = j["polygon"]["vertices"]
+        assert len(printed) == len(vs), j["id"]
+        for p in printed:
+            assert p[2] == 0.0
+            v = min(vs, key=lambda e: (Q(p[0]) - e[0]) ** 2 + (Q(p[1]) - e[1]) ** 2)
+            scale = max(abs(v[0]), abs(v[1]), abs(r1[0]), abs(r1[1]))
+            for k in range(2):
+                assert abs(Q(p[k]) - v[k]) <= scale / 2 ** 46, (j["id"], p, [float(x) for x in v])
