@@ -169,6 +169,34 @@ void unit_forces(const std::array<std::array<double, 3>, 3>& r, std::array<doubl
   }
 }
 
+/// The sum of the kept extreme rays of the rows normalised to unit length,
+/// in doubles from the interval frame's midpoints (an approximation; the
+/// caller checks the forces it gives).  Each row is the frame's cross
+/// product with one direction, so the frame's per-direction scales and the
+/// input's scale only scale rows: normalised, they are the geometry's own.
+std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ray_of_cone>& kept) {
+  std::array<std::array<double, 3>, 6> g;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const six_rows<interval> rows = internal_force_rows(pr.interval_frame());
+    for (int p = 0; p < 6; ++p)
+      for (int t = 0; t < 3; ++t) g[p][t] = midpoint(rows[p][t]);
+  }
+  for (auto& row : g) {
+    const double n = std::hypot(row[0], row[1], row[2]);
+    if (n > 0 && std::isfinite(n))
+      for (double& x : row) x /= n;
+  }
+  std::array<double, 3> a = {0, 0, 0};
+  for (const ray_of_cone& k : kept) {
+    const auto& u = g[k.m];
+    const auto& v = g[k.n];
+    const std::array<double, 3> c = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    for (int t = 0; t < 3; ++t) a[t] += k.sign * c[t];
+  }
+  return a;
+}
+
 }  // namespace
 
 force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
@@ -227,38 +255,40 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   out.decision_tie = decisive.level();
   upward.reset();
 
-  // The witness, approximated.
+  // The witness, approximated: first the sum of the kept extreme rays of
+  // the normalised rows g_r / |g_r| (an interior point that depends neither
+  // on how the frame scales each direction nor on the input's scale, so the
+  // printed forces are the same at any scale up to rounding), from the
+  // interval frame's midpoints; then the filter's (or the intervals') value
+  // of w; then the exact w rounded.  The first whose forces, read as the
+  // exact values of their doubles, lie strictly inside the cones is printed.
   internal_force_witness wit;
-  std::array<double, 3> a;
-  if (filter) {  // the filter's value of the same w (the interval frame's scale)
-    for (int t = 0; t < 3; ++t) a[t] = w_f[t].v();
-  } else {
-    CGAL::Protect_FPU_rounding<true> guard;
-    const auto w = witness(pr.interval_frame(), kept);
-    for (int t = 0; t < 3; ++t) a[t] = midpoint(w[t]);
-  }
-  if (!(std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]))) {
-    const auto w = witness(pr.exact_frame(), kept);
-    for (int t = 0; t < 3; ++t) {
-      const auto e = enclose(w[t]);
-      a[t] = 0.5 * e.inf() + 0.5 * e.sup();
-    }
-  }
   std::array<std::array<double, 3>, 3> r;
   for (int i = 0; i < 3; ++i) r[i] = pr.approx_position(i);
-  std::array<std::array<double, 3>, 3> f;
-  unit_forces(r, a, f);
-  // The printed doubles are checked exactly against the cones; when the
-  // filter's witness rounds out of one (a near tie), the exact witness
-  // rounded to doubles is tried next.
   const grasp& g = pr.source();
   auto inside = [&](const std::array<std::array<double, 3>, 3>& x) {
     for (int i = 0; i < 3; ++i)
       if (!strictly_inside(g[i], g.friction_coefficient(i), x[static_cast<std::size_t>(i)])) return false;
     return true;
   };
+  std::array<double, 3> a = canonical_witness(pr, kept);
+  std::array<std::array<double, 3>, 3> f;
+  unit_forces(r, a, f);
   wit.forces_inside = inside(f);
   if (!wit.forces_inside) {
+    if (filter) {  // the filter's value of the same w (the interval frame's scale)
+      for (int t = 0; t < 3; ++t) a[t] = w_f[t].v();
+    } else {
+      CGAL::Protect_FPU_rounding<true> guard;
+      const auto w = witness(pr.interval_frame(), kept);
+      for (int t = 0; t < 3; ++t) a[t] = midpoint(w[t]);
+    }
+    if (std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2])) {
+      unit_forces(r, a, f);
+      wit.forces_inside = inside(f);
+    }
+  }
+  if (!wit.forces_inside) {  // a near tie: the exact witness rounded to doubles
     const auto w = witness(pr.exact_frame(), kept);
     for (int t = 0; t < 3; ++t) {
       const auto e = enclose(w[t]);

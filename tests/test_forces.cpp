@@ -345,8 +345,8 @@ TEST(forces, witness_is_unit_at_any_scale) {
   // The triangle (0,0), (4,0), (2,3), normals towards the inside, scaled by
   // 10^+-200 and 2^+-300: the largest printed force has length 1, every force
   // is strictly inside its cone, and the meeting point is finite (it was null
-  // beyond ~1e154, and the forces ~1e-199 or ~1e201).  (The witness itself
-  // may differ from scale to scale: any interior solution is one.)
+  // beyond ~1e154, and the forces ~1e-199 or ~1e201).  (That the witness is
+  // the same at every scale is the next test but one.)
   const concur::grasp g({planar(0, 0, 1, 1), planar(4, 0, -1, 1), planar(2, 3, 0, -1)}, q(1, 2));
   mpz_class ten200, two300;
   mpz_ui_pow_ui(ten200.get_mpz_t(), 10, 200);
@@ -419,4 +419,31 @@ TEST(forces, printed_witnesses_balance_to_within_their_rounding) {
         ++checked;
       }
   EXPECT_GT(checked, 600);
+}
+
+// The printed witness does not depend on the input's scale (docs/cli.md):
+// it is the sum of the kept extreme rays of the normalised rows, which
+// scaling the positions leaves unchanged, so positions x 2^+-300 and
+// x 10^+-200 print the same forces up to rounding.  (Before, the rows'
+// frame-dependent scales moved it by up to 0.35.)
+TEST(forces, printed_witness_is_the_same_at_every_scale) {
+  mpz_class two300, ten200;
+  mpz_ui_pow_ui(two300.get_mpz_t(), 2, 300);
+  mpz_ui_pow_ui(ten200.get_mpz_t(), 10, 200);
+  int compared = 0;
+  for (const auto kind : {concur::generate_kind::random, concur::generate_kind::degenerate, concur::generate_kind::near})
+    for (const concur::grasp& base : concur::generate(kind, 150, 12)) {
+      const auto w0 = concur::judge(base).forces.witness;
+      if (!w0 || !w0->forces_inside) continue;
+      for (const rational& s : std::vector<rational>{rational(two300), rational(1) / rational(two300),
+                                                     rational(ten200), rational(1) / rational(ten200)}) {
+        const auto w = concur::judge(scaled(base, s)).forces.witness;
+        ASSERT_TRUE(w.has_value());
+        if (!w->forces_inside) continue;
+        for (int i = 0; i < 3; ++i)
+          for (int d = 0; d < 3; ++d) EXPECT_NEAR(w->forces[i][d], w0->forces[i][d], 1e-9) << static_cast<int>(kind);
+        ++compared;
+      }
+    }
+  EXPECT_GT(compared, 600);
 }

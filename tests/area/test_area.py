@@ -262,3 +262,40 @@ def test_vertices_are_within_their_stated_bound_of_the_exact_ones():
             scale = max(abs(v[0]), abs(v[1]), abs(r1[0]), abs(r1[1]))
             for k in range(2):
                 assert abs(Q(p[k]) - v[k]) <= scale / 2 ** 46, (j["id"], p, [float(x) for x in v])
+
+
+def test_angles_are_within_their_stated_bound():
+    # docs/cli.md: delta_deg and half_angle_deg within 2^-44 relatively of the
+    # exact angles, from the exact tan^2 delta = c^2 / (N k - c^2) and
+    # tan^2 psi = (mu^2 (N k - c^2) - c^2) / (N k) (docs/math.md 2), where
+    # c = n.K, N = |n|^2, k = |K|^2.  The reference here rounds tan^2 once
+    # (fractions to float) before atan: its own error is a few ulps.
+    import math
+    recs = []
+    for kind, seed in (("random", 3), ("near", 4), ("degenerate", 5)):
+        gen = subprocess.run([CLI, "generate", "--kind", kind, "--count", "100", "--seed", str(seed)],
+                             capture_output=True, text=True, check=True).stdout
+        recs += [json.loads(l) for l in gen.splitlines()]
+    checked = 0
+    for rec, j in zip(recs, judge(recs)):
+        pos = [[Q(str(x)) for x in c["position"]] for c in rec["contacts"]]
+        a = [pos[1][d] - pos[0][d] for d in range(3)]
+        b = [pos[2][d] - pos[1][d] for d in range(3)]
+        K = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        k = sum(x * x for x in K)
+        for c, s in zip(rec["contacts"], j["sectors"]):
+            n = [Q(str(x)) for x in c["normal"]]
+            mu = Q(str(c.get("mu", rec["mu"])))
+            cn = sum(x * y for x, y in zip(n, K))
+            N = sum(x * x for x in n)
+            perp = N * k - cn * cn
+            if perp == 0:
+                continue
+            delta = math.degrees(math.atan(math.sqrt(float(cn * cn / perp))))
+            assert abs(s["delta_deg"] - delta) <= 2 ** -44 * delta + 1e-300, (rec["id"], s["delta_deg"], delta)
+            num = mu * mu * perp - cn * cn
+            if s["half_angle_deg"] is not None and num > 0:
+                psi = math.degrees(math.atan(math.sqrt(float(num / (N * k)))))
+                assert abs(s["half_angle_deg"] - psi) <= 2 ** -44 * psi, (rec["id"], s["half_angle_deg"], psi)
+                checked += 1
+    assert checked > 500
