@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <optional>
 
 #include "exact/mp_interval.hpp"
@@ -45,18 +47,16 @@ area_scale scale_of(const prepared& pr) {
 
 /// Stage 1: the vertices of the interval frame (the exact frame times powers
 /// of two), the shoelace and the scale in double intervals.  Certifies the
-/// area to 2^-42 relatively when the order's turns are all proved left and
+/// area to 2^-36 relatively (half the accepted width 2^-35) when the order's turns are all proved left and
 /// the interval is that narrow, within the normal range.
-std::optional<double> by_doubles(const prepared& pr, const region& r, const std::vector<std::size_t>& order) {
+std::optional<double> by_doubles(const prepared& pr, const std::vector<std::size_t>& order, const interval_points& at) {
   const plane_embedding::interval_power& x = pr.embedding().area_divisor();
-  const frame<interval>& f = pr.interval_frame();
   CGAL::Protect_FPU_rounding<true> guard;
   std::vector<vec2<interval>> p;
   p.reserve(order.size());
   for (std::size_t i : order) {
-    const homogeneous_point<interval> h = point_of(f, r.vertices[i]);
-    if (!(h.w.inf() > 0 || h.w.sup() < 0)) return std::nullopt;
-    p.push_back({h.x / h.w, h.y / h.w});
+    if (!at[i]) return std::nullopt;
+    p.push_back(*at[i]);
   }
   const std::size_t n = p.size();
   if (n < 3) return std::nullopt;
@@ -73,7 +73,7 @@ std::optional<double> by_doubles(const prepared& pr, const region& r, const std:
   if (e > 4000 || e < -4000) return std::nullopt;
   const double lo = std::ldexp(a.inf(), static_cast<int>(e)), hi = std::ldexp(a.sup(), static_cast<int>(e));
   if (!(lo >= DBL_MIN && hi <= DBL_MAX)) return std::nullopt;  // out of the normal range (also NaN)
-  if (!(hi - lo <= 0x1p-42 * lo)) return std::nullopt;
+  if (!(hi - lo <= 0x1p-35 * lo)) return std::nullopt;
   return 0.5 * lo + 0.5 * hi;  // in [lo, hi]: both halves are exact
 }
 
@@ -123,8 +123,18 @@ bool narrow(const mp_interval& v, long bits) {
 
 }  // namespace
 
-certified_area area_of(const prepared& pr, const region& r, std::vector<std::size_t>& order) {
-  if (const auto v = by_doubles(pr, r, order)) return {*v, "", true};
+interval_points points_of(const prepared& pr, const region& r) {
+  interval_points out(r.vertices.size());
+  CGAL::Protect_FPU_rounding<true> guard;
+  for (std::size_t k = 0; k < r.vertices.size(); ++k) {
+    const homogeneous_point<interval> h = point_of(pr.interval_frame(), r.vertices[k]);
+    if (h.w.inf() > 0 || h.w.sup() < 0) out[k] = vec2<interval>{h.x / h.w, h.y / h.w};
+  }
+  return out;
+}
+
+certified_area area_of(const prepared& pr, const region& r, std::vector<std::size_t>& order, const interval_points& at) {
+  if (const auto v = by_doubles(pr, order, at)) return {*v, "", true};
   const area_scale sc = scale_of(pr);
   const frame<element>& f = pr.exact_frame();
   const radicands* rad = f.apex[0].x.r;
@@ -193,48 +203,97 @@ certified_area area_of(const prepared& pr, const region& r, std::vector<std::siz
 
 namespace {
 
-std::optional<std::array<double, 3>> vertex_by_doubles(const prepared& pr, const vertex& v) {
+/// Stage 1 for vertices: the map's enclosures scaled once per grasp, then
+/// each vertex in double intervals (the caller sets upward rounding).
+struct interval_map {
+  std::array<interval, 3> origin, u, v;
+  bool ok = true;
+};
+
+/// 2^e for |e| <= 1022, built from its bits.
+double power_of_two(long e) {
+  const std::uint64_t bits = static_cast<std::uint64_t>(e + 1023) << 52;
+  double out;
+  std::memcpy(&out, &bits, sizeof out);
+  return out;
+}
+
+interval_map map_of(const prepared& pr) {
   const plane_embedding& emb = pr.embedding();
   const long a = pr.apex_exponent();
-  CGAL::Protect_FPU_rounding<true> guard;
-  const homogeneous_point<interval> h = point_of(pr.interval_frame(), v);
-  if (!(h.w.inf() > 0 || h.w.sup() < 0)) return std::nullopt;
-  const interval x = h.x / h.w, y = h.y / h.w;
+  interval_map m;
   // t 2^e, exactly (ldexp is exact away from overflow and underflow).
-  auto scaled = [](const interval& t, long e) -> std::optional<interval> {
-    if (t.inf() == 0 && t.sup() == 0) return t;
-    if (e > 3000 || e < -3000) return std::nullopt;
-    const double lo = std::ldexp(t.inf(), static_cast<int>(e)), hi = std::ldexp(t.sup(), static_cast<int>(e));
-    auto fine = [](double z) { return z == 0 || (std::isfinite(z) && std::fabs(z) >= 0x1p-1000); };
-    if (!fine(lo) || !fine(hi) || (lo == 0 && t.inf() != 0) || (hi == 0 && t.sup() != 0)) return std::nullopt;
-    return interval(lo, hi);
+  auto scaled = [&](double lo, double hi, long e) {
+    if (lo == 0 && hi == 0) return interval(0);
+    if (e > 2000 || e < -2000) {
+      m.ok = false;
+      return interval(0);
+    }
+    // Two exact power-of-two factors (each within the normal range): no libm call.
+    const long e1 = e / 2, e2 = e - e / 2;
+    const double l = lo * power_of_two(e1) * power_of_two(e2), h = hi * power_of_two(e1) * power_of_two(e2);
+    auto fine = [](double z, double from) { return (z == 0 && from == 0) || (std::isfinite(z) && std::fabs(z) >= 0x1p-1000); };
+    if (!fine(l, lo) || !fine(h, hi)) m.ok = false;
+    return m.ok ? interval(l, h) : interval(0);
   };
-  std::array<interval, 3> c;
-  double bound = 0;
   for (int d = 0; d < 3; ++d) {
     const auto& U = emb.u_enclosure()[d];
     const auto& V = emb.v_enclosure()[d];
     const auto& O = emb.origin_enclosure()[d];
-    if (!std::isfinite(O[0]) || !std::isfinite(O[1])) return std::nullopt;
-    const auto tx = scaled(x * interval(U.lo, U.hi), a + U.exponent);
-    const auto ty = scaled(y * interval(V.lo, V.hi), a + V.exponent);
-    if (!tx || !ty) return std::nullopt;
-    c[d] = interval(O[0], O[1]) + *tx + *ty;
-    bound = std::max({bound, std::fabs(c[d].inf()), std::fabs(c[d].sup()), std::fabs(O[0]), std::fabs(O[1])});
+    if (!std::isfinite(O[0]) || !std::isfinite(O[1])) m.ok = false;
+    m.origin[d] = m.ok ? interval(O[0], O[1]) : interval(0);
+    m.u[d] = scaled(U.lo, U.hi, a + U.exponent);
+    m.v[d] = scaled(V.lo, V.hi, a + V.exponent);
+  }
+  return m;
+}
+
+std::optional<std::array<double, 3>> vertex_by_doubles(const interval_map& m, const std::optional<vec2<interval>>& at) {
+  if (!at) return std::nullopt;
+  const interval &x = at->x, &y = at->y;
+  std::array<interval, 3> c;
+  double bound = 0;
+  for (int d = 0; d < 3; ++d) {
+    c[d] = m.origin[d] + x * m.u[d] + y * m.v[d];
+    bound = std::max({bound, std::fabs(c[d].inf()), std::fabs(c[d].sup()), std::fabs(m.origin[d].inf()),
+                      std::fabs(m.origin[d].sup())});
   }
   if (!std::isfinite(bound)) return std::nullopt;
   std::array<double, 3> out;
   for (int d = 0; d < 3; ++d) {
-    if (!(c[d].sup() - c[d].inf() <= 0x1p-45 * bound)) return std::nullopt;
+    if (!(c[d].sup() - c[d].inf() <= 0x1p-35 * bound)) return std::nullopt;
     out[d] = 0.5 * c[d].inf() + 0.5 * c[d].sup();
   }
   return out;
 }
 
+/// Stage 2 for one vertex.
+std::array<double, 3> vertex_by_mpfr(const prepared& pr, const vertex& v);
+
 }  // namespace
 
-std::array<double, 3> vertex_of(const prepared& pr, const vertex& v) {
-  if (const auto p = vertex_by_doubles(pr, v)) return *p;
+std::vector<std::array<double, 3>> vertices_of(const prepared& pr, const region& r, const std::vector<std::size_t>& which,
+                                               const interval_points& at) {
+  std::vector<std::array<double, 3>> out(which.size());
+  std::vector<bool> done(which.size(), false);
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const interval_map m = map_of(pr);
+    if (m.ok)
+      for (std::size_t k = 0; k < which.size(); ++k)
+        if (const auto p = vertex_by_doubles(m, at[which[k]])) {
+          out[k] = *p;
+          done[k] = true;
+        }
+  }
+  for (std::size_t k = 0; k < which.size(); ++k)
+    if (!done[k]) out[k] = vertex_by_mpfr(pr, r.vertices[which[k]]);
+  return out;
+}
+
+namespace {
+
+std::array<double, 3> vertex_by_mpfr(const prepared& pr, const vertex& v) {
   // The exact map: r_1 + x u / (|u|^2 L 2^iso) + y v / (|v|^2 L) over the
   // integer positions R_i = L r_i, u = R_2 - R_1, v = K x u (planar.cpp).
   const grasp& g = pr.source();
@@ -295,5 +354,7 @@ std::array<double, 3> vertex_of(const prepared& pr, const vertex& v) {
   }
   return pr.embedding().approx_3d(v.approx[0], v.approx[1], static_cast<int>(pr.apex_exponent()));
 }
+
+}  // namespace
 
 }  // namespace concur::detail

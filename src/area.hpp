@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,7 @@
 namespace concur::detail {
 
 struct certified_area {
-  double value = 0;     ///< within 2^-49 relatively, or correctly rounded (see polygon_result::area)
+  double value = 0;     ///< within 2^-36 relatively, or correctly rounded (see polygon_result::area)
   std::string decimal;  ///< 17 significant digits, when beyond binary64's normal range
   bool certified = false;  ///< false only when 16,384-bit intervals could not settle it
 };
@@ -24,13 +25,19 @@ struct certified_area {
 /// their approximations' error), it is replaced by the true one.
 /// Stage 1: double intervals on the interval frame; stage 2: MPFR intervals
 /// on the exact frame at 128, 256, ..., 16384 bits.
-certified_area area_of(const prepared& pr, const region& r, std::vector<std::size_t>& order);
+/// Each vertex's point P / W in the interval frame, as double intervals
+/// (nothing where W's interval holds 0): computed once, read by both below.
+using interval_points = std::vector<std::optional<vec2<interval>>>;
+interval_points points_of(const prepared& pr, const region& r);
 
-/// The vertex v in the object frame, from its exact value: each coordinate
-/// within 2^-46 max(|v|, |r_1|) (max norms; double intervals), or, when
+certified_area area_of(const prepared& pr, const region& r, std::vector<std::size_t>& order, const interval_points& at);
+
+/// The vertices r.vertices[which[k]] in the object frame, from their exact values: each coordinate
+/// within 2^-36 max(|v|, |r_1|) (max norms; double intervals), or, when
 /// those cannot show that, within 2^-80 of that relatively before the one
 /// rounding to double (MPFR intervals at 128 to 16,384 bits).  Falls back to
 /// the plain approximation only if 16,384 bits do not suffice (never seen).
-std::array<double, 3> vertex_of(const prepared& pr, const vertex& v);
+std::vector<std::array<double, 3>> vertices_of(const prepared& pr, const region& r, const std::vector<std::size_t>& which,
+                                               const interval_points& at);
 
 }  // namespace concur::detail

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 #include "internal.hpp"
@@ -197,6 +198,79 @@ std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ra
   return a;
 }
 
+/// A witness given as doubles (their exact values), in every frame's number
+/// type, scaled by a power of two to integers in the exact ones (the
+/// predicates are homogeneous in the witness).
+struct make_fixed_witness {
+  std::array<double, 3> a;
+  template <class F>
+  row3<F> operator()(const frame<F>& f) const {
+    if constexpr (std::is_same_v<F, filtered>) {
+      CGAL::Protect_FPU_rounding<true> guard;
+      bool ok = true;
+      return {filter_input(interval(a[0]), ok), filter_input(interval(a[1]), ok), filter_input(interval(a[2]), ok)};
+    } else if constexpr (std::is_same_v<F, interval>) {
+      return {interval(a[0]), interval(a[1]), interval(a[2])};
+    } else {
+      long shift = 0;
+      const std::array<mpz_class, 3> z = dyadic(a, shift);
+      if constexpr (std::is_same_v<F, exact_int>) {
+        return {to_exact(z[0]), to_exact(z[1]), to_exact(z[2])};
+      } else {
+        const radicands* r = f.apex[0].x.r;
+        return {element(r, to_exact(z[0])), element(r, to_exact(z[1])), element(r, to_exact(z[2]))};
+      }
+    }
+  }
+};
+using fixed_witness_cache = frame_cache<row3, make_fixed_witness>;
+
+/// The witness's lines of action r_i + t f_i (exact: parallel or meeting,
+/// the point in the closed triangle or not; the point approximated from the
+/// printed forces f).  `cache` holds the witness in every frame, `w_f` its
+/// filter value.
+template <class Cache>
+void lines_of(const prepared& pr, Cache& cache, const row3<filtered>& w_f,
+              const std::array<std::array<double, 3>, 3>& r, const std::array<std::array<double, 3>, 3>& f,
+              internal_force_witness& wit) {
+  const frame<filtered>& ff = pr.filter_frame();
+  // Parallel iff cross(f_1, f_2) = 0.  The witness's forces in the filter,
+  // for the quick values of the signs below.
+  const vec2<filtered> f1_f = internal_force(ff, w_f, 0), f2_f = internal_force(ff, w_f, 1);
+  const filtered den_f = cross(f1_f, f2_f);
+  const int den = pr.sign(witness_lines_orientation<Cache>{&cache}, den_f).value;
+  if (den == 0) {
+    wit.meet = lines_meet::parallel;
+    return;
+  }
+  wit.meet = lines_meet::point;
+  // p = r1 + t f1 with t = cross(r2 - r1, f2) / cross(f1, f2).  p lies in the
+  // closed triangle iff den * cross(r_{i+1} - r_i, p - r_i) has sign(den) or is 0
+  // for all i, where den (p - r_i) = den (r1 - r_i) + N f1.
+  bool inside = true;
+  const filtered nn_f = cross(ff.apex[1] - ff.apex[0], f2_f);
+  for (int i = 0; i < 3 && inside; ++i) {
+    using pred = meeting_point_against_edge<Cache>;
+    const filtered quick = pred::eval(den_f, nn_f, ff.apex[(i + 1) % 3] - ff.apex[i], ff.apex[0] - ff.apex[i], f1_f);
+    const int s = pr.sign(pred{i, &cache}, quick).value;
+    inside = s == 0 || s == den;
+  }
+  wit.point_in_triangle = inside;
+  // Approximate point, in 3D: p = r1 + t f1 with the double forces.
+  const double d12[3] = {r[1][0] - r[0][0], r[1][1] - r[0][1], r[1][2] - r[0][2]};
+  // Solve r1 + t f1 = r2 + s f2 in the least-squares sense (they meet exactly).
+  const auto& f1 = f[0];
+  const auto& f2 = f[1];
+  const double a11 = f1[0] * f1[0] + f1[1] * f1[1] + f1[2] * f1[2];
+  const double a12 = -(f1[0] * f2[0] + f1[1] * f2[1] + f1[2] * f2[2]);
+  const double a22 = f2[0] * f2[0] + f2[1] * f2[1] + f2[2] * f2[2];
+  const double b1 = d12[0] * f1[0] + d12[1] * f1[1] + d12[2] * f1[2];
+  const double b2 = -(d12[0] * f2[0] + d12[1] * f2[1] + d12[2] * f2[2]);
+  const double det = a11 * a22 - a12 * a12;
+  const double t = (b1 * a22 - a12 * b2) / det;
+  wit.point = std::array<double, 3>{r[0][0] + t * f1[0], r[0][1] + t * f1[1], r[0][2] + t * f1[2]};
+}
+
 }  // namespace
 
 force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
@@ -255,13 +329,15 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   out.decision_tie = decisive.level();
   upward.reset();
 
-  // The witness, approximated: first the sum of the kept extreme rays of
-  // the normalised rows g_r / |g_r| (an interior point that depends neither
-  // on how the frame scales each direction nor on the input's scale, so the
-  // printed forces are the same at any scale up to rounding), from the
-  // interval frame's midpoints; then the filter's (or the intervals') value
-  // of w; then the exact w rounded.  The first whose forces, read as the
-  // exact values of their doubles, lie strictly inside the cones is printed.
+  // The witness.  First the sum of the kept extreme rays of the normalised
+  // rows g_r / |g_r| (an interior point that depends neither on how the
+  // frame scales each direction nor on the input's scale, so the printed
+  // forces are the same at any scale up to rounding), in doubles from the
+  // interval frame's midpoints, taken as exact: it is the witness when
+  // G a > 0 holds for it exactly and its printed forces pass the cone check.
+  // Otherwise (near ties) the exact w: its filter (or interval) value, then
+  // its exact value rounded.  The lines of action are those of the witness
+  // printed.
   internal_force_witness wit;
   std::array<std::array<double, 3>, 3> r;
   for (int i = 0; i < 3; ++i) r[i] = pr.approx_position(i);
@@ -271,24 +347,42 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
       if (!strictly_inside(g[i], g.friction_coefficient(i), x[static_cast<std::size_t>(i)])) return false;
     return true;
   };
-  std::array<double, 3> a = canonical_witness(pr, kept);
   std::array<std::array<double, 3>, 3> f;
-  unit_forces(r, a, f);
-  wit.forces_inside = inside(f);
-  if (!wit.forces_inside) {
-    if (filter) {  // the filter's value of the same w (the interval frame's scale)
-      for (int t = 0; t < 3; ++t) a[t] = w_f[t].v();
-    } else {
-      CGAL::Protect_FPU_rounding<true> guard;
-      const auto w = witness(pr.interval_frame(), kept);
-      for (int t = 0; t < 3; ++t) a[t] = midpoint(w[t]);
-    }
-    if (std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2])) {
-      unit_forces(r, a, f);
-      wit.forces_inside = inside(f);
-    }
+  std::array<double, 3> a = canonical_witness(pr, kept);
+  fixed_witness_cache fixed{make_fixed_witness{a}};
+  bool canonical = std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
+  row3<filtered> a_f{};
+  if (canonical) {
+    if (filter) a_f = fixed.of(ff);
+    for (int p = 0; p < 6 && canonical; ++p)
+      canonical = pr.sign(row_against_witness<rows_cache, fixed_witness_cache>{p, &rows, &fixed}, dot3(gr[p], a_f))
+                      .value > 0;
   }
-  if (!wit.forces_inside) {  // a near tie: the exact witness rounded to doubles
+  if (canonical) {
+    unit_forces(r, a, f);
+    canonical = inside(f);
+  }
+  if (canonical) {
+    wit.forces_inside = true;
+    wit.forces = f;
+    wit.coefficients = a;
+    lines_of(pr, fixed, a_f, r, f, wit);
+    out.witness = wit;
+    return out;
+  }
+  if (filter) {  // the filter's value of w (the interval frame's scale)
+    for (int t = 0; t < 3; ++t) a[t] = w_f[t].v();
+  } else {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const auto w = witness(pr.interval_frame(), kept);
+    for (int t = 0; t < 3; ++t) a[t] = midpoint(w[t]);
+  }
+  wit.forces_inside = false;
+  if (std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2])) {
+    unit_forces(r, a, f);
+    wit.forces_inside = inside(f);
+  }
+  if (!wit.forces_inside) {  // the exact witness rounded to doubles
     const auto w = witness(pr.exact_frame(), kept);
     for (int t = 0; t < 3; ++t) {
       const auto e = enclose(w[t]);
@@ -299,42 +393,7 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   }
   wit.forces = f;
   wit.coefficients = a;
-
-  // Lines of action: r_i + t f_i.  Parallel iff cross(f_1, f_2) = 0.
-  // The witness's forces in the filter, for the quick values of the signs below.
-  const vec2<filtered> f1_f = internal_force(ff, w_f, 0), f2_f = internal_force(ff, w_f, 1);
-  const filtered den_f = cross(f1_f, f2_f);
-  const int den = pr.sign(witness_lines_orientation<witness_cache>{&wc}, den_f).value;
-  if (den == 0) {
-    wit.meet = lines_meet::parallel;
-  } else {
-    wit.meet = lines_meet::point;
-    // p = r1 + t f1 with t = cross(r2 - r1, f2) / cross(f1, f2).  p lies in the
-    // closed triangle iff den * cross(r_{i+1} - r_i, p - r_i) has sign(den) or is 0
-    // for all i, where den (p - r_i) = den (r1 - r_i) + N f1.
-    bool inside = true;
-    const filtered nn_f = cross(ff.apex[1] - ff.apex[0], f2_f);
-    for (int i = 0; i < 3 && inside; ++i) {
-      using pred = meeting_point_against_edge<witness_cache>;
-      const filtered quick = pred::eval(den_f, nn_f, ff.apex[(i + 1) % 3] - ff.apex[i], ff.apex[0] - ff.apex[i], f1_f);
-      const int s = pr.sign(pred{i, &wc}, quick).value;
-      inside = s == 0 || s == den;
-    }
-    wit.point_in_triangle = inside;
-    // Approximate point, in 3D: p = r1 + t f1 with the double forces.
-    const double d12[3] = {r[1][0] - r[0][0], r[1][1] - r[0][1], r[1][2] - r[0][2]};
-    // Solve r1 + t f1 = r2 + s f2 in the least-squares sense (they meet exactly).
-    const auto& f1 = f[0];
-    const auto& f2 = f[1];
-    const double a11 = f1[0] * f1[0] + f1[1] * f1[1] + f1[2] * f1[2];
-    const double a12 = -(f1[0] * f2[0] + f1[1] * f2[1] + f1[2] * f2[2]);
-    const double a22 = f2[0] * f2[0] + f2[1] * f2[1] + f2[2] * f2[2];
-    const double b1 = d12[0] * f1[0] + d12[1] * f1[1] + d12[2] * f1[2];
-    const double b2 = -(d12[0] * f2[0] + d12[1] * f2[1] + d12[2] * f2[2]);
-    const double det = a11 * a22 - a12 * a12;
-    const double t = (b1 * a22 - a12 * b2) / det;
-    wit.point = std::array<double, 3>{r[0][0] + t * f1[0], r[0][1] + t * f1[1], r[0][2] + t * f1[2]};
-  }
+  lines_of(pr, wc, w_f, r, f, wit);
   out.witness = wit;
   return out;
 }

@@ -184,11 +184,12 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
   if (!order) order = angular_order(r);  // CGAL's points closer than the approximations tell apart
   const bool polygon = r.kind == polygon_kind::polygon && r.bounded;
   if (polygon && order->size() >= 2) from_lowest(r, *order);
+  const interval_points at = points_of(pr, r);
   if (polygon) {
     // The area from the exact vertices (which may correct the order).
     std::vector<std::size_t> by_area = *order;
     const std::vector<std::size_t> before = by_area;
-    const certified_area area = area_of(pr, r, by_area);
+    const certified_area area = area_of(pr, r, by_area, at);
     if (area.certified) {
       out.area = area.value;
       out.area_decimal = area.decimal;
@@ -204,17 +205,17 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
   if (!r.bounded && r.recession && pts.size() >= 2) start_of_chain(pts, *r.recession, r.kind);
   // Each printed vertex from its exact value (pts hold copies of the vertices' approximations).
   std::vector<bool> taken(r.vertices.size(), false);
-  out.vertices.reserve(pts.size());
+  std::vector<std::size_t> which;
+  which.reserve(pts.size());
   for (const auto& p : pts) {
     std::size_t k = 0;
     while (k < r.vertices.size() && (taken[k] || r.vertices[k].approx != p)) ++k;
-    if (k == r.vertices.size()) {  // never expected
-      out.vertices.push_back(pr.embedding().approx_3d(p[0], p[1], a));
-      continue;
-    }
+    assert(k < r.vertices.size());  // pts are copies of the approximations
+    if (k == r.vertices.size()) k = 0;
     taken[k] = true;
-    out.vertices.push_back(vertex_of(pr, r.vertices[k]));
+    which.push_back(k);
   }
+  out.vertices = vertices_of(pr, r, which, at);
   if (polygon && !out.area) out.area = pr.embedding().approx_area(shoelace(pts), 2 * a);  // never expected
   return out;
 }

@@ -23,7 +23,7 @@ struct polygon_result {
   polygon_kind kind = polygon_kind::empty;  ///< Exactness: exact.
   bool bounded = true;                      ///< Exactness: exact (the empty set is bounded).
   /// Area in the object frame's units, for bounded polygons only, computed
-  /// from the exact area (docs/cli.md, "area"): within 2^-49 of it
+  /// from the exact area (docs/cli.md, "area"): within 2^-36 of it
   /// relatively, correctly rounded whenever the double interval stage could
   /// not certify that; never 0 for a polygon within binary64's range.
   /// Beyond binary64's normal range it is the nearest double (0 or inf, or
