@@ -170,6 +170,24 @@ void from_lowest(const region& r, std::vector<std::size_t>& order) {
   std::rotate(order.begin(), first, order.end());
 }
 
+/// Whether two regions have the same kind and the same exact vertices (each
+/// the crossing of the same two lines, or the same apex).
+bool same_region(const region& a, const region& b) {
+  if (a.kind != b.kind || a.bounded != b.bounded || a.vertices.size() != b.vertices.size()) return false;
+  auto same_line = [](const hp_line& x, const hp_line& y) { return x.kind == y.kind && x.apex == y.apex; };
+  for (const vertex& v : a.vertices) {
+    bool found = false;
+    for (const vertex& w : b.vertices)
+      if (v.apex >= 0 ? w.apex == v.apex
+                      : w.apex < 0 && ((same_line(v.a, w.a) && same_line(v.b, w.b)) || (same_line(v.a, w.b) && same_line(v.b, w.a)))) {
+        found = true;
+        break;
+      }
+    if (!found) return false;
+  }
+  return true;
+}
+
 polygon_result to_result(const prepared& pr, const region& r, const std::vector<std::array<double, 2>>* ordered) {
   const int a = static_cast<int>(pr.apex_exponent());  // coordinates are in the interval frame's scale
   polygon_result out;
@@ -267,7 +285,10 @@ polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit, c
     }
   }
   out.concurrent = to_result(pr, t, boundary ? &*boundary : nullptr);
-  out.equilibrium = to_result(pr, e, nullptr);
+  // T inside the contact triangle: the equilibrium polygon is T itself (the
+  // same exact vertices), and so is its certified output.
+  if (same_region(t, e)) out.equilibrium = out.concurrent;
+  else out.equilibrium = to_result(pr, e, nullptr);
   out.cross_check = explain(crit, t, pr);
   return out;
 }
