@@ -147,9 +147,10 @@ def judge_batch(positions, normals, mu, outward_normals=False, fast=False, threa
     ``polygon_bounded`` (N,), ``force_closure`` (N,); ``tie_criterion``,
     ``tie_polygon``, ``tie_force_closure`` (N,) int8, how close each verdict
     came to a tie (TIE_NAMES: 0 none, 1 near, 2 exact; -1 for an error row);
-    ``area`` (N,) the concurrent polygon's area and ``forces`` (N, 3, 3) the
-    force-closure witness (contact, coordinate; largest of length 1), both
-    double approximations, NaN where there is none.  A bad row does not stop
+    ``area`` (N,) the concurrent polygon's area (certified as in docs/cli.md;
+    inf or 0 beyond binary64's range, where ``judge`` gives a decimal string)
+    and ``forces`` (N, 3, 3) the force-closure witness (contact, coordinate;
+    largest of length 1), both double approximations, NaN where there is none.  A bad row does not stop
     the others.  ``fast=True`` is ``judge --fast`` (no CGAL Boolean polygon:
     the same verdicts and kinds, several times faster); ``threads=N`` judges
     on N threads (1 to 256; rows are independent, results in row order).
