@@ -17,32 +17,38 @@
 namespace concur::detail {
 namespace {
 
-/// The integer setup's L^2 |u|^2 and |K|^2 (planar.cpp): the frame maps
-/// object areas to frame areas by the factor L^2 |u|^2 2^iso sqrt(|K|^2).
-struct area_scale {
-  mpz_class luu, kk;
+/// The integer setup's map (planar.cpp), recomputed from the grasp for the
+/// multi-precision stage: positions R_i = L r_i (L the lcm of their
+/// denominators), u = R_2 - R_1, K = u x (R_3 - R_2), v = K x u.  The frame
+/// maps object areas to frame areas by L^2 |u|^2 2^iso |K|, and a frame point
+/// (x, y) to r_1 + x u / (|u|^2 L 2^iso) + y v / (|v|^2 L).
+struct integer_map {
+  mpz_class l, uu, vv, kk;
+  std::array<mpz_class, 3> u, v;
   long iso = 0;
 };
 
-area_scale scale_of(const prepared& pr) {
+integer_map integer_map_of(const prepared& pr) {
   const grasp& g = pr.source();
-  mpz_class l = 1;
+  integer_map m;
+  m.l = 1;
   for (int i = 0; i < 3; ++i)
-    for (const rational& x : g[i].position) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den_mpz_t());
+    for (const rational& x : g[i].position) mpz_lcm(m.l.get_mpz_t(), m.l.get_mpz_t(), x.get_den_mpz_t());
   std::array<std::array<mpz_class, 3>, 3> R;
   for (int i = 0; i < 3; ++i)
-    for (int d = 0; d < 3; ++d) R[i][d] = mpq_class(g[i].position[d] * l).get_num();  // exact: l clears them
-  std::array<mpz_class, 3> u, t;
+    for (int d = 0; d < 3; ++d) R[i][d] = mpq_class(g[i].position[d] * m.l).get_num();  // exact: l clears them
+  std::array<mpz_class, 3> t;
   for (int d = 0; d < 3; ++d) {
-    u[d] = R[1][d] - R[0][d];
+    m.u[d] = R[1][d] - R[0][d];
     t[d] = R[2][d] - R[1][d];
   }
-  const std::array<mpz_class, 3> k = cross3(u, t);
-  area_scale s;
-  s.kk = dot3(k, k);
-  s.luu = l * l * dot3(u, u);
-  s.iso = pr.data().iso();
-  return s;
+  const std::array<mpz_class, 3> k = cross3(m.u, t);
+  m.v = cross3(k, m.u);
+  m.kk = dot3(k, k);
+  m.uu = dot3(m.u, m.u);
+  m.vv = dot3(m.v, m.v);
+  m.iso = pr.data().iso();
+  return m;
 }
 
 /// Stage 1: the vertices of the interval frame (the exact frame times powers
@@ -135,7 +141,7 @@ interval_points points_of(const prepared& pr, const region& r) {
 
 certified_area area_of(const prepared& pr, const region& r, std::vector<std::size_t>& order, const interval_points& at) {
   if (const auto v = by_doubles(pr, order, at)) return {*v, "", true};
-  const area_scale sc = scale_of(pr);
+  const integer_map sc = integer_map_of(pr);
   const frame<element>& f = pr.exact_frame();
   const radicands* rad = f.apex[0].x.r;
   for (long prec = 128; prec <= 16384; prec *= 2) {
@@ -181,7 +187,7 @@ certified_area area_of(const prepared& pr, const region& r, std::vector<std::siz
     mp_interval twice = mp_interval::of(mpz_class(0), prec);
     for (std::size_t k = 1; k + 1 < n; ++k) twice = twice + cross_mp(p[order[0]], p[order[k]], p[order[k + 1]]);
     const mp_interval denominator =
-        mp_interval::of(sc.luu, prec) * mp_interval::of(sc.kk, prec).sqrt();
+        mp_interval::of(sc.l * sc.l * sc.uu, prec) * mp_interval::of(sc.kk, prec).sqrt();
     const mp_interval a = (twice / denominator).times_power_of_two(-1 - sc.iso);
     if (a.sign() <= 0) continue;
     const bool normal = mpfr_cmp_d(a.lo(), DBL_MIN) >= 0 && mpfr_cmp_d(a.hi(), DBL_MAX) <= 0;
@@ -294,22 +300,10 @@ std::vector<std::array<double, 3>> vertices_of(const prepared& pr, const region&
 namespace {
 
 std::array<double, 3> vertex_by_mpfr(const prepared& pr, const vertex& v) {
-  // The exact map: r_1 + x u / (|u|^2 L 2^iso) + y v / (|v|^2 L) over the
-  // integer positions R_i = L r_i, u = R_2 - R_1, v = K x u (planar.cpp).
   const grasp& g = pr.source();
-  mpz_class l = 1;
-  for (int i = 0; i < 3; ++i)
-    for (const rational& x : g[i].position) mpz_lcm(l.get_mpz_t(), l.get_mpz_t(), x.get_den_mpz_t());
-  std::array<std::array<mpz_class, 3>, 3> R;
-  for (int i = 0; i < 3; ++i)
-    for (int d = 0; d < 3; ++d) R[i][d] = mpq_class(g[i].position[d] * l).get_num();
-  std::array<mpz_class, 3> u, t;
-  for (int d = 0; d < 3; ++d) {
-    u[d] = R[1][d] - R[0][d];
-    t[d] = R[2][d] - R[1][d];
-  }
-  const std::array<mpz_class, 3> k = cross3(u, t), w = cross3(k, u);
-  const mpz_class u_den = (dot3(u, u) * l) << static_cast<mp_bitcnt_t>(pr.data().iso()), w_den = dot3(w, w) * l;
+  const integer_map m = integer_map_of(pr);
+  const std::array<mpz_class, 3>&u = m.u, &w = m.v;
+  const mpz_class u_den = (m.uu * m.l) << static_cast<mp_bitcnt_t>(m.iso), w_den = m.vv * m.l;
   const frame<element>& f = pr.exact_frame();
   const radicands* rad = f.apex[0].x.r;
   const homogeneous_point<element> h = point_of(f, v);
