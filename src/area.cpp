@@ -273,8 +273,13 @@ std::optional<std::array<double, 3>> vertex_by_doubles(const interval_map& m, co
   return out;
 }
 
-/// Stage 2 for one vertex.
-std::array<double, 3> vertex_by_mpfr(const prepared& pr, const vertex& v);
+/// Stage 2 for one point P / W of the exact frame (nothing if 16,384 bits do not settle it).
+std::optional<std::array<double, 3>> frame_point_by_mpfr(const prepared& pr, const homogeneous_point<element>& h);
+
+std::array<double, 3> vertex_by_mpfr(const prepared& pr, const vertex& v) {
+  if (const auto p = frame_point_by_mpfr(pr, point_of(pr.exact_frame(), v))) return *p;
+  return pr.embedding().approx_3d(v.approx[0], v.approx[1], static_cast<int>(pr.apex_exponent()));  // never seen
+}
 
 }  // namespace
 
@@ -299,14 +304,12 @@ std::vector<std::array<double, 3>> vertices_of(const prepared& pr, const region&
 
 namespace {
 
-std::array<double, 3> vertex_by_mpfr(const prepared& pr, const vertex& v) {
+std::optional<std::array<double, 3>> frame_point_by_mpfr(const prepared& pr, const homogeneous_point<element>& h) {
   const grasp& g = pr.source();
   const integer_map m = integer_map_of(pr);
   const std::array<mpz_class, 3>&u = m.u, &w = m.v;
   const mpz_class u_den = (m.uu * m.l) << static_cast<mp_bitcnt_t>(m.iso), w_den = m.vv * m.l;
-  const frame<element>& f = pr.exact_frame();
-  const radicands* rad = f.apex[0].x.r;
-  const homogeneous_point<element> h = point_of(f, v);
+  const radicands* rad = pr.exact_frame().apex[0].x.r;
   for (long prec = 128; prec <= 16384; prec *= 2) {
     std::array<std::optional<mp_interval>, 3> roots;
     for (int j = 0; j < 3; ++j)
@@ -346,9 +349,20 @@ std::array<double, 3> vertex_by_mpfr(const prepared& pr, const vertex& v) {
     mpfr_clears(bound, width, (mpfr_ptr) nullptr);
     if (ok) return out;
   }
-  return pr.embedding().approx_3d(v.approx[0], v.approx[1], static_cast<int>(pr.apex_exponent()));
+  return std::nullopt;
 }
 
 }  // namespace
+
+std::optional<std::array<double, 3>> certified_point(const prepared& pr, const homogeneous_point<interval>& quick,
+                                                     const std::function<homogeneous_point<element>()>& exact) {
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    const interval_map m = map_of(pr);
+    if (m.ok && (quick.w.inf() > 0 || quick.w.sup() < 0))
+      if (const auto p = vertex_by_doubles(m, vec2<interval>{quick.x / quick.w, quick.y / quick.w})) return p;
+  }
+  return frame_point_by_mpfr(pr, exact());
+}
 
 }  // namespace concur::detail

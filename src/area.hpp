@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,5 +40,13 @@ certified_area area_of(const prepared& pr, const region& r, std::vector<std::siz
 /// the plain approximation only if 16,384 bits do not suffice (never seen).
 std::vector<std::array<double, 3>> vertices_of(const prepared& pr, const region& r, const std::vector<std::size_t>& which,
                                                const interval_points& at);
+
+/// Any point P / W of the frames in the object frame, as vertices_of gives
+/// a vertex: `quick` is it in the interval frame (computed in upward
+/// rounding), `exact()` it in the exact frame (called only when the
+/// intervals cannot show the bound).  Nothing when 16,384 bits do not settle
+/// it or W is 0.
+std::optional<std::array<double, 3>> certified_point(const prepared& pr, const homogeneous_point<interval>& quick,
+                                                     const std::function<homogeneous_point<element>()>& exact);
 
 }  // namespace concur::detail

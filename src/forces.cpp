@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "area.hpp"
 #include "internal.hpp"
 
 namespace concur {
@@ -256,9 +257,26 @@ void lines_of(const prepared& pr, Cache& cache, const row3<filtered>& w_f,
     inside = s == 0 || s == den;
   }
   wit.point_in_triangle = inside;
-  // Approximate point, in 3D: p = r1 + t f1 with the double forces.
+  // The point itself, from the witness's exact value in each frame:
+  // P / W = (den r_1 + N f_1) / den, certified as a vertex is (area.hpp).
+  auto meeting = [&](const auto& fr) {
+    const auto& w = cache.of(fr);
+    const auto f1 = internal_force(fr, w, 0), f2 = internal_force(fr, w, 1);
+    const auto d = cross(f1, f2);
+    const auto n = cross(fr.apex[1] - fr.apex[0], f2);
+    return homogeneous_point<std::decay_t<decltype(d)>>{d * fr.apex[0].x + n * f1.x, d * fr.apex[0].y + n * f1.y, d};
+  };
+  homogeneous_point<interval> quick;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    quick = meeting(pr.interval_frame());
+  }
+  if (const auto p = certified_point(pr, quick, [&] { return meeting(pr.exact_frame()); })) {
+    wit.point = *p;
+    return;
+  }
+  // Never seen: the least-squares meeting of the printed forces' lines.
   const double d12[3] = {r[1][0] - r[0][0], r[1][1] - r[0][1], r[1][2] - r[0][2]};
-  // Solve r1 + t f1 = r2 + s f2 in the least-squares sense (they meet exactly).
   const auto& f1 = f[0];
   const auto& f2 = f[1];
   const double a11 = f1[0] * f1[0] + f1[1] * f1[1] + f1[2] * f1[2];
