@@ -274,18 +274,20 @@ std::optional<std::array<double, 3>> vertex_by_doubles(const interval_map& m, co
 }
 
 /// Stage 2 for one point P / W of the exact frame (nothing if 16,384 bits do not settle it).
-std::optional<std::array<double, 3>> frame_point_by_mpfr(const prepared& pr, const homogeneous_point<element>& h);
+std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const homogeneous_point<element>& h);
 
-std::array<double, 3> vertex_by_mpfr(const prepared& pr, const vertex& v) {
+certified_xyz vertex_by_mpfr(const prepared& pr, const vertex& v) {
   if (const auto p = frame_point_by_mpfr(pr, point_of(pr.exact_frame(), v))) return *p;
-  return pr.embedding().approx_3d(v.approx[0], v.approx[1], static_cast<int>(pr.apex_exponent()));  // never seen
+  certified_xyz out;  // never seen
+  out.value = pr.embedding().approx_3d(v.approx[0], v.approx[1], static_cast<int>(pr.apex_exponent()));
+  return out;
 }
 
 }  // namespace
 
-std::vector<std::array<double, 3>> vertices_of(const prepared& pr, const region& r, const std::vector<std::size_t>& which,
-                                               const interval_points& at) {
-  std::vector<std::array<double, 3>> out(which.size());
+std::vector<certified_xyz> vertices_of(const prepared& pr, const region& r, const std::vector<std::size_t>& which,
+                                       const interval_points& at) {
+  std::vector<certified_xyz> out(which.size());
   std::vector<bool> done(which.size(), false);
   {
     CGAL::Protect_FPU_rounding<true> guard;
@@ -293,7 +295,7 @@ std::vector<std::array<double, 3>> vertices_of(const prepared& pr, const region&
     if (m.ok)
       for (std::size_t k = 0; k < which.size(); ++k)
         if (const auto p = vertex_by_doubles(m, at[which[k]])) {
-          out[k] = *p;
+          out[k].value = *p;
           done[k] = true;
         }
   }
@@ -304,7 +306,21 @@ std::vector<std::array<double, 3>> vertices_of(const prepared& pr, const region&
 
 namespace {
 
-std::optional<std::array<double, 3>> frame_point_by_mpfr(const prepared& pr, const homogeneous_point<element>& h) {
+/// An MPFR number holding a double exactly.
+struct mpfr_double {
+  mpfr_t x;
+  explicit mpfr_double(double d) {
+    mpfr_init2(x, 53);
+    mpfr_set_d(x, d, MPFR_RNDN);
+  }
+  ~mpfr_double() { mpfr_clear(x); }
+  mpfr_double(const mpfr_double&) = delete;
+  mpfr_double& operator=(const mpfr_double&) = delete;
+  mpfr_srcptr get() const { return x; }
+};
+
+std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const homogeneous_point<element>& h) {
+  const mpfr_double dbl_max(DBL_MAX), dbl_min(DBL_MIN);
   const grasp& g = pr.source();
   const integer_map m = integer_map_of(pr);
   const std::array<mpz_class, 3>&u = m.u, &w = m.v;
@@ -336,14 +352,16 @@ std::optional<std::array<double, 3>> frame_point_by_mpfr(const prepared& pr, con
       mpfr_mul_2si(width, width, 80, MPFR_RNDU);
       ok = mpfr_lessequal_p(width, bound);
     }
-    std::array<double, 3> out{};
+    certified_xyz out;
     if (ok)
       for (int d = 0; d < 3; ++d) {
         mpfr_t mid;
         mpfr_init2(mid, prec + 1);
         mpfr_add(mid, c[d]->lo(), c[d]->hi(), MPFR_RNDN);  // exact at prec + 1 bits
         mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
-        out[d] = mpfr_get_d(mid, MPFR_RNDN);
+        out.value[d] = mpfr_get_d(mid, MPFR_RNDN);
+        const bool beyond = mpfr_sgn(mid) != 0 && (mpfr_cmpabs(mid, dbl_max.get()) > 0 || mpfr_cmpabs(mid, dbl_min.get()) < 0);
+        if (beyond) out.decimal[d] = decimal_of(mid);
         mpfr_clear(mid);
       }
     mpfr_clears(bound, width, (mpfr_ptr) nullptr);
@@ -354,13 +372,17 @@ std::optional<std::array<double, 3>> frame_point_by_mpfr(const prepared& pr, con
 
 }  // namespace
 
-std::optional<std::array<double, 3>> certified_point(const prepared& pr, const homogeneous_point<interval>& quick,
-                                                     const std::function<homogeneous_point<element>()>& exact) {
+std::optional<certified_xyz> certified_point(const prepared& pr, const homogeneous_point<interval>& quick,
+                                            const std::function<homogeneous_point<element>()>& exact) {
   {
     CGAL::Protect_FPU_rounding<true> guard;
     const interval_map m = map_of(pr);
     if (m.ok && (quick.w.inf() > 0 || quick.w.sup() < 0))
-      if (const auto p = vertex_by_doubles(m, vec2<interval>{quick.x / quick.w, quick.y / quick.w})) return p;
+      if (const auto p = vertex_by_doubles(m, vec2<interval>{quick.x / quick.w, quick.y / quick.w})) {
+        certified_xyz out;
+        out.value = *p;
+        return out;
+      }
   }
   return frame_point_by_mpfr(pr, exact());
 }

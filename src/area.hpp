@@ -33,20 +33,29 @@ interval_points points_of(const prepared& pr, const region& r);
 
 certified_area area_of(const prepared& pr, const region& r, std::vector<std::size_t>& order, const interval_points& at);
 
+/// A point in the object frame: its doubles, and for each coordinate beyond
+/// binary64's normal range (|x| > DBL_MAX, or 0 < |x| < DBL_MIN) its decimal
+/// with 17 significant digits (empty otherwise).
+struct certified_xyz {
+  std::array<double, 3> value{};
+  std::array<std::string, 3> decimal{};
+  bool out_of_range() const { return !decimal[0].empty() || !decimal[1].empty() || !decimal[2].empty(); }
+};
+
 /// The vertices r.vertices[which[k]] in the object frame, from their exact values: each coordinate
 /// within 2^-36 max(|v|, |r_1|) (max norms; double intervals), or, when
 /// those cannot show that, within 2^-80 of that relatively before the one
 /// rounding to double (MPFR intervals at 128 to 16,384 bits).  Falls back to
 /// the plain approximation only if 16,384 bits do not suffice (never seen).
-std::vector<std::array<double, 3>> vertices_of(const prepared& pr, const region& r, const std::vector<std::size_t>& which,
-                                               const interval_points& at);
+std::vector<certified_xyz> vertices_of(const prepared& pr, const region& r, const std::vector<std::size_t>& which,
+                                       const interval_points& at);
 
 /// Any point P / W of the frames in the object frame, as vertices_of gives
 /// a vertex: `quick` is it in the interval frame (computed in upward
 /// rounding), `exact()` it in the exact frame (called only when the
 /// intervals cannot show the bound).  Nothing when 16,384 bits do not settle
 /// it or W is 0.
-std::optional<std::array<double, 3>> certified_point(const prepared& pr, const homogeneous_point<interval>& quick,
-                                                     const std::function<homogeneous_point<element>()>& exact);
+std::optional<certified_xyz> certified_point(const prepared& pr, const homogeneous_point<interval>& quick,
+                                            const std::function<homogeneous_point<element>()>& exact);
 
 }  // namespace concur::detail

@@ -3,6 +3,7 @@
 #include "concur/forces.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -199,6 +200,40 @@ std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ra
   return a;
 }
 
+/// The contact positions as doubles (prepared::approx_position), or, when
+/// some coordinate lies beyond 2^+-1000, all of them times one power of two
+/// 2^-shift that brings the largest to about 1 (exact scaling, then one
+/// rounding each).
+std::array<std::array<double, 3>, 3> positions_in_range(const prepared& pr, long& shift) {
+  shift = 0;
+  std::array<std::array<double, 3>, 3> r;
+  bool fine = true;
+  const grasp& g = pr.source();
+  for (int i = 0; i < 3; ++i) {
+    r[i] = pr.approx_position(i);
+    for (int d = 0; d < 3; ++d) {
+      const double x = r[i][d];
+      fine = fine && (sgn(g[i].position[d]) == 0 || (std::fabs(x) > 0x1p-1000 && std::fabs(x) < 0x1p1000));
+    }
+  }
+  if (fine) return r;
+  long top = LONG_MIN;
+  for (int i = 0; i < 3; ++i)
+    for (const rational& x : g[i].position)
+      if (sgn(x) != 0)
+        top = std::max(top, static_cast<long>(mpz_sizeinbase(x.get_num_mpz_t(), 2)) -
+                                static_cast<long>(mpz_sizeinbase(x.get_den_mpz_t(), 2)));
+  shift = top;
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) {
+      mpq_class y = g[i].position[d];
+      if (shift > 0) mpq_div_2exp(y.get_mpq_t(), y.get_mpq_t(), static_cast<mp_bitcnt_t>(shift));
+      else mpq_mul_2exp(y.get_mpq_t(), y.get_mpq_t(), static_cast<mp_bitcnt_t>(-shift));
+      r[i][d] = y.get_d();
+    }
+  return r;
+}
+
 /// A witness given as doubles (their exact values), in every frame's number
 /// type, scaled by a power of two to integers in the exact ones (the
 /// predicates are homogeneous in the witness).
@@ -272,7 +307,8 @@ void lines_of(const prepared& pr, Cache& cache, const row3<filtered>& w_f,
     quick = meeting(pr.interval_frame());
   }
   if (const auto p = certified_point(pr, quick, [&] { return meeting(pr.exact_frame()); })) {
-    wit.point = *p;
+    wit.point = p->value;
+    if (p->out_of_range()) wit.point_decimal = p->decimal;
     return;
   }
   // Never seen: the least-squares meeting of the printed forces' lines.
@@ -357,9 +393,12 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   // its exact value rounded.  The lines of action are those of the witness
   // printed.
   internal_force_witness wit;
-  std::array<std::array<double, 3>, 3> r;
-  for (int i = 0; i < 3; ++i) r[i] = pr.approx_position(i);
   const grasp& g = pr.source();
+  // The positions as doubles; beyond 2^+-1000 scaled first by one power of
+  // two 2^-shift (exactly), which scales every force alike: the unit forces
+  // are the same, the coefficients are scaled back.
+  long shift = 0;
+  const std::array<std::array<double, 3>, 3> r = positions_in_range(pr, shift);
   auto inside = [&](const std::array<std::array<double, 3>, 3>& x) {
     for (int i = 0; i < 3; ++i)
       if (!strictly_inside(g[i], g.friction_coefficient(i), x[static_cast<std::size_t>(i)])) return false;
@@ -384,6 +423,7 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
     wit.forces_inside = true;
     wit.forces = f;
     wit.coefficients = a;
+    for (double& x : wit.coefficients) x = std::ldexp(x, static_cast<int>(-shift));
     lines_of(pr, fixed, a_f, r, f, wit);
     out.witness = wit;
     return out;
@@ -411,6 +451,7 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   }
   wit.forces = f;
   wit.coefficients = a;
+  for (double& x : wit.coefficients) x = std::ldexp(x, static_cast<int>(-shift));
   lines_of(pr, wc, w_f, r, f, wit);
   out.witness = wit;
   return out;

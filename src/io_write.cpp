@@ -70,6 +70,16 @@ class json_text {
     for (double x : p) number(x);
     close(']');
   }
+  /// A point whose coordinates beyond binary64 are given as decimals
+  /// (empty strings: the double).
+  void point(const std::array<double, 3>& p, const std::array<std::string, 3>& decimal) {
+    open('[');
+    for (int d = 0; d < 3; ++d) {
+      if (!decimal[static_cast<std::size_t>(d)].empty()) string(decimal[static_cast<std::size_t>(d)]);
+      else number(p[static_cast<std::size_t>(d)]);
+    }
+    close(']');
+  }
   /// Already serialised JSON.
   void raw(std::string_view text) {
     comma();
@@ -94,7 +104,10 @@ void write_polygon(json_text& o, const polygon_result& p) {
   if (!p.area_decimal.empty()) o.string(p.area_decimal);  // beyond binary64's normal range (docs/cli.md)
   else o.number(p.area);
   o.key("vertices").open('[');
-  for (const auto& v : p.vertices) o.point(v);
+  for (std::size_t k = 0; k < p.vertices.size(); ++k) {
+    if (k < p.vertex_decimals.size()) o.point(p.vertices[k], p.vertex_decimals[k]);
+    else o.point(p.vertices[k]);
+  }
   o.close(']');
   o.close('}');
 }
@@ -170,7 +183,7 @@ void write_judgment(json_text& o, const judge_result& r) {
     }
     o.key("lines_meet").string(w->meet == lines_meet::point ? "point" : "parallel");
     o.key("point");
-    w->point ? o.point(*w->point) : o.null();
+    w->point ? o.point(*w->point, w->point_decimal) : o.null();
     o.key("point_in_triangle");
     w->point_in_triangle ? o.boolean(*w->point_in_triangle) : o.null();
     if (!w->forces_inside)

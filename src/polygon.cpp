@@ -233,7 +233,15 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
     taken[k] = true;
     which.push_back(k);
   }
-  out.vertices = vertices_of(pr, r, which, at);
+  const std::vector<certified_xyz> xyz = vertices_of(pr, r, which, at);
+  out.vertices.reserve(xyz.size());
+  bool beyond = false;
+  for (const certified_xyz& p : xyz) {
+    out.vertices.push_back(p.value);
+    beyond = beyond || p.out_of_range();
+  }
+  if (beyond)
+    for (const certified_xyz& p : xyz) out.vertex_decimals.push_back(p.decimal);
   if (polygon && !out.area) out.area = pr.embedding().approx_area(shoelace(pts), 2 * a);  // never expected
   return out;
 }

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 
 namespace concur {
 
@@ -40,6 +41,9 @@ struct internal_force_witness {
   lines_meet meet = lines_meet::point;
   /// The meeting point (when meet == point).  Exactness: double approximation.
   std::optional<std::array<double, 3>> point;
+  /// For each coordinate of `point` beyond binary64's normal range, its
+  /// decimal (17 significant digits); "" otherwise (as polygon_result::vertex_decimals).
+  std::array<std::string, 3> point_decimal{};
   /// Whether that point lies in the closed contact triangle.  Exactness: exact.
   std::optional<bool> point_in_triangle;
 };

@@ -39,6 +39,11 @@ struct polygon_result {
   /// Unbounded polygon: the finite vertices along the boundary.
   /// Exactness: double approximations of exact vertices.
   std::vector<std::array<double, 3>> vertices;
+  /// Empty unless some vertex coordinate is beyond binary64's normal range
+  /// (|x| > DBL_MAX, or 0 < |x| < DBL_MIN): then one entry per vertex, the
+  /// decimal (17 significant digits) of each such coordinate and "" for the
+  /// others; the JSON prints those coordinates as these strings.
+  std::vector<std::array<std::string, 3>> vertex_decimals;
 };
 
 /// Does the paper's criterion say what the polygon is?

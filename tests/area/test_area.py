@@ -299,3 +299,38 @@ def test_angles_are_within_their_stated_bound():
                 assert abs(s["half_angle_deg"] - psi) <= 2 ** -44 * psi, (rec["id"], s["half_angle_deg"], psi)
                 checked += 1
     assert checked > 500
+
+
+def test_beyond_binary64_vertices_points_and_areas_are_decimal_strings():
+    # Positions x 10^+-400: every nonzero coordinate is beyond binary64, so the
+    # area and the vertex and meeting-point coordinates are decimal strings
+    # (docs/cli.md), within their bounds of the exact values scaled; the
+    # witness forces are unit as at any scale.
+    rng = random.Random(17)
+    recs, exact = [], []
+    while len(recs) < 20:
+        contacts, mu = random_planar(rng)
+        vs = exact_vertices(contacts, mu, Q(10 ** 6))
+        if vs and len(vs) >= 3:
+            recs.append(record(f"b{len(recs)}", contacts, mu))
+            exact.append((vs, exact_area(contacts, mu, Q(10 ** 6)), contacts[0][0]))
+    for s in (Q(10) ** 400, Q(10) ** -400):
+        out = judge([transformed(r, scale=s) for r in recs])
+        for j, (vs, a, r1) in zip(out, exact):
+            assert "error" not in j, j
+            assert isinstance(j["polygon"]["area"], str)
+            assert abs(Q(j["polygon"]["area"]) / (a * s * s) - 1) <= Q(1, 10 ** 15)
+            for p in j["polygon"]["vertices"]:
+                assert p[2] == 0.0
+                got = [Q(x) if isinstance(x, str) else Q(x) for x in p[:2]]
+                assert all(isinstance(x, str) or x == 0.0 for x in p[:2]), p
+                v = min(vs, key=lambda e: (got[0] - e[0] * s) ** 2 + (got[1] - e[1] * s) ** 2)
+                scale = max(abs(v[0]), abs(v[1]), abs(r1[0]), abs(r1[1])) * s
+                assert all(abs(got[k] - v[k] * s) <= scale / 2 ** 36 for k in range(2)), (j["id"], p)
+            w = j["internal_force"]
+            if w is not None:
+                assert w["forces"] is not None
+                longest = max(sum(x * x for x in f) for f in w["forces"])
+                assert abs(longest - 1) < 1e-12
+                if w["point"] is not None:
+                    assert any(isinstance(x, str) for x in w["point"]), w["point"]
