@@ -207,11 +207,15 @@ def test_hand_derived_geometry(drawn):
 
 
 def test_points_beyond_the_view_are_counted_not_drawn(drawn):
-    # P_12's crossing of L1+ and L2+ is at (-100, 100) and the witness lines
-    # meet near (-100, -895): far beyond a triangle of diameter 1.1.
+    # P_12's crossing of L1+ and L2+ is at (-100, 100): far beyond a triangle
+    # of diameter 1.1.  (The witness's lines of action meet at (0.50, 2.12)
+    # now, in view: the printed witness is the normalised-rows one, whose
+    # meeting point the picture shows when it is in view, see below.)
     pic, j, _ = drawn["far"]
     assert "beyond the view" in " ".join("".join(e.itertext()) for e in pic.classed("legend"))
-    assert not pic.classed("meet")
+    point = j["internal_force"]["point"]
+    if abs(point[0]) > 100 or abs(point[1]) > 100:
+        assert not pic.classed("meet")
     assert len(pic.classed("pij")) < sum(p["inside"] + p["boundary"] + p["outside"] for p in j["criterion"]["permutations"])
     for e in pic.root.iter():
         for attr in ("cx", "cy", "x1", "y1", "x2", "y2"):
