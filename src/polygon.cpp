@@ -141,6 +141,7 @@ std::vector<std::size_t> angular_order(const region& r) {
 /// CGAL's counter-clockwise boundary as r's vertex indices (each point the
 /// exact vertex nearest it), or nothing when they are not one per point.
 std::optional<std::vector<std::size_t>> matched(const region& r, const std::vector<std::array<double, 2>>& pts) {
+  if (pts.size() != r.vertices.size()) return std::nullopt;  // (polygons_of drops such a boundary already)
   std::vector<std::size_t> out;
   std::vector<bool> used(r.vertices.size(), false);
   for (const auto& p : pts) {
