@@ -136,7 +136,7 @@ std::optional<std::vector<rational>> positive_weights(const std::vector<vector_3
       for (std::size_t b = a + 1; b < m; ++b)
         for (std::size_t q = b + 1; q < m; ++q) {
           const double d = det_d(ed[a], ed[b], ed[q]);
-          if (!(std::fabs(d) > 1e-12)) continue;
+          if (!(std::fabs(d) > 1e-12)) continue;  // a proposal only: near-flat triples are left to the exact search
           const double low = std::min({det_d(hd, ed[b], ed[q]) / d, det_d(ed[a], hd, ed[q]) / d, det_d(ed[a], ed[b], hd) / d});
           if (low > best) {
             best = low;

@@ -419,14 +419,19 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
     unit_forces(r, a, f);
     canonical = inside(f);
   }
-  if (canonical) {
-    wit.forces_inside = true;
+  // The printed witness: its forces, its coefficients on the input's scale,
+  // its lines of action (`cache`, `quick`: the witness in every frame).
+  auto finish = [&](auto& cache, const row3<filtered>& quick) {
     wit.forces = f;
     wit.coefficients = a;
     for (double& x : wit.coefficients) x = std::ldexp(x, static_cast<int>(-shift));
-    lines_of(pr, fixed, a_f, r, f, wit);
+    lines_of(pr, cache, quick, r, f, wit);
     out.witness = wit;
     return out;
+  };
+  if (canonical) {
+    wit.forces_inside = true;
+    return finish(fixed, a_f);
   }
   if (filter) {  // the filter's value of w (the interval frame's scale)
     for (int t = 0; t < 3; ++t) a[t] = w_f[t].v();
@@ -449,12 +454,7 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
     unit_forces(r, a, f);
     wit.forces_inside = inside(f);
   }
-  wit.forces = f;
-  wit.coefficients = a;
-  for (double& x : wit.coefficients) x = std::ldexp(x, static_cast<int>(-shift));
-  lines_of(pr, wc, w_f, r, f, wit);
-  out.witness = wit;
-  return out;
+  return finish(wc, w_f);
 }
 
 }  // namespace detail

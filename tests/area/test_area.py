@@ -61,6 +61,15 @@ def clip(poly, p, d):
 
 
 def exact_area(contacts, mu, box):
+    poly = exact_vertices(contacts, mu, box)
+    if poly is None:
+        return None
+    twice = sum(cross(poly[k], poly[(k + 1) % len(poly)]) for k in range(len(poly)))
+    return abs(twice) / 2
+
+
+def exact_vertices(contacts, mu, box):
+    """T's distinct vertices, counter-clockwise (None when empty or reaching the box)."""
     poly = [(-box, -box), (box, -box), (box, box), (-box, box)]
     for r, n in contacts:
         for p, d in sector_halfplanes(r, n, mu):
@@ -69,8 +78,11 @@ def exact_area(contacts, mu, box):
                 return None
     if any(abs(x) == box or abs(y) == box for x, y in poly):
         return None  # reaches the box: unbounded (or too large for it)
-    twice = sum(cross(poly[k], poly[(k + 1) % len(poly)]) for k in range(len(poly)))
-    return abs(twice) / 2
+    out = []
+    for v in poly:
+        if v not in out:
+            out.append(v)
+    return out
 
 
 def record(name, contacts, mu):
@@ -98,16 +110,24 @@ def random_planar(rng):
         return list(zip(pos, normals)), mu
 
 
-def test_areas_of_rational_polygons_match_the_exact_shoelace():
-    rng = random.Random(5)
+def planar_cases(seed, count, prefix):
+    """`count` random planar grasps whose T is a 2-dimensional bounded polygon:
+    (records, [(exact vertices, exact area, r_1)])."""
+    rng = random.Random(seed)
     recs, exact = [], []
-    while len(recs) < 150:
+    while len(recs) < count:
         contacts, mu = random_planar(rng)
+        vs = exact_vertices(contacts, mu, Q(10 ** 6))
         a = exact_area(contacts, mu, Q(10 ** 6))
-        if a is None or a == 0:
-            continue
-        recs.append(record(f"p{len(recs)}", contacts, mu))
-        exact.append(a)
+        if vs and len(vs) >= 3 and a:
+            recs.append(record(f"{prefix}{len(recs)}", contacts, mu))
+            exact.append((vs, a, contacts[0][0]))
+    return recs, exact
+
+
+def test_areas_of_rational_polygons_match_the_exact_shoelace():
+    recs, cases = planar_cases(5, 150, "p")
+    exact = [a for _, a, _ in cases]
     default, fast = judge(recs), judge(recs, "--fast")
     for j, f, a in zip(default, fast, exact):
         assert j["polygon"]["kind"] == "polygon" and j["polygon"]["bounded"], j["id"]
@@ -134,14 +154,8 @@ def transformed(rec, turn=None, scale=Q(1)):
 
 
 def test_rotations_keep_the_area():
-    rng = random.Random(8)
-    recs, exact = [], []
-    while len(recs) < 60:
-        contacts, mu = random_planar(rng)
-        a = exact_area(contacts, mu, Q(10 ** 6))
-        if a:
-            recs.append(record(f"q{len(recs)}", contacts, mu))
-            exact.append(a)
+    recs, cases = planar_cases(8, 60, "q")
+    exact = [a for _, a, _ in cases]
     for q in [(1, 2, 3, 4), (5, -1, 2, 7)]:
         turned = [transformed(r, rotation(*q)) for r in recs]
         for j, a in zip(judge(turned), exact):
@@ -180,14 +194,8 @@ def test_thin_and_tiny_polygons():
 
 
 def test_scaled_positions_scale_the_area():
-    rng = random.Random(11)
-    recs, exact = [], []
-    while len(recs) < 30:
-        contacts, mu = random_planar(rng)
-        a = exact_area(contacts, mu, Q(10 ** 6))
-        if a:
-            recs.append(record(f"s{len(recs)}", contacts, mu))
-            exact.append(a)
+    recs, cases = planar_cases(11, 30, "s")
+    exact = [a for _, a, _ in cases]
     for s in (Q(2) ** 300, Q(2) ** -300):
         # The exact area scales by s^2; the printed one is within the bound
         # of it (the same double when both scales take the same setup: the
@@ -224,32 +232,11 @@ def test_default_and_fast_print_the_same_bytes_on_every_generated_kind():
     assert polygons > 1000
 
 
-def exact_vertices(contacts, mu, box):
-    poly = [(-box, -box), (box, -box), (box, box), (-box, box)]
-    for r, n in contacts:
-        for p, d in sector_halfplanes(r, n, mu):
-            poly = clip(poly, p, d)
-            if not poly:
-                return None
-    if any(abs(x) == box or abs(y) == box for x, y in poly):
-        return None
-    out = []
-    for v in poly:
-        if v not in out:
-            out.append(v)
-    return out
-
 
 def test_vertices_are_within_their_stated_bound_of_the_exact_ones():
     # docs/cli.md: each coordinate within 2^-36 max(|v|, |r_1|) (max norms).
-    rng = random.Random(13)
-    recs, exact = [], []
-    while len(recs) < 200:
-        contacts, mu = random_planar(rng)
-        vs = exact_vertices(contacts, mu, Q(10 ** 6))
-        if vs and len(vs) >= 3:
-            recs.append(record(f"v{len(recs)}", contacts, mu))
-            exact.append((vs, contacts[0][0]))
+    recs, cases = planar_cases(13, 200, "v")
+    exact = [(vs, r1) for vs, _, r1 in cases]
     recs.append(SLIVER)
     contacts, mu = contacts_of(SLIVER)
     exact.append((exact_vertices(contacts, mu, Q(10 ** 6)), contacts[0][0]))
@@ -306,14 +293,7 @@ def test_beyond_binary64_vertices_points_and_areas_are_decimal_strings():
     # area and the vertex and meeting-point coordinates are decimal strings
     # (docs/cli.md), within their bounds of the exact values scaled; the
     # witness forces are unit as at any scale.
-    rng = random.Random(17)
-    recs, exact = [], []
-    while len(recs) < 20:
-        contacts, mu = random_planar(rng)
-        vs = exact_vertices(contacts, mu, Q(10 ** 6))
-        if vs and len(vs) >= 3:
-            recs.append(record(f"b{len(recs)}", contacts, mu))
-            exact.append((vs, exact_area(contacts, mu, Q(10 ** 6)), contacts[0][0]))
+    recs, exact = planar_cases(17, 20, "b")
     for s in (Q(10) ** 400, Q(10) ** -400):
         out = judge([transformed(r, scale=s) for r in recs])
         for j, (vs, a, r1) in zip(out, exact):
