@@ -87,6 +87,7 @@ add_library(concur
   src/float_adapter.cpp
   src/json_line.cpp
   src/exact/field.cpp
+  src/exact/ladder.cpp
   src/exact/planar.cpp
   src/exact/pyramid.cpp
   src/exact/oracle.cpp

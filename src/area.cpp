@@ -12,6 +12,7 @@
 #include <cstring>
 #include <optional>
 
+#include "exact/ladder.hpp"
 #include "exact/mp_interval.hpp"
 
 namespace concur::detail {
@@ -139,70 +140,101 @@ interval_points points_of(const prepared& pr, const region& r) {
   return out;
 }
 
+namespace {
+
+/// Stage 2 from the vertices' points p of a frame that is the exact one times
+/// 2^-shift (the interval frame's scale: shift = apex_exponent(); the exact
+/// frame: 0), enclosed at `prec` bits: the area if they settle it, the order
+/// corrected as area_of says.
+std::optional<certified_area> area_from(const std::vector<mp_point>& p, std::vector<std::size_t>& order,
+                                        const integer_map& sc, long prec, long shift) {
+  const std::size_t n = order.size();
+  auto left_turns = [&](int& undecided) {
+    bool all = true;
+    for (std::size_t k = 0; k < n; ++k) {
+      const int s = cross_mp(p[order[k]], p[order[(k + 1) % n]], p[order[(k + 2) % n]]).sign();
+      if (s == 0) ++undecided;
+      all = all && s > 0;
+    }
+    return all;
+  };
+  int undecided = 0;
+  if (!left_turns(undecided)) {
+    if (undecided > 0) return std::nullopt;
+    // A wrong order (vertices closer than their approximations' error):
+    // sort about the first vertex by proved turns (a convex polygon).
+    bool sorted = true;
+    for (std::size_t a = 2; a < n && sorted; ++a)
+      for (std::size_t b = a; b > 1 && sorted; --b) {
+        const int s = cross_mp(p[order[0]], p[order[b - 1]], p[order[b]]).sign();
+        if (s == 0) sorted = false;
+        if (s < 0) std::swap(order[b - 1], order[b]);
+        else break;
+      }
+    undecided = 0;
+    if (!sorted || !left_turns(undecided)) return std::nullopt;
+  }
+  mp_interval twice = mp_interval::of(mpz_class(0), prec);
+  for (std::size_t k = 1; k + 1 < n; ++k) twice = twice + cross_mp(p[order[0]], p[order[k]], p[order[k + 1]]);
+  const mp_interval denominator = mp_interval::of(sc.l * sc.l * sc.uu, prec) * mp_interval::of(sc.kk, prec).sqrt();
+  const mp_interval a = (twice / denominator).times_power_of_two(2 * shift - 1 - sc.iso);
+  if (a.sign() <= 0) return std::nullopt;
+  const bool normal = mpfr_cmp_d(a.lo(), DBL_MIN) >= 0 && mpfr_cmp_d(a.hi(), DBL_MAX) <= 0;
+  if (normal) {
+    const double lo = mpfr_get_d(a.lo(), MPFR_RNDN), hi = mpfr_get_d(a.hi(), MPFR_RNDN);
+    if (lo == hi) return certified_area{lo, "", true};  // correctly rounded
+    if (narrow(a, 80)) return certified_area{0.5 * lo + 0.5 * hi, "", true};  // a hair from a rounding tie
+    return std::nullopt;
+  }
+  if (!narrow(a, 64)) return std::nullopt;
+  certified_area out;
+  out.value = mpfr_get_d(a.lo(), MPFR_RNDN);
+  out.decimal = decimal_of(a.lo());
+  out.certified = true;
+  return out;
+}
+
+/// The points P / W of r's vertices in `f`, or nothing where a W holds 0.
+template <class Point>
+std::optional<std::vector<mp_point>> mp_points(const region& r, Point&& point) {
+  std::vector<mp_point> p;
+  p.reserve(r.vertices.size());
+  for (const vertex& v : r.vertices) {
+    const homogeneous_point<mp_interval> h = point(v);
+    if (h.w.contains_zero()) return std::nullopt;
+    p.push_back({h.x / h.w, h.y / h.w});
+  }
+  return p;
+}
+
+}  // namespace
+
 certified_area area_of(const prepared& pr, const region& r, std::vector<std::size_t>& order, const interval_points& at) {
   if (const auto v = by_doubles(pr, order, at)) return {*v, "", true};
   const integer_map sc = integer_map_of(pr);
+  // Stage 2a: the interval frame's scale at the ladder's precision, built
+  // once per grasp and shared with the signs.
+  const frame<mp_interval>& fm = pr.mp_frame();
+  if (const auto p = mp_points(r, [&](const vertex& v) { return point_of(fm, v); }))
+    if (const auto a = area_from(*p, order, sc, ladder_precision, pr.apex_exponent())) return *a;
+  // Stage 2b: the exact frame's points, enclosed at rising precision.
   const frame<element>& f = pr.exact_frame();
   const radicands* rad = f.apex[0].x.r;
+  std::vector<homogeneous_point<element>> exact;
+  exact.reserve(r.vertices.size());
+  for (const vertex& v : r.vertices) exact.push_back(point_of(f, v));
   for (long prec = 128; prec <= 16384; prec *= 2) {
     std::array<std::optional<mp_interval>, 3> roots;
     for (int k = 0; k < 3; ++k)
       roots[k] = mp_interval::of(static_cast<mpq_class>(rad->product[1 << k]).get_num(), prec).sqrt();
-    std::vector<mp_point> p;
-    p.reserve(r.vertices.size());
-    bool ok = true;
-    for (std::size_t i = 0; i < r.vertices.size() && ok; ++i) {
-      const homogeneous_point<element> h = point_of(f, r.vertices[i]);
-      const mp_interval w = enclose_mp(h.w, roots, prec);
-      ok = !w.contains_zero();
-      if (ok) p.push_back({enclose_mp(h.x, roots, prec) / w, enclose_mp(h.y, roots, prec) / w});
-    }
-    if (!ok) continue;
-    const std::size_t n = order.size();
-    auto left_turns = [&](int& undecided) {
-      bool all = true;
-      for (std::size_t k = 0; k < n; ++k) {
-        const int s = cross_mp(p[order[k]], p[order[(k + 1) % n]], p[order[(k + 2) % n]]).sign();
-        if (s == 0) ++undecided;
-        all = all && s > 0;
-      }
-      return all;
-    };
-    int undecided = 0;
-    if (!left_turns(undecided)) {
-      if (undecided > 0) continue;
-      // A wrong order (vertices closer than their approximations' error):
-      // sort about the first vertex by proved turns (a convex polygon).
-      bool sorted = true;
-      for (std::size_t a = 2; a < n && sorted; ++a)
-        for (std::size_t b = a; b > 1 && sorted; --b) {
-          const int s = cross_mp(p[order[0]], p[order[b - 1]], p[order[b]]).sign();
-          if (s == 0) sorted = false;
-          if (s < 0) std::swap(order[b - 1], order[b]);
-          else break;
-        }
-      undecided = 0;
-      if (!sorted || !left_turns(undecided)) continue;
-    }
-    mp_interval twice = mp_interval::of(mpz_class(0), prec);
-    for (std::size_t k = 1; k + 1 < n; ++k) twice = twice + cross_mp(p[order[0]], p[order[k]], p[order[k + 1]]);
-    const mp_interval denominator =
-        mp_interval::of(sc.l * sc.l * sc.uu, prec) * mp_interval::of(sc.kk, prec).sqrt();
-    const mp_interval a = (twice / denominator).times_power_of_two(-1 - sc.iso);
-    if (a.sign() <= 0) continue;
-    const bool normal = mpfr_cmp_d(a.lo(), DBL_MIN) >= 0 && mpfr_cmp_d(a.hi(), DBL_MAX) <= 0;
-    if (normal) {
-      const double lo = mpfr_get_d(a.lo(), MPFR_RNDN), hi = mpfr_get_d(a.hi(), MPFR_RNDN);
-      if (lo == hi) return {lo, "", true};  // correctly rounded
-      if (narrow(a, 80)) return {0.5 * lo + 0.5 * hi, "", true};  // a hair from a rounding tie
-      continue;
-    }
-    if (!narrow(a, 64)) continue;
-    certified_area out;
-    out.value = mpfr_get_d(a.lo(), MPFR_RNDN);
-    out.decimal = decimal_of(a.lo());
-    out.certified = true;
-    return out;
+    std::size_t i = 0;
+    const auto p = mp_points(r, [&](const vertex&) {
+      const homogeneous_point<element>& h = exact[i++];
+      return homogeneous_point<mp_interval>{enclose_mp(h.x, roots, prec), enclose_mp(h.y, roots, prec),
+                                            enclose_mp(h.w, roots, prec)};
+    });
+    if (!p) continue;
+    if (const auto a = area_from(*p, order, sc, prec, 0)) return *a;
   }
   return {};
 }
@@ -275,8 +307,11 @@ std::optional<std::array<double, 3>> vertex_by_doubles(const interval_map& m, co
 
 /// Stage 2 for one point P / W of the exact frame (nothing if 16,384 bits do not settle it).
 std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const homogeneous_point<element>& h);
+std::optional<certified_xyz> ladder_point_by_mpfr(const prepared& pr, const integer_map& m,
+                                                  const homogeneous_point<mp_interval>& h);
 
 certified_xyz vertex_by_mpfr(const prepared& pr, const vertex& v) {
+  if (const auto p = ladder_point_by_mpfr(pr, integer_map_of(pr), point_of(pr.mp_frame(), v))) return *p;
   if (const auto p = frame_point_by_mpfr(pr, point_of(pr.exact_frame(), v))) return *p;
   certified_xyz out;  // never seen
   out.value = pr.embedding().approx_3d(v.approx[0], v.approx[1], static_cast<int>(pr.apex_exponent()));
@@ -319,12 +354,69 @@ struct mpfr_double {
   mpfr_srcptr get() const { return x; }
 };
 
-std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const homogeneous_point<element>& h) {
+/// The object-frame point r_1 + x u / (|u|^2 L 2^iso) + y v / (|v|^2 L) of
+/// the exact-frame point (x, y) enclosed at `prec` bits, if the enclosure is
+/// within 2^-80 of the point's scale (and, with `sure_of_zeros`, no
+/// coordinate's enclosure holds 0 unless it is exactly {0}: the exact frame's
+/// enclosures keep exact zeros exact, the ladder's do not).
+std::optional<certified_xyz> object_point(const prepared& pr, const integer_map& m, const mp_interval& x,
+                                          const mp_interval& y, long prec, bool sure_of_zeros = false) {
   const mpfr_double dbl_max(DBL_MAX), dbl_min(DBL_MIN);
   const grasp& g = pr.source();
-  const integer_map m = integer_map_of(pr);
   const std::array<mpz_class, 3>&u = m.u, &w = m.v;
   const mpz_class u_den = (m.uu * m.l) << static_cast<mp_bitcnt_t>(m.iso), w_den = m.vv * m.l;
+  const mp_interval ud = mp_interval::of(u_den, prec), wd = mp_interval::of(w_den, prec);
+  std::array<std::optional<mp_interval>, 3> c;
+  mpfr_t bound, width;
+  mpfr_inits2(64, bound, width, (mpfr_ptr) nullptr);
+  mpfr_set_ui(bound, 0, MPFR_RNDU);
+  for (int d = 0; d < 3; ++d) {
+    const mp_interval o = mp_interval::between(g[0].position[d], g[0].position[d], prec);
+    c[d] = o + x * mp_interval::of(u[d], prec) / ud + y * mp_interval::of(w[d], prec) / wd;
+    for (mpfr_srcptr e : {c[d]->lo(), c[d]->hi(), o.lo(), o.hi()}) {
+      mpfr_abs(width, e, MPFR_RNDU);
+      if (mpfr_greater_p(width, bound)) mpfr_set(bound, width, MPFR_RNDU);
+    }
+  }
+  bool ok = true;
+  for (int d = 0; d < 3 && ok; ++d) {
+    if (sure_of_zeros && c[d]->contains_zero() && !(mpfr_zero_p(c[d]->lo()) && mpfr_zero_p(c[d]->hi()))) {
+      ok = false;
+      break;
+    }
+    mpfr_sub(width, c[d]->hi(), c[d]->lo(), MPFR_RNDU);
+    mpfr_mul_2si(width, width, 80, MPFR_RNDU);
+    ok = mpfr_lessequal_p(width, bound);
+  }
+  certified_xyz out;
+  if (ok)
+    for (int d = 0; d < 3; ++d) {
+      mpfr_t mid;
+      mpfr_init2(mid, prec + 1);
+      mpfr_add(mid, c[d]->lo(), c[d]->hi(), MPFR_RNDN);  // exact at prec + 1 bits
+      mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
+      out.value[d] = mpfr_get_d(mid, MPFR_RNDN);
+      const bool beyond = mpfr_sgn(mid) != 0 && (mpfr_cmpabs(mid, dbl_max.get()) > 0 || mpfr_cmpabs(mid, dbl_min.get()) < 0);
+      if (beyond) out.decimal[d] = decimal_of(mid);
+      mpfr_clear(mid);
+    }
+  mpfr_clears(bound, width, (mpfr_ptr) nullptr);
+  if (ok) return out;
+  return std::nullopt;
+}
+
+/// Stage 2a for a point given in the ladder's frame (the interval frame's
+/// scale, ladder_precision bits).
+std::optional<certified_xyz> ladder_point_by_mpfr(const prepared& pr, const integer_map& m,
+                                                  const homogeneous_point<mp_interval>& h) {
+  if (h.w.contains_zero()) return std::nullopt;
+  const long a = pr.apex_exponent();  // exact = interval frame point times 2^a
+  return object_point(pr, m, (h.x / h.w).times_power_of_two(a), (h.y / h.w).times_power_of_two(a), ladder_precision,
+                      true);
+}
+
+std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const homogeneous_point<element>& h) {
+  const integer_map m = integer_map_of(pr);
   const radicands* rad = pr.exact_frame().apex[0].x.r;
   for (long prec = 128; prec <= 16384; prec *= 2) {
     std::array<std::optional<mp_interval>, 3> roots;
@@ -332,40 +424,8 @@ std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const homog
       roots[j] = mp_interval::of(static_cast<mpq_class>(rad->product[1 << j]).get_num(), prec).sqrt();
     const mp_interval hw = enclose_mp(h.w, roots, prec);
     if (hw.contains_zero()) continue;
-    const mp_interval x = enclose_mp(h.x, roots, prec) / hw, y = enclose_mp(h.y, roots, prec) / hw;
-    const mp_interval ud = mp_interval::of(u_den, prec), wd = mp_interval::of(w_den, prec);
-    std::array<std::optional<mp_interval>, 3> c;
-    mpfr_t bound, width;
-    mpfr_inits2(64, bound, width, (mpfr_ptr) nullptr);
-    mpfr_set_ui(bound, 0, MPFR_RNDU);
-    for (int d = 0; d < 3; ++d) {
-      const mp_interval o = mp_interval::between(g[0].position[d], g[0].position[d], prec);
-      c[d] = o + x * mp_interval::of(u[d], prec) / ud + y * mp_interval::of(w[d], prec) / wd;
-      for (mpfr_srcptr e : {c[d]->lo(), c[d]->hi(), o.lo(), o.hi()}) {
-        mpfr_abs(width, e, MPFR_RNDU);
-        if (mpfr_greater_p(width, bound)) mpfr_set(bound, width, MPFR_RNDU);
-      }
-    }
-    bool ok = true;
-    for (int d = 0; d < 3 && ok; ++d) {
-      mpfr_sub(width, c[d]->hi(), c[d]->lo(), MPFR_RNDU);
-      mpfr_mul_2si(width, width, 80, MPFR_RNDU);
-      ok = mpfr_lessequal_p(width, bound);
-    }
-    certified_xyz out;
-    if (ok)
-      for (int d = 0; d < 3; ++d) {
-        mpfr_t mid;
-        mpfr_init2(mid, prec + 1);
-        mpfr_add(mid, c[d]->lo(), c[d]->hi(), MPFR_RNDN);  // exact at prec + 1 bits
-        mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
-        out.value[d] = mpfr_get_d(mid, MPFR_RNDN);
-        const bool beyond = mpfr_sgn(mid) != 0 && (mpfr_cmpabs(mid, dbl_max.get()) > 0 || mpfr_cmpabs(mid, dbl_min.get()) < 0);
-        if (beyond) out.decimal[d] = decimal_of(mid);
-        mpfr_clear(mid);
-      }
-    mpfr_clears(bound, width, (mpfr_ptr) nullptr);
-    if (ok) return out;
+    if (auto p = object_point(pr, m, enclose_mp(h.x, roots, prec) / hw, enclose_mp(h.y, roots, prec) / hw, prec))
+      return p;
   }
   return std::nullopt;
 }

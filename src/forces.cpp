@@ -21,16 +21,44 @@ struct ray_of_cone {
   int m, n, sign;  // sign * (g_m x g_n)
 };
 
-/// w = sum of the candidate extreme rays kept, over F.
+/// x 2^k (k >= 0) in an exact frame's number type.
+inline exact_int times_two_to(const exact_int& x, long k) { return x * to_exact(mpz_class(1) << static_cast<mp_bitcnt_t>(k)); }
+inline element times_two_to(const element& x, long k) {
+  return x * element(x.r, to_exact(mpz_class(1) << static_cast<mp_bitcnt_t>(k)));
+}
+
+/// w = sum of the candidate extreme rays kept, over F, the same witness in
+/// every frame up to one positive factor (so that every stage of a sign
+/// evaluates one polynomial).  The scaled frames (filter, interval, double
+/// word, MPFR: contact i's directions times 2^-g_i, g = direction exponents)
+/// define it: there g_m x g_n is the exact one times 2^-(g_c(m) + g_c(n))
+/// (c(p) the contact of row p; the apexes' common factor aside), so in the
+/// exact frames each term is scaled by 2^(top - g_c(m) - g_c(n)), top the
+/// largest of those sums over the kept rays.
 template <class F>
-row3<F> witness(const frame<F>& f, const std::vector<ray_of_cone>& kept) {
+row3<F> witness(const frame<F>& f, const std::vector<ray_of_cone>& kept, const std::array<long, 3>& exponent) {
+  constexpr bool exact = std::is_same_v<F, element> || std::is_same_v<F, exact_int>;
+  auto pair_exponent = [&](const ray_of_cone& r) {
+    return exponent[static_cast<std::size_t>(r.m / 2)] + exponent[static_cast<std::size_t>(r.n / 2)];
+  };
+  long top = 0;
+  if constexpr (exact)
+    for (std::size_t k = 0; k < kept.size(); ++k) top = k == 0 ? pair_exponent(kept[k]) : std::max(top, pair_exponent(kept[k]));
   const auto g = internal_force_rows(f);
   row3<F> w = {zero_like(g[0][0]), zero_like(g[0][0]), zero_like(g[0][0])};
   for (const ray_of_cone& r : kept) {
-    const row3<F> c = cross3(g[r.m], g[r.n]);
+    row3<F> c = cross3(g[r.m], g[r.n]);
+    if constexpr (exact)
+      if (const long k = top - pair_exponent(r); k > 0)
+        for (F& x : c) x = times_two_to(x, k);
     for (int t = 0; t < 3; ++t) w[t] = r.sign > 0 ? w[t] + c[t] : w[t] - c[t];
   }
   return w;
+}
+
+/// The direction exponents of the scaled frames (planar_data).
+std::array<long, 3> direction_exponents(const prepared& pr) {
+  return {pr.data().direction_exponent(0), pr.data().direction_exponent(1), pr.data().direction_exponent(2)};
 }
 
 struct make_rows {
@@ -41,9 +69,10 @@ struct make_rows {
 };
 struct make_witness {
   const std::vector<ray_of_cone>* kept;
+  std::array<long, 3> exponent;
   template <class F>
   row3<F> operator()(const frame<F>& f) const {
-    return witness(f, *kept);
+    return witness(f, *kept, exponent);
   }
 };
 using rows_cache = frame_cache<six_rows, make_rows>;
@@ -247,6 +276,13 @@ struct make_fixed_witness {
       return {filter_input(interval(a[0]), ok), filter_input(interval(a[1]), ok), filter_input(interval(a[2]), ok)};
     } else if constexpr (std::is_same_v<F, interval>) {
       return {interval(a[0]), interval(a[1]), interval(a[2])};
+    } else if constexpr (std::is_same_v<F, double_word>) {
+      bool ok = true;  // the witness is finite (checked where it is made)
+      return {double_word_exact(a[0], ok), double_word_exact(a[1], ok), double_word_exact(a[2], ok)};
+    } else if constexpr (std::is_same_v<F, mp_interval>) {
+      const long p = f.apex[0].x.precision();  // >= 53: the doubles are exact
+      auto of = [&](double x) { return mp_interval::between(mpq_class(x), mpq_class(x), p); };
+      return {of(a[0]), of(a[1]), of(a[2])};
     } else {
       long shift = 0;
       const std::array<mpz_class, 3> z = dyadic(a, shift);
@@ -370,8 +406,9 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   // Decisive: the six signs of G w (w certifies feasibility when all are
   // positive, and a non-positive one shows infeasibility).
   tie_record decisive;
-  const row3<filtered> w_f = filter ? witness(ff, kept) : row3<filtered>{};
-  witness_cache wc{make_witness{&kept}};
+  const std::array<long, 3> exponent = direction_exponents(pr);
+  const row3<filtered> w_f = filter ? witness(ff, kept, exponent) : row3<filtered>{};
+  witness_cache wc{make_witness{&kept, exponent}};
   for (int p = 0; p < 6; ++p) {
     const int s = decisive(pr.sign(row_against_witness<rows_cache, witness_cache>{p, &rows, &wc}, dot3(gr[p], w_f)));
     if (s <= 0) {
@@ -437,7 +474,7 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
     for (int t = 0; t < 3; ++t) a[t] = w_f[t].v();
   } else {
     CGAL::Protect_FPU_rounding<true> guard;
-    const auto w = witness(pr.interval_frame(), kept);
+    const auto w = witness(pr.interval_frame(), kept, exponent);
     for (int t = 0; t < 3; ++t) a[t] = midpoint(w[t]);
   }
   wit.forces_inside = false;
@@ -445,16 +482,26 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
     unit_forces(r, a, f);
     wit.forces_inside = inside(f);
   }
-  if (!wit.forces_inside) {  // the exact witness rounded to doubles
-    const auto w = witness(pr.exact_frame(), kept);
+  if (wit.forces_inside) return finish(wc, w_f);
+  // The exact witness rounded to doubles: the scaled frames' w (that of the
+  // cascade), then the exact frame's own sum of the same rays (another
+  // interior point, the terms unscaled), whose printed doubles then carry
+  // the lines of action themselves (as the first witness's do).
+  for (const bool own : {false, true}) {
+    const auto w = witness(pr.exact_frame(), kept, own ? std::array<long, 3>{} : exponent);
     for (int t = 0; t < 3; ++t) {
       const auto e = enclose(w[t]);
       a[t] = 0.5 * e.inf() + 0.5 * e.sup();
     }
+    if (!(std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]))) continue;
     unit_forces(r, a, f);
     wit.forces_inside = inside(f);
+    if (!wit.forces_inside) continue;
+    if (!own) return finish(wc, w_f);
+    fixed_witness_cache printed{make_fixed_witness{a}};
+    return finish(printed, filter ? printed.of(ff) : row3<filtered>{});
   }
-  return finish(wc, w_f);
+  return finish(wc, w_f);  // forces null: the lines of the cascade's w
 }
 
 }  // namespace detail

@@ -2,6 +2,8 @@
 // both polygons (docs/polygon.md).
 #include "halfplane.hpp"
 
+#include <mpfr.h>
+
 #include <cassert>
 #include <cmath>
 #include <memory>
@@ -34,6 +36,18 @@ std::array<double, 2> approximate(const prepared& pr, const vertex& v, const hom
   }
   if (tight) return r;
   CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // MPFR below, maybe inside an upward_scope
+  {
+    // The ladder's MPFR frame (the interval frame's scale, shared with the
+    // signs): when both ends of a quotient round to one double, that double
+    // is the quotient correctly rounded.
+    const homogeneous_point<mp_interval> m = point_of(pr.mp_frame(), v);
+    if (!m.w.contains_zero()) {
+      const mp_interval x = m.x / m.w, y = m.y / m.w;
+      const double xl = mpfr_get_d(x.lo(), MPFR_RNDN), xh = mpfr_get_d(x.hi(), MPFR_RNDN);
+      const double yl = mpfr_get_d(y.lo(), MPFR_RNDN), yh = mpfr_get_d(y.hi(), MPFR_RNDN);
+      if (xl == xh && yl == yh && std::isfinite(xl) && std::isfinite(yl)) return {xl, yl};
+    }
+  }
   const auto e = point_of(pr.exact_frame(), v);
   const long shift = -pr.apex_exponent();  // to the interval frame's scale
   return {approx_ratio(e.x, e.w, shift), approx_ratio(e.y, e.w, shift)};

@@ -39,6 +39,8 @@ judgment::judgment(const grasp& g, const judge_settings& settings) : pr(g) {
   const tie_level equilibrium_tie = cone_is_zero ? regions.equilibrium.tie : tie_level::none;
   r.ties.force_closure = worst(sector_tie, worst(r.forces.decision_tie, equilibrium_tie));
   r.exact_fallbacks = p.signs().fallbacks();
+  const detail::sign_stage_counts& c = p.signs().stage_counts();
+  r.stages = {c.filter, c.interval, c.double_word, c.mp_interval, c.exact};
 }
 
 }  // namespace detail

@@ -24,9 +24,12 @@ planar_input input_of(const grasp& g);
 class prepared {
  public:
   /// `from_doubles = false` forces the integer setup, `filter = false`
-  /// leaves the filter out of every sign (tests).  `g` must outlive it.
-  explicit prepared(const grasp& g, bool from_doubles = true, bool filter = true)
-      : grasp_(g), data_(input_of(g), from_doubles, embedding_), oracle_(data_, filter) {}
+  /// leaves the filter out of every sign, `ladder = false` the double-word
+  /// and MPFR stages, `interval_stage = false` the double interval (tests: all
+  /// three false, every sign exact).  `g` must outlive it.
+  explicit prepared(const grasp& g, bool from_doubles = true, bool filter = true, bool ladder = true,
+                    bool interval_stage = true)
+      : grasp_(g), data_(input_of(g), from_doubles, embedding_), oracle_(data_, filter, ladder, interval_stage) {}
   prepared(const prepared&) = delete;
   prepared& operator=(const prepared&) = delete;
 
@@ -58,6 +61,8 @@ class prepared {
   bool filter_ok() const { return oracle_.filter_ok(); }
   const frame<interval>& interval_frame() const { return data_.interval_frame(); }
   const frame<element>& exact_frame() const { return oracle_.exact_frame(); }
+  /// The interval frame's numbers in MPFR intervals (ladder_precision bits).
+  const frame<mp_interval>& mp_frame() const { return *oracle_.mp_frame(); }
   long apex_exponent() const { return data_.apex_exponent(); }
 
   /// Contact i's position as doubles: the inputs themselves when they are

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(concur_unit_tests grasp exact filter sector criterion forces certificate polygon float_reference io judge validate cgal_core critical)
+set(concur_unit_tests grasp exact filter ladder sector criterion forces certificate polygon float_reference io judge validate cgal_core critical)
 foreach(t IN LISTS concur_unit_tests)
   add_executable(test_${t} test_${t}.cpp)
   target_include_directories(test_${t} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})

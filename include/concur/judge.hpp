@@ -20,9 +20,17 @@ struct judge_result {
   force_closure_result forces;
   /// The paper's "the polygon exists": T is 2-dimensional.  Exactness: exact.
   bool exists() const { return polygons.concurrent.kind == polygon_kind::polygon; }
-  /// How many predicate signs needed the exact fallback (the double interval
-  /// could not settle them): 0 on generic input.
+  /// How many predicate signs needed a fallback beyond doubles (neither the
+  /// double filter nor the double interval could settle them): 0 on generic
+  /// input.  The sum of stages.double_word, stages.mp_interval and
+  /// stages.exact.
   int exact_fallbacks = 0;
+  /// How many signs each stage of the cascade settled (docs/math.md 3b):
+  /// the double filter, the double interval, the double-word filter, MPFR
+  /// intervals, exact arithmetic.
+  struct sign_stages {
+    int filter = 0, interval = 0, double_word = 0, mp_interval = 0, exact = 0;
+  } stages;
   /// How close each verdict's computation came to a tie (tie_level: none,
   /// near, exact).  Sector existence counts towards all three.
   struct tie_levels {

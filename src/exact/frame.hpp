@@ -2,13 +2,16 @@
 /// @file frame.hpp
 /// Planar vectors over any number type, and the frame every predicate reads:
 /// the three sector apexes and boundary directions over one number type
-/// (filter, interval, plain exact integers or Q(sqrt D1, sqrt D2, sqrt D3)).
+/// (filter, interval, double word, MPFR interval, plain exact integers or
+/// Q(sqrt D1, sqrt D2, sqrt D3)).
 
 #include <array>
 #include <memory>
 #include <type_traits>
 
+#include "exact/double_word.hpp"
 #include "exact/field.hpp"
+#include "exact/mp_interval.hpp"
 
 namespace concur::detail {
 
@@ -56,11 +59,15 @@ F dot(const vec2<F>& a, const vec2<F>& b) {
 /// The constant 0 in the number type of x (exactly 0, so the filter knows it).
 inline interval zero_like(const interval&) { return interval(0); }
 inline filtered zero_like(const filtered&) { return {}; }
+inline double_word zero_like(const double_word&) { return {}; }
+inline mp_interval zero_like(const mp_interval& x) { return mp_interval::of(mpz_class(0), x.precision()); }
 inline element zero_like(const element& x) { return element(x.r, exact_int(0)); }
 inline exact_int zero_like(const exact_int&) { return exact_int(0); }
 /// The constant 1 in the number type of x (intervals or exact elements).
 inline interval one_like(const interval&) { return interval(1); }
 inline filtered one_like(const filtered&) { return {1, 1, 0}; }
+inline double_word one_like(const double_word&) { return {1, 0, 1, 0}; }
+inline mp_interval one_like(const mp_interval& x) { return mp_interval::of(mpz_class(1), x.precision()); }
 inline element one_like(const element& x) { return element(x.r, exact_int(1)); }
 inline exact_int one_like(const exact_int&) { return exact_int(1); }
 inline int sign(const exact_int& x) { return CGAL::sign(x); }
@@ -94,11 +101,15 @@ class per_frame {
   std::unique_ptr<V<F>>& slot_for() {
     if constexpr (std::is_same_v<F, filtered>) return filtered_;
     else if constexpr (std::is_same_v<F, interval>) return interval_;
+    else if constexpr (std::is_same_v<F, double_word>) return double_word_;
+    else if constexpr (std::is_same_v<F, mp_interval>) return mp_interval_;
     else if constexpr (std::is_same_v<F, exact_int>) return rational_;
     else return exact_;
   }
   std::unique_ptr<V<filtered>> filtered_;
   std::unique_ptr<V<interval>> interval_;
+  std::unique_ptr<V<double_word>> double_word_;
+  std::unique_ptr<V<mp_interval>> mp_interval_;
   std::unique_ptr<V<exact_int>> rational_;
   std::unique_ptr<V<element>> exact_;
 };

@@ -2,36 +2,46 @@
 /// @file mp_interval.hpp
 /// Closed intervals of MPFR numbers with outward rounding (directed
 /// rounding at every step): enough to prove a value nonzero, at any
-/// precision.  Used by the critical friction coefficient (critical_events.cpp).
+/// precision.  Used by the critical friction coefficient (critical_events.cpp),
+/// the certified areas (area.cpp) and the precision ladder's last stage
+/// before exact arithmetic (ladder.hpp).
 
 #include <gmpxx.h>
 #include <mpfr.h>
 
+#include <cstddef>
+
 namespace concur::detail {
 
-/// A closed interval of MPFR numbers, rounded outwards.
+/// A closed interval of MPFR numbers, rounded outwards.  Up to
+/// inline_precision bits the ends live inside the object (no allocation: the
+/// precision ladder's intervals are made and dropped by the thousand).
 class mp_interval {
  public:
-  explicit mp_interval(long prec) {
-    mpfr_init2(lo_, prec);
-    mpfr_init2(hi_, prec);
+  static constexpr long inline_precision = 320;
+
+  /// {0} at 64 bits (a placeholder: frames need default construction).
+  mp_interval() : mp_interval(64) {
+    mpfr_set_zero(lo_, 1);
+    mpfr_set_zero(hi_, 1);
   }
+  /// An interval of `prec` bits with no value yet (NaN ends).
+  explicit mp_interval(long prec) { init(prec); }
   mp_interval(const mp_interval& o) : mp_interval(mpfr_get_prec(o.lo_)) {
     mpfr_set(lo_, o.lo_, MPFR_RNDD);
     mpfr_set(hi_, o.hi_, MPFR_RNDU);
   }
   mp_interval& operator=(const mp_interval& o) {
     if (this == &o) return *this;
-    mpfr_set_prec(lo_, mpfr_get_prec(o.lo_));
-    mpfr_set_prec(hi_, mpfr_get_prec(o.hi_));
+    if (mpfr_get_prec(lo_) != mpfr_get_prec(o.lo_)) {
+      release();
+      init(mpfr_get_prec(o.lo_));
+    }
     mpfr_set(lo_, o.lo_, MPFR_RNDD);
     mpfr_set(hi_, o.hi_, MPFR_RNDU);
     return *this;
   }
-  ~mp_interval() {
-    mpfr_clear(lo_);
-    mpfr_clear(hi_);
-  }
+  ~mp_interval() { release(); }
   static mp_interval of(const mpz_class& z, long prec) {
     mp_interval r(prec);
     mpfr_set_z(r.lo_, z.get_mpz_t(), MPFR_RNDD);
@@ -60,23 +70,43 @@ class mp_interval {
   friend mp_interval operator*(const mp_interval& a, const mp_interval& b) {
     const long prec = mpfr_get_prec(a.lo_);
     mp_interval r(prec);
-    mpfr_t t;
-    mpfr_init2(t, prec);
+    // Each end of one sign: two products (the ends that give the extremes).
+    const int sa = mpfr_sgn(a.lo_) >= 0 ? 1 : mpfr_sgn(a.hi_) <= 0 ? -1 : 0;
+    const int sb = mpfr_sgn(b.lo_) >= 0 ? 1 : mpfr_sgn(b.hi_) <= 0 ? -1 : 0;
+    if (sa != 0 && sb != 0 && !mpfr_nan_p(a.lo_) && !mpfr_nan_p(b.lo_)) {
+      // a >= 0, b >= 0: [a.lo b.lo, a.hi b.hi]; a >= 0, b <= 0: [a.hi b.lo, a.lo b.hi];
+      // a <= 0, b >= 0: [a.lo b.hi, a.hi b.lo]; a <= 0, b <= 0: [a.hi b.hi, a.lo b.lo].
+      const mpfr_t* lo_a = (sa > 0) == (sb > 0) ? (sa > 0 ? &a.lo_ : &a.hi_) : (sa > 0 ? &a.hi_ : &a.lo_);
+      const mpfr_t* lo_b = (sa > 0) == (sb > 0) ? (sa > 0 ? &b.lo_ : &b.hi_) : (sa > 0 ? &b.lo_ : &b.hi_);
+      const mpfr_t* hi_a = (sa > 0) == (sb > 0) ? (sa > 0 ? &a.hi_ : &a.lo_) : (sa > 0 ? &a.lo_ : &a.hi_);
+      const mpfr_t* hi_b = (sa > 0) == (sb > 0) ? (sa > 0 ? &b.hi_ : &b.lo_) : (sa > 0 ? &b.hi_ : &b.lo_);
+      mpfr_mul(r.lo_, *lo_a, *lo_b, MPFR_RNDD);
+      mpfr_mul(r.hi_, *hi_a, *hi_b, MPFR_RNDU);
+      return r;
+    }
+    mp_interval t(prec);  // t.lo_ as scratch
     bool first = true;
     for (const auto* x : {&a.lo_, &a.hi_})
       for (const auto* y : {&b.lo_, &b.hi_}) {
-        mpfr_mul(t, *x, *y, MPFR_RNDD);
-        if (first || mpfr_less_p(t, r.lo_)) mpfr_set(r.lo_, t, MPFR_RNDD);
-        mpfr_mul(t, *x, *y, MPFR_RNDU);
-        if (first || mpfr_greater_p(t, r.hi_)) mpfr_set(r.hi_, t, MPFR_RNDU);
+        mpfr_mul(t.lo_, *x, *y, MPFR_RNDD);
+        if (first || mpfr_less_p(t.lo_, r.lo_)) mpfr_set(r.lo_, t.lo_, MPFR_RNDD);
+        mpfr_mul(t.lo_, *x, *y, MPFR_RNDU);
+        if (first || mpfr_greater_p(t.lo_, r.hi_)) mpfr_set(r.hi_, t.lo_, MPFR_RNDU);
         first = false;
       }
-    mpfr_clear(t);
     return r;
   }
   /// sqrt(max(x, 0)): the radicands are >= 0 at the values named.
   mp_interval sqrt() const {
     mp_interval r(mpfr_get_prec(lo_));
+    if (mpfr_sgn(lo_) > 0 && mpfr_equal_p(lo_, hi_)) {  // one root, its upper end the next number
+      if (mpfr_sqrt(r.lo_, lo_, MPFR_RNDD) == 0) mpfr_set(r.hi_, r.lo_, MPFR_RNDU);
+      else {
+        mpfr_set(r.hi_, r.lo_, MPFR_RNDU);
+        mpfr_nextabove(r.hi_);
+      }
+      return r;
+    }
     if (mpfr_sgn(lo_) <= 0) mpfr_set_ui(r.lo_, 0, MPFR_RNDD);
     else mpfr_sqrt(r.lo_, lo_, MPFR_RNDD);
     if (mpfr_sgn(hi_) <= 0) mpfr_set_ui(r.hi_, 0, MPFR_RNDU);
@@ -100,11 +130,32 @@ class mp_interval {
     mpfr_mul_2si(r.hi_, hi_, e, MPFR_RNDU);
     return r;
   }
+  long precision() const { return mpfr_get_prec(lo_); }
   mpfr_srcptr lo() const { return lo_; }
   mpfr_srcptr hi() const { return hi_; }
 
  private:
+  static constexpr std::size_t inline_limbs = (inline_precision + GMP_NUMB_BITS - 1) / GMP_NUMB_BITS;
+  void init(long prec) {
+    inline_ = prec <= inline_precision;
+    if (!inline_) {
+      mpfr_init2(lo_, prec);
+      mpfr_init2(hi_, prec);
+      return;
+    }
+    mpfr_custom_init(limbs_[0], prec);
+    mpfr_custom_init(limbs_[1], prec);
+    mpfr_custom_init_set(lo_, MPFR_NAN_KIND, 0, prec, limbs_[0]);
+    mpfr_custom_init_set(hi_, MPFR_NAN_KIND, 0, prec, limbs_[1]);
+  }
+  void release() {
+    if (inline_) return;  // nothing allocated
+    mpfr_clear(lo_);
+    mpfr_clear(hi_);
+  }
   mpfr_t lo_, hi_;
+  mp_limb_t limbs_[2][inline_limbs];
+  bool inline_ = false;
 };
 
 }  // namespace concur::detail

@@ -4,7 +4,8 @@
 
 namespace concur::detail {
 
-sign_oracle::sign_oracle(const planar_data& data, bool filter) : data_(data) {
+sign_oracle::sign_oracle(const planar_data& data, bool filter, bool ladder, bool interval_stage)
+    : data_(data), ladder_(ladder), interval_(interval_stage) {
   if (!filter) return;  // filter_ok_ stays false
   bool ok = true;
   CGAL::Protect_FPU_rounding<true> upward;
@@ -15,6 +16,24 @@ sign_oracle::sign_oracle(const planar_data& data, bool filter) : data_(data) {
       filter_frame_.dir[i][sd] = {filter_input(fi.dir[i][sd].x, ok), filter_input(fi.dir[i][sd].y, ok)};
   }
   filter_ok_ = ok;
+}
+
+const frame<double_word>* sign_oracle::double_word_frame() const {
+  if (!double_word_tried_) {
+    double_word_tried_ = true;
+    auto f = std::make_unique<frame<double_word>>();
+    if (make_double_word_frame(*mp_frame(), *f)) double_word_ = std::move(f);
+  }
+  return double_word_.get();
+}
+
+const frame<mp_interval>* sign_oracle::mp_frame() const {
+  if (!mp_) {
+    auto f = std::make_unique<frame<mp_interval>>();
+    make_mp_frame(data_, *f);
+    mp_ = std::move(f);
+  }
+  return mp_.get();
 }
 
 const frame<exact_int>& sign_oracle::rational_frame() const {

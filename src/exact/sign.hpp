@@ -34,8 +34,9 @@ class uncertain_sign {
 };
 
 /// The exact sign of a predicate, and the tie level of its computation:
-/// none when a double stage proved a non-zero sign, exact when the value is
-/// exactly zero, near when only the exact fallback proved a non-zero sign.
+/// none when a double stage (the filter, the double interval) proved a
+/// non-zero sign, exact when the value is exactly zero, near when only a
+/// later stage (double word, MPFR interval, exact) proved a non-zero sign.
 struct certified_sign {
   int value;
   tie_level tie;
@@ -43,6 +44,11 @@ struct certified_sign {
   static constexpr certified_sign proved(int s, bool by_fallback) {
     return {s, s == 0 ? tie_level::exact : by_fallback ? tie_level::near : tie_level::none};
   }
+};
+
+/// How many signs each stage of the cascade settled (sign_oracle).
+struct sign_stage_counts {
+  int filter = 0, interval = 0, double_word = 0, mp_interval = 0, exact = 0;
 };
 
 /// Accumulates the tie level of the signs a computation rests on.

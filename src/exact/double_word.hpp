@@ -1,0 +1,136 @@
+#pragma once
+/// @file double_word.hpp
+/// The second stage of every sign: the filter of field.hpp (`filtered`) in
+/// double-word arithmetic, a value carried as the unevaluated sum hi + lo of
+/// two doubles (about 106 bits), with the same kind of error count.  It runs
+/// when the double filter and the double interval prove nothing, before the
+/// exact arithmetic over Q(sqrt D1, sqrt D2, sqrt D3) (sign_oracle).
+///
+/// The operations are those of Joldes, Muller and Popescu, "Tight and
+/// rigorous error bounds for basic building blocks of double-word
+/// arithmetic", ACM TOMS 44(2), 2017: AccurateDWPlusDW (their Algorithm 6,
+/// relative error below 3u^2 / (1 - 4u)) and DWTimesDW3 (Algorithm 12, with
+/// an FMA, relative error below 5u^2), u = 2^-53.  Their proofs need rounding
+/// to nearest: every operation here must run in that mode
+/// (nearest_rounding).
+///
+/// The bound (docs/math.md section 3b), in the notation of `filtered`: each
+/// input is a double word x~ with a magnitude m, |x - x~| <= 2^-96 m,
+/// |x~| <= m, |x| <= m, and m = 0 or m >= 2^-60; an input counts e = 64 (an
+/// exact double too: e also bounds the degree), a sum max(e_a, e_b) + 1, a
+/// product e_a + e_b + 1, the constants 0 and 1 count 0 (they shrink no
+/// product).  One
+/// operation errs by at most 2^-103 of its exact result plus 2^-1066 for
+/// underflow (each of its at most six roundings adds 2^-1075 at most when its
+/// result is subnormal), which is at most 2^-102 F for the magnitude
+/// expression F >= 2^-900 of a non-zero node.  By induction, with
+/// t(e) = (1 + 2^-102)^e - 1:
+///   |v - x| <= t(e) F,  |v| <= (1 + t(e)) F,  m >= F (1 - 2^-53)^e
+/// (sum: t_max + 2^-102 (1 + t_max) = t(max + 1); product:
+/// (1 + t_a)(1 + t_b)(1 + 2^-102) - 1 = t(e_a + e_b + 1)).  e <= 1000 bounds
+/// the degree by 15, so a non-zero F is at least 2^-900; t(1000) < 2^-92 and
+/// (1 - 2^-53)^-1000 < 1 + 2^-42, so |hi| > 2^-90 m proves sign(x) =
+/// sign(hi) (|hi + lo| >= |hi| (1 - 2^-53)), and m = 0 proves x = 0.
+/// m >= 2^900 (or inf, NaN) decides nothing: no operation overflows below it.
+///
+/// Exactness: every sign it claims is the exact sign of the real expression
+/// (tests/test_double_word.cpp checks it against rationals, the caller in
+/// every rounding mode).
+
+#include <CGAL/FPU.h>
+
+#include <cmath>
+
+#include "exact/sign.hpp"
+
+namespace concur::detail {
+
+/// A double word hi + lo (|lo| <= ulp(hi) / 2), with the magnitude m and the
+/// error count e of the bound above.
+struct double_word {
+  double hi = 0, lo = 0, m = 0;
+  int e = 0;
+};
+
+namespace double_word_detail {
+/// s + t = a + b exactly (Knuth's TwoSum; rounding to nearest).
+[[gnu::always_inline]] inline void two_sum(double a, double b, double& s, double& t) {
+  s = a + b;
+  const double a1 = s - b, b1 = s - a1;
+  t = (a - a1) + (b - b1);
+}
+/// s + t = a + b exactly when |a| >= |b| (Dekker's Fast2Sum).
+[[gnu::always_inline]] inline void fast_two_sum(double a, double b, double& s, double& t) {
+  s = a + b;
+  t = b - (s - a);
+}
+}  // namespace double_word_detail
+
+/// AccurateDWPlusDW (JMP Algorithm 6).
+inline double_word operator+(const double_word& a, const double_word& b) {
+  using namespace double_word_detail;
+  double sh, sl, th, tl, vh, vl, zh, zl;
+  two_sum(a.hi, b.hi, sh, sl);
+  two_sum(a.lo, b.lo, th, tl);
+  const double c = sl + th;
+  fast_two_sum(sh, c, vh, vl);
+  const double w = tl + vl;
+  fast_two_sum(vh, w, zh, zl);
+  return {zh, zl, a.m + b.m, (a.e > b.e ? a.e : b.e) + 1};
+}
+inline double_word operator-(const double_word& a) { return {-a.hi, -a.lo, a.m, a.e}; }
+inline double_word operator-(const double_word& a, const double_word& b) { return a + (-b); }
+/// DWTimesDW3 (JMP Algorithm 12).
+inline double_word operator*(const double_word& a, const double_word& b) {
+  using namespace double_word_detail;
+  const double ch = a.hi * b.hi;
+  const double cl1 = std::fma(a.hi, b.hi, -ch);  // ch + cl1 = a.hi b.hi exactly
+  const double tl0 = a.lo * b.lo;
+  const double tl1 = std::fma(a.hi, b.lo, tl0);
+  const double cl2 = std::fma(a.lo, b.hi, tl1);
+  const double cl3 = cl1 + cl2;
+  double zh, zl;
+  fast_two_sum(ch, cl3, zh, zl);
+  return {zh, zl, a.m * b.m, a.e + b.e + 1};
+}
+
+/// The sign the bound proves (-1, 0, +1), or none.  Rounding to nearest.
+inline uncertain_sign double_word_sign(const double_word& x) {
+  if (!(x.m < 0x1p900) || x.e > 1000) return uncertain_sign::indeterminate();
+  const double bound = x.m * 0x1p-90;
+  if (x.hi > bound) return uncertain_sign(1);
+  if (x.hi < -bound) return uncertain_sign(-1);
+  if (x.m == 0) return uncertain_sign(0);
+  return uncertain_sign::indeterminate();
+}
+
+/// An exact double d as an input (e = 64 all the same: the count also bounds
+/// the degree); `ok` is cleared when d is not finite.  Magnitudes below
+/// 2^-60 are raised to it (m only bounds).
+inline double_word double_word_exact(double d, bool& ok) {
+  if (!std::isfinite(d)) {
+    ok = false;
+    return {};
+  }
+  if (d == 0) return {};
+  return {d, 0, std::fmax(std::fabs(d), 0x1p-60), 64};
+}
+
+/// Rounding to nearest to the end of the scope (switching only when needed).
+class nearest_rounding {
+ public:
+  nearest_rounding() : old_(CGAL::FPU_get_cw()), set_(old_ != CGAL_FE_TONEAREST) {
+    if (set_) CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
+  }
+  ~nearest_rounding() {
+    if (set_) CGAL::FPU_set_cw(old_);
+  }
+  nearest_rounding(const nearest_rounding&) = delete;
+  nearest_rounding& operator=(const nearest_rounding&) = delete;
+
+ private:
+  CGAL::FPU_CW_t old_;
+  bool set_;
+};
+
+}  // namespace concur::detail

@@ -1,0 +1,92 @@
+// The frames of the precision ladder: the exact frame, scaled as the
+// interval frame, in MPFR intervals (mp_interval.hpp), and from those the
+// inputs of the double-word stage (double_word.hpp).
+#include "exact/ladder.hpp"
+
+#include "exact/planar.hpp"
+
+#include <mpfr.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace concur::detail {
+
+namespace {
+
+/// The double-word input of a real x known to lie in the MPFR interval v
+/// (double_word.hpp's conditions): h = RN(c), l = RN(c - h) for the centre c
+/// of v, so |x - (h + l)| <= w / 2 + 2^-105 |h| with w >= hi - lo, and
+/// m = max(|h| (1 + 2^-52), 2^96 w, 2^-60), rounded up, gives
+/// |x - (h + l)| <= 2^-96 m and |x| <= m (1 - 2^-53 + 2^-97) <= m.
+/// Rounding to nearest.
+double_word to_input(const mp_interval& v, bool& ok) {
+  if (mpfr_zero_p(v.lo()) && mpfr_zero_p(v.hi())) return {};  // exactly zero
+  if (!mpfr_number_p(v.lo()) || !mpfr_number_p(v.hi())) {
+    ok = false;
+    return {};
+  }
+  mpfr_t c, w;
+  mpfr_init2(c, v.precision() + 1);
+  mpfr_init2(w, 53);
+  mpfr_add(c, v.lo(), v.hi(), MPFR_RNDN);  // exact at one more bit
+  mpfr_div_2ui(c, c, 1, MPFR_RNDN);
+  mpfr_sub(w, v.hi(), v.lo(), MPFR_RNDU);
+  const double width = mpfr_get_d(w, MPFR_RNDU);
+  double h = mpfr_get_d(c, MPFR_RNDN), l = 0;
+  if (!(std::fabs(h) >= 0x1p-800)) h = 0;  // |x| < 2^-799 + w / 2 <= 2^-96 m
+  else {
+    mpfr_sub_d(c, c, h, MPFR_RNDN);  // exact: c - h fits in c's bits
+    l = mpfr_get_d(c, MPFR_RNDN);
+  }
+  mpfr_clear(c);
+  mpfr_clear(w);
+  if (!(std::fabs(h) < 0x1p800) || !(width < 0x1p700)) {
+    ok = false;
+    return {};
+  }
+  const double m = std::max({std::fabs(h) * (1 + 0x1p-52), width * 0x1p96, 0x1p-60});
+  return {h, l, std::nextafter(m, HUGE_VAL), 64};
+}
+
+}  // namespace
+
+bool make_double_word_frame(const frame<mp_interval>& from, frame<double_word>& out) {
+  bool ok = true;
+  const nearest_rounding nearest;  // the magnitudes' products
+  for (int i = 0; i < 3; ++i) {
+    out.apex[i] = {to_input(from.apex[i].x, ok), to_input(from.apex[i].y, ok)};
+    for (int sd = 0; sd < 2; ++sd) out.dir[i][sd] = {to_input(from.dir[i][sd].x, ok), to_input(from.dir[i][sd].y, ok)};
+  }
+  return ok;
+}
+
+void make_mp_frame(const planar_data& data, frame<mp_interval>& out) {
+  const long p = ladder_precision;
+  const mp_interval zero = mp_interval::of(mpz_class(0), p);
+  const long ab = data.apex_exponent();
+  for (int i = 0; i < 3; ++i) {
+    const std::array<mpz_class, 2>& a = data.apex(i);
+    out.apex[i] = {mp_interval::of(a[0], p).times_power_of_two(-ab), mp_interval::of(a[1], p).times_power_of_two(-ab)};
+  }
+  for (int i = 0; i < 3; ++i) {
+    const sector_exact& se = data.exact_sector(i);
+    if (!se.exists) {
+      out.dir[i] = {vec2<mp_interval>{zero, zero}, vec2<mp_interval>{zero, zero}};
+      continue;
+    }
+    const long g = data.direction_exponent(i);
+    const mp_interval root = mp_interval::of(se.d, p).sqrt();
+    for (int sd = 0; sd < 2; ++sd) {
+      auto coordinate = [&](int c) {
+        const std::size_t k = static_cast<std::size_t>(c);
+        const mp_interval rw = root * mp_interval::of(se.w[k], p);
+        const mp_interval s = mp_interval::of(se.s[k], p);
+        return (sd == plus ? s + rw : s - rw).times_power_of_two(-g);
+      };
+      out.dir[i][sd] = {coordinate(0), coordinate(1)};
+    }
+  }
+}
+
+}  // namespace concur::detail

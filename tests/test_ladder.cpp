@@ -1,0 +1,496 @@
+// The precision ladder between the double interval and exact arithmetic
+// (docs/math.md 3b): the double-word filter's bound (double_word.hpp), the
+// frames both stages read (ladder.hpp), and the cascade's signs with and
+// without the ladder, against exact rationals and exact Q(sqrt D) signs, in
+// every rounding mode of the caller.
+#include <gtest/gtest.h>
+
+#include <CGAL/gmpxx.h>
+
+#include <array>
+#include <cfenv>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <concur/generate.hpp>
+#include <concur/io.hpp>
+
+#include "exact/ladder.hpp"
+#include "internals.hpp"
+#include "support.hpp"
+
+using namespace concur::detail;
+using concur::test::proved;
+
+namespace {
+
+constexpr int rounding_modes[] = {FE_TONEAREST, FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO};
+
+/// An input of the double-word stage and the reals it stands for: the word
+/// h + l itself and the two ends of its allowed error, h + l -+ 2^-96 m
+/// (clipped to |x| <= m).
+struct input {
+  double_word w;
+  std::array<mpq_class, 3> reals;
+};
+
+mpq_class pow2(int e) {
+  mpq_class r(1);
+  if (e >= 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+  else mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+  return r;
+}
+
+/// Random words of every sort the frames produce: exponents from 2^-80 (below
+/// the 2^-60 floor) to 2^2, a random low word, exact zeros and exact doubles
+/// (e = 0).
+input random_input(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> mant(0.5, 1), frac(-0.5, 0.5);
+  std::uniform_int_distribution<int> expo(-80, 2), pick(0, 9);
+  const int kind = pick(rng);
+  input in;
+  if (kind == 0) {
+    in.reals = {0, 0, 0};
+    return in;  // {0, 0, 0, 0}: exactly zero
+  }
+  double h = std::ldexp(mant(rng), expo(rng));
+  if (pick(rng) < 5) h = -h;
+  if (kind <= 2) {  // an exact double
+    bool ok = true;
+    in.w = double_word_exact(h, ok);
+    in.reals = {mpq_class(h), mpq_class(h), mpq_class(h)};
+    return in;
+  }
+  const double l = std::ldexp(frac(rng), std::ilogb(h) - 53);  // |l| <= ulp(h) / 2
+  const double m = std::nextafter(std::fmax(std::fabs(h) * (1 + 0x1p-52), 0x1p-60), HUGE_VAL);
+  in.w = {h, l, m, 64};
+  const mpq_class c = mpq_class(h) + mpq_class(l), err = pow2(-96) * mpq_class(m), mq(m);
+  mpq_class lo = c - err, hi = c + err;
+  if (lo < -mq) lo = -mq;
+  if (hi > mq) hi = mq;
+  in.reals = {c, lo, hi};
+  return in;
+}
+
+/// The predicates' expression shapes (test_filter.cpp's): cross products,
+/// a 3x3 determinant, cancelling sums, degree 12, exact zeros.
+template <class T>
+std::vector<std::function<T(const std::vector<T>&)>> shapes() {
+  using V = std::vector<T>;
+  return {
+      [](const V& x) -> T { return x[0] * x[1] - x[2] * x[3]; },
+      [](const V& x) -> T { return x[0] * x[1] - x[1] * x[0]; },
+      [](const V& x) -> T { return (x[0] + x[1]) * (x[0] - x[1]) - (x[0] * x[0] - x[1] * x[1]); },
+      [](const V& x) -> T {
+        return x[0] * (x[4] * x[8] - x[5] * x[7]) - x[1] * (x[3] * x[8] - x[5] * x[6]) + x[2] * (x[3] * x[7] - x[4] * x[6]);
+      },
+      [](const V& x) -> T {
+        T p = x[0], q = x[6];
+        for (int i = 1; i < 6; ++i) {
+          p = p * x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i)];
+          q = q * x[static_cast<std::size_t>(i + 6)] * x[static_cast<std::size_t>(i + 6)];
+        }
+        return p * x[11] - q * x[5];
+      },
+      [](const V& x) -> T {
+        T s = x[0] * x[1];
+        for (int i = 1; i < 11; ++i) s = s - x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i + 1)];
+        return s;
+      },
+      [](const V& x) -> T { return (x[0] * x[1] - x[2] * x[3]) * (x[4] * x[5] - x[6] * x[7]) + x[8] * x[9] * x[10] * x[11]; },
+  };
+}
+
+/// The stage's sign, in rounding to nearest whatever the caller's mode.
+template <class Shape>
+std::optional<int> claimed(const Shape& shape, const std::vector<double_word>& w) {
+  const nearest_rounding nearest;
+  return proved(double_word_sign(shape(w)));
+}
+
+}  // namespace
+
+TEST(double_word, claimed_signs_are_exact_for_every_real_within_the_bound) {
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> coin(0, 1);
+  const auto ws = shapes<double_word>();
+  const auto qs = shapes<mpq_class>();
+  int decided = 0, zeros = 0, open = 0, beyond_doubles = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    std::vector<input> in;
+    for (int i = 0; i < 12; ++i) in.push_back(random_input(rng));
+    // Near ties: x0 x1 - x2 x3 about 2^-80 of its terms, far beyond a
+    // double's resolution (x2 = x0 2^3 exactly, x3 = x1 2^-3 moved by a
+    // low word of 2^-80 relatively, half the time).
+    if (trial % 3 == 0) {
+      bool ok = true;
+      for (int k = 0; k < 2; ++k) {
+        const double d = std::ldexp(0.5 + 0.5 * std::generate_canonical<double, 53>(rng), static_cast<int>(rng() % 40) - 20);
+        in[static_cast<std::size_t>(k)].w = double_word_exact(d, ok);
+        in[static_cast<std::size_t>(k)].reals = {mpq_class(d), mpq_class(d), mpq_class(d)};
+      }
+      const double a = std::ldexp(in[0].w.hi, 3), b = std::ldexp(in[1].w.hi, -3);
+      in[2].w = double_word_exact(a, ok);
+      in[2].reals = {mpq_class(a), mpq_class(a), mpq_class(a)};
+      const double tweak = coin(rng) ? std::ldexp(b, -80) : 0;
+      in[3].w = double_word_exact(b, ok);
+      in[3].w.lo = tweak;
+      in[3].reals = {mpq_class(b) + mpq_class(tweak), mpq_class(b) + mpq_class(tweak), mpq_class(b) + mpq_class(tweak)};
+    }
+    std::vector<double_word> w;
+    for (const input& x : in) w.push_back(x.w);
+    std::vector<std::vector<mpq_class>> reals(3);
+    for (const input& x : in)
+      for (int r = 0; r < 3; ++r) reals[static_cast<std::size_t>(r)].push_back(x.reals[static_cast<std::size_t>(coin(rng) ? r : 0)]);
+    for (std::size_t k = 0; k < ws.size(); ++k) {
+      const int mode = rounding_modes[trial % 4];
+      std::fesetround(mode);
+      const std::optional<int> proof = claimed(ws[k], w);
+      std::fesetround(FE_TONEAREST);
+      if (!proof) {
+        ++open;
+        continue;
+      }
+      ++decided;
+      zeros += *proof == 0;
+      const mpq_class exact = qs[k](reals[0]);
+      // Beyond doubles: the value is below 2^-60 of the terms' size.
+      if (*proof != 0 && trial % 3 == 0 && k == 0 && abs(exact) < pow2(-60) * abs(reals[0][0] * reals[0][1])) ++beyond_doubles;
+      for (const auto& x : reals) ASSERT_EQ(sgn(qs[k](x)), *proof) << "trial " << trial << " shape " << k << " mode " << mode;
+    }
+  }
+  EXPECT_GT(decided, 40000);
+  EXPECT_GT(open, 5000);
+  EXPECT_GT(zeros, 2500);
+  EXPECT_GT(beyond_doubles, 1000);  // ties no double stage could settle
+  std::printf("claimed %d (%d zeros, %d beyond doubles), left open %d\n", decided, zeros, beyond_doubles, open);
+}
+
+TEST(double_word, operations_keep_their_error_bound) {
+  // |v - x| <= t(e) F with t(e) = (1 + 2^-102)^e - 1 <= e 2^-102 (1 + 2^-90)
+  // for e <= 1000, checked exactly on random sums and products of exact
+  // doubles (x = v at the leaves).
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> mant(0.5, 1);
+  std::uniform_int_distribution<int> expo(-50, 50), op(0, 2), pick(0, 7);
+  for (int trial = 0; trial < 5000; ++trial) {
+    struct node {
+      double_word w;
+      mpq_class x, f;
+    };
+    std::vector<node> pool;
+    for (int i = 0; i < 8; ++i) {
+      bool ok = true;
+      const double d = std::ldexp(mant(rng), expo(rng)) * (pick(rng) < 4 ? -1 : 1);
+      const double_word w = double_word_exact(d, ok);
+      pool.push_back({w, mpq_class(d), mpq_class(w.m)});
+    }
+    const nearest_rounding nearest;
+    for (int step = 0; step < 12; ++step) {
+      const node &a = pool[static_cast<std::size_t>(pick(rng)) % pool.size()], &b = pool[static_cast<std::size_t>(pick(rng)) % pool.size()];
+      node c;
+      const mpq_class va = mpq_class(a.w.hi) + mpq_class(a.w.lo), vb = mpq_class(b.w.hi) + mpq_class(b.w.lo);
+      mpq_class exact_op;  // the operation on the words' exact values
+      switch (op(rng)) {
+        case 0: c = {a.w + b.w, a.x + b.x, a.f + b.f}, exact_op = va + vb; break;
+        case 1: c = {a.w - b.w, a.x - b.x, a.f + b.f}, exact_op = va - vb; break;
+        default: c = {a.w * b.w, a.x * b.x, a.f * b.f}, exact_op = va * vb; break;
+      }
+      if (c.w.e > 1000 || !(c.w.m < 0x1p900)) continue;
+      const mpq_class v = mpq_class(c.w.hi) + mpq_class(c.w.lo);
+      // One operation on exact words: JMP's bounds (below 5u^2, u = 2^-53),
+      // with 2^-103 as the proof uses it, plus 2^-1066 for underflow.
+      ASSERT_LE(abs(v - exact_op), pow2(-103) * abs(exact_op) + pow2(-1066)) << "trial " << trial << " step " << step;
+      const mpq_class t = mpq_class(c.w.e) * pow2(-102) * (1 + pow2(-90));
+      ASSERT_LE(abs(v - c.x), t * c.f) << "trial " << trial << " step " << step;
+      ASSERT_GE(mpq_class(c.w.m), c.f * (1 - mpq_class(c.w.e) * pow2(-52)));  // m >= F (1 - 2^-53)^e
+      ASSERT_LE(std::fabs(c.w.lo), std::ldexp(1.0, std::ilogb(c.w.hi) - 53));  // a normalised word
+      pool.push_back(c);
+    }
+  }
+}
+
+TEST(double_word, error_count_bounds_the_degree) {
+  bool ok = true;
+  input one;
+  one.w = {1, 0, 1, 64};  // an input with its error count
+  double_word p = one.w;
+  for (int n = 2; n <= 15; ++n) p = p * one.w;
+  EXPECT_EQ(p.e, 15 * 64 + 14);
+  EXPECT_EQ(proved(double_word_sign(p)), 1);
+  p = p * one.w;
+  EXPECT_EQ(proved(double_word_sign(p)), std::nullopt);  // past degree 15 the bound no longer holds
+  const double_word c = double_word_exact(3, ok);
+  EXPECT_EQ(proved(double_word_sign(c * c - c * c)), std::nullopt);  // 9 - 9 exactly, but m = 18 claims no zero
+  EXPECT_EQ(proved(double_word_sign(double_word{} * c)), 0);         // m = 0: exactly zero
+  const double_word huge{0x1p899, 0, 0x1p899, 64};
+  EXPECT_EQ(proved(double_word_sign(huge * huge)), std::nullopt);  // m beyond 2^900: nothing is claimed
+  EXPECT_FALSE((double_word_exact(HUGE_VAL, ok), ok));
+}
+
+namespace {
+
+/// sign(a + b sqrt(d)) for integers (d >= 0).
+int sign_with_root(const mpz_class& a, const mpz_class& b, const mpz_class& d) {
+  const int sa = sgn(a), sb = d == 0 ? 0 : sgn(b);
+  if (sb == 0) return sa;
+  if (sa == 0 || sa == sb) return sa != 0 ? sa : sb;
+  return sa * sgn(mpz_class(a * a - b * b * d));
+}
+
+/// The dyadic value of an MPFR number, exactly.
+mpq_class exact_value(mpfr_srcptr x) {
+  if (mpfr_zero_p(x)) return 0;  // (its exponent is MPFR's least)
+  mpz_class z;
+  const long e = mpfr_get_z_2exp(z.get_mpz_t(), x);
+  return mpq_class(z) * pow2(static_cast<int>(e));
+}
+
+/// sign(x - q) for x = (s + b sqrt(d)) 2^-g and a rational q, exactly.
+int compare(const mpz_class& s, const mpz_class& b, const mpz_class& d, long g, const mpq_class& q) {
+  // (s + b sqrt d) den - num 2^g with q = num / den.
+  const mpq_class q2 = q * pow2(static_cast<int>(g));
+  const mpz_class a = s * q2.get_den() - q2.get_num();
+  return sign_with_root(a, mpz_class(b * q2.get_den()), d);
+}
+
+/// Grasps of every sort for the ladder: the generator's near, degenerate,
+/// tangent and fc-tie ones, random doubles at many scales.
+std::vector<concur::grasp> ladder_grasps() {
+  std::vector<concur::grasp> out;
+  for (concur::generate_kind k : {concur::generate_kind::near, concur::generate_kind::degenerate,
+                                  concur::generate_kind::tangent, concur::generate_kind::fc_tie})
+    for (const auto& g : concur::generate(k, 60, 13)) out.push_back(g);
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> x(-4, 4);
+  std::uniform_int_distribution<int> e(-200, 200);
+  // Numbers of widely mixed magnitudes (exponents -400 to 400 within one
+  // grasp, beyond binary64): the double stages decide nothing, the frames'
+  // scales differ by thousands of bits between contacts.
+  std::uniform_int_distribution<int> mant(100000, 999999), pick(0, 4);
+  const int exps[] = {-400, -300, 0, 300, 400};
+  for (int t = 0; t < 40; ++t) {
+    std::string line = "{\"mu\":\"" + std::to_string(mant(rng)) + "e" + std::to_string(exps[pick(rng)]) + "\",\"contacts\":[";
+    for (int i = 0; i < 3; ++i) {
+      line += i ? ",{" : "{";
+      for (const char* key : {"position", "normal"}) {
+        line += std::string(key == std::string("normal") ? "," : "") + "\"" + key + "\":[";
+        for (int d = 0; d < 3; ++d)
+          line += (d ? ",\"" : "\"") + std::to_string(mant(rng)) + "e" + std::to_string(exps[pick(rng)]) + "\"";
+        line += "]";
+      }
+      line += "}";
+    }
+    line += "]}";
+    try {
+      out.push_back(concur::parse_grasp(line));
+    } catch (const std::exception&) {
+    }
+  }
+  while (out.size() < 340) {
+    double p[3][3], n[3][3];
+    const double s = std::ldexp(1.0, e(rng));
+    for (int i = 0; i < 3; ++i)
+      for (int d = 0; d < 3; ++d) {
+        p[i][d] = s * x(rng);
+        n[i][d] = x(rng);
+      }
+    try {
+      out.push_back(concur::make_grasp(p, n, std::fabs(x(rng)) / 2));
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(ladder, frames_enclose_the_exact_frame) {
+  // Every entry of the MPFR frame encloses the exact frame's entry scaled as
+  // the interval frame, and every double-word entry meets its input bound
+  // (|x - (h + l)| <= 2^-96 m, |x| <= m), checked in exact Q(sqrt D).
+  int entries = 0;
+  for (const auto& g : ladder_grasps()) {
+    const prepared p(g);
+    if (!p.all_sectors_exist()) continue;
+    const planar_data& data = p.data();
+    const frame<mp_interval>& mf = p.mp_frame();
+    frame<double_word> dw;
+    ASSERT_TRUE(make_double_word_frame(mf, dw));
+    auto check = [&](const mpz_class& s, const mpz_class& b, const mpz_class& d, long shift, const mp_interval& v,
+                     const double_word& w) {
+      EXPECT_GE(compare(s, b, d, shift, exact_value(v.lo())), 0);      // lo <= x
+      EXPECT_LE(compare(s, b, d, shift, exact_value(v.hi())), 0);      // x <= hi
+      const mpq_class c = mpq_class(w.hi) + mpq_class(w.lo), err = pow2(-96) * mpq_class(w.m);
+      EXPECT_GE(compare(s, b, d, shift, c - err), 0);
+      EXPECT_LE(compare(s, b, d, shift, c + err), 0);
+      EXPECT_GE(compare(s, b, d, shift, -mpq_class(w.m)), 0);
+      EXPECT_LE(compare(s, b, d, shift, mpq_class(w.m)), 0);
+      EXPECT_TRUE(w.m == 0 || w.m >= 0x1p-60);
+      ++entries;
+    };
+    for (int i = 0; i < 3; ++i) {
+      const auto& a = data.apex(i);
+      check(a[0], 0, 0, data.apex_exponent(), mf.apex[i].x, dw.apex[i].x);
+      check(a[1], 0, 0, data.apex_exponent(), mf.apex[i].y, dw.apex[i].y);
+      const sector_exact& se = data.exact_sector(i);
+      for (int sd = 0; sd < 2; ++sd) {
+        const mpz_class bx = sd == plus ? se.w[0] : mpz_class(-se.w[0]), by = sd == plus ? se.w[1] : mpz_class(-se.w[1]);
+        check(se.s[0], bx, se.d, data.direction_exponent(i), mf.dir[i][sd].x, dw.dir[i][sd].x);
+        check(se.s[1], by, se.d, data.direction_exponent(i), mf.dir[i][sd].y, dw.dir[i][sd].y);
+      }
+    }
+  }
+  EXPECT_GT(entries, 2500);
+}
+
+TEST(ladder, signs_are_the_exact_ones_in_every_rounding_mode) {
+  // Every criterion and half-plane sign of every grasp, through the cascade
+  // with the ladder (each caller rounding mode) and without it (exact after
+  // the double interval): the same signs, the same exact zeros.  The ladder's
+  // stages must settle some of them (near ties), or this shows nothing.
+  sign_stage_counts settled;
+  int compared = 0;
+  int g_index = 0;
+  for (const auto& g : ladder_grasps()) {
+    const int mode = rounding_modes[g_index++ % 4];
+    const prepared with(g), without(g, true, true, false);
+    if (!with.all_sectors_exist()) continue;
+    std::vector<std::function<certified_sign(const prepared&)>> signs;
+    for (int i = 0; i < 3; ++i)
+      for (int x = 0; x < 2; ++x)
+        for (int j = 0; j < 3; ++j)
+          for (int y = 0; y < 2; ++y) {
+            signs.push_back([=](const prepared& p) { return p.signs().sign(rays_orientation{i, side(x), j, side(y)}); });
+            for (int k = 0; k < 3; ++k)
+              for (int s = 0; s < 2; ++s)
+                if (i != j)
+                  signs.push_back([=](const prepared& p) {
+                    return p.signs().sign(crossing_against_boundary{i, side(x), j, side(y), k, side(s)});
+                  });
+          }
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q)
+        for (int s = 0; s < 2; ++s)
+          if (p != q) {
+            signs.push_back([=](const prepared& pr) { return pr.signs().sign(apex_against_boundary{p, q, side(s)}); });
+            signs.push_back([=](const prepared& pr) {
+              return pr.signs().sign(apex_and_ray{apex_and_ray::off_line, p, q, side(s)});
+            });
+          }
+    for (const auto& sign : signs) {
+      std::fesetround(mode);
+      const certified_sign a = sign(with);
+      std::fesetround(FE_TONEAREST);
+      const certified_sign b = sign(without);
+      ASSERT_EQ(a.value, b.value) << "grasp " << g_index << " mode " << mode;
+      ASSERT_EQ(a.tie, b.tie) << "grasp " << g_index;  // the tie levels do not depend on the ladder
+      ++compared;
+    }
+    const sign_stage_counts& c = with.signs().stage_counts();
+    settled.double_word += c.double_word;
+    settled.mp_interval += c.mp_interval;
+    settled.exact += c.exact;
+  }
+  EXPECT_GT(compared, 30000);
+  EXPECT_GT(settled.double_word, 100);
+  EXPECT_GT(settled.mp_interval, 10);
+  std::printf("compared %d signs; double word %d, MPFR %d, exact %d\n", compared, settled.double_word,
+              settled.mp_interval, settled.exact);
+}
+
+TEST(ladder, judgments_are_the_same_without_it) {
+  // Everything a judgment computes, with and without the ladder, on the
+  // grasps whose signs reach it.
+  int judged = 0, reached = 0, witnessed = 0;
+  for (const auto& g : ladder_grasps()) {
+    const prepared with(g), without(g, true, true, false);
+    const auto ca = criterion_of(with), cb = criterion_of(without);
+    ASSERT_EQ(ca.verdict, cb.verdict);
+    ASSERT_EQ(ca.failed_step, cb.failed_step);
+    ASSERT_EQ(ca.permutations.size(), cb.permutations.size());
+    for (std::size_t t = 0; t < ca.permutations.size(); ++t) EXPECT_EQ(ca.permutations[t].tie, cb.permutations[t].tie);
+    if (!with.all_sectors_exist()) continue;
+    const auto pa = polygons_of(with, ca, regions_of(with), false), pb = polygons_of(without, cb, regions_of(without), false);
+    for (const bool eq : {false, true}) {
+      const auto& a = eq ? pa.equilibrium : pa.concurrent;
+      const auto& b = eq ? pb.equilibrium : pb.concurrent;
+      ASSERT_EQ(a.kind, b.kind);
+      ASSERT_EQ(a.bounded, b.bounded);
+      ASSERT_EQ(a.vertices.size(), b.vertices.size());
+    }
+    const auto fa = force_closure_of(with), fb = force_closure_of(without);
+    ASSERT_EQ(fa.force_closure, fb.force_closure);
+    ASSERT_EQ(fa.witness.has_value(), fb.witness.has_value());
+    if (fa.witness) {  // one witness in every frame: the same lines of action
+      EXPECT_EQ(fa.witness->meet, fb.witness->meet);
+      EXPECT_EQ(fa.witness->point_in_triangle, fb.witness->point_in_triangle);
+      witnessed += 1;
+    }
+    reached += with.signs().stage_counts().double_word + with.signs().stage_counts().mp_interval > 0;
+    ++judged;
+  }
+  EXPECT_GT(judged, 150);
+  EXPECT_GT(reached, 30);
+  EXPECT_GT(witnessed, 20);
+}
+
+TEST(ladder, every_stage_reads_one_witness) {
+  // The lines of action of the witness (parallel or meeting, the point in
+  // the triangle or not) decided by the whole cascade and by exact
+  // arithmetic alone: the same, so every stage evaluates the same witness
+  // (the exact frames scale its terms as the scaled frames do, forces.cpp).
+  // The generator's near, degenerate and tangent grasps, read as binary64
+  // and as rationals: those whose filter witness fails (forces null) take
+  // the witness straight from the cascade.
+  int witnessed = 0;
+  for (concur::generate_kind k : {concur::generate_kind::degenerate, concur::generate_kind::tangent,
+                                  concur::generate_kind::near})
+    for (const auto& exact : concur::generate(k, 150, 1))
+      for (const bool as_double : {false, true}) {
+        concur::grasp g = exact;
+        if (as_double) {
+          double p[3][3], n[3][3];
+          for (int i = 0; i < 3; ++i)
+            for (int d = 0; d < 3; ++d) {
+              p[i][d] = exact[i].position[static_cast<std::size_t>(d)].get_d();
+              n[i][d] = exact[i].inward_normal[static_cast<std::size_t>(d)].get_d();
+            }
+          try {
+            g = concur::make_grasp(p, n, exact.friction_coefficient(0).get_d());
+          } catch (const std::invalid_argument&) {
+            continue;
+          }
+        }
+        const prepared cascade(g), alone(g, true, false, false, false);
+        const auto fa = force_closure_of(cascade), fb = force_closure_of(alone);
+        ASSERT_EQ(fa.force_closure, fb.force_closure);
+        if (!fa.witness) continue;
+        EXPECT_EQ(fa.witness->meet, fb.witness->meet);
+        EXPECT_EQ(fa.witness->point_in_triangle, fb.witness->point_in_triangle);
+        witnessed += !fa.witness->forces_inside;
+      }
+  EXPECT_GT(witnessed, 5);  // forces null: the exact witness's lines
+}
+
+TEST(ladder, one_witness_for_numbers_of_mixed_magnitudes) {
+  // A line of compare_outputs.py's mutated corpus (exponents -400 to 400,
+  // mu = 1e400): the double stages decide nothing, the contacts' frame scales
+  // differ by thousands of bits, and the MPFR stage decides four signs.  When
+  // the scaled frames' witness was not the exact frame's (each term scaled
+  // differently), the cascade put the lines' meeting point inside the
+  // triangle and exact arithmetic alone outside.
+  const concur::grasp g = concur::parse_grasp("{\"id\":\"h0\",\"mu\":\"1e400\",\"contacts\":[{\"position\":[\"244017412365089e0\",\"314668236969581e300\",\"862132511034526e300\"],\"normal\":[\"179698809317874e0\",\"897509703388023e-400\",\"156238334271049e400\"]},{\"position\":[\"695190355470621e-300\",\"142650659356799e-400\",\"1997727762809e-300\"],\"normal\":[\"981116440484026e-400\",\"235823792141235e300\",\"242613140208812e400\"]},{\"position\":[\"982242553074010e-300\",\"325726739806733e400\",\"607111661381929e0\"],\"normal\":[\"763172206761103e-400\",\"230560826907298e0\",\"777595103958581e-300\"]}]}");
+  const prepared cascade(g), alone(g, true, false, false, false);
+  const auto fa = force_closure_of(cascade), fb = force_closure_of(alone);
+  ASSERT_TRUE(fa.force_closure);
+  ASSERT_TRUE(fb.force_closure);
+  ASSERT_TRUE(fa.witness && fb.witness);
+  EXPECT_GT(cascade.signs().stage_counts().mp_interval, 0);
+  EXPECT_EQ(fa.witness->meet, fb.witness->meet);
+  EXPECT_EQ(fa.witness->point_in_triangle, fb.witness->point_in_triangle);
+}
