@@ -8,8 +8,8 @@
 // the default judge (criterion, Boolean polygon, force closure), the
 // criterion written plainly on CGAL's sqrt kernel, and the critical friction
 // coefficient exactly (critical_mu) beside the float bisection a user would
-// otherwise write.  Counters give per-grasp
-// medians in microseconds.
+// otherwise write; and how many signs each stage of the cascade settles
+// (sign_stages).  Counters give per-grasp medians in microseconds.
 //
 //   ./build/bench/bench_judge --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -139,6 +139,27 @@ void judge_default(benchmark::State& s) {
 void judge_fast(benchmark::State& s) {
   run(s, [](const input& g) { return concur::judge(g.exact, concur::judge_settings{false}).exists(); });
 }
+/// Where each stage of the sign cascade settles the signs of judge --fast on
+/// each set (docs/math.md 3): totals over the set, counted, not timed.
+void sign_stages(benchmark::State& state) {
+  const auto& in = inputs(static_cast<int>(state.range(0)));
+  concur::judge_result::sign_stages total;
+  for (auto _ : state)
+    for (const input& g : in) {
+      const auto r = concur::judge(g.exact, concur::judge_settings{false});
+      total.filter += r.stages.filter;
+      total.interval += r.stages.interval;
+      total.double_word += r.stages.double_word;
+      total.mp_interval += r.stages.mp_interval;
+      total.exact += r.stages.exact;
+    }
+  state.counters["filter"] = total.filter;
+  state.counters["interval"] = total.interval;
+  state.counters["double_word"] = total.double_word;
+  state.counters["mpfr"] = total.mp_interval;
+  state.counters["exact"] = total.exact;
+  state.SetLabel(set_name(static_cast<int>(state.range(0))));
+}
 /// The "plain CGAL" peer: the criterion written straight on CGAL's sqrt kernel
 /// (Simple_cartesian<CORE::Expr>): Ray_2 intersections and orientation tests.
 void plain_cgal_criterion(benchmark::State& s) {
@@ -204,6 +225,7 @@ BENCHMARK(critical_mu)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(float_reference)->Arg(0)->Threads(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(judge_fast)->Arg(0)->Threads(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(plain_cgal_criterion)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(sign_stages)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
 // The Python comparison (bench/bench_python.py): the grasps of a raw
 // float64 file of N x 19 numbers (positions 3x3, normals 3x3, mu) named by
 // CONCUR_BENCH_ARRAYS, each made from its doubles and judged with the fast

@@ -213,10 +213,12 @@ certified_area area_of(const prepared& pr, const region& r, std::vector<std::siz
   if (const auto v = by_doubles(pr, order, at)) return {*v, "", true};
   const integer_map sc = integer_map_of(pr);
   // Stage 2a: the interval frame's scale at the ladder's precision, built
-  // once per grasp and shared with the signs.
-  const frame<mp_interval>& fm = pr.mp_frame();
-  if (const auto p = mp_points(r, [&](const vertex& v) { return point_of(fm, v); }))
-    if (const auto a = area_from(*p, order, sc, ladder_precision, pr.apex_exponent())) return *a;
+  // once per grasp and shared with the signs (when the ladder pays).
+  if (pr.signs().ladder_pays()) {
+    const frame<mp_interval>& fm = pr.mp_frame();
+    if (const auto p = mp_points(r, [&](const vertex& v) { return point_of(fm, v); }))
+      if (const auto a = area_from(*p, order, sc, ladder_precision, pr.apex_exponent())) return *a;
+  }
   // Stage 2b: the exact frame's points, enclosed at rising precision.
   const frame<element>& f = pr.exact_frame();
   const radicands* rad = f.apex[0].x.r;
@@ -311,7 +313,8 @@ std::optional<certified_xyz> ladder_point_by_mpfr(const prepared& pr, const inte
                                                   const homogeneous_point<mp_interval>& h);
 
 certified_xyz vertex_by_mpfr(const prepared& pr, const vertex& v) {
-  if (const auto p = ladder_point_by_mpfr(pr, integer_map_of(pr), point_of(pr.mp_frame(), v))) return *p;
+  if (pr.signs().ladder_pays())
+    if (const auto p = ladder_point_by_mpfr(pr, integer_map_of(pr), point_of(pr.mp_frame(), v))) return *p;
   if (const auto p = frame_point_by_mpfr(pr, point_of(pr.exact_frame(), v))) return *p;
   certified_xyz out;  // never seen
   out.value = pr.embedding().approx_3d(v.approx[0], v.approx[1], static_cast<int>(pr.apex_exponent()));

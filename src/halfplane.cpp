@@ -36,7 +36,7 @@ std::array<double, 2> approximate(const prepared& pr, const vertex& v, const hom
   }
   if (tight) return r;
   CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // MPFR below, maybe inside an upward_scope
-  {
+  if (pr.signs().ladder_pays()) {
     // The ladder's MPFR frame (the interval frame's scale, shared with the
     // signs): when both ends of a quotient round to one double, that double
     // is the quotient correctly rounded.

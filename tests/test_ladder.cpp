@@ -264,7 +264,7 @@ std::vector<concur::grasp> ladder_grasps() {
   std::vector<concur::grasp> out;
   for (concur::generate_kind k : {concur::generate_kind::near, concur::generate_kind::degenerate,
                                   concur::generate_kind::tangent, concur::generate_kind::fc_tie})
-    for (const auto& g : concur::generate(k, 60, 13)) out.push_back(g);
+    for (const auto& g : concur::generate(k, k == concur::generate_kind::near ? 150 : 60, 13)) out.push_back(g);
   std::mt19937_64 rng(29);
   std::uniform_real_distribution<double> x(-4, 4);
   std::uniform_int_distribution<int> e(-200, 200);
@@ -291,7 +291,7 @@ std::vector<concur::grasp> ladder_grasps() {
     } catch (const std::exception&) {
     }
   }
-  while (out.size() < 340) {
+  while (out.size() < 430) {
     double p[3][3], n[3][3];
     const double s = std::ldexp(1.0, e(rng));
     for (int i = 0; i < 3; ++i)
@@ -348,6 +348,17 @@ TEST(ladder, frames_enclose_the_exact_frame) {
   EXPECT_GT(entries, 2500);
 }
 
+namespace {
+/// A vertex's point in any frame (point_against_line's Point).
+struct vertex_at {
+  const vertex* v;
+  template <class F>
+  homogeneous_point<F> of(const frame<F>& f) const {
+    return point_of(f, *v);
+  }
+};
+}  // namespace
+
 TEST(ladder, signs_are_the_exact_ones_in_every_rounding_mode) {
   // Every criterion and half-plane sign of every grasp, through the cascade
   // with the ladder (each caller rounding mode) and without it (exact after
@@ -382,6 +393,25 @@ TEST(ladder, signs_are_the_exact_ones_in_every_rounding_mode) {
               return pr.signs().sign(apex_and_ray{apex_and_ray::off_line, p, q, side(s)});
             });
           }
+    // The vertices of T and of T with the triangle (computed exactly, without
+    // the ladder) against every boundary line, and their turns: the signs of
+    // the polygons, whose near ties reach the MPFR stage.
+    const exact_regions regions = regions_of(without);
+    std::vector<const region*> both = {&regions.concurrent, &regions.equilibrium};
+    for (const region* r : both)
+      for (std::size_t a = 0; a < r->vertices.size(); ++a) {
+        const vertex* va = &r->vertices[a];
+        for (const hp_line& h : sector_and_edge_lines())
+          signs.push_back([=](const prepared& p) {
+            const vertex_at point{va};
+            return p.signs().sign(point_against_line<vertex_at>{h, &point});
+          });
+        for (std::size_t b = a + 1; b < r->vertices.size(); ++b)
+          for (std::size_t c = b + 1; c < r->vertices.size(); ++c) {
+            const vertex *vb = &r->vertices[b], *vc = &r->vertices[c];
+            signs.push_back([=](const prepared& p) { return p.signs().sign(vertices_orientation{va, vb, vc}); });
+          }
+      }
     for (const auto& sign : signs) {
       std::fesetround(mode);
       const certified_sign a = sign(with);
@@ -397,8 +427,8 @@ TEST(ladder, signs_are_the_exact_ones_in_every_rounding_mode) {
     settled.exact += c.exact;
   }
   EXPECT_GT(compared, 30000);
-  EXPECT_GT(settled.double_word, 100);
-  EXPECT_GT(settled.mp_interval, 10);
+  EXPECT_GT(settled.double_word, 200);
+  EXPECT_GT(settled.mp_interval, 200);
   std::printf("compared %d signs; double word %d, MPFR %d, exact %d\n", compared, settled.double_word,
               settled.mp_interval, settled.exact);
 }

@@ -15,8 +15,12 @@ namespace concur::detail {
 
 class planar_data;
 
-/// The MPFR intervals' precision (bits): docs/math.md 3b says why.
+/// The MPFR intervals' precision (bits): docs/math.md 3 says why.
 constexpr long ladder_precision = 320;
+/// The signs of a grasp go through the ladder when its exact frame's
+/// integers (apexes, s, w sqrt D) have more bits than this; below, the exact
+/// stage is cheaper than the ladder's frames (docs/performance.md).
+constexpr long ladder_bits = 256;
 
 /// The frame of `data` in MPFR intervals of ladder_precision bits, enclosing
 /// its exact frame scaled as its interval frame.  Needs the integer data.

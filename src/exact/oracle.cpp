@@ -2,6 +2,8 @@
 // on first use.
 #include "exact/oracle.hpp"
 
+#include <algorithm>
+
 namespace concur::detail {
 
 sign_oracle::sign_oracle(const planar_data& data, bool filter, bool ladder, bool interval_stage)
@@ -16,6 +18,22 @@ sign_oracle::sign_oracle(const planar_data& data, bool filter, bool ladder, bool
       filter_frame_.dir[i][sd] = {filter_input(fi.dir[i][sd].x, ok), filter_input(fi.dir[i][sd].y, ok)};
   }
   filter_ok_ = ok;
+}
+
+bool sign_oracle::ladder_pays() const {
+  if (ladder_pays_ < 0) {
+    auto bits = [](const mpz_class& z) { return static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2)); };
+    long most = 0;
+    for (int i = 0; i < 3; ++i) {
+      for (const mpz_class& a : data_.apex(i)) most = std::max(most, bits(a));
+      const sector_exact& se = data_.exact_sector(i);
+      for (int c = 0; c < 2; ++c)
+        most = std::max({most, bits(se.s[static_cast<std::size_t>(c)]),
+                         bits(se.w[static_cast<std::size_t>(c)]) + bits(se.d) / 2});
+    }
+    ladder_pays_ = most > ladder_bits ? 1 : 0;
+  }
+  return ladder_pays_ == 1;
 }
 
 const frame<double_word>* sign_oracle::double_word_frame() const {

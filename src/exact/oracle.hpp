@@ -125,6 +125,10 @@ class sign_oracle {
   /// ladder_precision bits (the ladder's last stage before exact
   /// arithmetic), built on first use; requires all sectors.
   const frame<mp_interval>* mp_frame() const;
+  /// Whether the ladder is worth its frames for this grasp: the exact
+  /// frame's integers exceed ladder_bits (below, exact arithmetic costs
+  /// less than building the ladder's frames; docs/performance.md).
+  bool ladder_pays() const;
   /// The exact frame over plain integers, when every direction is rational
   /// (planar_data::rational_directions()).
   const frame<exact_int>& rational_frame() const;
@@ -164,7 +168,7 @@ class sign_oracle {
         return certified_sign::proved(s.value(), false);
       }
     }
-    if (const frame<double_word>* dw = ladder_ ? double_word_frame() : nullptr) {
+    if (const frame<double_word>* dw = ladder_ && ladder_pays() ? double_word_frame() : nullptr) {
       // A sign settled here is beyond the double stages: a near tie, as for
       // the exact stage (the tie levels do not depend on the ladder).
       const nearest_rounding nearest;
@@ -174,7 +178,7 @@ class sign_oracle {
         return certified_sign::proved(s.value(), true);
       }
     }
-    if (const frame<mp_interval>* mp = ladder_ ? mp_frame() : nullptr) {
+    if (const frame<mp_interval>* mp = ladder_ && ladder_pays() ? mp_frame() : nullptr) {
       const uncertain_sign s = mp_interval_sign(pred(*mp));
       if (s.is_certain()) {
         ++counts_.mp_interval;
@@ -205,6 +209,7 @@ class sign_oracle {
   mutable std::unique_ptr<frame<exact_int>> rational_frame_;
   mutable std::unique_ptr<frame<double_word>> double_word_;
   mutable bool double_word_tried_ = false;
+  mutable signed char ladder_pays_ = -1;  ///< unknown until first asked
   mutable std::unique_ptr<frame<mp_interval>> mp_;
   mutable sign_stage_counts counts_;
   mutable int upward_depth_ = 0;
