@@ -308,14 +308,15 @@ std::optional<std::array<double, 3>> vertex_by_doubles(const interval_map& m, co
 }
 
 /// Stage 2 for one point P / W of the exact frame (nothing if 16,384 bits do not settle it).
-std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const homogeneous_point<element>& h);
+std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const integer_map& m,
+                                                 const homogeneous_point<element>& h);
 std::optional<certified_xyz> ladder_point_by_mpfr(const prepared& pr, const integer_map& m,
                                                   const homogeneous_point<mp_interval>& h);
 
-certified_xyz vertex_by_mpfr(const prepared& pr, const vertex& v) {
+certified_xyz vertex_by_mpfr(const prepared& pr, const integer_map& m, const vertex& v) {
   if (pr.signs().ladder_pays())
-    if (const auto p = ladder_point_by_mpfr(pr, integer_map_of(pr), point_of(pr.mp_frame(), v))) return *p;
-  if (const auto p = frame_point_by_mpfr(pr, point_of(pr.exact_frame(), v))) return *p;
+    if (const auto p = ladder_point_by_mpfr(pr, m, point_of(pr.mp_frame(), v))) return *p;
+  if (const auto p = frame_point_by_mpfr(pr, m, point_of(pr.exact_frame(), v))) return *p;
   certified_xyz out;  // never seen
   out.value = pr.embedding().approx_3d(v.approx[0], v.approx[1], static_cast<int>(pr.apex_exponent()));
   return out;
@@ -337,8 +338,12 @@ std::vector<certified_xyz> vertices_of(const prepared& pr, const region& r, cons
           done[k] = true;
         }
   }
+  std::optional<integer_map> m;  // once, for the vertices the doubles leave
   for (std::size_t k = 0; k < which.size(); ++k)
-    if (!done[k]) out[k] = vertex_by_mpfr(pr, r.vertices[which[k]]);
+    if (!done[k]) {
+      if (!m) m = integer_map_of(pr);
+      out[k] = vertex_by_mpfr(pr, *m, r.vertices[which[k]]);
+    }
   return out;
 }
 
@@ -418,8 +423,8 @@ std::optional<certified_xyz> ladder_point_by_mpfr(const prepared& pr, const inte
                       true);
 }
 
-std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const homogeneous_point<element>& h) {
-  const integer_map m = integer_map_of(pr);
+std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const integer_map& m,
+                                                 const homogeneous_point<element>& h) {
   const radicands* rad = pr.exact_frame().apex[0].x.r;
   for (long prec = 128; prec <= 16384; prec *= 2) {
     std::array<std::optional<mp_interval>, 3> roots;
@@ -447,7 +452,7 @@ std::optional<certified_xyz> certified_point(const prepared& pr, const homogeneo
         return out;
       }
   }
-  return frame_point_by_mpfr(pr, exact());
+  return frame_point_by_mpfr(pr, integer_map_of(pr), exact());
 }
 
 }  // namespace concur::detail

@@ -15,9 +15,9 @@ namespace concur::detail {
 namespace {
 
 /// The double-word input of a real x known to lie in the MPFR interval v
-/// (double_word.hpp's conditions): h = RN(c), l = RN(c - h) for the centre c
-/// of v, so |x - (h + l)| <= w / 2 + 2^-105 |h| with w >= hi - lo, and
-/// m = max(|h| (1 + 2^-52), 2^96 w, 2^-60), rounded up, gives
+/// (double_word.hpp's conditions): h = RN(lo), l = RN(lo - h), so
+/// |x - (h + l)| <= w + 2^-105 |h| with w >= hi - lo, and
+/// m = max(|h| (1 + 2^-52), 2^97 w, 2^-60), rounded up, gives
 /// |x - (h + l)| <= 2^-96 m and |x| <= m (1 - 2^-53 + 2^-97) <= m.
 /// Rounding to nearest.
 double_word to_input(const mp_interval& v, bool& ok) {
@@ -26,26 +26,22 @@ double_word to_input(const mp_interval& v, bool& ok) {
     ok = false;
     return {};
   }
-  mpfr_t c, w;
-  mpfr_init2(c, v.precision() + 1);
-  mpfr_init2(w, 53);
-  mpfr_add(c, v.lo(), v.hi(), MPFR_RNDN);  // exact at one more bit
-  mpfr_div_2ui(c, c, 1, MPFR_RNDN);
-  mpfr_sub(w, v.hi(), v.lo(), MPFR_RNDU);
-  const double width = mpfr_get_d(w, MPFR_RNDU);
-  double h = mpfr_get_d(c, MPFR_RNDN), l = 0;
-  if (!(std::fabs(h) >= 0x1p-800)) h = 0;  // |x| < 2^-799 + w / 2 <= 2^-96 m
+  // From the lower end c = lo (no allocation: the scratch interval's ends
+  // live inside it): |x - (h + l)| <= w + 2^-105 |h|, so m takes 2^97 w.
+  mp_interval scratch(v.precision());
+  mpfr_sub(scratch.lo_mut(), v.hi(), v.lo(), MPFR_RNDU);
+  const double width = mpfr_get_d(scratch.lo_mut(), MPFR_RNDU);
+  double h = mpfr_get_d(v.lo(), MPFR_RNDN), l = 0;
+  if (!(std::fabs(h) >= 0x1p-800)) h = 0;  // |x| < 2^-799 + w <= 2^-96 m
   else {
-    mpfr_sub_d(c, c, h, MPFR_RNDN);  // exact: c - h fits in c's bits
-    l = mpfr_get_d(c, MPFR_RNDN);
+    mpfr_sub_d(scratch.lo_mut(), v.lo(), h, MPFR_RNDN);  // exact: lo - h fits in lo's bits
+    l = mpfr_get_d(scratch.lo_mut(), MPFR_RNDN);
   }
-  mpfr_clear(c);
-  mpfr_clear(w);
   if (!(std::fabs(h) < 0x1p800) || !(width < 0x1p700)) {
     ok = false;
     return {};
   }
-  const double m = std::max({std::fabs(h) * (1 + 0x1p-52), width * 0x1p96, 0x1p-60});
+  const double m = std::max({std::fabs(h) * (1 + 0x1p-52), width * 0x1p97, 0x1p-60});
   return {h, l, std::nextafter(m, HUGE_VAL), 64};
 }
 

@@ -132,6 +132,9 @@ class mp_interval {
   }
   long precision() const { return mpfr_get_prec(lo_); }
   mpfr_srcptr lo() const { return lo_; }
+  /// The lower end as scratch space (callers that use an interval as
+  /// allocation-free temporary storage).
+  mpfr_ptr lo_mut() { return lo_; }
   mpfr_srcptr hi() const { return hi_; }
 
  private:
