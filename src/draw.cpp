@@ -160,7 +160,7 @@ scene build_scene(const detail::judgment& j) {
       }
     }
   }
-  if (r.forces.witness) {
+  if (r.forces.witness && r.forces.witness->forces_inside) {  // forces null: nothing to draw
     for (int i = 0; i < 3; ++i) {
       const auto& v = r.forces.witness->forces[i];
       s.force[i] = rotate({v[0] * axes[0][0] + v[1] * axes[0][1] + v[2] * axes[0][2],
@@ -428,8 +428,9 @@ std::string svg_of(const scene& s, const judge_result& r, const std::array<doubl
     } else
       o << line_svg(v, s.equilibrium.front(), s.equilibrium.back(), attrs + " stroke-linecap=\"round\"") << "\n";
   }
-  // Witness forces: lines of action, then arrows at the contacts.
-  if (r.forces.witness) {
+  // Witness forces: lines of action, then arrows at the contacts (when
+  // printed: forces null draws none).
+  if (r.forces.witness && r.forces.witness->forces_inside) {
     for (int i = 0; i < 3; ++i) {
       const pt d = unit(s.force[i]);
       o << line_svg(v, s.apex[i] - reach * d, s.apex[i] + reach * d,
@@ -534,7 +535,10 @@ std::string svg_of(const scene& s, const judge_result& r, const std::array<doubl
     y += 21;
   }
   heading("Internal forces");
-  if (r.forces.witness) {
+  if (r.forces.witness && !r.forces.witness->forces_inside) {
+    text(legend_x, "force closure: no witness in doubles (not drawn)");
+    y += 20;
+  } else if (r.forces.witness) {
     o << "<line x1=\"" << legend_x << "\" y1=\"" << y << "\" x2=\"" << legend_x + 22 << "\" y2=\"" << y
       << "\" stroke=\"#000\" stroke-width=\"2.4\" marker-end=\"url(#arrow)\"/>\n";
     text(legend_x + 30, "witness forces (force closure)");

@@ -331,3 +331,30 @@ def test_pyramid_sectors_are_drawn_and_named(tmp_path):
     touch = (out / "touch.svg").read_text()
     assert "S1 tangent: the plane touches the 4-edge pyramid" in touch
     assert 'class="ray tangent" data-contact="1"' in touch
+
+
+def test_no_forces_drawn_where_none_are_printed(tmp_path):
+    # Where force closure holds but no triple of doubles lies strictly inside
+    # the cones (`forces` null), the picture draws no forces and no lines of
+    # action (it drew the failed candidate's, or zero-length lines), and says
+    # why; where forces are printed, three of each are drawn.
+    src = tmp_path / "g.jsonl"
+    src.write_text(run("generate", "--kind", "degenerate", "--count", "150", "--seed", "1").stdout)
+    judged = [json.loads(l) for l in run("judge", "--as-double", str(src)).stdout.splitlines()]
+    out = tmp_path / "svg"
+    lines = [json.loads(l) for l in run("draw", "--as-double", str(src), "--out", str(out)).stdout.splitlines()]
+    none = printed = 0
+    for j, d in zip(judged, lines):
+        if not j.get("force_closure"):
+            continue
+        root = ET.parse(d["svg"]).getroot()
+        classes = [e.get("class", "") for e in root.iter()]
+        text = " ".join(t.text or "" for t in root.iter(SVG + "text"))
+        if j["internal_force"]["forces"] is None:
+            none += 1
+            assert "action" not in classes and "force" not in classes, d["svg"]
+            assert "no witness in doubles" in text
+        else:
+            printed += 1
+            assert classes.count("action") == 3 and classes.count("force") == 3
+    assert none >= 3 and printed >= 10
