@@ -4,9 +4,33 @@
 #include <concur/grasp.hpp>
 
 #include <array>
+#include <cmath>
 #include <random>
+#include <stdexcept>
+#include <vector>
 
 namespace concur::test {
+
+/// Grasps of doubles appended to `out` until it holds `size`: coordinates
+/// and normals uniform in [-4, 4], positions scaled by 2^e with e uniform in
+/// [-range, range], mu = |x| / 2 (collinear draws skipped).
+inline void add_random_double_grasps(std::vector<grasp>& out, std::size_t size, std::mt19937_64& rng, int range) {
+  std::uniform_real_distribution<double> x(-4, 4);
+  std::uniform_int_distribution<int> e(-range, range);
+  while (out.size() < size) {
+    double p[3][3], n[3][3];
+    const double s = std::ldexp(1.0, e(rng));
+    for (int i = 0; i < 3; ++i)
+      for (int d = 0; d < 3; ++d) {
+        p[i][d] = s * x(rng);
+        n[i][d] = x(rng);
+      }
+    try {
+      out.push_back(make_grasp(p, n, std::fabs(x(rng)) / 2));
+    } catch (const std::invalid_argument&) {
+    }
+  }
+}
 
 inline contact planar(rational x, rational y, rational nx, rational ny,
                       std::optional<rational> mu = std::nullopt) {

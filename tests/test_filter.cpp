@@ -202,21 +202,7 @@ namespace {
 std::vector<concur::grasp> judged_grasps() {
   std::vector<concur::grasp> out;
   std::mt19937_64 rng(23);
-  std::uniform_real_distribution<double> x(-4, 4);
-  std::uniform_int_distribution<int> e(-30, 30);
-  while (out.size() < 300) {
-    double p[3][3], n[3][3];
-    const double s = std::ldexp(1.0, e(rng));
-    for (int i = 0; i < 3; ++i)
-      for (int d = 0; d < 3; ++d) {
-        p[i][d] = s * x(rng);
-        n[i][d] = x(rng);
-      }
-    try {
-      out.push_back(concur::make_grasp(p, n, std::fabs(x(rng)) / 2));
-    } catch (const std::invalid_argument&) {
-    }
-  }
+  concur::test::add_random_double_grasps(out, 300, rng, 30);
   for (concur::generate_kind k : {concur::generate_kind::degenerate, concur::generate_kind::near})
     for (const auto& g : concur::generate(k, 150, 9)) out.push_back(g);
   concur::test::random_grasps gen(31);

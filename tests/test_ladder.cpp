@@ -208,7 +208,8 @@ TEST(double_word, operations_keep_their_error_bound) {
       const mpq_class t = mpq_class(c.w.e) * pow2(-102) * (1 + pow2(-90));
       ASSERT_LE(abs(v - c.x), t * c.f) << "trial " << trial << " step " << step;
       ASSERT_GE(mpq_class(c.w.m), c.f * (1 - mpq_class(c.w.e) * pow2(-52)));  // m >= F (1 - 2^-53)^e
-      ASSERT_LE(std::fabs(c.w.lo), std::ldexp(1.0, std::ilogb(c.w.hi) - 53));  // a normalised word
+      if (c.w.hi == 0) ASSERT_EQ(c.w.lo, 0);  // a normalised word
+      else ASSERT_LE(std::fabs(c.w.lo), std::ldexp(1.0, std::ilogb(c.w.hi) - 53));
       pool.push_back(c);
     }
   }
@@ -266,8 +267,6 @@ std::vector<concur::grasp> ladder_grasps() {
                                   concur::generate_kind::tangent, concur::generate_kind::fc_tie})
     for (const auto& g : concur::generate(k, k == concur::generate_kind::near ? 150 : 60, 13)) out.push_back(g);
   std::mt19937_64 rng(29);
-  std::uniform_real_distribution<double> x(-4, 4);
-  std::uniform_int_distribution<int> e(-200, 200);
   // Numbers of widely mixed magnitudes (exponents -400 to 400 within one
   // grasp, beyond binary64): the double stages decide nothing, the frames'
   // scales differ by thousands of bits between contacts.
@@ -291,19 +290,7 @@ std::vector<concur::grasp> ladder_grasps() {
     } catch (const std::exception&) {
     }
   }
-  while (out.size() < 430) {
-    double p[3][3], n[3][3];
-    const double s = std::ldexp(1.0, e(rng));
-    for (int i = 0; i < 3; ++i)
-      for (int d = 0; d < 3; ++d) {
-        p[i][d] = s * x(rng);
-        n[i][d] = x(rng);
-      }
-    try {
-      out.push_back(concur::make_grasp(p, n, std::fabs(x(rng)) / 2));
-    } catch (const std::invalid_argument&) {
-    }
-  }
+  concur::test::add_random_double_grasps(out, 430, rng, 200);
   return out;
 }
 

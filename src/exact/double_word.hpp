@@ -37,10 +37,9 @@
 /// (tests/test_double_word.cpp checks it against rationals, the caller in
 /// every rounding mode).
 
-#include <CGAL/FPU.h>
-
 #include <cmath>
 
+#include "exact/rounding.hpp"
 #include "exact/sign.hpp"
 
 namespace concur::detail {
@@ -115,22 +114,5 @@ inline double_word double_word_exact(double d, bool& ok) {
   if (d == 0) return {};
   return {d, 0, std::fmax(std::fabs(d), 0x1p-60), 64};
 }
-
-/// Rounding to nearest to the end of the scope (switching only when needed).
-class nearest_rounding {
- public:
-  nearest_rounding() : old_(CGAL::FPU_get_cw()), set_(old_ != CGAL_FE_TONEAREST) {
-    if (set_) CGAL::FPU_set_cw(CGAL_FE_TONEAREST);
-  }
-  ~nearest_rounding() {
-    if (set_) CGAL::FPU_set_cw(old_);
-  }
-  nearest_rounding(const nearest_rounding&) = delete;
-  nearest_rounding& operator=(const nearest_rounding&) = delete;
-
- private:
-  CGAL::FPU_CW_t old_;
-  bool set_;
-};
 
 }  // namespace concur::detail

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "exact/rounding.hpp"
 #include "exact/sign.hpp"
 
 namespace concur::detail {
@@ -148,25 +149,6 @@ using bits = long long __attribute__((vector_size(16)));
 /// The filter's input for an exact real known to lie in `x`; call with the
 /// rounding mode upward.  `ok` is cleared when x is not finite.
 filtered filter_input(const interval& x, bool& ok);
-
-/// Rounding upward to the end of the scope; switches (and switches back) only
-/// when the mode is not upward already, since a switch costs several interval
-/// operations.
-class upward_rounding {
- public:
-  upward_rounding() : old_(CGAL::FPU_get_cw()), set_(old_ != CGAL_FE_UPWARD) {
-    if (set_) CGAL::FPU_set_cw(CGAL_FE_UPWARD);
-  }
-  ~upward_rounding() {
-    if (set_) CGAL::FPU_set_cw(old_);
-  }
-  upward_rounding(const upward_rounding&) = delete;
-  upward_rounding& operator=(const upward_rounding&) = delete;
-
- private:
-  CGAL::FPU_CW_t old_;
-  bool set_;
-};
 
 /// The centre of an interval (an approximation of what it encloses).
 inline double midpoint(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
