@@ -1,15 +1,53 @@
 #pragma once
-// Shared helpers for the tests: grasp builders and seeded random grasps.
+// Shared helpers for the tests: grasp builders, seeded random grasps, the
+// predicates' expression shapes and the rounding modes.
 
 #include <concur/grasp.hpp>
 
 #include <array>
+#include <cfenv>
+#include <functional>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <vector>
 
 namespace concur::test {
+
+/// The four rounding modes a caller may be in.
+constexpr int rounding_modes[] = {FE_TONEAREST, FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO};
+
+/// The expression shapes of the library's predicates, over any number type
+/// (the filter's and the double word's tests):
+/// cross products, a 3x3 determinant, sums of products with cancellation,
+/// products of degree 12 (the deepest a judgment takes), exact zeros.
+template <class T>
+std::vector<std::function<T(const std::vector<T>&)>> predicate_shapes() {
+  using V = std::vector<T>;
+  return {
+      [](const V& x) -> T { return x[0] * x[1] - x[2] * x[3]; },
+      [](const V& x) -> T { return x[0] * x[1] - x[1] * x[0]; },  // exactly 0
+      [](const V& x) -> T { return (x[0] + x[1]) * (x[0] - x[1]) - (x[0] * x[0] - x[1] * x[1]); },  // exactly 0
+      [](const V& x) -> T {
+        return x[0] * (x[4] * x[8] - x[5] * x[7]) - x[1] * (x[3] * x[8] - x[5] * x[6]) + x[2] * (x[3] * x[7] - x[4] * x[6]);
+      },
+      [](const V& x) -> T {
+        T p = x[0], q = x[6];
+        for (int i = 1; i < 6; ++i) {
+          p = p * x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i)];
+          q = q * x[static_cast<std::size_t>(i + 6)] * x[static_cast<std::size_t>(i + 6)];
+        }
+        return p * x[11] - q * x[5];  // degree 12
+      },
+      [](const V& x) -> T {
+        T s = x[0] * x[1];
+        for (int i = 1; i < 11; ++i) s = s - x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i + 1)];
+        return s;
+      },
+      [](const V& x) -> T { return (x[0] * x[1] - x[2] * x[3]) * (x[4] * x[5] - x[6] * x[7]) + x[8] * x[9] * x[10] * x[11]; },
+  };
+}
+
 
 /// Grasps of doubles appended to `out` until it holds `size`: coordinates
 /// and normals uniform in [-4, 4], positions scaled by 2^e with e uniform in

@@ -56,45 +56,15 @@ input random_input(std::mt19937_64& rng) {
   return make_input(std::nextafter(c - w, -HUGE_VAL), std::nextafter(c + w, HUGE_VAL));
 }
 
-/// The expression shapes of the library's predicates, over any number type:
-/// cross products, a 3x3 determinant, sums of products with cancellation,
-/// products of degree 12 (the deepest a judgment takes), exact zeros.
-template <class T>
-std::vector<std::function<T(const std::vector<T>&)>> shapes() {
-  using V = std::vector<T>;
-  return {
-      [](const V& x) -> T { return x[0] * x[1] - x[2] * x[3]; },
-      [](const V& x) -> T { return x[0] * x[1] - x[1] * x[0]; },  // exactly 0
-      [](const V& x) -> T { return (x[0] + x[1]) * (x[0] - x[1]) - (x[0] * x[0] - x[1] * x[1]); },  // exactly 0
-      [](const V& x) -> T {
-        return x[0] * (x[4] * x[8] - x[5] * x[7]) - x[1] * (x[3] * x[8] - x[5] * x[6]) + x[2] * (x[3] * x[7] - x[4] * x[6]);
-      },
-      [](const V& x) -> T {
-        T p = x[0], q = x[6];
-        for (int i = 1; i < 6; ++i) {
-          p = p * x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i)];
-          q = q * x[static_cast<std::size_t>(i + 6)] * x[static_cast<std::size_t>(i + 6)];
-        }
-        return p * x[11] - q * x[5];  // degree 12
-      },
-      [](const V& x) -> T {
-        T s = x[0] * x[1];
-        for (int i = 1; i < 11; ++i) s = s - x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i + 1)];
-        return s;
-      },
-      [](const V& x) -> T { return (x[0] * x[1] - x[2] * x[3]) * (x[4] * x[5] - x[6] * x[7]) + x[8] * x[9] * x[10] * x[11]; },
-  };
-}
-
-constexpr int rounding_modes[] = {FE_TONEAREST, FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO};
+using concur::test::rounding_modes;
 
 }  // namespace
 
 TEST(filter, claimed_signs_are_exact_for_every_real_in_the_inputs) {
   std::mt19937_64 rng(11);
   std::uniform_int_distribution<int> coin(0, 1);
-  const auto fs = shapes<filtered>();
-  const auto qs = shapes<mpq_class>();
+  const auto fs = concur::test::predicate_shapes<filtered>();
+  const auto qs = concur::test::predicate_shapes<mpq_class>();
   int decided = 0, zeros = 0, open = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     std::vector<input> in;

@@ -28,7 +28,7 @@ using concur::test::proved;
 
 namespace {
 
-constexpr int rounding_modes[] = {FE_TONEAREST, FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO};
+using concur::test::rounding_modes;
 
 /// An input of the double-word stage and the reals it stands for: the word
 /// h + l itself and the two ends of its allowed error, h + l -+ 2^-96 m
@@ -76,35 +76,6 @@ input random_input(std::mt19937_64& rng) {
   return in;
 }
 
-/// The predicates' expression shapes (test_filter.cpp's): cross products,
-/// a 3x3 determinant, cancelling sums, degree 12, exact zeros.
-template <class T>
-std::vector<std::function<T(const std::vector<T>&)>> shapes() {
-  using V = std::vector<T>;
-  return {
-      [](const V& x) -> T { return x[0] * x[1] - x[2] * x[3]; },
-      [](const V& x) -> T { return x[0] * x[1] - x[1] * x[0]; },
-      [](const V& x) -> T { return (x[0] + x[1]) * (x[0] - x[1]) - (x[0] * x[0] - x[1] * x[1]); },
-      [](const V& x) -> T {
-        return x[0] * (x[4] * x[8] - x[5] * x[7]) - x[1] * (x[3] * x[8] - x[5] * x[6]) + x[2] * (x[3] * x[7] - x[4] * x[6]);
-      },
-      [](const V& x) -> T {
-        T p = x[0], q = x[6];
-        for (int i = 1; i < 6; ++i) {
-          p = p * x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i)];
-          q = q * x[static_cast<std::size_t>(i + 6)] * x[static_cast<std::size_t>(i + 6)];
-        }
-        return p * x[11] - q * x[5];
-      },
-      [](const V& x) -> T {
-        T s = x[0] * x[1];
-        for (int i = 1; i < 11; ++i) s = s - x[static_cast<std::size_t>(i)] * x[static_cast<std::size_t>(i + 1)];
-        return s;
-      },
-      [](const V& x) -> T { return (x[0] * x[1] - x[2] * x[3]) * (x[4] * x[5] - x[6] * x[7]) + x[8] * x[9] * x[10] * x[11]; },
-  };
-}
-
 /// The stage's sign, in rounding to nearest whatever the caller's mode.
 template <class Shape>
 std::optional<int> claimed(const Shape& shape, const std::vector<double_word>& w) {
@@ -117,8 +88,8 @@ std::optional<int> claimed(const Shape& shape, const std::vector<double_word>& w
 TEST(double_word, claimed_signs_are_exact_for_every_real_within_the_bound) {
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> coin(0, 1);
-  const auto ws = shapes<double_word>();
-  const auto qs = shapes<mpq_class>();
+  const auto ws = concur::test::predicate_shapes<double_word>();
+  const auto qs = concur::test::predicate_shapes<mpq_class>();
   int decided = 0, zeros = 0, open = 0, beyond_doubles = 0;
   for (int trial = 0; trial < 20000; ++trial) {
     std::vector<input> in;
