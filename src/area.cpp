@@ -194,13 +194,14 @@ std::optional<certified_area> area_from(const std::vector<mp_point>& p, std::vec
   return out;
 }
 
-/// The points P / W of r's vertices in `f`, or nothing where a W holds 0.
+/// The points P / W of the n vertices, point(k) giving vertex k's in MPFR
+/// intervals, or nothing where a W holds 0.
 template <class Point>
-std::optional<std::vector<mp_point>> mp_points(const region& r, Point&& point) {
+std::optional<std::vector<mp_point>> mp_points(std::size_t n, Point&& point) {
   std::vector<mp_point> p;
-  p.reserve(r.vertices.size());
-  for (const vertex& v : r.vertices) {
-    const homogeneous_point<mp_interval> h = point(v);
+  p.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const homogeneous_point<mp_interval> h = point(k);
     if (h.w.contains_zero()) return std::nullopt;
     p.push_back({h.x / h.w, h.y / h.w});
   }
@@ -216,7 +217,7 @@ certified_area area_of(const prepared& pr, const region& r, std::vector<std::siz
   // once per grasp and shared with the signs (when the ladder pays).
   if (pr.signs().ladder_pays()) {
     const frame<mp_interval>& fm = pr.mp_frame();
-    if (const auto p = mp_points(r, [&](const vertex& v) { return point_of(fm, v); }))
+    if (const auto p = mp_points(r.vertices.size(), [&](std::size_t k) { return point_of(fm, r.vertices[k]); }))
       if (const auto a = area_from(*p, order, sc, ladder_precision, pr.apex_exponent())) return *a;
   }
   // Stage 2b: the exact frame's points, enclosed at rising precision.
@@ -229,9 +230,8 @@ certified_area area_of(const prepared& pr, const region& r, std::vector<std::siz
     std::array<std::optional<mp_interval>, 3> roots;
     for (int k = 0; k < 3; ++k)
       roots[k] = mp_interval::of(static_cast<mpq_class>(rad->product[1 << k]).get_num(), prec).sqrt();
-    std::size_t i = 0;
-    const auto p = mp_points(r, [&](const vertex&) {
-      const homogeneous_point<element>& h = exact[i++];
+    const auto p = mp_points(exact.size(), [&](std::size_t k) {
+      const homogeneous_point<element>& h = exact[k];
       return homogeneous_point<mp_interval>{enclose_mp(h.x, roots, prec), enclose_mp(h.y, roots, prec),
                                             enclose_mp(h.w, roots, prec)};
     });

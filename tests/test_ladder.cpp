@@ -7,6 +7,7 @@
 
 #include <CGAL/gmpxx.h>
 
+#include <algorithm>
 #include <array>
 #include <cfenv>
 #include <cmath>
@@ -43,6 +44,14 @@ mpq_class pow2(int e) {
   if (e >= 0) mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
   else mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
   return r;
+}
+
+/// The dyadic value of an MPFR number, exactly.
+mpq_class exact_value(mpfr_srcptr x) {
+  if (mpfr_zero_p(x)) return 0;  // (its exponent is MPFR's least)
+  mpz_class z;
+  const long e = mpfr_get_z_2exp(z.get_mpz_t(), x);
+  return mpq_class(z) * pow2(static_cast<int>(e));
 }
 
 /// Random words of every sort the frames produce: exponents from 2^-80 (below
@@ -186,6 +195,29 @@ TEST(double_word, operations_keep_their_error_bound) {
   }
 }
 
+TEST(mp_interval, products_are_the_hull_of_the_end_products) {
+  // Every sign case of the factors (each end of one sign, or holding 0), on
+  // small integers whose products are exact at 64 bits: the product is
+  // exactly [min, max] of the four end products.
+  std::mt19937_64 rng(17);
+  std::uniform_int_distribution<int> v(-9, 9);
+  int cases[3][3] = {};
+  for (int trial = 0; trial < 4000; ++trial) {
+    int al = v(rng), ah = v(rng), bl = v(rng), bh = v(rng);
+    if (al > ah) std::swap(al, ah);
+    if (bl > bh) std::swap(bl, bh);
+    const mp_interval a = mp_interval::between(al, ah, 64), b = mp_interval::between(bl, bh, 64);
+    const mp_interval p = a * b;
+    const int ends[] = {al * bl, al * bh, ah * bl, ah * bh};
+    ASSERT_EQ(exact_value(p.lo()), *std::min_element(ends, ends + 4)) << al << " " << ah << " " << bl << " " << bh;
+    ASSERT_EQ(exact_value(p.hi()), *std::max_element(ends, ends + 4)) << al << " " << ah << " " << bl << " " << bh;
+    auto sign_case = [](int lo, int hi) { return lo >= 0 ? 0 : hi <= 0 ? 1 : 2; };
+    ++cases[sign_case(al, ah)][sign_case(bl, bh)];
+  }
+  for (const auto& row : cases)
+    for (int c : row) EXPECT_GT(c, 50);  // every pair of sign cases met
+}
+
 TEST(double_word, error_count_bounds_the_degree) {
   bool ok = true;
   input one;
@@ -212,14 +244,6 @@ int sign_with_root(const mpz_class& a, const mpz_class& b, const mpz_class& d) {
   if (sb == 0) return sa;
   if (sa == 0 || sa == sb) return sa != 0 ? sa : sb;
   return sa * sgn(mpz_class(a * a - b * b * d));
-}
-
-/// The dyadic value of an MPFR number, exactly.
-mpq_class exact_value(mpfr_srcptr x) {
-  if (mpfr_zero_p(x)) return 0;  // (its exponent is MPFR's least)
-  mpz_class z;
-  const long e = mpfr_get_z_2exp(z.get_mpz_t(), x);
-  return mpq_class(z) * pow2(static_cast<int>(e));
 }
 
 /// sign(x - q) for x = (s + b sqrt(d)) 2^-g and a rational q, exactly.

@@ -70,18 +70,17 @@ class mp_interval {
   friend mp_interval operator*(const mp_interval& a, const mp_interval& b) {
     const long prec = mpfr_get_prec(a.lo_);
     mp_interval r(prec);
-    // Each end of one sign: two products (the ends that give the extremes).
+    // Each factor of one sign: two products.  With `near` the end nearer 0
+    // and `far` the other, a positive product is [near near, far far], a
+    // negative one [far far, near near].
     const int sa = mpfr_sgn(a.lo_) >= 0 ? 1 : mpfr_sgn(a.hi_) <= 0 ? -1 : 0;
     const int sb = mpfr_sgn(b.lo_) >= 0 ? 1 : mpfr_sgn(b.hi_) <= 0 ? -1 : 0;
     if (sa != 0 && sb != 0 && !mpfr_nan_p(a.lo_) && !mpfr_nan_p(b.lo_)) {
-      // a >= 0, b >= 0: [a.lo b.lo, a.hi b.hi]; a >= 0, b <= 0: [a.hi b.lo, a.lo b.hi];
-      // a <= 0, b >= 0: [a.lo b.hi, a.hi b.lo]; a <= 0, b <= 0: [a.hi b.hi, a.lo b.lo].
-      const mpfr_t* lo_a = (sa > 0) == (sb > 0) ? (sa > 0 ? &a.lo_ : &a.hi_) : (sa > 0 ? &a.hi_ : &a.lo_);
-      const mpfr_t* lo_b = (sa > 0) == (sb > 0) ? (sa > 0 ? &b.lo_ : &b.hi_) : (sa > 0 ? &b.lo_ : &b.hi_);
-      const mpfr_t* hi_a = (sa > 0) == (sb > 0) ? (sa > 0 ? &a.hi_ : &a.lo_) : (sa > 0 ? &a.lo_ : &a.hi_);
-      const mpfr_t* hi_b = (sa > 0) == (sb > 0) ? (sa > 0 ? &b.hi_ : &b.lo_) : (sa > 0 ? &b.hi_ : &b.lo_);
-      mpfr_mul(r.lo_, *lo_a, *lo_b, MPFR_RNDD);
-      mpfr_mul(r.hi_, *hi_a, *hi_b, MPFR_RNDU);
+      const mpfr_t &near_a = sa > 0 ? a.lo_ : a.hi_, &far_a = sa > 0 ? a.hi_ : a.lo_;
+      const mpfr_t &near_b = sb > 0 ? b.lo_ : b.hi_, &far_b = sb > 0 ? b.hi_ : b.lo_;
+      const bool positive = sa == sb;
+      mpfr_mul(r.lo_, positive ? near_a : far_a, positive ? near_b : far_b, MPFR_RNDD);
+      mpfr_mul(r.hi_, positive ? far_a : near_a, positive ? far_b : near_b, MPFR_RNDU);
       return r;
     }
     mp_interval t(prec);  // t.lo_ as scratch

@@ -168,7 +168,8 @@ class sign_oracle {
         return certified_sign::proved(s.value(), false);
       }
     }
-    if (const frame<double_word>* dw = ladder_ && ladder_pays() ? double_word_frame() : nullptr) {
+    const bool ladder = ladder_ && ladder_pays();
+    if (const frame<double_word>* dw = ladder ? double_word_frame() : nullptr) {
       // A sign settled here is beyond the double stages: a near tie, as for
       // the exact stage (the tie levels do not depend on the ladder).
       const nearest_rounding nearest;
@@ -178,7 +179,7 @@ class sign_oracle {
         return certified_sign::proved(s.value(), true);
       }
     }
-    if (const frame<mp_interval>* mp = ladder_ && ladder_pays() ? mp_frame() : nullptr) {
+    if (const frame<mp_interval>* mp = ladder ? mp_frame() : nullptr) {
       const uncertain_sign s = mp_interval_sign(pred(*mp));
       if (s.is_certain()) {
         ++counts_.mp_interval;
