@@ -255,7 +255,10 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       ray = members.front();
       std::array<double, 2> sum = {0, 0};
       for (const auto& m : members) {
-        if (tie(pr.sign(rays_orientation{ray->first, ray->second, m.first, m.second})) != 0) recession_dim = 2;
+        // The first member against itself is identically parallel: not a
+        // sign to ask (its exact zero would read as a tie of the polygon).
+        if (m != *ray && tie(pr.sign(rays_orientation{ray->first, ray->second, m.first, m.second})) != 0)
+          recession_dim = 2;
         // Each member's direction, approximated from the interval frame and
         // made unit (contacts' directions have scales of their own): their
         // sum is inside the cone they span.

@@ -439,3 +439,22 @@ TEST(polygon, default_and_fast_print_the_same_numbers) {
     else EXPECT_EQ(same, total) << static_cast<int>(kind);
   }
 }
+
+TEST(polygon, generic_unbounded_polygon_is_no_tie) {
+  // Cones of half-angle 45 degrees about (0,1), (1,10) and (-1,10): their
+  // intersection is the 2-D cone between the directions (-9,11)/|.| and
+  // (9,11)/|.| (the normals turned by -+45 degrees), no two boundaries
+  // parallel, so the unbounded polygon rests on no tie.  (The recession cone's
+  // first direction used to be compared with itself: an exact zero that made
+  // every unbounded polygon an exact tie.)
+  const concur::grasp g = concur::parse_grasp(
+      R"({"id":1,"mu":1,"contacts":[{"position":[0,0,0],"normal":[0,1,0]},{"position":[4,0,0],"normal":[1,10,0]},)"
+      R"({"position":[2,1,0],"normal":[-1,10,0]}]})");
+  for (const bool boolean : {true, false}) {
+    const concur::judge_result j = concur::judge(g, concur::judge_settings{boolean});
+    EXPECT_EQ(j.polygons.concurrent.kind, concur::polygon_kind::polygon) << boolean;
+    EXPECT_FALSE(j.polygons.concurrent.bounded) << boolean;
+    EXPECT_EQ(j.ties.polygon, concur::tie_level::none) << boolean;
+    EXPECT_EQ(j.stages.exact, 0) << boolean;
+  }
+}
