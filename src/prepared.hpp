@@ -30,6 +30,9 @@ class prepared {
   explicit prepared(const grasp& g, bool from_doubles = true, bool filter = true, bool ladder = true,
                     bool interval_stage = true)
       : grasp_(g), data_(input_of(g), from_doubles, embedding_), oracle_(data_, filter, ladder, interval_stage) {}
+  /// Not from a temporary: the lazy setup reads the grasp's numbers after
+  /// construction.
+  explicit prepared(const grasp&&, bool = true, bool = true, bool = true, bool = true) = delete;
   prepared(const prepared&) = delete;
   prepared& operator=(const prepared&) = delete;
 

@@ -12,7 +12,7 @@ std::array<sector_info, 3> sectors_of(const prepared& p) {
   constexpr double deg = 180.0 / 3.14159265358979323846;
   std::array<sector_info, 3> out;
   for (int i = 0; i < 3; ++i) {
-    const sector_exact& se = p.sector(i);
+    const sector_exact& se = p.data().sector_with_angles(i);
     sector_info& s = out[static_cast<std::size_t>(i)];
     s.exists = se.exists;
     s.tangent = se.tangent;

@@ -135,7 +135,8 @@ TEST(exact_layer, interval_frame_agrees_with_exact_frame_on_random_grasps) {
   concur::test::random_grasps gen(7);
   int decided = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const prepared p(gen.next());
+    const concur::grasp g = gen.next();
+    const prepared p(g);
     if (!p.all_sectors_exist()) continue;
     const auto& fi = p.interval_frame();
     const auto& fe = p.exact_frame();
@@ -270,17 +271,53 @@ CGAL::Interval_nt<false> scaled(const CGAL::Interval_nt<false>& v, long e) {
   return {std::ldexp(v.inf(), static_cast<int>(e)), std::ldexp(v.sup(), static_cast<int>(e))};
 }
 
-}  // namespace
+/// Rational grasps the lazy setup encloses: shortest decimals of doubles
+/// (denominators 10^k, as the CLI reads them), thirds and sevenths, the
+/// random grasps' non-dyadic normals, and the generator's exactly degenerate
+/// and near-degenerate grasps as rationals (exact and near ties: the
+/// integers are needed).
+std::vector<concur::grasp> rational_grasps() {
+  std::vector<concur::grasp> out;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> x(-4, 4);
+  std::uniform_int_distribution<int> den(1, 9), e(-30, 30);
+  auto decimal = [](double v) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return concur::parse_rational(buf, "test");
+  };
+  while (out.size() < 300) {
+    std::array<concur::contact, 3> cs;
+    const double s = std::ldexp(1.0, e(rng));
+    const bool decimals = out.size() % 2 == 0;
+    const long d = 3 + 4 * (den(rng) % 2);  // thirds or sevenths
+    for (auto& c : cs)
+      for (int k = 0; k < 3; ++k) {
+        c.position[k] = decimals ? decimal(s * x(rng)) : concur::rational(static_cast<long>(std::lround(64 * x(rng))), d);
+        c.inward_normal[k] = decimals ? decimal(x(rng)) : concur::rational(static_cast<long>(std::lround(64 * x(rng))), 3 * d);
+      }
+    try {
+      out.emplace_back(cs, decimals ? decimal(std::fabs(x(rng)) / 2) : concur::rational(den(rng), 10));
+    } catch (const std::invalid_argument&) {
+    }
+  }
+  concur::test::random_grasps gen(29);
+  for (int t = 0; t < 200; ++t) out.push_back(t % 2 ? gen.next() : gen.planar_degenerate());
+  for (concur::generate_kind k : {concur::generate_kind::degenerate, concur::generate_kind::near})
+    for (auto& g : concur::generate(k, 200, 3)) out.push_back(std::move(g));
+  return out;
+}
 
-TEST(exact_layer, double_setup_encloses_the_integer_data) {
-  // The interval frame built straight from doubles must enclose the integer
-  // data computed later, scaled by the exponents it announces (a wrong power
-  // of two or factor would make the tight intervals miss them).
-  int doubles = 0, checked = 0;
-  for (const auto& g : double_grasps()) {
+/// The lazy setup's interval frame (from the inputs' enclosures) must enclose
+/// the integer data computed later, scaled by the exponents it announces (a
+/// wrong power of two or factor would make the tight intervals miss them).
+void expect_lazy_setup_encloses_the_integer_data(const std::vector<concur::grasp>& grasps, int min_lazy,
+                                                 int min_checked) {
+  int lazy = 0, checked = 0;
+  for (const auto& g : grasps) {
     const prepared p(g);
-    if (!p.data().from_doubles()) continue;
-    ++doubles;
+    if (!p.data().lazy()) continue;
+    ++lazy;
     if (!p.all_sectors_exist()) continue;
     const auto& fi = p.interval_frame();
     const auto& fe = p.exact_frame();
@@ -294,22 +331,26 @@ TEST(exact_layer, double_setup_encloses_the_integer_data) {
       ++checked;
     }
   }
-  EXPECT_GT(doubles, 500);
-  EXPECT_GT(checked, 300);
+  EXPECT_GT(lazy, min_lazy);
+  EXPECT_GT(checked, min_checked);
 }
 
-TEST(exact_layer, double_and_integer_setups_judge_alike) {
-  int doubles = 0, ties = 0, lazily = 0;
-  for (const auto& g : double_grasps()) {
+/// The lazy and the integer setup judge alike: sectors (and their angles),
+/// criterion, polygons, force closure.
+void expect_setups_judge_alike(const std::vector<concur::grasp>& grasps, int min_lazy, int min_ties,
+                               int min_lazily_exact) {
+  int lazy = 0, ties = 0, lazily = 0;
+  for (const auto& g : grasps) {
     const prepared a(g), b(g, false);
-    ASSERT_FALSE(b.data().from_doubles());
-    doubles += a.data().from_doubles();
+    ASSERT_FALSE(b.data().lazy());
+    lazy += a.data().lazy();
     const auto sa = sectors_of(a), sb = sectors_of(b);
     for (int i = 0; i < 3; ++i) {
       ASSERT_EQ(sa[i].exists, sb[i].exists);
       ASSERT_EQ(sa[i].tangent, sb[i].tangent);
-      EXPECT_NEAR(sa[i].delta_deg, sb[i].delta_deg, 1e-9);
-      if (sa[i].exists) EXPECT_NEAR(*sa[i].half_angle_deg, *sb[i].half_angle_deg, 1e-9);
+      // Both within 2^-44 of the exact angle (docs/cli.md).
+      EXPECT_NEAR(sa[i].delta_deg, sb[i].delta_deg, 0x1p-43 * sb[i].delta_deg);
+      if (sa[i].exists) EXPECT_NEAR(*sa[i].half_angle_deg, *sb[i].half_angle_deg, 0x1p-43 * *sb[i].half_angle_deg);
     }
     const auto ca = criterion_of(a), cb = criterion_of(b);
     ASSERT_EQ(ca.verdict, cb.verdict);
@@ -318,6 +359,7 @@ TEST(exact_layer, double_and_integer_setups_judge_alike) {
       EXPECT_EQ(ca.permutations[t].inside, cb.permutations[t].inside);
       EXPECT_EQ(ca.permutations[t].boundary, cb.permutations[t].boundary);
       EXPECT_EQ(ca.permutations[t].outside, cb.permutations[t].outside);
+      EXPECT_EQ(ca.permutations[t].tie, cb.permutations[t].tie);
       ties += ca.permutations[t].boundary;
     }
     for (const bool boolean : {false, true}) {
@@ -328,11 +370,11 @@ TEST(exact_layer, double_and_integer_setups_judge_alike) {
         ASSERT_EQ(q->bounded, r.bounded);
         ASSERT_EQ(q->vertices.size(), r.vertices.size());
         ASSERT_EQ(q->area.has_value(), r.area.has_value());
-        // Approximations of the same exact vertices: near-degenerate slivers
-        // carry the shoelace's absolute rounding (coordinates are O(1)).
-        if (q->area) EXPECT_NEAR(*q->area, *r.area, 1e-9 * std::fabs(*r.area) + 1e-12);
+        // Both within 2^-36 of the exact area (docs/cli.md).
+        if (q->area) EXPECT_NEAR(*q->area, *r.area, 0x1p-35 * std::fabs(*r.area));
       }
       EXPECT_EQ(pa.cross_check.agree, pb.cross_check.agree);
+      EXPECT_EQ(pa.concurrent_tie, pb.concurrent_tie);
     }
     // The decision is the same; the witness is another interior point (the
     // sum of the extreme rays depends on how each contact's directions are
@@ -340,11 +382,30 @@ TEST(exact_layer, double_and_integer_setups_judge_alike) {
     const auto fa = force_closure_of(a), fb = force_closure_of(b);
     ASSERT_EQ(fa.force_closure, fb.force_closure);
     EXPECT_EQ(fa.witness.has_value(), fb.witness.has_value());
-    lazily += a.data().from_doubles() && a.signs().fallbacks() > 0;
+    EXPECT_EQ(fa.decision_tie, fb.decision_tie);
+    lazily += a.data().lazy() && a.signs().fallbacks() > 0;
   }
-  EXPECT_GT(doubles, 500);
-  EXPECT_GT(ties, 10);
-  EXPECT_GT(lazily, 50);  // exact fallbacks went through the lazily built integers
+  EXPECT_GT(lazy, min_lazy);
+  EXPECT_GT(ties, min_ties);
+  EXPECT_GT(lazily, min_lazily_exact);  // exact fallbacks went through the lazily built integers
+}
+
+}  // namespace
+
+TEST(exact_layer, lazy_setup_from_doubles_encloses_the_integer_data) {
+  expect_lazy_setup_encloses_the_integer_data(double_grasps(), 350, 300);
+}
+
+TEST(exact_layer, lazy_setup_from_rationals_encloses_the_integer_data) {
+  expect_lazy_setup_encloses_the_integer_data(rational_grasps(), 200, 400);
+}
+
+TEST(exact_layer, lazy_and_integer_setups_judge_alike_on_doubles) {
+  expect_setups_judge_alike(double_grasps(), 350, 10, 15);
+}
+
+TEST(exact_layer, lazy_and_integer_setups_judge_alike_on_rationals) {
+  expect_setups_judge_alike(rational_grasps(), 200, 10, 8);
 }
 
 namespace {

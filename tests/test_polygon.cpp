@@ -333,9 +333,10 @@ TEST(polygon, numbers_beyond_the_lazy_kernels_range_take_the_exact_vertices) {
   EXPECT_EQ(boolean.polygons.concurrent.vertices.size(), exact.polygons.concurrent.vertices.size());
   EXPECT_EQ(boolean.forces.force_closure, exact.forces.force_closure);
   // A grasp of ordinary magnitudes still goes through CGAL.
-  EXPECT_TRUE(concur::detail::cgal_frame_fits(concur::detail::prepared(concur::parse_grasp(
+  const concur::grasp ordinary = concur::parse_grasp(
       R"({"id":1,"mu":1,"contacts":[{"position":[0,0,0],"normal":[1,1,0]},{"position":[4,0,0],"normal":[-1,1,0]},)"
-      R"({"position":[2,4,0],"normal":[0,-1,0]}]})"))));
+      R"({"position":[2,4,0],"normal":[0,-1,0]}]})");
+  EXPECT_TRUE(concur::detail::cgal_frame_fits(concur::detail::prepared(ordinary)));
 }
 
 // Unbounded polygons list their finite vertices from the start of the

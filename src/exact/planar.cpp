@@ -68,7 +68,7 @@ bool sector_near_tie(long bits_num, long bits_a2, long bits_b2) { return bits_nu
 }  // namespace
 
 planar_data::planar_data(const planar_input& in, bool from_doubles, plane_embedding& embedding) {
-  if (!from_doubles || in.has_pyramid() || !set_up_from_doubles(in, embedding)) integers(in, &embedding);
+  if (!from_doubles || in.has_pyramid() || !set_up_lazily(in, embedding)) integers(in, &embedding);
 }
 
 namespace {
@@ -152,160 +152,6 @@ double magnitude(const interval& x) { return std::max(std::fabs(x.inf()), std::f
 
 }  // namespace
 
-bool planar_data::set_up_from_doubles(const planar_input& g, plane_embedding& emb) {
-  // Exact doubles of moderate exponent only; L = 2^m clears the positions,
-  // 2^mn[i] normal i, 2^qm[i] its mu.
-  auto in = std::make_unique<double_inputs>();
-  long m = 0;
-  std::array<long, 3> mn{}, qm{};
-  for (int i = 0; i < 3; ++i) {
-    for (int d = 0; d < 3; ++d) {
-      long e = 0;
-      if (!moderate_double((*g.position[i])[d], in->position[i][d], e)) return false;
-      m = std::max(m, e);
-      if (!moderate_double((*g.normal[i])[d], in->normal[i][d], e)) return false;
-      mn[i] = std::max(mn[i], e);
-    }
-    if (!moderate_double(*g.mu[i], in->mu[i], qm[i])) return false;
-  }
-
-  // The integer setup's data in real terms (r, n, mu the inputs): u = L u_r,
-  // K = L^2 K_r, v = L^3 v_r; with 2^iso = L^2 2^iso_r the map gives apexes
-  // L^4 M_r(r_i - r_1), M_r(x) = (2^iso_r x.u_r, x.v_r), and directions
-  // 2^(qm + 3 mn + 7 m) (N k M_r(n) +- sqrt(num N) M_r(K_r x n)) with
-  // N = |n|^2, k = |K_r|^2, c = n.K_r, num = mu^2 (N k - c^2) - c^2.  The
-  // interval frame encloses those integers times powers of two, so the
-  // integers computed later are its exact frame.
-  std::array<interval, 3> num_i, perp_i, c2_i, a2_i;
-  std::array<std::array<vec2<interval>, 2>, 3> dir;
-  std::array<vec2<interval>, 3> apex;
-  interval kk_i, uu_i, vv_i;
-  ivec3 u_i, v_i;
-  long iso_r = 0;
-  std::array<long, 3> g_r{};
-  std::array<tie_level, 3> tie{};
-  bool ok = true;
-  {
-    CGAL::Protect_FPU_rounding<true> guard;
-    std::array<ivec3, 3> r, n;
-    for (int i = 0; i < 3; ++i)
-      for (int d = 0; d < 3; ++d) {
-        r[i][d] = interval(in->position[i][d]);
-        n[i][d] = interval(in->normal[i][d]);
-      }
-    u_i = isub(r[1], r[0]);
-    const ivec3 k3 = icross(u_i, isub(r[2], r[1]));
-    v_i = icross(k3, u_i);
-    kk_i = idot(k3, k3);
-    uu_i = idot(u_i, u_i);
-    vv_i = idot(v_i, v_i);
-    if (!(kk_i.inf() > 0)) ok = false;
-    iso_r = exponent_of(kk_i.sup()) / 2;
-    auto map = [&](const ivec3& x) { return vec2<interval>{iscale(idot(x, u_i), iso_r), idot(x, v_i)}; };
-    // M(r1 - r1) = 0 and M(u) = (2^iso |u|^2, 0) exactly (v = K x u is
-    // orthogonal to u).
-    apex[0] = {interval(0), interval(0)};
-    apex[1] = {iscale(uu_i, iso_r), interval(0)};
-    apex[2] = map(isub(r[2], r[0]));
-    double big = 0;
-    for (int i = 1; i < 3; ++i) big = std::max({big, magnitude(apex[i].x), magnitude(apex[i].y)});
-    const long a_r = big > 0 ? exponent_of(big) : 0;
-    for (int i = 0; i < 3; ++i) interval_frame_.apex[i] = {iscale(apex[i].x, -a_r), iscale(apex[i].y, -a_r)};
-    apex_exponent_ = 4 * m + a_r;
-    for (int i = 0; i < 3 && ok; ++i) {
-      const interval mu(in->mu[i]);
-      const interval c = idot(n[i], k3), nn = idot(n[i], n[i]), nk = nn * kk_i;
-      c2_i[i] = c * c;
-      perp_i[i] = nk - c2_i[i];
-      if (!(perp_i[i].inf() > 0)) ok = false;  // a normal (nearly) along K: the integer setup decides
-      a2_i[i] = mu * mu * perp_i[i];
-      num_i[i] = a2_i[i] - c2_i[i];
-      if (!(num_i[i].inf() > 0 || num_i[i].sup() < 0)) ok = false;  // tangent or too close to call
-      // The near-tie test, decided by the intervals' exponents or left to the integers.
-      const std::optional<long> bn = interval_bits(num_i[i]), ba = interval_bits(a2_i[i]), bc = interval_bits(c2_i[i]);
-      if (!bn || !ba || !bc) tie_pending_[i] = true;  // the integers decide it, on first use
-      else tie[i] = sector_near_tie(*bn, *ba, *bc) ? tie_level::near : tie_level::none;
-      // The reported angles come from these: when cancellation has made an
-      // interval loose, the integer setup gives them to full precision.
-      auto loose = [](const interval& x) { return x.sup() - x.inf() > 0x1p-45 * magnitude(x); };
-      if (loose(num_i[i]) || loose(perp_i[i])) ok = false;
-      if (!ok || num_i[i].sup() < 0) continue;
-      // M(n) = (2^iso n.u, n.v) and M(K x n) = (-2^iso n.v, |K|^2 n.u): the
-      // triple product (K x n).u = -n.(K x u), and Binet-Cauchy with K.u = 0.
-      const interval nu = idot(n[i], u_i), nv = idot(n[i], v_i);
-      const vec2<interval> mnv{iscale(nu, iso_r), nv}, mkn{-iscale(nv, iso_r), kk_i * nu};
-      const interval& f = nk;
-      const interval root = CGAL::sqrt(num_i[i] * nn);
-      const vec2<interval> sv{f * mnv.x, f * mnv.y}, rw{root * mkn.x, root * mkn.y};
-      dir[i] = {sv - rw, sv + rw};
-      double b = 0;
-      for (const auto& dv : dir[i]) b = std::max({b, magnitude(dv.x), magnitude(dv.y)});
-      g_r[i] = exponent_of(b);
-      for (int sd = 0; sd < 2; ++sd)
-        interval_frame_.dir[i][sd] = {iscale(dir[i][sd].x, -g_r[i]), iscale(dir[i][sd].y, -g_r[i])};
-      direction_exponent_[i] = qm[i] + 3 * mn[i] + 7 * m + g_r[i];
-    }
-  }
-  if (!ok) {  // the integer setup overwrites the interval frame and the exponents
-    direction_exponent_ = {};
-    tie_pending_ = {};
-    return false;
-  }
-  for (int i = 0; i < 3; ++i) {
-    sector_exact& se = sectors_[i];
-    se.exists = num_i[i].inf() > 0;
-    se.tangent = false;
-    se.tie = tie[i];
-    se.tan2_delta = midpoint(c2_i[i]) / midpoint(perp_i[i]);
-    se.tan2_half_angle = midpoint(num_i[i]) / midpoint(perp_i[i] + c2_i[i]);  // num / (N k)
-    if (!se.exists) interval_frame_.dir[i] = {};
-  }
-  iso_ = iso_r + 2 * m;
-  // Approximations in the integer setup's terms: u_int / (uu_int L 2^iso) and
-  // so on, with the powers of L written out.
-  const long double k_mid = midpoint(kk_i);
-  // Powers of two in long double (its exponent range holds them and their products).
-  const long double p_m = std::ldexp(1.0L, static_cast<int>(-4 * m)), p_iso = std::ldexp(1.0L, static_cast<int>(-iso_r));
-  for (int d = 0; d < 3; ++d) {
-    emb.origin_[d] = in->position[0][d];
-    emb.u_[d] = static_cast<long double>(midpoint(u_i[d])) / midpoint(uu_i) * (p_m * p_iso);
-    emb.v_[d] = static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i) * p_m;
-  }
-  emb.area_factor_ = 1.0L / (static_cast<long double>(midpoint(uu_i)) * std::sqrt(k_mid)) * (p_m * p_m * p_iso);
-  {  // L^2 |u|^2 2^iso |K| = 2^(8m + iso_r) |u_r|^2 |K_r| (L = 2^m), enclosed
-    CGAL::Protect_FPU_rounding<true> guard;
-    const interval x = uu_i * CGAL::sqrt(kk_i);
-    emb.area_divisor_ = {x.inf(), x.sup(), 8 * m + iso_r};
-    for (int d = 0; d < 3; ++d) {  // the map above, enclosed
-      const interval ue = u_i[d] / uu_i, ve = v_i[d] / vv_i;
-      emb.u_enclosure_[d] = {ue.inf(), ue.sup(), -4 * m - iso_r};
-      emb.v_enclosure_[d] = {ve.inf(), ve.sup(), -4 * m};
-      emb.origin_enclosure_[d] = {in->position[0][d], in->position[0][d]};
-    }
-  }
-  emb.stretch_ = static_cast<double>(std::sqrt(k_mid) * p_iso);
-  doubles_ = std::move(in);
-  return true;
-}
-
-void planar_data::build_integers() const {
-  // The stored doubles are the grasp's exact values.
-  std::array<std::array<mpq_class, 3>, 3> position, normal;
-  std::array<mpq_class, 3> mu;
-  planar_input in;
-  for (int i = 0; i < 3; ++i) {
-    for (int d = 0; d < 3; ++d) {
-      position[i][d] = mpq_class(doubles_->position[i][d]);
-      normal[i][d] = mpq_class(doubles_->normal[i][d]);
-    }
-    mu[i] = mpq_class(doubles_->mu[i]);
-    in.position[i] = &position[i];
-    in.normal[i] = &normal[i];
-    in.mu[i] = &mu[i];
-  }
-  integers(in, nullptr);
-}
-
 namespace {
 
 /// integers()'s temporaries, one set per thread: their limbs are reused from
@@ -346,7 +192,301 @@ void clear_into(z3& z, mpz_class& l, const std::array<mpq_class, 3>& x) {
   }
 }
 
+/// A positive integer z = mant 2^e with mant in [1/2, 1] enclosed (exact when
+/// z's odd part has at most 53 bits).
+struct scale_factor {
+  interval mant{0.5};
+  long e = 1;
+};
+scale_factor factor_of(const mpz_class& z) {
+  const long e = bits(z);
+  return {make_interval(enclose(z, -e)), e};
+}
+/// 2^k for k >= 0 as a scale factor (exact).
+scale_factor power_of_two(long k) { return {interval(0.5), k + 1}; }
+
+/// x enclosed by doubles when its magnitude has a binary exponent within
+/// +-80 (or it is zero); a point when x is a double.  Rounding upward.
+bool moderate_enclosure(const mpq_class& x, interval& out, double& as_double, bool& all_doubles) {
+  long den_exp = 0;
+  if (moderate_double(x, as_double, den_exp)) {
+    out = interval(as_double);
+    return true;
+  }
+  all_doubles = false;
+  const __mpz_struct* num = x.get_num_mpz_t();
+  const __mpz_struct* den = x.get_den_mpz_t();
+#if GMP_NUMB_BITS == 64 && GMP_NAIL_BITS == 0
+  if (den->_mp_size == 1 && (num->_mp_size == 1 || num->_mp_size == -1)) {  // one limb each: no GMP calls
+    // A word w as doubles: exact below 2^53, else w = h + l with h = (w >> 32)
+    // 2^32 and l < 2^32 both exact, their sum rounded upward and downward.
+    auto word = [](std::uint64_t w) {
+      if (w < (std::uint64_t{1} << 53)) return interval(static_cast<double>(w));
+      const double h = static_cast<double>(w >> 32) * 0x1p32, l = static_cast<double>(w & 0xffffffffu);
+      return interval(-(-h - l), h + l);
+    };
+    const interval q = word(num->_mp_d[0]) / word(den->_mp_d[0]);
+    const int e = exponent_of(q.sup());
+    if (!(q.inf() > 0) || exponent_of(q.inf()) < -79 || e > 80) return false;
+    out = num->_mp_size < 0 ? -q : q;
+    return true;
+  }
+#endif
+  const long bn = bits(x.get_num()), bd = bits(x.get_den());
+  const long k = bn - bd;  // |x| in (2^(k-1), 2^(k+1))
+  if (k < -79 || k > 79) return false;
+  const interval q = make_interval(enclose(x.get_num(), -bn)) / make_interval(enclose(x.get_den(), -bd));
+  out = iscale(q, k);
+  return true;
+}
+
+interval power(const interval& x, int n) {
+  interval r(1);
+  for (int k = 0; k < n; ++k) r = r * x;
+  return r;
+}
+
 }  // namespace
+
+bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
+  // Every input a double or enclosed by doubles, of moderate exponent.  The
+  // integer setup's scales: L (the positions' denominators' lcm), l_i (normal
+  // i's), q_i (mu_i's denominator), each written mant 2^e.  When every input
+  // is a double they are powers of two, read off the denominators.
+  auto in = std::make_unique<double_inputs>();
+  bool all_doubles = true;
+  std::array<ivec3, 3> r, n;
+  std::array<interval, 3> mu_in;
+  scale_factor sl;
+  std::array<scale_factor, 3> sn, sq;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    for (int i = 0; i < 3; ++i) {
+      for (int d = 0; d < 3; ++d) {
+        if (!moderate_enclosure((*g.position[i])[d], r[i][d], in->position[i][d], all_doubles)) return false;
+        if (!moderate_enclosure((*g.normal[i])[d], n[i][d], in->normal[i][d], all_doubles)) return false;
+      }
+      if (!moderate_enclosure(*g.mu[i], mu_in[i], in->mu[i], all_doubles)) return false;
+    }
+    if (all_doubles) {
+      long m = 0;
+      for (int i = 0; i < 3; ++i) {
+        long mn = 0;
+        for (int d = 0; d < 3; ++d) {
+          m = std::max(m, static_cast<long>(mpz_scan1((*g.position[i])[d].get_den_mpz_t(), 0)));
+          mn = std::max(mn, static_cast<long>(mpz_scan1((*g.normal[i])[d].get_den_mpz_t(), 0)));
+        }
+        sn[i] = power_of_two(mn);
+        sq[i] = power_of_two(static_cast<long>(mpz_scan1(g.mu[i]->get_den_mpz_t(), 0)));
+      }
+      sl = power_of_two(m);
+    } else {
+      setup_scratch& sc = scratch();
+      mpz_set_ui(sc.scale.get_mpz_t(), 1);
+      for (int i = 0; i < 3; ++i)
+        for (int d = 0; d < 3; ++d)
+          mpz_lcm(sc.scale.get_mpz_t(), sc.scale.get_mpz_t(), (*g.position[i])[d].get_den_mpz_t());
+      sl = factor_of(sc.scale);
+      for (int i = 0; i < 3; ++i) {
+        mpz_set(sc.l.get_mpz_t(), (*g.normal[i])[0].get_den_mpz_t());
+        for (int d = 1; d < 3; ++d) mpz_lcm(sc.l.get_mpz_t(), sc.l.get_mpz_t(), (*g.normal[i])[d].get_den_mpz_t());
+        sn[i] = factor_of(sc.l);
+        sq[i] = factor_of(g.mu[i]->get_den());
+      }
+    }
+  }
+  // Denominators of at most 1000 bits keep every power below in range.
+  if (sl.e > 1000) return false;
+  for (int i = 0; i < 3; ++i)
+    if (sn[i].e > 1000 || sq[i].e > 1000) return false;
+
+  // The integer setup's data in real terms (r, n, mu the inputs): u = L u_r,
+  // K = L^2 K_r, v = L^3 v_r, and with the first axis's 2^iso written
+  // c L^2 (c = 2^iso / L^2 ~ |K_r|) the map M(x) = (2^iso x.u, x.v) gives
+  // apexes L^4 M_r(r_i - r_1), M_r(x) = (c x.u_r, x.v_r), and directions
+  // q l^3 L^7 (N k M_r(n) +- sqrt(num N) M_r(K_r x n)) with N = |n|^2,
+  // k = |K_r|^2, c_n = n.K_r, num = mu^2 (N k - c_n^2) - c_n^2.  The interval
+  // frame encloses those integers times powers of two, so the integers
+  // computed later are its exact frame.
+  std::array<interval, 3> num_i, perp_i, c2_i, a2_i;
+  std::array<std::array<vec2<interval>, 2>, 3> dir;
+  std::array<vec2<interval>, 3> apex;
+  interval kk_i, uu_i, vv_i, c_axis;
+  ivec3 u_i, v_i;
+  long iso = 0;
+  std::array<tie_level, 3> tie{};
+  bool ok = true;
+  {
+    CGAL::Protect_FPU_rounding<true> guard;
+    u_i = isub(r[1], r[0]);
+    const ivec3 k3 = icross(u_i, isub(r[2], r[1]));
+    v_i = icross(k3, u_i);
+    kk_i = idot(k3, k3);
+    uu_i = idot(u_i, u_i);
+    vv_i = idot(v_i, v_i);
+    if (!(kk_i.inf() > 0)) ok = false;
+    // 2^iso = L^2 2^iso_r with L's 2^(e - 1) <= L: c = 2^iso_r (2^(e-1) / L)^2.
+    const long iso_r = exponent_of(kk_i.sup()) / 2;
+    iso = iso_r + 2 * (sl.e - 1);
+    if (iso < 0) ok = false;
+    const interval half_over = interval(0.5) / sl.mant;  // 2^(e-1) / L, 1 for a power of two
+    c_axis = iscale(half_over * half_over, iso_r);
+    auto map = [&](const ivec3& x) { return vec2<interval>{idot(x, u_i) * c_axis, idot(x, v_i)}; };
+    // M(r1 - r1) = 0 and M(u) = (c |u|^2, 0) exactly (v = K x u is
+    // orthogonal to u).
+    apex[0] = {interval(0), interval(0)};
+    apex[1] = {uu_i * c_axis, interval(0)};
+    apex[2] = map(isub(r[2], r[0]));
+    const interval apex_scale = power(sl.mant, 4);  // L^4 = apex_scale 2^(4 e)
+    double big = 0;
+    for (int i = 1; i < 3; ++i) {
+      apex[i] = {apex[i].x * apex_scale, apex[i].y * apex_scale};
+      big = std::max({big, magnitude(apex[i].x), magnitude(apex[i].y)});
+    }
+    const long a_r = big > 0 ? exponent_of(big) : 0;
+    for (int i = 0; i < 3; ++i) interval_frame_.apex[i] = {iscale(apex[i].x, -a_r), iscale(apex[i].y, -a_r)};
+    apex_exponent_ = 4 * sl.e + a_r;
+    for (int i = 0; i < 3 && ok; ++i) {
+      const interval& mu = mu_in[i];
+      const interval c = idot(n[i], k3), nn = idot(n[i], n[i]), nk = nn * kk_i;
+      c2_i[i] = c * c;
+      // N k - c^2 = |n x K_r|^2 (Lagrange): a sum of squares, without the
+      // difference's cancellation when n is nearly along K.
+      const ivec3 nxk = icross(n[i], k3);
+      perp_i[i] = idot(nxk, nxk);
+      if (!(perp_i[i].inf() > 0)) ok = false;  // a normal (nearly) along K: the integer setup decides
+      a2_i[i] = mu * mu * perp_i[i];
+      num_i[i] = a2_i[i] - c2_i[i];
+      if (!(num_i[i].inf() > 0 || num_i[i].sup() < 0)) ok = false;  // tangent or too close to call
+      // The near-tie test on the integers num, a2, b2: the three are these
+      // times one positive factor q^2 l^2 L^4 (its power of two, common to
+      // the three, left out); decided by the intervals' exponents or left to
+      // the integers.
+      const interval tie_scale = power(sq[i].mant, 2) * power(sn[i].mant, 2) * power(sl.mant, 4);
+      const std::optional<long> bn = interval_bits(num_i[i] * tie_scale), ba = interval_bits(a2_i[i] * tie_scale),
+                                bc = interval_bits(c2_i[i] * tie_scale);
+      if (!bn || !ba || !bc) tie_pending_[i] = true;  // the integers decide it, on first use
+      else tie[i] = sector_near_tie(*bn, *ba, *bc) ? tie_level::near : tie_level::none;
+      // The reported angles come from these: when cancellation has made an
+      // interval loose, they are computed exactly on first use instead
+      // (sector_with_angles).
+      auto loose = [](const interval& x) { return x.sup() - x.inf() > 0x1p-45 * magnitude(x); };
+      angles_pending_[i] = loose(num_i[i]) || loose(perp_i[i]) || loose(c2_i[i]);
+      if (!ok || num_i[i].sup() < 0) continue;
+      // M(n) = (c n.u, n.v) and M(K x n) = (-c n.v, |K|^2 n.u): the triple
+      // product (K x n).u = -n.(K x u), and Binet-Cauchy with K.u = 0.
+      const interval nu = idot(n[i], u_i), nv = idot(n[i], v_i);
+      const vec2<interval> mnv{nu * c_axis, nv}, mkn{-(nv * c_axis), kk_i * nu};
+      const interval& f = nk;
+      const interval root = CGAL::sqrt(num_i[i] * nn);
+      const vec2<interval> sv{f * mnv.x, f * mnv.y}, rw{root * mkn.x, root * mkn.y};
+      // q l^3 L^7 = dir_scale 2^(e_q + 3 e_l + 7 e_L).
+      const interval dir_scale = sq[i].mant * power(sn[i].mant, 3) * power(sl.mant, 7);
+      auto scaled = [&](const vec2<interval>& x) { return vec2<interval>{x.x * dir_scale, x.y * dir_scale}; };
+      dir[i] = {scaled(sv - rw), scaled(sv + rw)};
+      double b = 0;
+      for (const auto& dv : dir[i]) b = std::max({b, magnitude(dv.x), magnitude(dv.y)});
+      const long g_r = exponent_of(b);
+      for (int sd = 0; sd < 2; ++sd)
+        interval_frame_.dir[i][sd] = {iscale(dir[i][sd].x, -g_r), iscale(dir[i][sd].y, -g_r)};
+      direction_exponent_[i] = sq[i].e + 3 * sn[i].e + 7 * sl.e + g_r;
+    }
+  }
+  if (!ok) {  // the integer setup overwrites the interval frame and the exponents
+    direction_exponent_ = {};
+    tie_pending_ = {};
+    angles_pending_ = {};
+    return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    sector_exact& se = sectors_[i];
+    se.exists = num_i[i].inf() > 0;
+    se.tangent = false;
+    se.tie = tie[i];
+    se.tan2_delta = midpoint(c2_i[i]) / midpoint(perp_i[i]);
+    se.tan2_half_angle = midpoint(num_i[i]) / midpoint(perp_i[i] + c2_i[i]);  // num / (N k)
+    if (!se.exists) interval_frame_.dir[i] = {};
+  }
+  iso_ = iso;
+  // Approximations in the integer setup's terms: u_int / (uu_int L 2^iso) =
+  // u_r / (uu_r L^2 2^iso), v_int / (vv_int L) = v_r / (vv_r L^4), with the
+  // powers of L and 2 written out (long double: its exponent range holds them).
+  const long double k_mid = midpoint(kk_i), l_mid = midpoint(sl.mant);
+  auto times_two_to = [](long double x, long e) { return std::ldexp(x, static_cast<int>(e)); };
+  const long double over_u = times_two_to(1.0L / (l_mid * l_mid), -2 * sl.e - iso);
+  const long double over_v = times_two_to(1.0L / (l_mid * l_mid * l_mid * l_mid), -4 * sl.e);
+  for (int d = 0; d < 3; ++d) {
+    emb.origin_[d] = all_doubles ? in->position[0][d] : (*g.position[0])[d].get_d();
+    emb.u_[d] = static_cast<long double>(midpoint(u_i[d])) / midpoint(uu_i) * over_u;
+    emb.v_[d] = static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i) * over_v;
+  }
+  // Areas: L^2 |u_int|^2 2^iso |K_int| = L^6 2^iso |u_r|^2 |K_r|.
+  emb.area_factor_ = times_two_to(1.0L / (static_cast<long double>(midpoint(uu_i)) * std::sqrt(k_mid) *
+                                          std::pow(l_mid, 6.0L)),
+                                  -6 * sl.e - iso);
+  {  // the same, enclosed
+    CGAL::Protect_FPU_rounding<true> guard;
+    const interval x = uu_i * CGAL::sqrt(kk_i) * power(sl.mant, 6);
+    emb.area_divisor_ = {x.inf(), x.sup(), 6 * sl.e + iso};
+    const interval l2 = power(sl.mant, 2), l4 = l2 * l2;
+    for (int d = 0; d < 3; ++d) {  // the map above, enclosed
+      const interval ue = u_i[d] / uu_i / l2, ve = v_i[d] / vv_i / l4;
+      emb.u_enclosure_[d] = {ue.inf(), ue.sup(), -2 * sl.e - iso};
+      emb.v_enclosure_[d] = {ve.inf(), ve.sup(), -4 * sl.e};
+      emb.origin_enclosure_[d] = {r[0][d].inf(), r[0][d].sup()};
+    }
+  }
+  // sqrt(kk_int) / 2^iso = sqrt(k_r) L^2 / 2^iso.
+  emb.stretch_ = static_cast<double>(times_two_to(std::sqrt(k_mid) * l_mid * l_mid, 2 * sl.e - iso));
+  input_ = g;
+  lazy_ = true;
+  if (all_doubles) doubles_ = std::move(in);
+  return true;
+}
+
+void planar_data::build_integers() const { integers(input_, nullptr); }
+
+void planar_data::exact_angles(int i) const {
+  // The integer setup's approximations (integers()): tan^2 delta = c^2 /
+  // perp, tan^2 psi = num / (q^2 N k), from the exact integers' leading bits.
+  setup_scratch& sc = scratch();
+  const planar_input& g = input_;
+  mpz_class& scale = sc.scale;
+  mpz_set_ui(scale.get_mpz_t(), 1);
+  for (int a = 0; a < 3; ++a)
+    for (int d = 0; d < 3; ++d) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), (*g.position[a])[d].get_den_mpz_t());
+  std::array<z3, 3>& r = sc.r;
+  for (int a = 0; a < 3; ++a)
+    for (int d = 0; d < 3; ++d) {
+      mpz_divexact(r[a][d].get_mpz_t(), scale.get_mpz_t(), (*g.position[a])[d].get_den_mpz_t());
+      mpz_mul(r[a][d].get_mpz_t(), r[a][d].get_mpz_t(), (*g.position[a])[d].get_num_mpz_t());
+    }
+  sub_into(sc.u, r[1], r[0]);
+  sub_into(sc.t, r[2], r[1]);
+  cross_into(sc.k, sc.u, sc.t);
+  dot_into(sc.kk, sc.k, sc.k);
+  clear_into(sc.n, sc.l, *g.normal[i]);
+  const mpq_class& mu = *g.mu[i];
+  dot_into(sc.c, sc.n, sc.k);
+  dot_into(sc.nn, sc.n, sc.n);
+  mpz_mul(sc.perp.get_mpz_t(), sc.nn.get_mpz_t(), sc.kk.get_mpz_t());
+  mpz_submul(sc.perp.get_mpz_t(), sc.c.get_mpz_t(), sc.c.get_mpz_t());
+  sector_exact& se = sectors_[static_cast<std::size_t>(i)];
+  mpz_mul(sc.tmp.get_mpz_t(), sc.c.get_mpz_t(), sc.c.get_mpz_t());
+  se.tan2_delta = sgn(sc.perp) == 0 ? HUGE_VAL : approx(sc.tmp, sc.perp);
+  if (se.exists) {
+    mpz_mul(sc.a2.get_mpz_t(), mu.get_num_mpz_t(), mu.get_num_mpz_t());
+    mpz_mul(sc.a2.get_mpz_t(), sc.a2.get_mpz_t(), sc.perp.get_mpz_t());  // p^2 perp
+    mpz_mul(sc.b2.get_mpz_t(), mu.get_den_mpz_t(), sc.c.get_mpz_t());
+    mpz_mul(sc.b2.get_mpz_t(), sc.b2.get_mpz_t(), sc.b2.get_mpz_t());  // (q c)^2
+    mpz_sub(sc.num.get_mpz_t(), sc.a2.get_mpz_t(), sc.b2.get_mpz_t());
+    mpz_mul(sc.tmp.get_mpz_t(), mu.get_den_mpz_t(), mu.get_den_mpz_t());
+    mpz_mul(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), sc.nn.get_mpz_t());
+    mpz_mul(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), sc.kk.get_mpz_t());
+    se.tan2_half_angle = approx(sc.num, sc.tmp);
+  }
+  angles_pending_[static_cast<std::size_t>(i)] = false;
+}
 
 void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
   const bool full = emb != nullptr;

@@ -66,6 +66,8 @@ class planar_data {
  public:
   /// `from_doubles = false` forces the integer setup (tests).  The setup
   /// also fills `embedding`, the approximate map back to the object frame.
+  /// The numbers `in` views must outlive the planar_data (the lazy setup
+  /// reads them again for its integers).
   planar_data(const planar_input& in, bool from_doubles, plane_embedding& embedding);
   planar_data(const planar_data&) = delete;
   planar_data& operator=(const planar_data&) = delete;
@@ -75,6 +77,14 @@ class planar_data {
   const sector_exact& sector(int i) const {
     if (tie_pending_[static_cast<std::size_t>(i)]) ensure_integers();  // its tie level needs them
     return sectors_[static_cast<std::size_t>(i)];
+  }
+  /// Sector i with its approximate angles (tan2_delta, tan2_half_angle) as
+  /// docs/cli.md states them: from intervals no looser than 2^-45
+  /// relatively, or from the exact integers.
+  const sector_exact& sector_with_angles(int i) const {
+    const sector_exact& se = sector(i);
+    if (angles_pending_[static_cast<std::size_t>(i)]) exact_angles(i);
+    return se;
   }
   /// Sector i with its integer data.
   const sector_exact& exact_sector(int i) const {
@@ -105,32 +115,40 @@ class planar_data {
     ensure_integers();
     return radicand_exponent_[static_cast<std::size_t>(i)];
   }
-  /// Whether the setup came straight from double inputs (the integer data
-  /// then follow on first use).
+  /// Whether the setup came straight from the inputs' double enclosures
+  /// (the integer data then follow on first use).
+  bool lazy() const { return lazy_; }
+  /// Whether, besides, every input is a double.
   bool from_doubles() const { return doubles_ != nullptr; }
   /// Contact i's position as the double inputs, when from_doubles().
   const std::array<double, 3>& double_position(int i) const { return doubles_->position[static_cast<std::size_t>(i)]; }
 
  private:
-  // Two setups.  Any rational input: integer data first (integers(in, &e)),
-  // the interval frame enclosing them.  Inputs that are all doubles of
-  // moderate exponent: the interval frame straight from the doubles
-  // (set_up_from_doubles), scaled to enclose the same integer data, which
-  // are computed on first use (ensure_integers) -- most grasps never need them.
-  bool set_up_from_doubles(const planar_input& in, plane_embedding& e);
+  // Two setups.  Inputs of moderate exponent (doubles, or rationals enclosed
+  // by doubles) and denominators: the interval frame straight from them
+  // (set_up_lazily), scaled to enclose the integer data, which are computed
+  // on first use (ensure_integers) -- most grasps never need them.  Any
+  // other input (and pyramids): integer data first (integers(in, &e)), the
+  // interval frame enclosing them.
+  bool set_up_lazily(const planar_input& in, plane_embedding& e);
   /// The integer data; with `e` (the constructor) also the interval frame,
   /// the approximations and the embedding, without (lazily after the double
   /// setup) the integers alone.
   void integers(const planar_input& in, plane_embedding* e) const;
   void ensure_integers() const {
-    if (doubles_ && !integers_ready_) build_integers();
+    if (lazy_ && !integers_ready_) build_integers();
   }
   void build_integers() const;
+  /// Sector i's approximate angles from its exact integers (the lazy
+  /// setup's intervals were too loose for them).
+  void exact_angles(int i) const;
   struct double_inputs {
     std::array<std::array<double, 3>, 3> position, normal;
     std::array<double, 3> mu;
   };
-  std::unique_ptr<double_inputs> doubles_;
+  std::unique_ptr<double_inputs> doubles_;  ///< when every input is a double
+  planar_input input_;                       ///< the lazy setup's inputs (viewed)
+  bool lazy_ = false;
   mutable bool integers_ready_ = false;
   long iso_ = 0;  ///< the frame's first axis is scaled by 2^iso_ (integer data)
   // Lazily completed caches (integer data) are mutable.
@@ -140,6 +158,9 @@ class planar_data {
   /// Sector i's tie level waits for the integers (the double setup could not
   /// settle its exponents).
   mutable std::array<bool, 3> tie_pending_{};
+  /// Sector i's angles wait for exact_angles (the lazy setup's intervals
+  /// were looser than 2^-45 relatively).
+  mutable std::array<bool, 3> angles_pending_{};
   frame<interval> interval_frame_;
   long apex_exponent_ = 0;
   std::array<long, 3> direction_exponent_{};

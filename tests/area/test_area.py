@@ -257,22 +257,33 @@ def test_angles_are_within_their_stated_bound():
     # tan^2 psi = (mu^2 (N k - c^2) - c^2) / (N k) (docs/math.md 2), where
     # c = n.K, N = |n|^2, k = |K|^2.  The reference here rounds tan^2 once
     # (fractions to float) before atan: its own error is a few ulps.
+    # Rationals, and the same corpora as doubles (judge --as-double: the lazy
+    # setup from exact doubles, whose intervals must be as tight as stated).
+    checked = 0
+    for flags in ((), ("--as-double",)):
+        checked += angles_checked(flags)
+    assert checked > 1000
+
+
+def angles_checked(flags):
     import math
     recs = []
     for kind, seed in (("random", 3), ("near", 4), ("degenerate", 5)):
-        gen = subprocess.run([CLI, "generate", "--kind", kind, "--count", "100", "--seed", str(seed)],
+        gen = subprocess.run([CLI, "generate", "--kind", kind, "--count", "100", "--seed", str(seed), *flags],
                              capture_output=True, text=True, check=True).stdout
         recs += [json.loads(l) for l in gen.splitlines()]
+    # As doubles, each number is the double its shortest decimal names.
+    Q_ = (lambda x: Q(float(x))) if flags else (lambda x: Q(str(x)))
     checked = 0
-    for rec, j in zip(recs, judge(recs)):
-        pos = [[Q(str(x)) for x in c["position"]] for c in rec["contacts"]]
+    for rec, j in zip(recs, judge(recs, *flags)):
+        pos = [[Q_(x) for x in c["position"]] for c in rec["contacts"]]
         a = [pos[1][d] - pos[0][d] for d in range(3)]
         b = [pos[2][d] - pos[1][d] for d in range(3)]
         K = [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
         k = sum(x * x for x in K)
         for c, s in zip(rec["contacts"], j["sectors"]):
-            n = [Q(str(x)) for x in c["normal"]]
-            mu = Q(str(c.get("mu", rec["mu"])))
+            n = [Q_(x) for x in c["normal"]]
+            mu = Q_(c.get("mu", rec["mu"]))
             cn = sum(x * y for x, y in zip(n, K))
             N = sum(x * x for x in n)
             perp = N * k - cn * cn
@@ -286,6 +297,7 @@ def test_angles_are_within_their_stated_bound():
                 assert abs(s["half_angle_deg"] - psi) <= 2 ** -44 * psi, (rec["id"], s["half_angle_deg"], psi)
                 checked += 1
     assert checked > 500
+    return checked
 
 
 def test_beyond_binary64_vertices_points_and_areas_are_decimal_strings():
