@@ -15,9 +15,24 @@ the float engine and flipped on every seventh line; draw (default and
 --fast).  Exit status 0 when everything is identical, 1 otherwise (the first
 differences are printed).  Used for refactorings that must change no output
 byte (docs/architecture.md).
+
+    python3 scripts/compare_outputs.py OLD_CONCUR NEW_CONCUR --approximations [--quick]
+
+For changes that may move printed approximations within their stated
+accuracy (docs/cli.md): judge lines are compared field by field, every exact
+field (verdicts, kinds, counts, strings, nulls, exit status, standard error)
+exactly, and each approximation within twice its documented bound of the
+other binary's (so both may be within the bound of the exact value):
+angles 2^-43 relatively, areas 2^-35, vertex and meeting-point coordinates
+2^-35 max(|v|, |r_1|).  The witness (internal_force: forces, lines_meet,
+point, point_in_triangle) is another valid witness when the approximations
+move, so only whether there is one is compared; draw and validate outputs
+(which print approximations and the tie classes that follow the double
+stages) are counted, not failed.
 """
 import json
 import os
+from fractions import Fraction
 import random
 import subprocess
 import sys
@@ -123,9 +138,103 @@ def verdicts_for(old, data):
     return ("\n".join(lines) + "\n").encode()
 
 
+def _num(x):
+    """A printed approximation as a float (decimal strings beyond binary64 too)."""
+    return float(x) if isinstance(x, str) else x
+
+
+def _close(a, b, tol):
+    if isinstance(a, str) or isinstance(b, str):
+        return a == b or abs(_num(a) - _num(b)) <= tol
+    return abs(a - b) <= tol
+
+
+def judge_lines_agree(old_out, new_out, inputs):
+    """The first difference between two judge outputs beyond the stated
+    accuracies (None when they agree), input lines giving r_1 per line."""
+    olds, news = old_out.decode().splitlines(), new_out.decode().splitlines()
+    if len(olds) != len(news):
+        return "line counts %d and %d" % (len(olds), len(news))
+    r1s = []
+    for raw in inputs.decode("utf-8", errors="replace").splitlines():
+        try:
+            r1s.append(max(abs(float(Fraction(str(x)))) for x in json.loads(raw)["contacts"][0]["position"]))
+        except Exception:
+            r1s.append(0.0)
+    for n, (p, q) in enumerate(zip(olds, news)):
+        if p == q:
+            continue
+        try:
+            a, b = json.loads(p), json.loads(q)
+        except ValueError:
+            return "line %d: not JSON" % (n + 1)
+        r1 = r1s[n] if n < len(r1s) else 0.0
+
+        bounded_of = {}
+
+        def walk(x, y, path):
+            if isinstance(x, dict) and isinstance(y, dict):
+                if list(x) != list(y):
+                    return path + ": keys"
+                if x.get("kind") in ("polygon", "segment") and x.get("bounded") is True:
+                    bounded_of[path + ".vertices"] = True
+                for k in x:
+                    if k == "internal_force":
+                        if (x[k] is None) != (y[k] is None):
+                            return path + ".internal_force: null in one"
+                        continue
+                    r = walk(x[k], y[k], path + "." + k)
+                    if r:
+                        return r
+                return None
+            if path.endswith(".vertices") and isinstance(x, list) and isinstance(y, list):
+                if len(x) != len(y):
+                    return path + ": vertex counts"
+
+                def same(u, v):
+                    return all((c is None) == (d is None) and
+                               (c is None or _close(c, d, 2 ** -35 * max(abs(_num(c)), r1))) for c, d in zip(u, v))
+
+                # A bounded polygon (or segment) starts at its lowest vertex in
+                # the frame, found by approximations: on an exact tie in height
+                # the start follows the rounding (any rotation of the cycle is
+                # the same polygon).
+                bounded = bounded_of.get(path, False)
+                for shift in (range(len(y)) if bounded else (0,)):
+                    if all(same(u, y[(k + shift) % len(y)]) for k, u in enumerate(x)):
+                        return None
+                return "%s: %r vs %r" % (path, x[:2], y[:2])
+            if isinstance(x, list) and isinstance(y, list):
+                if len(x) != len(y):
+                    return path + ": lengths"
+                for i, (u, v) in enumerate(zip(x, y)):
+                    r = walk(u, v, "%s[%d]" % (path, i))
+                    if r:
+                        return r
+                return None
+            if x == y:
+                return None
+            key = path.rsplit(".", 1)[-1]
+            if isinstance(x, (int, float, str)) and isinstance(y, (int, float, str)) and \
+                    not isinstance(x, bool) and not isinstance(y, bool):
+                if key in ("delta_deg", "half_angle_deg", "cone_half_angle_deg") and \
+                        _close(x, y, 2 ** -43 * abs(_num(x))):
+                    return None
+                if key == "area" and _close(x, y, 2 ** -35 * abs(_num(x))):
+                    return None
+            return "%s: %r vs %r" % (path, x, y)
+
+        r = walk(a, b, "")
+        if r:
+            return "line %d%s" % (n + 1, r)
+    return None
+
+
 def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     quick = "--quick" in sys.argv
+    approximations = "--approximations" in sys.argv
+    counted = {}
     if len(args) != 2:
         sys.exit(__doc__)
     old, new = (os.path.abspath(a) for a in args)
@@ -135,9 +244,21 @@ def main():
     failures = []
     compared = 0
 
-    def check(label, a, b):
+    def check(label, a, b, inputs=None):
         nonlocal compared
         compared += 1
+        if approximations and a != b and inputs is None:
+            if label.split(": ")[-1].startswith(("validate", "draw")):
+                counted[label] = True
+                return
+        if approximations and inputs is not None and a != b and a[0] == b[0] and a[2] == b[2]:
+            why = judge_lines_agree(a[1], b[1], inputs)
+            if why is None:
+                counted.setdefault("judge lines with moved approximations", 0)
+                counted["judge lines with moved approximations"] += sum(
+                    p != q for p, q in zip(a[1].splitlines(), b[1].splitlines()))
+                return
+            print("BEYOND THE STATED ACCURACY:", label, why, file=sys.stderr)
         if a != b:
             failures.append(label)
             if len(failures) <= 5:
@@ -160,7 +281,7 @@ def main():
             for mode in modes:
                 for t in threads:
                     a = ["judge"] + mode + ["--threads", t]
-                    check("%s: %s" % (name, " ".join(a)), run(old, a, data), run(new, a, data))
+                    check("%s: %s" % (name, " ".join(a)), run(old, a, data), run(new, a, data), data)
             path = os.path.join(work, "grasps.jsonl")
             with open(path, "wb") as f:
                 f.write(data)
@@ -185,15 +306,20 @@ def main():
                         outs.append((r, svgs))
                     check("%s: draw %s" % (name, " ".join(mode)), outs[0][0], outs[1][0])
                     compared += 1
-                    if outs[0][1] != outs[1][1]:
+                    if outs[0][1] != outs[1][1] and approximations:
+                        counted["%s: draw %s (svg files)" % (name, " ".join(mode))] = True
+                    elif outs[0][1] != outs[1][1]:
                         failures.append("%s: draw %s (svg files)" % (name, " ".join(mode)))
         for kind in ("random", "degenerate", "near", "tangent"):
             a = ["generate", "--kind", kind, "--count", "40", "--seed", "11"]
-            check(" ".join(a), run(old, a), run(new, a))
+            x = run(old, a)
+            check(" ".join(a), x, run(new, a), x[1])  # records: exact contacts, certified judgments
     print("%d comparisons over %d inputs: %s" % (compared, len(files),
                                                  "all identical" if not failures else "%d differ" % len(failures)))
     for f in failures[:40]:
         print("  differs:", f)
+    for k, v in counted.items():
+        print("  approximations moved:", k, "" if v is True else v)
     return 1 if failures else 0
 
 
