@@ -206,13 +206,47 @@ void unit_forces(const std::array<std::array<double, 3>, 3>& r, std::array<doubl
 /// caller checks the forces it gives).  Each row is the frame's cross
 /// product with one direction, so the frame's per-direction scales and the
 /// input's scale only scale rows: normalised, they are the geometry's own.
+///
+/// The rows come from the interval frame when that determines the sum to
+/// 2^-44 of its size (the same sum, in intervals); otherwise (near ties, and
+/// a lazy setup's frame, which encloses the inputs rather than the exact
+/// integers, is looser) from MPFR enclosures of the exact rows (ladder
+/// precision), each rounded: the printed forces then do not depend on how
+/// the frame was set up (the same at any scale, docs/cli.md).
 std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ray_of_cone>& kept) {
   std::array<std::array<double, 3>, 6> g;
+  bool settled = false;
   {
     CGAL::Protect_FPU_rounding<true> guard;
     const six_rows<interval> rows = internal_force_rows(pr.interval_frame());
     for (int p = 0; p < 6; ++p)
       for (int t = 0; t < 3; ++t) g[p][t] = midpoint(rows[p][t]);
+    // The sum over the normalised rows, enclosed.
+    std::array<std::array<interval, 3>, 6> unit;
+    for (int p = 0; p < 6; ++p) {
+      const interval n2 = rows[p][0] * rows[p][0] + rows[p][1] * rows[p][1] + rows[p][2] * rows[p][2];
+      const interval n = CGAL::sqrt(n2);
+      for (int t = 0; t < 3; ++t) unit[p][t] = n.inf() > 0 ? rows[p][t] / n : interval(-HUGE_VAL, HUGE_VAL);
+    }
+    std::array<interval, 3> sum = {interval(0), interval(0), interval(0)};
+    for (const ray_of_cone& k : kept) {
+      const auto& u = unit[k.m];
+      const auto& v = unit[k.n];
+      const std::array<interval, 3> c = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+      for (int t = 0; t < 3; ++t) sum[t] = k.sign > 0 ? sum[t] + c[t] : sum[t] - c[t];
+    }
+    double size = 0, width = 0;
+    for (const interval& x : sum) {
+      size = std::max({size, std::fabs(x.inf()), std::fabs(x.sup())});
+      width = std::max(width, x.sup() - x.inf());
+    }
+    settled = std::isfinite(width) && width <= 0x1p-44 * size;
+  }
+  if (!settled) {  // MPFR enclosures of the exact rows, at the interval frame's scale
+    const six_rows<mp_interval> rows = internal_force_rows(pr.mp_frame());
+    for (int p = 0; p < 6; ++p)
+      for (int t = 0; t < 3; ++t)
+        g[p][t] = 0.5 * mpfr_get_d(rows[p][t].lo(), MPFR_RNDN) + 0.5 * mpfr_get_d(rows[p][t].hi(), MPFR_RNDN);
   }
   for (auto& row : g) {
     const double n = std::hypot(row[0], row[1], row[2]);

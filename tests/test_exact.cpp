@@ -335,6 +335,14 @@ void expect_lazy_setup_encloses_the_integer_data(const std::vector<concur::grasp
   EXPECT_GT(checked, min_checked);
 }
 
+/// Exact ties are the same in any setup; near ties are signs the double
+/// stages could not settle, and the two setups' intervals differ in width
+/// (the lazy one encloses the inputs, the integer one the exact integers), so
+/// a sign a few ulps from zero may be near in one and settled in the other.
+bool same_exact_tie(concur::tie_level a, concur::tie_level b) {
+  return (a == concur::tie_level::exact) == (b == concur::tie_level::exact);
+}
+
 /// The lazy and the integer setup judge alike: sectors (and their angles),
 /// criterion, polygons, force closure.
 void expect_setups_judge_alike(const std::vector<concur::grasp>& grasps, int min_lazy, int min_ties,
@@ -359,7 +367,7 @@ void expect_setups_judge_alike(const std::vector<concur::grasp>& grasps, int min
       EXPECT_EQ(ca.permutations[t].inside, cb.permutations[t].inside);
       EXPECT_EQ(ca.permutations[t].boundary, cb.permutations[t].boundary);
       EXPECT_EQ(ca.permutations[t].outside, cb.permutations[t].outside);
-      EXPECT_EQ(ca.permutations[t].tie, cb.permutations[t].tie);
+      EXPECT_TRUE(same_exact_tie(ca.permutations[t].tie, cb.permutations[t].tie));
       ties += ca.permutations[t].boundary;
     }
     for (const bool boolean : {false, true}) {
@@ -374,7 +382,7 @@ void expect_setups_judge_alike(const std::vector<concur::grasp>& grasps, int min
         if (q->area) EXPECT_NEAR(*q->area, *r.area, 0x1p-35 * std::fabs(*r.area));
       }
       EXPECT_EQ(pa.cross_check.agree, pb.cross_check.agree);
-      EXPECT_EQ(pa.concurrent_tie, pb.concurrent_tie);
+      EXPECT_TRUE(same_exact_tie(pa.concurrent_tie, pb.concurrent_tie));
     }
     // The decision is the same; the witness is another interior point (the
     // sum of the extreme rays depends on how each contact's directions are
@@ -382,7 +390,7 @@ void expect_setups_judge_alike(const std::vector<concur::grasp>& grasps, int min
     const auto fa = force_closure_of(a), fb = force_closure_of(b);
     ASSERT_EQ(fa.force_closure, fb.force_closure);
     EXPECT_EQ(fa.witness.has_value(), fb.witness.has_value());
-    EXPECT_EQ(fa.decision_tie, fb.decision_tie);
+    EXPECT_TRUE(same_exact_tie(fa.decision_tie, fb.decision_tie));
     lazily += a.data().lazy() && a.signs().fallbacks() > 0;
   }
   EXPECT_GT(lazy, min_lazy);

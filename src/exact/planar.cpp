@@ -205,6 +205,49 @@ scale_factor factor_of(const mpz_class& z) {
 /// 2^k for k >= 0 as a scale factor (exact).
 scale_factor power_of_two(long k) { return {interval(0.5), k + 1}; }
 
+/// The lcm of the denominators of x[0..n) as a scale factor: in 64-bit
+/// words while every denominator and the lcm fit one, else GMP's.
+/// Rounding upward.
+scale_factor lcm_factor(const mpq_class* const* x, int n) {
+#if GMP_NUMB_BITS == 64 && GMP_NAIL_BITS == 0
+  std::uint64_t l = 1;
+  bool words = true;
+  for (int k = 0; k < n && words; ++k) {
+    const __mpz_struct* den = x[k]->get_den_mpz_t();
+    if (den->_mp_size != 1) {
+      words = false;
+      break;
+    }
+    const std::uint64_t d = den->_mp_d[0];
+    std::uint64_t a = l, b = d;  // gcd(l, d)
+    while (b != 0) {
+      const std::uint64_t t = a % b;
+      a = b;
+      b = t;
+    }
+    const unsigned __int128 m = static_cast<unsigned __int128>(l / a) * d;
+    if (m >> 64) words = false;
+    else l = static_cast<std::uint64_t>(m);
+  }
+  if (words) {
+    const long e = 64 - __builtin_clzll(l);  // l = mant 2^e, mant in [1/2, 1)
+    const int tz = __builtin_ctzll(l);
+    interval mant;
+    if (e - tz <= 53) {  // exact
+      mant = iscale(interval(static_cast<double>(l >> tz)), tz - e);
+    } else {  // l = h + lo, each exact, their sum rounded both ways
+      const double h = static_cast<double>(l >> 32) * 0x1p32, lo = static_cast<double>(l & 0xffffffffu);
+      mant = iscale(interval(-(-h - lo), h + lo), -e);
+    }
+    return {mant, e};
+  }
+#endif
+  setup_scratch& sc = scratch();
+  mpz_set_ui(sc.tmp.get_mpz_t(), 1);
+  for (int k = 0; k < n; ++k) mpz_lcm(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), x[k]->get_den_mpz_t());
+  return factor_of(sc.tmp);
+}
+
 /// x enclosed by doubles when its magnitude has a binary exponent within
 /// +-80 (or it is zero); a point when x is a double.  Rounding upward.
 bool moderate_enclosure(const mpq_class& x, interval& out, double& as_double, bool& all_doubles) {
@@ -281,17 +324,14 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
       }
       sl = power_of_two(m);
     } else {
-      setup_scratch& sc = scratch();
-      mpz_set_ui(sc.scale.get_mpz_t(), 1);
+      std::array<const mpq_class*, 9> pos;
       for (int i = 0; i < 3; ++i)
-        for (int d = 0; d < 3; ++d)
-          mpz_lcm(sc.scale.get_mpz_t(), sc.scale.get_mpz_t(), (*g.position[i])[d].get_den_mpz_t());
-      sl = factor_of(sc.scale);
+        for (int d = 0; d < 3; ++d) pos[static_cast<std::size_t>(3 * i + d)] = &(*g.position[i])[d];
+      sl = lcm_factor(pos.data(), 9);
       for (int i = 0; i < 3; ++i) {
-        mpz_set(sc.l.get_mpz_t(), (*g.normal[i])[0].get_den_mpz_t());
-        for (int d = 1; d < 3; ++d) mpz_lcm(sc.l.get_mpz_t(), sc.l.get_mpz_t(), (*g.normal[i])[d].get_den_mpz_t());
-        sn[i] = factor_of(sc.l);
-        sq[i] = factor_of(g.mu[i]->get_den());
+        const std::array<const mpq_class*, 3> nd = {&(*g.normal[i])[0], &(*g.normal[i])[1], &(*g.normal[i])[2]};
+        sn[i] = lcm_factor(nd.data(), 3);
+        sq[i] = lcm_factor(&g.mu[i], 1);
       }
     }
   }
@@ -416,13 +456,14 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
   const long double over_u = times_two_to(1.0L / (l_mid * l_mid), -2 * sl.e - iso);
   const long double over_v = times_two_to(1.0L / (l_mid * l_mid * l_mid * l_mid), -4 * sl.e);
   for (int d = 0; d < 3; ++d) {
-    emb.origin_[d] = all_doubles ? in->position[0][d] : (*g.position[0])[d].get_d();
+    emb.origin_[d] = midpoint(r[0][d]);  // the double itself, or within an ulp
     emb.u_[d] = static_cast<long double>(midpoint(u_i[d])) / midpoint(uu_i) * over_u;
     emb.v_[d] = static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i) * over_v;
   }
   // Areas: L^2 |u_int|^2 2^iso |K_int| = L^6 2^iso |u_r|^2 |K_r|.
+  const long double l2_mid = l_mid * l_mid;
   emb.area_factor_ = times_two_to(1.0L / (static_cast<long double>(midpoint(uu_i)) * std::sqrt(k_mid) *
-                                          std::pow(l_mid, 6.0L)),
+                                          (l2_mid * l2_mid * l2_mid)),
                                   -6 * sl.e - iso);
   {  // the same, enclosed
     CGAL::Protect_FPU_rounding<true> guard;
