@@ -208,7 +208,7 @@ void unit_forces(const std::array<std::array<double, 3>, 3>& r, std::array<doubl
 /// input's scale only scale rows: normalised, they are the geometry's own.
 ///
 /// The rows come from the interval frame when that determines the sum to
-/// 2^-44 of its size (the same sum, in intervals); otherwise (near ties, and
+/// 2^-36 of its size (the same sum, in intervals); otherwise (near ties, and
 /// a lazy setup's frame, which encloses the inputs rather than the exact
 /// integers, is looser) from MPFR enclosures of the exact rows (ladder
 /// precision), each rounded: the printed forces then do not depend on how
@@ -240,7 +240,7 @@ std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ra
       size = std::max({size, std::fabs(x.inf()), std::fabs(x.sup())});
       width = std::max(width, x.sup() - x.inf());
     }
-    settled = std::isfinite(width) && width <= 0x1p-44 * size;
+    settled = std::isfinite(width) && width <= 0x1p-36 * size;
   }
   if (!settled) {  // MPFR enclosures of the exact rows, at the interval frame's scale
     const six_rows<mp_interval> rows = internal_force_rows(pr.mp_frame());
