@@ -487,9 +487,11 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
 
 void planar_data::build_integers() const { integers(input_, nullptr); }
 
-void planar_data::exact_angles(int i) const {
+void planar_data::exact_angles() const {
   // The integer setup's approximations (integers()): tan^2 delta = c^2 /
-  // perp, tan^2 psi = num / (q^2 N k), from the exact integers' leading bits.
+  // perp, tan^2 psi = num / (q^2 N k), from the exact integers' leading
+  // bits, for every contact whose angles wait (the positions' integers and K
+  // once for all).
   setup_scratch& sc = scratch();
   const planar_input& g = input_;
   mpz_class& scale = sc.scale;
@@ -506,27 +508,30 @@ void planar_data::exact_angles(int i) const {
   sub_into(sc.t, r[2], r[1]);
   cross_into(sc.k, sc.u, sc.t);
   dot_into(sc.kk, sc.k, sc.k);
-  clear_into(sc.n, sc.l, *g.normal[i]);
-  const mpq_class& mu = *g.mu[i];
-  dot_into(sc.c, sc.n, sc.k);
-  dot_into(sc.nn, sc.n, sc.n);
-  mpz_mul(sc.perp.get_mpz_t(), sc.nn.get_mpz_t(), sc.kk.get_mpz_t());
-  mpz_submul(sc.perp.get_mpz_t(), sc.c.get_mpz_t(), sc.c.get_mpz_t());
-  sector_exact& se = sectors_[static_cast<std::size_t>(i)];
-  mpz_mul(sc.tmp.get_mpz_t(), sc.c.get_mpz_t(), sc.c.get_mpz_t());
-  se.tan2_delta = sgn(sc.perp) == 0 ? HUGE_VAL : approx(sc.tmp, sc.perp);
-  if (se.exists) {
-    mpz_mul(sc.a2.get_mpz_t(), mu.get_num_mpz_t(), mu.get_num_mpz_t());
-    mpz_mul(sc.a2.get_mpz_t(), sc.a2.get_mpz_t(), sc.perp.get_mpz_t());  // p^2 perp
-    mpz_mul(sc.b2.get_mpz_t(), mu.get_den_mpz_t(), sc.c.get_mpz_t());
-    mpz_mul(sc.b2.get_mpz_t(), sc.b2.get_mpz_t(), sc.b2.get_mpz_t());  // (q c)^2
-    mpz_sub(sc.num.get_mpz_t(), sc.a2.get_mpz_t(), sc.b2.get_mpz_t());
-    mpz_mul(sc.tmp.get_mpz_t(), mu.get_den_mpz_t(), mu.get_den_mpz_t());
-    mpz_mul(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), sc.nn.get_mpz_t());
-    mpz_mul(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), sc.kk.get_mpz_t());
-    se.tan2_half_angle = approx(sc.num, sc.tmp);
+  for (int i = 0; i < 3; ++i) {
+    if (!angles_pending_[static_cast<std::size_t>(i)]) continue;
+    clear_into(sc.n, sc.l, *g.normal[i]);
+    const mpq_class& mu = *g.mu[i];
+    dot_into(sc.c, sc.n, sc.k);
+    dot_into(sc.nn, sc.n, sc.n);
+    mpz_mul(sc.perp.get_mpz_t(), sc.nn.get_mpz_t(), sc.kk.get_mpz_t());
+    mpz_submul(sc.perp.get_mpz_t(), sc.c.get_mpz_t(), sc.c.get_mpz_t());
+    sector_exact& se = sectors_[static_cast<std::size_t>(i)];
+    mpz_mul(sc.tmp.get_mpz_t(), sc.c.get_mpz_t(), sc.c.get_mpz_t());
+    se.tan2_delta = sgn(sc.perp) == 0 ? HUGE_VAL : approx(sc.tmp, sc.perp);
+    if (se.exists) {
+      mpz_mul(sc.a2.get_mpz_t(), mu.get_num_mpz_t(), mu.get_num_mpz_t());
+      mpz_mul(sc.a2.get_mpz_t(), sc.a2.get_mpz_t(), sc.perp.get_mpz_t());  // p^2 perp
+      mpz_mul(sc.b2.get_mpz_t(), mu.get_den_mpz_t(), sc.c.get_mpz_t());
+      mpz_mul(sc.b2.get_mpz_t(), sc.b2.get_mpz_t(), sc.b2.get_mpz_t());  // (q c)^2
+      mpz_sub(sc.num.get_mpz_t(), sc.a2.get_mpz_t(), sc.b2.get_mpz_t());
+      mpz_mul(sc.tmp.get_mpz_t(), mu.get_den_mpz_t(), mu.get_den_mpz_t());
+      mpz_mul(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), sc.nn.get_mpz_t());
+      mpz_mul(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), sc.kk.get_mpz_t());
+      se.tan2_half_angle = approx(sc.num, sc.tmp);
+    }
+    angles_pending_[static_cast<std::size_t>(i)] = false;
   }
-  angles_pending_[static_cast<std::size_t>(i)] = false;
 }
 
 void planar_data::integers(const planar_input& g, plane_embedding* emb) const {

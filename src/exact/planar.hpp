@@ -83,7 +83,7 @@ class planar_data {
   /// relatively, or from the exact integers.
   const sector_exact& sector_with_angles(int i) const {
     const sector_exact& se = sector(i);
-    if (angles_pending_[static_cast<std::size_t>(i)]) exact_angles(i);
+    if (angles_pending_[static_cast<std::size_t>(i)]) exact_angles();
     return se;
   }
   /// Sector i with its integer data.
@@ -139,9 +139,9 @@ class planar_data {
     if (lazy_ && !integers_ready_) build_integers();
   }
   void build_integers() const;
-  /// Sector i's approximate angles from its exact integers (the lazy
-  /// setup's intervals were too loose for them).
-  void exact_angles(int i) const;
+  /// The approximate angles of every sector whose angles wait, from the
+  /// exact integers (the lazy setup's intervals were too loose for them).
+  void exact_angles() const;
   struct double_inputs {
     std::array<std::array<double, 3>, 3> position, normal;
     std::array<double, 3> mu;
