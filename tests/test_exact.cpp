@@ -271,44 +271,7 @@ CGAL::Interval_nt<false> scaled(const CGAL::Interval_nt<false>& v, long e) {
   return {std::ldexp(v.inf(), static_cast<int>(e)), std::ldexp(v.sup(), static_cast<int>(e))};
 }
 
-/// Rational grasps the lazy setup encloses: shortest decimals of doubles
-/// (denominators 10^k, as the CLI reads them), thirds and sevenths, the
-/// random grasps' non-dyadic normals, and the generator's exactly degenerate
-/// and near-degenerate grasps as rationals (exact and near ties: the
-/// integers are needed).
-std::vector<concur::grasp> rational_grasps() {
-  std::vector<concur::grasp> out;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> x(-4, 4);
-  std::uniform_int_distribution<int> den(1, 9), e(-30, 30);
-  auto decimal = [](double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return concur::parse_rational(buf, "test");
-  };
-  while (out.size() < 300) {
-    std::array<concur::contact, 3> cs;
-    const double s = std::ldexp(1.0, e(rng));
-    const bool decimals = out.size() % 2 == 0;
-    const long d = 3 + 4 * (den(rng) % 2);  // thirds or sevenths
-    for (auto& c : cs)
-      for (int k = 0; k < 3; ++k) {
-        c.position[k] = decimals ? decimal(s * x(rng)) : concur::rational(static_cast<long>(std::lround(64 * x(rng))), d);
-        c.inward_normal[k] = decimals ? decimal(x(rng)) : concur::rational(static_cast<long>(std::lround(64 * x(rng))), 3 * d);
-      }
-    try {
-      out.emplace_back(cs, decimals ? decimal(std::fabs(x(rng)) / 2) : concur::rational(den(rng), 10));
-    } catch (const std::invalid_argument&) {
-    }
-  }
-  concur::test::random_grasps gen(29);
-  for (int t = 0; t < 200; ++t) out.push_back(t % 2 ? gen.next() : gen.planar_degenerate());
-  for (concur::generate_kind k : {concur::generate_kind::degenerate, concur::generate_kind::near})
-    for (auto& g : concur::generate(k, 200, 3)) out.push_back(std::move(g));
-  return out;
-}
-
-/// The lazy setup's interval frame (from the inputs' enclosures) must enclose
+/// The lazy setup's interval frame (from the double inputs) must enclose
 /// the integer data computed later, scaled by the exponents it announces (a
 /// wrong power of two or factor would make the tight intervals miss them).
 void expect_lazy_setup_encloses_the_integer_data(const std::vector<concur::grasp>& grasps, int min_lazy,
@@ -337,8 +300,9 @@ void expect_lazy_setup_encloses_the_integer_data(const std::vector<concur::grasp
 
 /// Exact ties are the same in any setup; near ties are signs the double
 /// stages could not settle, and the two setups' intervals differ in width
-/// (the lazy one encloses the inputs, the integer one the exact integers), so
-/// a sign a few ulps from zero may be near in one and settled in the other.
+/// (the lazy one is interval arithmetic on the inputs, the integer one
+/// encloses each exact integer to an ulp), so a sign a few ulps from zero
+/// may be near in one and settled in the other.
 bool same_exact_tie(concur::tie_level a, concur::tie_level b) {
   return (a == concur::tie_level::exact) == (b == concur::tie_level::exact);
 }
@@ -404,16 +368,8 @@ TEST(exact_layer, lazy_setup_from_doubles_encloses_the_integer_data) {
   expect_lazy_setup_encloses_the_integer_data(double_grasps(), 350, 300);
 }
 
-TEST(exact_layer, lazy_setup_from_rationals_encloses_the_integer_data) {
-  expect_lazy_setup_encloses_the_integer_data(rational_grasps(), 200, 400);
-}
-
 TEST(exact_layer, lazy_and_integer_setups_judge_alike_on_doubles) {
   expect_setups_judge_alike(double_grasps(), 350, 10, 15);
-}
-
-TEST(exact_layer, lazy_and_integer_setups_judge_alike_on_rationals) {
-  expect_setups_judge_alike(rational_grasps(), 200, 10, 8);
 }
 
 namespace {

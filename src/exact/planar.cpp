@@ -192,96 +192,15 @@ void clear_into(z3& z, mpz_class& l, const std::array<mpq_class, 3>& x) {
   }
 }
 
-/// A positive integer z = mant 2^e with mant in [1/2, 1] enclosed (exact when
-/// z's odd part has at most 53 bits).
+/// A scale of the integer setup, mant 2^e with mant enclosed in [1/2, 1]
+/// (the frames take the mantissas' product, the announced exponents add the
+/// e's).  For double inputs every scale is a power of two: mant = 1/2.
 struct scale_factor {
   interval mant{0.5};
   long e = 1;
 };
-scale_factor factor_of(const mpz_class& z) {
-  const long e = bits(z);
-  return {make_interval(enclose(z, -e)), e};
-}
 /// 2^k for k >= 0 as a scale factor (exact).
 scale_factor power_of_two(long k) { return {interval(0.5), k + 1}; }
-
-/// The lcm of the denominators of x[0..n) as a scale factor: in 64-bit
-/// words while every denominator and the lcm fit one, else GMP's.
-/// Rounding upward.
-scale_factor lcm_factor(const mpq_class* const* x, int n) {
-#if GMP_NUMB_BITS == 64 && GMP_NAIL_BITS == 0
-  std::uint64_t l = 1;
-  bool words = true;
-  for (int k = 0; k < n && words; ++k) {
-    const __mpz_struct* den = x[k]->get_den_mpz_t();
-    if (den->_mp_size != 1) {
-      words = false;
-      break;
-    }
-    const std::uint64_t d = den->_mp_d[0];
-    std::uint64_t a = l, b = d;  // gcd(l, d)
-    while (b != 0) {
-      const std::uint64_t t = a % b;
-      a = b;
-      b = t;
-    }
-    const unsigned __int128 m = static_cast<unsigned __int128>(l / a) * d;
-    if (m >> 64) words = false;
-    else l = static_cast<std::uint64_t>(m);
-  }
-  if (words) {
-    const long e = 64 - __builtin_clzll(l);  // l = mant 2^e, mant in [1/2, 1)
-    const int tz = __builtin_ctzll(l);
-    interval mant;
-    if (e - tz <= 53) {  // exact
-      mant = iscale(interval(static_cast<double>(l >> tz)), tz - e);
-    } else {  // l = h + lo, each exact, their sum rounded both ways
-      const double h = static_cast<double>(l >> 32) * 0x1p32, lo = static_cast<double>(l & 0xffffffffu);
-      mant = iscale(interval(-(-h - lo), h + lo), -e);
-    }
-    return {mant, e};
-  }
-#endif
-  setup_scratch& sc = scratch();
-  mpz_set_ui(sc.tmp.get_mpz_t(), 1);
-  for (int k = 0; k < n; ++k) mpz_lcm(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), x[k]->get_den_mpz_t());
-  return factor_of(sc.tmp);
-}
-
-/// x enclosed by doubles when its magnitude has a binary exponent within
-/// +-80 (or it is zero); a point when x is a double.  Rounding upward.
-bool moderate_enclosure(const mpq_class& x, interval& out, double& as_double, bool& all_doubles) {
-  long den_exp = 0;
-  if (moderate_double(x, as_double, den_exp)) {
-    out = interval(as_double);
-    return true;
-  }
-  all_doubles = false;
-  const __mpz_struct* num = x.get_num_mpz_t();
-  const __mpz_struct* den = x.get_den_mpz_t();
-#if GMP_NUMB_BITS == 64 && GMP_NAIL_BITS == 0
-  if (den->_mp_size == 1 && (num->_mp_size == 1 || num->_mp_size == -1)) {  // one limb each: no GMP calls
-    // A word w as doubles: exact below 2^53, else w = h + l with h = (w >> 32)
-    // 2^32 and l < 2^32 both exact, their sum rounded upward and downward.
-    auto word = [](std::uint64_t w) {
-      if (w < (std::uint64_t{1} << 53)) return interval(static_cast<double>(w));
-      const double h = static_cast<double>(w >> 32) * 0x1p32, l = static_cast<double>(w & 0xffffffffu);
-      return interval(-(-h - l), h + l);
-    };
-    const interval q = word(num->_mp_d[0]) / word(den->_mp_d[0]);
-    const int e = exponent_of(q.sup());
-    if (!(q.inf() > 0) || exponent_of(q.inf()) < -79 || e > 80) return false;
-    out = num->_mp_size < 0 ? -q : q;
-    return true;
-  }
-#endif
-  const long bn = bits(x.get_num()), bd = bits(x.get_den());
-  const long k = bn - bd;  // |x| in (2^(k-1), 2^(k+1))
-  if (k < -79 || k > 79) return false;
-  const interval q = make_interval(enclose(x.get_num(), -bn)) / make_interval(enclose(x.get_den(), -bd));
-  out = iscale(q, k);
-  return true;
-}
 
 interval power(const interval& x, int n) {
   interval r(1);
@@ -292,54 +211,37 @@ interval power(const interval& x, int n) {
 }  // namespace
 
 bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
-  // Every input a double or enclosed by doubles, of moderate exponent.  The
-  // integer setup's scales: L (the positions' denominators' lcm), l_i (normal
-  // i's), q_i (mu_i's denominator), each written mant 2^e.  When every input
-  // is a double they are powers of two, read off the denominators.
+  // Every input a double of moderate exponent (a point interval).  The
+  // integer setup's scales -- L (the positions' denominators' lcm), l_i
+  // (normal i's), q_i (mu_i's denominator) -- are then powers of two, read
+  // off the denominators.  (Rationals enclosed by doubles would do as well,
+  // the scales' mantissas enclosed: measured, their wider frames send so
+  // many more near-tie signs to the ladder that the integer setup is faster
+  // there; docs/performance.md.)
   auto in = std::make_unique<double_inputs>();
-  bool all_doubles = true;
   std::array<ivec3, 3> r, n;
   std::array<interval, 3> mu_in;
   scale_factor sl;
   std::array<scale_factor, 3> sn, sq;
   {
-    CGAL::Protect_FPU_rounding<true> guard;
+    long m = 0;
     for (int i = 0; i < 3; ++i) {
+      long mn = 0, e = 0;
       for (int d = 0; d < 3; ++d) {
-        if (!moderate_enclosure((*g.position[i])[d], r[i][d], in->position[i][d], all_doubles)) return false;
-        if (!moderate_enclosure((*g.normal[i])[d], n[i][d], in->normal[i][d], all_doubles)) return false;
+        if (!moderate_double((*g.position[i])[d], in->position[i][d], e)) return false;
+        m = std::max(m, e);
+        r[i][d] = interval(in->position[i][d]);
+        if (!moderate_double((*g.normal[i])[d], in->normal[i][d], e)) return false;
+        mn = std::max(mn, e);
+        n[i][d] = interval(in->normal[i][d]);
       }
-      if (!moderate_enclosure(*g.mu[i], mu_in[i], in->mu[i], all_doubles)) return false;
+      if (!moderate_double(*g.mu[i], in->mu[i], e)) return false;
+      mu_in[i] = interval(in->mu[i]);
+      sn[i] = power_of_two(mn);
+      sq[i] = power_of_two(e);
     }
-    if (all_doubles) {
-      long m = 0;
-      for (int i = 0; i < 3; ++i) {
-        long mn = 0;
-        for (int d = 0; d < 3; ++d) {
-          m = std::max(m, static_cast<long>(mpz_scan1((*g.position[i])[d].get_den_mpz_t(), 0)));
-          mn = std::max(mn, static_cast<long>(mpz_scan1((*g.normal[i])[d].get_den_mpz_t(), 0)));
-        }
-        sn[i] = power_of_two(mn);
-        sq[i] = power_of_two(static_cast<long>(mpz_scan1(g.mu[i]->get_den_mpz_t(), 0)));
-      }
-      sl = power_of_two(m);
-    } else {
-      std::array<const mpq_class*, 9> pos;
-      for (int i = 0; i < 3; ++i)
-        for (int d = 0; d < 3; ++d) pos[static_cast<std::size_t>(3 * i + d)] = &(*g.position[i])[d];
-      sl = lcm_factor(pos.data(), 9);
-      for (int i = 0; i < 3; ++i) {
-        const std::array<const mpq_class*, 3> nd = {&(*g.normal[i])[0], &(*g.normal[i])[1], &(*g.normal[i])[2]};
-        sn[i] = lcm_factor(nd.data(), 3);
-        sq[i] = lcm_factor(&g.mu[i], 1);
-      }
-    }
+    sl = power_of_two(m);
   }
-  // Denominators of at most 1000 bits keep every power below in range.
-  if (sl.e > 1000) return false;
-  for (int i = 0; i < 3; ++i)
-    if (sn[i].e > 1000 || sq[i].e > 1000) return false;
-
   // The integer setup's data in real terms (r, n, mu the inputs): u = L u_r,
   // K = L^2 K_r, v = L^3 v_r, and with the first axis's 2^iso written
   // c L^2 (c = 2^iso / L^2 ~ |K_r|) the map M(x) = (2^iso x.u, x.v) gives
@@ -456,7 +358,7 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
   const long double over_u = times_two_to(1.0L / (l_mid * l_mid), -2 * sl.e - iso);
   const long double over_v = times_two_to(1.0L / (l_mid * l_mid * l_mid * l_mid), -4 * sl.e);
   for (int d = 0; d < 3; ++d) {
-    emb.origin_[d] = midpoint(r[0][d]);  // the double itself, or within an ulp
+    emb.origin_[d] = in->position[0][d];
     emb.u_[d] = static_cast<long double>(midpoint(u_i[d])) / midpoint(uu_i) * over_u;
     emb.v_[d] = static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i) * over_v;
   }
@@ -481,7 +383,7 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
   emb.stretch_ = static_cast<double>(times_two_to(std::sqrt(k_mid) * l_mid * l_mid, 2 * sl.e - iso));
   input_ = g;
   lazy_ = true;
-  if (all_doubles) doubles_ = std::move(in);
+  doubles_ = std::move(in);
   return true;
 }
 
