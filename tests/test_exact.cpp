@@ -279,7 +279,7 @@ void expect_lazy_setup_encloses_the_integer_data(const std::vector<concur::grasp
   int lazy = 0, checked = 0;
   for (const auto& g : grasps) {
     const prepared p(g);
-    if (!p.data().lazy()) continue;
+    if (!p.data().from_doubles()) continue;
     ++lazy;
     if (!p.all_sectors_exist()) continue;
     const auto& fi = p.interval_frame();
@@ -314,8 +314,8 @@ void expect_setups_judge_alike(const std::vector<concur::grasp>& grasps, int min
   int lazy = 0, ties = 0, lazily = 0;
   for (const auto& g : grasps) {
     const prepared a(g), b(g, false);
-    ASSERT_FALSE(b.data().lazy());
-    lazy += a.data().lazy();
+    ASSERT_FALSE(b.data().from_doubles());
+    lazy += a.data().from_doubles();
     const auto sa = sectors_of(a), sb = sectors_of(b);
     for (int i = 0; i < 3; ++i) {
       ASSERT_EQ(sa[i].exists, sb[i].exists);
@@ -355,7 +355,7 @@ void expect_setups_judge_alike(const std::vector<concur::grasp>& grasps, int min
     ASSERT_EQ(fa.force_closure, fb.force_closure);
     EXPECT_EQ(fa.witness.has_value(), fb.witness.has_value());
     EXPECT_TRUE(same_exact_tie(fa.decision_tie, fb.decision_tie));
-    lazily += a.data().lazy() && a.signs().fallbacks() > 0;
+    lazily += a.data().from_doubles() && a.signs().fallbacks() > 0;
   }
   EXPECT_GT(lazy, min_lazy);
   EXPECT_GT(ties, min_ties);

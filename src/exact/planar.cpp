@@ -192,74 +192,49 @@ void clear_into(z3& z, mpz_class& l, const std::array<mpq_class, 3>& x) {
   }
 }
 
-/// A scale of the integer setup, mant 2^e with mant enclosed in [1/2, 1]
-/// (the frames take the mantissas' product, the announced exponents add the
-/// e's).  For double inputs every scale is a power of two: mant = 1/2.
-struct scale_factor {
-  interval mant{0.5};
-  long e = 1;
-};
-/// 2^k for k >= 0 as a scale factor (exact).
-scale_factor power_of_two(long k) { return {interval(0.5), k + 1}; }
-
-interval power(const interval& x, int n) {
-  interval r(1);
-  for (int k = 0; k < n; ++k) r = r * x;
-  return r;
-}
-
 }  // namespace
 
 bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
-  // Every input a double of moderate exponent (a point interval).  The
-  // integer setup's scales -- L (the positions' denominators' lcm), l_i
-  // (normal i's), q_i (mu_i's denominator) -- are then powers of two, read
-  // off the denominators.  (Rationals enclosed by doubles would do as well,
-  // the scales' mantissas enclosed: measured, their wider frames send so
-  // many more near-tie signs to the ladder that the integer setup is faster
-  // there; docs/performance.md.)
+  // Exact doubles of moderate exponent only; L = 2^m clears the positions,
+  // 2^mn[i] normal i, 2^qm[i] its mu.
   auto in = std::make_unique<double_inputs>();
-  std::array<ivec3, 3> r, n;
-  std::array<interval, 3> mu_in;
-  scale_factor sl;
-  std::array<scale_factor, 3> sn, sq;
-  {
-    long m = 0;
-    for (int i = 0; i < 3; ++i) {
-      long mn = 0, e = 0;
-      for (int d = 0; d < 3; ++d) {
-        if (!moderate_double((*g.position[i])[d], in->position[i][d], e)) return false;
-        m = std::max(m, e);
-        r[i][d] = interval(in->position[i][d]);
-        if (!moderate_double((*g.normal[i])[d], in->normal[i][d], e)) return false;
-        mn = std::max(mn, e);
-        n[i][d] = interval(in->normal[i][d]);
-      }
-      if (!moderate_double(*g.mu[i], in->mu[i], e)) return false;
-      mu_in[i] = interval(in->mu[i]);
-      sn[i] = power_of_two(mn);
-      sq[i] = power_of_two(e);
+  long m = 0;
+  std::array<long, 3> mn{}, qm{};
+  for (int i = 0; i < 3; ++i) {
+    for (int d = 0; d < 3; ++d) {
+      long e = 0;
+      if (!moderate_double((*g.position[i])[d], in->position[i][d], e)) return false;
+      m = std::max(m, e);
+      if (!moderate_double((*g.normal[i])[d], in->normal[i][d], e)) return false;
+      mn[i] = std::max(mn[i], e);
     }
-    sl = power_of_two(m);
+    if (!moderate_double(*g.mu[i], in->mu[i], qm[i])) return false;
   }
+
   // The integer setup's data in real terms (r, n, mu the inputs): u = L u_r,
-  // K = L^2 K_r, v = L^3 v_r, and with the first axis's 2^iso written
-  // c L^2 (c = 2^iso / L^2 ~ |K_r|) the map M(x) = (2^iso x.u, x.v) gives
-  // apexes L^4 M_r(r_i - r_1), M_r(x) = (c x.u_r, x.v_r), and directions
-  // q l^3 L^7 (N k M_r(n) +- sqrt(num N) M_r(K_r x n)) with N = |n|^2,
-  // k = |K_r|^2, c_n = n.K_r, num = mu^2 (N k - c_n^2) - c_n^2.  The interval
-  // frame encloses those integers times powers of two, so the integers
-  // computed later are its exact frame.
+  // K = L^2 K_r, v = L^3 v_r; with 2^iso = L^2 2^iso_r the map gives apexes
+  // L^4 M_r(r_i - r_1), M_r(x) = (2^iso_r x.u_r, x.v_r), and directions
+  // 2^(qm + 3 mn + 7 m) (N k M_r(n) +- sqrt(num N) M_r(K_r x n)) with
+  // N = |n|^2, k = |K_r|^2, c = n.K_r, num = mu^2 (N k - c^2) - c^2.  The
+  // interval frame encloses those integers times powers of two, so the
+  // integers computed later are its exact frame.
   std::array<interval, 3> num_i, perp_i, c2_i, a2_i;
   std::array<std::array<vec2<interval>, 2>, 3> dir;
   std::array<vec2<interval>, 3> apex;
-  interval kk_i, uu_i, vv_i, c_axis;
+  interval kk_i, uu_i, vv_i;
   ivec3 u_i, v_i;
-  long iso = 0;
+  long iso_r = 0;
+  std::array<long, 3> g_r{};
   std::array<tie_level, 3> tie{};
   bool ok = true;
   {
     CGAL::Protect_FPU_rounding<true> guard;
+    std::array<ivec3, 3> r, n;
+    for (int i = 0; i < 3; ++i)
+      for (int d = 0; d < 3; ++d) {
+        r[i][d] = interval(in->position[i][d]);
+        n[i][d] = interval(in->normal[i][d]);
+      }
     u_i = isub(r[1], r[0]);
     const ivec3 k3 = icross(u_i, isub(r[2], r[1]));
     v_i = icross(k3, u_i);
@@ -267,29 +242,20 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
     uu_i = idot(u_i, u_i);
     vv_i = idot(v_i, v_i);
     if (!(kk_i.inf() > 0)) ok = false;
-    // 2^iso = L^2 2^iso_r with L's 2^(e - 1) <= L: c = 2^iso_r (2^(e-1) / L)^2.
-    const long iso_r = exponent_of(kk_i.sup()) / 2;
-    iso = iso_r + 2 * (sl.e - 1);
-    if (iso < 0) ok = false;
-    const interval half_over = interval(0.5) / sl.mant;  // 2^(e-1) / L, 1 for a power of two
-    c_axis = iscale(half_over * half_over, iso_r);
-    auto map = [&](const ivec3& x) { return vec2<interval>{idot(x, u_i) * c_axis, idot(x, v_i)}; };
-    // M(r1 - r1) = 0 and M(u) = (c |u|^2, 0) exactly (v = K x u is
+    iso_r = exponent_of(kk_i.sup()) / 2;
+    auto map = [&](const ivec3& x) { return vec2<interval>{iscale(idot(x, u_i), iso_r), idot(x, v_i)}; };
+    // M(r1 - r1) = 0 and M(u) = (2^iso |u|^2, 0) exactly (v = K x u is
     // orthogonal to u).
     apex[0] = {interval(0), interval(0)};
-    apex[1] = {uu_i * c_axis, interval(0)};
+    apex[1] = {iscale(uu_i, iso_r), interval(0)};
     apex[2] = map(isub(r[2], r[0]));
-    const interval apex_scale = power(sl.mant, 4);  // L^4 = apex_scale 2^(4 e)
     double big = 0;
-    for (int i = 1; i < 3; ++i) {
-      apex[i] = {apex[i].x * apex_scale, apex[i].y * apex_scale};
-      big = std::max({big, magnitude(apex[i].x), magnitude(apex[i].y)});
-    }
+    for (int i = 1; i < 3; ++i) big = std::max({big, magnitude(apex[i].x), magnitude(apex[i].y)});
     const long a_r = big > 0 ? exponent_of(big) : 0;
     for (int i = 0; i < 3; ++i) interval_frame_.apex[i] = {iscale(apex[i].x, -a_r), iscale(apex[i].y, -a_r)};
-    apex_exponent_ = 4 * sl.e + a_r;
+    apex_exponent_ = 4 * m + a_r;
     for (int i = 0; i < 3 && ok; ++i) {
-      const interval& mu = mu_in[i];
+      const interval mu(in->mu[i]);
       const interval c = idot(n[i], k3), nn = idot(n[i], n[i]), nk = nn * kk_i;
       c2_i[i] = c * c;
       // N k - c^2 = |n x K_r|^2 (Lagrange): a sum of squares, without the
@@ -300,38 +266,30 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
       a2_i[i] = mu * mu * perp_i[i];
       num_i[i] = a2_i[i] - c2_i[i];
       if (!(num_i[i].inf() > 0 || num_i[i].sup() < 0)) ok = false;  // tangent or too close to call
-      // The near-tie test on the integers num, a2, b2: the three are these
-      // times one positive factor q^2 l^2 L^4 (its power of two, common to
-      // the three, left out); decided by the intervals' exponents or left to
-      // the integers.
-      const interval tie_scale = power(sq[i].mant, 2) * power(sn[i].mant, 2) * power(sl.mant, 4);
-      const std::optional<long> bn = interval_bits(num_i[i] * tie_scale), ba = interval_bits(a2_i[i] * tie_scale),
-                                bc = interval_bits(c2_i[i] * tie_scale);
+      // The near-tie test, decided by the intervals' exponents or left to the integers.
+      const std::optional<long> bn = interval_bits(num_i[i]), ba = interval_bits(a2_i[i]), bc = interval_bits(c2_i[i]);
       if (!bn || !ba || !bc) tie_pending_[i] = true;  // the integers decide it, on first use
       else tie[i] = sector_near_tie(*bn, *ba, *bc) ? tie_level::near : tie_level::none;
       // The reported angles come from these: when cancellation has made an
-      // interval loose, they are computed exactly on first use instead
-      // (sector_with_angles).
+      // interval loose, they are computed from the exact integers on first
+      // use instead (sector_with_angles).
       auto loose = [](const interval& x) { return x.sup() - x.inf() > 0x1p-45 * magnitude(x); };
       angles_pending_[i] = loose(num_i[i]) || loose(perp_i[i]) || loose(c2_i[i]);
       if (!ok || num_i[i].sup() < 0) continue;
-      // M(n) = (c n.u, n.v) and M(K x n) = (-c n.v, |K|^2 n.u): the triple
-      // product (K x n).u = -n.(K x u), and Binet-Cauchy with K.u = 0.
+      // M(n) = (2^iso n.u, n.v) and M(K x n) = (-2^iso n.v, |K|^2 n.u): the
+      // triple product (K x n).u = -n.(K x u), and Binet-Cauchy with K.u = 0.
       const interval nu = idot(n[i], u_i), nv = idot(n[i], v_i);
-      const vec2<interval> mnv{nu * c_axis, nv}, mkn{-(nv * c_axis), kk_i * nu};
+      const vec2<interval> mnv{iscale(nu, iso_r), nv}, mkn{-iscale(nv, iso_r), kk_i * nu};
       const interval& f = nk;
       const interval root = CGAL::sqrt(num_i[i] * nn);
       const vec2<interval> sv{f * mnv.x, f * mnv.y}, rw{root * mkn.x, root * mkn.y};
-      // q l^3 L^7 = dir_scale 2^(e_q + 3 e_l + 7 e_L).
-      const interval dir_scale = sq[i].mant * power(sn[i].mant, 3) * power(sl.mant, 7);
-      auto scaled = [&](const vec2<interval>& x) { return vec2<interval>{x.x * dir_scale, x.y * dir_scale}; };
-      dir[i] = {scaled(sv - rw), scaled(sv + rw)};
+      dir[i] = {sv - rw, sv + rw};
       double b = 0;
       for (const auto& dv : dir[i]) b = std::max({b, magnitude(dv.x), magnitude(dv.y)});
-      const long g_r = exponent_of(b);
+      g_r[i] = exponent_of(b);
       for (int sd = 0; sd < 2; ++sd)
-        interval_frame_.dir[i][sd] = {iscale(dir[i][sd].x, -g_r), iscale(dir[i][sd].y, -g_r)};
-      direction_exponent_[i] = sq[i].e + 3 * sn[i].e + 7 * sl.e + g_r;
+        interval_frame_.dir[i][sd] = {iscale(dir[i][sd].x, -g_r[i]), iscale(dir[i][sd].y, -g_r[i])};
+      direction_exponent_[i] = qm[i] + 3 * mn[i] + 7 * m + g_r[i];
     }
   }
   if (!ok) {  // the integer setup overwrites the interval frame and the exponents
@@ -349,40 +307,31 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
     se.tan2_half_angle = midpoint(num_i[i]) / midpoint(perp_i[i] + c2_i[i]);  // num / (N k)
     if (!se.exists) interval_frame_.dir[i] = {};
   }
-  iso_ = iso;
-  // Approximations in the integer setup's terms: u_int / (uu_int L 2^iso) =
-  // u_r / (uu_r L^2 2^iso), v_int / (vv_int L) = v_r / (vv_r L^4), with the
-  // powers of L and 2 written out (long double: its exponent range holds them).
-  const long double k_mid = midpoint(kk_i), l_mid = midpoint(sl.mant);
-  auto times_two_to = [](long double x, long e) { return std::ldexp(x, static_cast<int>(e)); };
-  const long double over_u = times_two_to(1.0L / (l_mid * l_mid), -2 * sl.e - iso);
-  const long double over_v = times_two_to(1.0L / (l_mid * l_mid * l_mid * l_mid), -4 * sl.e);
+  iso_ = iso_r + 2 * m;
+  // Approximations in the integer setup's terms: u_int / (uu_int L 2^iso) and
+  // so on, with the powers of L written out.
+  const long double k_mid = midpoint(kk_i);
+  // Powers of two in long double (its exponent range holds them and their products).
+  const long double p_m = std::ldexp(1.0L, static_cast<int>(-4 * m)), p_iso = std::ldexp(1.0L, static_cast<int>(-iso_r));
   for (int d = 0; d < 3; ++d) {
     emb.origin_[d] = in->position[0][d];
-    emb.u_[d] = static_cast<long double>(midpoint(u_i[d])) / midpoint(uu_i) * over_u;
-    emb.v_[d] = static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i) * over_v;
+    emb.u_[d] = static_cast<long double>(midpoint(u_i[d])) / midpoint(uu_i) * (p_m * p_iso);
+    emb.v_[d] = static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i) * p_m;
   }
-  // Areas: L^2 |u_int|^2 2^iso |K_int| = L^6 2^iso |u_r|^2 |K_r|.
-  const long double l2_mid = l_mid * l_mid;
-  emb.area_factor_ = times_two_to(1.0L / (static_cast<long double>(midpoint(uu_i)) * std::sqrt(k_mid) *
-                                          (l2_mid * l2_mid * l2_mid)),
-                                  -6 * sl.e - iso);
-  {  // the same, enclosed
+  emb.area_factor_ = 1.0L / (static_cast<long double>(midpoint(uu_i)) * std::sqrt(k_mid)) * (p_m * p_m * p_iso);
+  {  // L^2 |u|^2 2^iso |K| = 2^(8m + iso_r) |u_r|^2 |K_r| (L = 2^m), enclosed
     CGAL::Protect_FPU_rounding<true> guard;
-    const interval x = uu_i * CGAL::sqrt(kk_i) * power(sl.mant, 6);
-    emb.area_divisor_ = {x.inf(), x.sup(), 6 * sl.e + iso};
-    const interval l2 = power(sl.mant, 2), l4 = l2 * l2;
+    const interval x = uu_i * CGAL::sqrt(kk_i);
+    emb.area_divisor_ = {x.inf(), x.sup(), 8 * m + iso_r};
     for (int d = 0; d < 3; ++d) {  // the map above, enclosed
-      const interval ue = u_i[d] / uu_i / l2, ve = v_i[d] / vv_i / l4;
-      emb.u_enclosure_[d] = {ue.inf(), ue.sup(), -2 * sl.e - iso};
-      emb.v_enclosure_[d] = {ve.inf(), ve.sup(), -4 * sl.e};
-      emb.origin_enclosure_[d] = {r[0][d].inf(), r[0][d].sup()};
+      const interval ue = u_i[d] / uu_i, ve = v_i[d] / vv_i;
+      emb.u_enclosure_[d] = {ue.inf(), ue.sup(), -4 * m - iso_r};
+      emb.v_enclosure_[d] = {ve.inf(), ve.sup(), -4 * m};
+      emb.origin_enclosure_[d] = {in->position[0][d], in->position[0][d]};
     }
   }
-  // sqrt(kk_int) / 2^iso = sqrt(k_r) L^2 / 2^iso.
-  emb.stretch_ = static_cast<double>(times_two_to(std::sqrt(k_mid) * l_mid * l_mid, 2 * sl.e - iso));
+  emb.stretch_ = static_cast<double>(std::sqrt(k_mid) * p_iso);
   input_ = g;
-  lazy_ = true;
   doubles_ = std::move(in);
   return true;
 }

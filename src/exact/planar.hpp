@@ -115,28 +115,26 @@ class planar_data {
     ensure_integers();
     return radicand_exponent_[static_cast<std::size_t>(i)];
   }
-  /// Whether the setup came straight from the inputs' double enclosures
-  /// (the integer data then follow on first use).
-  bool lazy() const { return lazy_; }
-  /// Whether, besides, every input is a double.
+  /// Whether the setup came straight from double inputs (the integer data
+  /// then follow on first use).
   bool from_doubles() const { return doubles_ != nullptr; }
   /// Contact i's position as the double inputs, when from_doubles().
   const std::array<double, 3>& double_position(int i) const { return doubles_->position[static_cast<std::size_t>(i)]; }
 
  private:
-  // Two setups.  Inputs of moderate exponent (doubles, or rationals enclosed
-  // by doubles) and denominators: the interval frame straight from them
-  // (set_up_lazily), scaled to enclose the integer data, which are computed
-  // on first use (ensure_integers) -- most grasps never need them.  Any
-  // other input (and pyramids): integer data first (integers(in, &e)), the
-  // interval frame enclosing them.
+  // Two setups.  Inputs that are all doubles of moderate exponent: the
+  // interval frame straight from the doubles (set_up_lazily), scaled to
+  // enclose the integer data, which are computed on first use
+  // (ensure_integers) -- most grasps never need them.  Any other input (and
+  // pyramids): integer data first (integers(in, &e)), the interval frame
+  // enclosing them.
   bool set_up_lazily(const planar_input& in, plane_embedding& e);
   /// The integer data; with `e` (the constructor) also the interval frame,
   /// the approximations and the embedding, without (lazily after the double
   /// setup) the integers alone.
   void integers(const planar_input& in, plane_embedding* e) const;
   void ensure_integers() const {
-    if (lazy_ && !integers_ready_) build_integers();
+    if (doubles_ && !integers_ready_) build_integers();
   }
   void build_integers() const;
   /// The approximate angles of every sector whose angles wait, from the
@@ -146,9 +144,8 @@ class planar_data {
     std::array<std::array<double, 3>, 3> position, normal;
     std::array<double, 3> mu;
   };
-  std::unique_ptr<double_inputs> doubles_;  ///< when every input is a double
-  planar_input input_;                       ///< the lazy setup's inputs (viewed)
-  bool lazy_ = false;
+  std::unique_ptr<double_inputs> doubles_;  ///< the lazy setup's inputs as doubles
+  planar_input input_;                       ///< and as the rationals (viewed)
   mutable bool integers_ready_ = false;
   long iso_ = 0;  ///< the frame's first axis is scaled by 2^iso_ (integer data)
   // Lazily completed caches (integer data) are mutable.
