@@ -181,6 +181,24 @@ void cross_into(z3& r, const z3& a, const z3& b) {  // r is neither a nor b
     mpz_submul(r[d].get_mpz_t(), a[q].get_mpz_t(), b[p].get_mpz_t());
   }
 }
+/// Positions R_i = L r_i (one positive scale L for all: the lcm of their
+/// denominators) into sc.scale and sc.r, u = R_2 - R_1 and K = u x (R_3 -
+/// R_2) into sc.u and sc.k (sc.t holds R_3 - R_2).
+void integer_positions(const planar_input& g, setup_scratch& sc) {
+  mpz_set_ui(sc.scale.get_mpz_t(), 1);
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d)
+      mpz_lcm(sc.scale.get_mpz_t(), sc.scale.get_mpz_t(), (*g.position[i])[d].get_den_mpz_t());
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) {
+      mpz_ptr x = sc.r[i][d].get_mpz_t();
+      mpz_divexact(x, sc.scale.get_mpz_t(), (*g.position[i])[d].get_den_mpz_t());
+      mpz_mul(x, x, (*g.position[i])[d].get_num_mpz_t());
+    }
+  sub_into(sc.u, sc.r[1], sc.r[0]);
+  sub_into(sc.t, sc.r[2], sc.r[1]);
+  cross_into(sc.k, sc.u, sc.t);
+}
 /// z = l x / den(x) num(x) for l = lcm of the denominators (integers
 /// proportional to the rationals by the positive factor l).
 void clear_into(z3& z, mpz_class& l, const std::array<mpq_class, 3>& x) {
@@ -345,19 +363,7 @@ void planar_data::exact_angles() const {
   // once for all).
   setup_scratch& sc = scratch();
   const planar_input& g = input_;
-  mpz_class& scale = sc.scale;
-  mpz_set_ui(scale.get_mpz_t(), 1);
-  for (int a = 0; a < 3; ++a)
-    for (int d = 0; d < 3; ++d) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), (*g.position[a])[d].get_den_mpz_t());
-  std::array<z3, 3>& r = sc.r;
-  for (int a = 0; a < 3; ++a)
-    for (int d = 0; d < 3; ++d) {
-      mpz_divexact(r[a][d].get_mpz_t(), scale.get_mpz_t(), (*g.position[a])[d].get_den_mpz_t());
-      mpz_mul(r[a][d].get_mpz_t(), r[a][d].get_mpz_t(), (*g.position[a])[d].get_num_mpz_t());
-    }
-  sub_into(sc.u, r[1], r[0]);
-  sub_into(sc.t, r[2], r[1]);
-  cross_into(sc.k, sc.u, sc.t);
+  integer_positions(g, sc);
   dot_into(sc.kk, sc.k, sc.k);
   for (int i = 0; i < 3; ++i) {
     if (!angles_pending_[static_cast<std::size_t>(i)]) continue;
@@ -388,21 +394,10 @@ void planar_data::exact_angles() const {
 void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
   const bool full = emb != nullptr;
   setup_scratch& sc = scratch();
-  // Positions: R_i = L r_i, one positive scale L for all.
-  mpz_class& scale = sc.scale;
-  mpz_set_ui(scale.get_mpz_t(), 1);
-  for (int i = 0; i < 3; ++i)
-    for (int d = 0; d < 3; ++d) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), (*g.position[i])[d].get_den_mpz_t());
+  integer_positions(g, sc);
+  const mpz_class& scale = sc.scale;
   std::array<z3, 3>& r = sc.r;
-  for (int i = 0; i < 3; ++i)
-    for (int d = 0; d < 3; ++d) {
-      mpz_divexact(r[i][d].get_mpz_t(), scale.get_mpz_t(), (*g.position[i])[d].get_den_mpz_t());
-      mpz_mul(r[i][d].get_mpz_t(), r[i][d].get_mpz_t(), (*g.position[i])[d].get_num_mpz_t());
-    }
   const z3 &u = sc.u, &k = sc.k, &v = sc.v;
-  sub_into(sc.u, r[1], r[0]);
-  sub_into(sc.t, r[2], r[1]);
-  cross_into(sc.k, u, sc.t);
   cross_into(sc.v, k, u);
   const mpz_class &kk = sc.kk, &uu = sc.uu, &vv = sc.vv;
   dot_into(sc.kk, k, k);
