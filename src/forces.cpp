@@ -209,10 +209,11 @@ void unit_forces(const std::array<std::array<double, 3>, 3>& r, std::array<doubl
 ///
 /// The rows come from the interval frame when that determines the sum to
 /// 2^-36 of its size (the same sum, in intervals); otherwise (near ties, and
-/// a lazy setup's frame, which encloses the inputs rather than the exact
-/// integers, is looser) from MPFR enclosures of the exact rows (ladder
-/// precision), each rounded: the printed forces then do not depend on how
-/// the frame was set up (the same at any scale, docs/cli.md).
+/// the lazy setup's frame -- interval arithmetic on the double inputs, not
+/// each exact integer enclosed -- is looser) from MPFR enclosures of the
+/// exact rows (ladder precision), each rounded: the printed forces then do
+/// not depend on how the frame was set up (the same at any scale,
+/// docs/cli.md).
 std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ray_of_cone>& kept) {
   std::array<std::array<double, 3>, 6> g;
   bool settled = false;
@@ -236,11 +237,13 @@ std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ra
       for (int t = 0; t < 3; ++t) sum[t] = k.sign > 0 ? sum[t] + c[t] : sum[t] - c[t];
     }
     double size = 0, width = 0;
+    bool finite = true;  // (an unbounded unit row can make NaN ends: never settled)
     for (const interval& x : sum) {
+      finite = finite && std::isfinite(x.inf()) && std::isfinite(x.sup());
       size = std::max({size, std::fabs(x.inf()), std::fabs(x.sup())});
       width = std::max(width, x.sup() - x.inf());
     }
-    settled = std::isfinite(width) && width <= 0x1p-36 * size;
+    settled = finite && width <= 0x1p-36 * size;
   }
   if (!settled) {  // MPFR enclosures of the exact rows, at the interval frame's scale
     const six_rows<mp_interval> rows = internal_force_rows(pr.mp_frame());
