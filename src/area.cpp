@@ -30,24 +30,14 @@ struct integer_map {
 };
 
 integer_map integer_map_of(const prepared& pr) {
-  const grasp& g = pr.source();
+  integer_axes a = integer_axes_of(input_of(pr.source()));  // GMP integers only, no rational temporaries
   integer_map m;
-  m.l = 1;
-  for (int i = 0; i < 3; ++i)
-    for (const rational& x : g[i].position) mpz_lcm(m.l.get_mpz_t(), m.l.get_mpz_t(), x.get_den_mpz_t());
-  std::array<std::array<mpz_class, 3>, 3> R;
-  for (int i = 0; i < 3; ++i)
-    for (int d = 0; d < 3; ++d) R[i][d] = mpq_class(g[i].position[d] * m.l).get_num();  // exact: l clears them
-  std::array<mpz_class, 3> t;
-  for (int d = 0; d < 3; ++d) {
-    m.u[d] = R[1][d] - R[0][d];
-    t[d] = R[2][d] - R[1][d];
-  }
-  const std::array<mpz_class, 3> k = cross3(m.u, t);
-  m.v = cross3(k, m.u);
-  m.kk = dot3(k, k);
-  m.uu = dot3(m.u, m.u);
-  m.vv = dot3(m.v, m.v);
+  m.l = std::move(a.l);
+  m.uu = std::move(a.uu);
+  m.vv = std::move(a.vv);
+  m.kk = std::move(a.kk);
+  m.u = std::move(a.u);
+  m.v = std::move(a.v);
   m.iso = pr.data().iso();
   return m;
 }

@@ -391,6 +391,19 @@ void planar_data::exact_angles() const {
   }
 }
 
+integer_axes integer_axes_of(const planar_input& in) {
+  setup_scratch& sc = scratch();
+  integer_positions(in, sc);
+  integer_axes a;
+  a.l = sc.scale;
+  a.u = sc.u;
+  cross_into(a.v, sc.k, sc.u);
+  dot_into(a.kk, sc.k, sc.k);
+  dot_into(a.uu, a.u, a.u);
+  dot_into(a.vv, a.v, a.v);
+  return a;
+}
+
 void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
   const bool full = emb != nullptr;
   setup_scratch& sc = scratch();

@@ -62,6 +62,16 @@ struct sector_exact {
   double cone_tan2_half_angle = -1;                   ///< pyramid: the circular cone's tan^2 psi (-1: no sector)
 };
 
+/// The integer setup's axes, for the multi-precision stages that map frame
+/// points back (area.cpp): positions R_i = L r_i (L the lcm of their
+/// denominators), u = R_2 - R_1, K = u x (R_3 - R_2), v = K x u, and
+/// |K|^2, |u|^2, |v|^2.  Exact.
+struct integer_axes {
+  mpz_class l, kk, uu, vv;
+  std::array<mpz_class, 3> u, v;
+};
+integer_axes integer_axes_of(const planar_input& in);
+
 class planar_data {
  public:
   /// `from_doubles = false` forces the integer setup (tests).  The setup
