@@ -23,21 +23,13 @@ namespace {
 /// denominators), u = R_2 - R_1, K = u x (R_3 - R_2), v = K x u.  The frame
 /// maps object areas to frame areas by L^2 |u|^2 2^iso |K|, and a frame point
 /// (x, y) to r_1 + x u / (|u|^2 L 2^iso) + y v / (|v|^2 L).
-struct integer_map {
-  mpz_class l, uu, vv, kk;
-  std::array<mpz_class, 3> u, v;
+struct integer_map : integer_axes {
   long iso = 0;
 };
 
 integer_map integer_map_of(const prepared& pr) {
-  integer_axes a = integer_axes_of(input_of(pr.source()));  // GMP integers only, no rational temporaries
   integer_map m;
-  m.l = std::move(a.l);
-  m.uu = std::move(a.uu);
-  m.vv = std::move(a.vv);
-  m.kk = std::move(a.kk);
-  m.u = std::move(a.u);
-  m.v = std::move(a.v);
+  static_cast<integer_axes&>(m) = integer_axes_of(input_of(pr.source()));  // GMP integers, no rational temporaries
   m.iso = pr.data().iso();
   return m;
 }
