@@ -210,6 +210,41 @@ void clear_into(z3& z, mpz_class& l, const std::array<mpq_class, 3>& x) {
   }
 }
 
+
+/// Contact i's integers from its normal n (cleared into sc.n), with sc.k and
+/// sc.kk already set: c = n.K, N = |n|^2 and perp = N k - c^2 (>= 0; 0
+/// exactly when s = 0).
+void contact_integers(const planar_input& g, int i, setup_scratch& sc) {
+  clear_into(sc.n, sc.l, *g.normal[i]);
+  dot_into(sc.c, sc.n, sc.k);
+  dot_into(sc.nn, sc.n, sc.n);
+  mpz_mul(sc.perp.get_mpz_t(), sc.nn.get_mpz_t(), sc.kk.get_mpz_t());
+  mpz_submul(sc.perp.get_mpz_t(), sc.c.get_mpz_t(), sc.c.get_mpz_t());
+}
+/// From contact_integers' values and mu = p / q: a2 = p^2 perp, b2 = (q c)^2
+/// and num = a2 - b2 (D_spec = num / (q^2 N k^2)).
+void sector_numerator(const mpq_class& mu, setup_scratch& sc) {
+  mpz_mul(sc.a2.get_mpz_t(), mu.get_num_mpz_t(), mu.get_num_mpz_t());
+  mpz_mul(sc.a2.get_mpz_t(), sc.a2.get_mpz_t(), sc.perp.get_mpz_t());
+  mpz_mul(sc.b2.get_mpz_t(), mu.get_den_mpz_t(), sc.c.get_mpz_t());
+  mpz_mul(sc.b2.get_mpz_t(), sc.b2.get_mpz_t(), sc.b2.get_mpz_t());
+  mpz_sub(sc.num.get_mpz_t(), sc.a2.get_mpz_t(), sc.b2.get_mpz_t());
+}
+/// tan^2 delta = c^2 / perp (infinite when perp = 0), from the leading bits.
+double tan2_delta_of(setup_scratch& sc) {
+  if (sgn(sc.perp) == 0) return HUGE_VAL;
+  mpz_mul(sc.tmp.get_mpz_t(), sc.c.get_mpz_t(), sc.c.get_mpz_t());
+  return approx(sc.tmp, sc.perp);
+}
+/// tan^2 psi = D_spec |K|^2 = num / (q^2 N k), from the leading bits (after
+/// sector_numerator).
+double tan2_half_angle_of(const mpq_class& mu, setup_scratch& sc) {
+  mpz_mul(sc.tmp.get_mpz_t(), mu.get_den_mpz_t(), mu.get_den_mpz_t());
+  mpz_mul(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), sc.nn.get_mpz_t());
+  mpz_mul(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), sc.kk.get_mpz_t());
+  return approx(sc.num, sc.tmp);
+}
+
 }  // namespace
 
 bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
@@ -367,25 +402,12 @@ void planar_data::exact_angles() const {
   dot_into(sc.kk, sc.k, sc.k);
   for (int i = 0; i < 3; ++i) {
     if (!angles_pending_[static_cast<std::size_t>(i)]) continue;
-    clear_into(sc.n, sc.l, *g.normal[i]);
-    const mpq_class& mu = *g.mu[i];
-    dot_into(sc.c, sc.n, sc.k);
-    dot_into(sc.nn, sc.n, sc.n);
-    mpz_mul(sc.perp.get_mpz_t(), sc.nn.get_mpz_t(), sc.kk.get_mpz_t());
-    mpz_submul(sc.perp.get_mpz_t(), sc.c.get_mpz_t(), sc.c.get_mpz_t());
+    contact_integers(g, i, sc);
     sector_exact& se = sectors_[static_cast<std::size_t>(i)];
-    mpz_mul(sc.tmp.get_mpz_t(), sc.c.get_mpz_t(), sc.c.get_mpz_t());
-    se.tan2_delta = sgn(sc.perp) == 0 ? HUGE_VAL : approx(sc.tmp, sc.perp);
+    se.tan2_delta = tan2_delta_of(sc);
     if (se.exists) {
-      mpz_mul(sc.a2.get_mpz_t(), mu.get_num_mpz_t(), mu.get_num_mpz_t());
-      mpz_mul(sc.a2.get_mpz_t(), sc.a2.get_mpz_t(), sc.perp.get_mpz_t());  // p^2 perp
-      mpz_mul(sc.b2.get_mpz_t(), mu.get_den_mpz_t(), sc.c.get_mpz_t());
-      mpz_mul(sc.b2.get_mpz_t(), sc.b2.get_mpz_t(), sc.b2.get_mpz_t());  // (q c)^2
-      mpz_sub(sc.num.get_mpz_t(), sc.a2.get_mpz_t(), sc.b2.get_mpz_t());
-      mpz_mul(sc.tmp.get_mpz_t(), mu.get_den_mpz_t(), mu.get_den_mpz_t());
-      mpz_mul(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), sc.nn.get_mpz_t());
-      mpz_mul(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), sc.kk.get_mpz_t());
-      se.tan2_half_angle = approx(sc.num, sc.tmp);
+      sector_numerator(*g.mu[i], sc);
+      se.tan2_half_angle = tan2_half_angle_of(*g.mu[i], sc);
     }
     angles_pending_[static_cast<std::size_t>(i)] = false;
   }
@@ -476,19 +498,12 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
   for (int i = 0; i < 3; ++i) {
     sector_exact& se = sectors_[i];
     const z3& n = sc.n;
-    clear_into(sc.n, sc.l, *g.normal[i]);
+    contact_integers(g, i, sc);  // c, N, perp = |K|^2 |n_proj|^2 |n|-scaled
     const mpq_class& mu = *g.mu[i];
     const mpz_class& p = mu.get_num();
     const mpz_class& q = mu.get_den();
-    mpz_class &c = sc.c, &nn = sc.nn, &perp = sc.perp;
-    dot_into(c, n, k);
-    dot_into(nn, n, n);
-    mpz_mul(perp.get_mpz_t(), nn.get_mpz_t(), kk.get_mpz_t());
-    mpz_submul(perp.get_mpz_t(), c.get_mpz_t(), c.get_mpz_t());  // |K|^2 |n_proj|^2 |n|-scaled, >= 0; 0 iff s = 0
-    if (full) {
-      mpz_mul(tmp.get_mpz_t(), c.get_mpz_t(), c.get_mpz_t());
-      se.tan2_delta = sgn(perp) == 0 ? HUGE_VAL : approx(tmp, perp);
-    }
+    const mpz_class &c = sc.c, &nn = sc.nn, &perp = sc.perp;
+    if (full) se.tan2_delta = tan2_delta_of(sc);
     if (g.edges[i]) {  // the pyramid model: the wedge, and the circular cone's angle beside it
       assert(full);    // a pyramid never takes the double setup
       mpz_class cone_num = p * p * perp - q * q * c * c;
@@ -498,12 +513,8 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
     }
     if (sgn(perp) == 0) continue;  // normal along K: the plane meets the cone at the apex only
     // D_spec = (mu^2 (N k - c^2) - c^2) / (N k^2) = num / (q^2 N k^2).
-    mpz_class &a2 = sc.a2, &b2 = sc.b2, &num = sc.num;
-    mpz_mul(a2.get_mpz_t(), p.get_mpz_t(), p.get_mpz_t());
-    mpz_mul(a2.get_mpz_t(), a2.get_mpz_t(), perp.get_mpz_t());  // p^2 perp
-    mpz_mul(b2.get_mpz_t(), q.get_mpz_t(), c.get_mpz_t());
-    mpz_mul(b2.get_mpz_t(), b2.get_mpz_t(), b2.get_mpz_t());  // (q c)^2
-    mpz_sub(num.get_mpz_t(), a2.get_mpz_t(), b2.get_mpz_t());
+    sector_numerator(mu, sc);
+    const mpz_class &a2 = sc.a2, &b2 = sc.b2, &num = sc.num;
     const int sd = sgn(num);
     if (full) {
       se.tangent = sd == 0;
@@ -511,10 +522,7 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
                : sector_near_tie(bits(num), bits(a2), bits(b2)) ? tie_level::near
                                                                  : tie_level::none;
       se.exists = sd > 0;
-      mpz_mul(tmp.get_mpz_t(), q.get_mpz_t(), q.get_mpz_t());
-      mpz_mul(tmp.get_mpz_t(), tmp.get_mpz_t(), nn.get_mpz_t());
-      mpz_mul(tmp.get_mpz_t(), tmp.get_mpz_t(), kk.get_mpz_t());
-      se.tan2_half_angle = approx(num, tmp);  // D_spec |K|^2
+      se.tan2_half_angle = tan2_half_angle_of(mu, sc);  // D_spec |K|^2
     } else if (tie_pending_[i]) {  // the double setup's exponents left it open
       se.tie = sector_near_tie(bits(num), bits(a2), bits(b2)) ? tie_level::near : tie_level::none;
       tie_pending_[i] = false;
