@@ -201,6 +201,20 @@ void unit_forces(const std::array<std::array<double, 3>, 3>& r, std::array<doubl
   }
 }
 
+/// The sum over the kept extreme rays of cross(unit[m], unit[n]) (each with
+/// its sign), in T: intervals (is the sum settled?) or doubles (its value).
+template <class T>
+std::array<T, 3> sum_over_kept(const std::array<std::array<T, 3>, 6>& unit, const std::vector<ray_of_cone>& kept) {
+  std::array<T, 3> sum = {T(0), T(0), T(0)};
+  for (const ray_of_cone& k : kept) {
+    const auto& u = unit[k.m];
+    const auto& v = unit[k.n];
+    const std::array<T, 3> c = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    for (int t = 0; t < 3; ++t) sum[t] = k.sign > 0 ? sum[t] + c[t] : sum[t] - c[t];
+  }
+  return sum;
+}
+
 /// The sum of the kept extreme rays of the rows normalised to unit length,
 /// in doubles from the interval frame's midpoints (an approximation; the
 /// caller checks the forces it gives).  Each row is the frame's cross
@@ -229,13 +243,7 @@ std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ra
       const interval n = CGAL::sqrt(n2);
       for (int t = 0; t < 3; ++t) unit[p][t] = n.inf() > 0 ? rows[p][t] / n : interval(-HUGE_VAL, HUGE_VAL);
     }
-    std::array<interval, 3> sum = {interval(0), interval(0), interval(0)};
-    for (const ray_of_cone& k : kept) {
-      const auto& u = unit[k.m];
-      const auto& v = unit[k.n];
-      const std::array<interval, 3> c = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-      for (int t = 0; t < 3; ++t) sum[t] = k.sign > 0 ? sum[t] + c[t] : sum[t] - c[t];
-    }
+    const std::array<interval, 3> sum = sum_over_kept(unit, kept);
     double size = 0, width = 0;
     bool finite = true;  // (an unbounded unit row can make NaN ends: never settled)
     for (const interval& x : sum) {
@@ -256,14 +264,7 @@ std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ra
     if (n > 0 && std::isfinite(n))
       for (double& x : row) x /= n;
   }
-  std::array<double, 3> a = {0, 0, 0};
-  for (const ray_of_cone& k : kept) {
-    const auto& u = g[k.m];
-    const auto& v = g[k.n];
-    const std::array<double, 3> c = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    for (int t = 0; t < 3; ++t) a[t] += k.sign * c[t];
-  }
-  return a;
+  return sum_over_kept(g, kept);
 }
 
 /// The contact positions as doubles (prepared::approx_position), or, when
