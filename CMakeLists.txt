@@ -79,6 +79,7 @@ add_library(concur
   src/validate.cpp
   src/generate.cpp
   src/critical_friction.cpp
+  src/critical_value.cpp
   src/critical_events.cpp
   src/io_read.cpp
   src/io_write.cpp
