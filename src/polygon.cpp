@@ -163,12 +163,41 @@ std::optional<std::vector<std::size_t>> matched(const region& r, const std::vect
 }
 
 /// A bounded polygon's order from its lowest (then leftmost) vertex in the frame.
-void from_lowest(const region& r, std::vector<std::size_t>& order) {
-  const auto first = std::min_element(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
-    const auto &p = r.vertices[i].approx, &q = r.vertices[j].approx;
-    return p[1] < q[1] || (p[1] == q[1] && p[0] < q[0]);
-  });
-  std::rotate(order.begin(), first, order.end());
+/// sign(a.c - b.c) for vertices a, b and frame coordinate c (0: x, 1: y),
+/// exactly: from the interval points when they are apart, else by the cascade.
+int compare_coordinate(const prepared& pr, const region& r, const interval_points& at, std::size_t a, std::size_t b,
+                       int c) {
+  // The frame's x axis is the line C1C2 (apex 0 at the origin, apex 1 on the
+  // axis): a vertex on it has height 0 exactly, known without arithmetic
+  // (the equilibrium polygon's vertices on that edge, where the cascade would
+  // have to prove a zero).
+  auto on_axis = [&](const vertex& v) {
+    auto is_edge = [](const hp_line& l) { return l.kind == hp_line::edge && l.apex == 0; };
+    return v.apex == 0 || v.apex == 1 || is_edge(v.a) || is_edge(v.b);
+  };
+  if (c == 1 && on_axis(r.vertices[a]) && on_axis(r.vertices[b])) return 0;
+  if (at[a] && at[b]) {
+    const interval &x = c == 0 ? at[a]->x : at[a]->y, &y = c == 0 ? at[b]->x : at[b]->y;
+    if (x.sup() < y.inf()) return -1;
+    if (x.inf() > y.sup()) return 1;
+  }
+  const vertex &va = r.vertices[a], &vb = r.vertices[b];
+  auto weight_sign = [&](const vertex& v) { return v.apex >= 0 ? 1 : pr.sign(lines_orientation{v.a, v.b}).value; };
+  return pr.sign(vertex_coordinate_order{va, vb, c}).value * weight_sign(va) * weight_sign(vb);
+}
+
+/// A bounded polygon's vertices from its lowest (then leftmost) one in the
+/// frame, by exact comparisons: the printed start does not depend on the
+/// approximations (vertices on one height are common: the triangle's edge
+/// C1C2 is the frame's x axis).
+void from_lowest(const prepared& pr, const region& r, const interval_points& at, std::vector<std::size_t>& order) {
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    int s = compare_coordinate(pr, r, at, order[k], order[best], 1);
+    if (s == 0) s = compare_coordinate(pr, r, at, order[k], order[best], 0);
+    if (s < 0) best = k;
+  }
+  std::rotate(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(best), order.end());
 }
 
 /// Whether two regions have the same kind and the same exact vertices (each
@@ -202,8 +231,8 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
   std::optional<std::vector<std::size_t>> order = ordered ? matched(r, *ordered) : angular_order(r);
   if (!order) order = angular_order(r);  // CGAL's points closer than the approximations tell apart
   const bool polygon = r.kind == polygon_kind::polygon && r.bounded;
-  if (polygon && order->size() >= 2) from_lowest(r, *order);
   const interval_points at = points_of(pr, r);
+  if (polygon && order->size() >= 2) from_lowest(pr, r, at, *order);
   if (polygon) {
     // The area from the exact vertices (which may correct the order).
     std::vector<std::size_t> by_area = *order;
@@ -213,7 +242,7 @@ polygon_result to_result(const prepared& pr, const region& r, const std::vector<
       out.area = area.value;
       out.area_decimal = area.decimal;
       if (by_area != before) {  // the exact signs put the vertices in another order
-        from_lowest(r, by_area);
+        from_lowest(pr, r, at, by_area);
         order = by_area;
       }
     }

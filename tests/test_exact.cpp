@@ -344,6 +344,18 @@ void expect_setups_judge_alike(const std::vector<concur::grasp>& grasps, int min
         ASSERT_EQ(q->area.has_value(), r.area.has_value());
         // Both within 2^-36 of the exact area (docs/cli.md).
         if (q->area) EXPECT_NEAR(*q->area, *r.area, 0x1p-35 * std::fabs(*r.area));
+        // A bounded polygon's vertices start at its exact lowest vertex in
+        // both setups (not where the approximations put it), so the lists
+        // agree vertex by vertex: each within 2^-36 max(|v|, |r_1|).
+        if (q->kind == concur::polygon_kind::polygon && q->bounded) {
+          double scale = 0;
+          for (int d = 0; d < 3; ++d) scale = std::max(scale, std::fabs(g[0].position[d].get_d()));
+          for (const auto& v : r.vertices)
+            for (double x : v) scale = std::max(scale, std::fabs(x));
+          for (std::size_t k = 0; k < q->vertices.size(); ++k)
+            for (int d = 0; d < 3; ++d)
+              EXPECT_NEAR(q->vertices[k][d], r.vertices[k][d], 0x1p-35 * scale) << "vertex " << k << ", coordinate " << d;
+        }
       }
       EXPECT_EQ(pa.cross_check.agree, pb.cross_check.agree);
       EXPECT_TRUE(same_exact_tie(pa.concurrent_tie, pb.concurrent_tie));

@@ -265,6 +265,19 @@ struct lines_orientation {
   }
 };
 
+/// Vertex a's frame coordinate c (0: x, 1: y) against vertex b's, in
+/// homogeneous form: P_a.c W_b - P_b.c W_a = (a.c - b.c) W_a W_b (the
+/// weights' signs are lines_orientation's, or +1 for an apex).
+struct vertex_coordinate_order {
+  vertex a, b;
+  int c;
+  template <class F>
+  F operator()(const frame<F>& f) const {
+    const homogeneous_point<F> p = point_of(f, a), q = point_of(f, b);
+    return c == 0 ? p.x * q.w - q.x * p.w : p.y * q.w - q.y * p.w;
+  }
+};
+
 /// The side of half-plane h a point P / W is on, times W:
 /// W cross(d_h, P / W - r_h).  `Point` gives the point per frame
 /// (Point::of(frame) -> homogeneous_point).
