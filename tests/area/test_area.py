@@ -251,6 +251,54 @@ def test_vertices_are_within_their_stated_bound_of_the_exact_ones():
                 assert abs(Q(p[k]) - v[k]) <= scale / 2 ** 36, (j["id"], p, [float(x) for x in v])
 
 
+def test_polygons_start_at_their_exact_lowest_vertex():
+    # docs/cli.md: a bounded polygon's vertices run counter-clockwise about K
+    # from its lowest, then leftmost, vertex in the plane's frame (x along
+    # u = C2 - C1, y along K x u), compared exactly.  Small integer positions
+    # make exact ties common: the equilibrium polygon (T within the triangle)
+    # often has two vertices on the edge C1C2, of height 0 both.
+    rng = random.Random(17)
+    recs, expected = [], []
+    while len(recs) < 150:
+        contacts, mu = random_planar(rng)
+        (r1, _), (r2, _), (r3, _) = contacts
+        u = (r2[0] - r1[0], r2[1] - r1[1])
+        kz = cross(u, (r3[0] - r2[0], r3[1] - r2[1]))  # K = (0, 0, kz)
+        v = (-kz * u[1], kz * u[0])  # K x u
+        key = lambda p: ((p[0] - r1[0]) * v[0] + (p[1] - r1[1]) * v[1], (p[0] - r1[0]) * u[0] + (p[1] - r1[1]) * u[1])
+        t = exact_vertices(contacts, mu, Q(10 ** 6))
+        if not t or len(t) < 3:
+            continue
+        tri = [r1, r2, r3] if kz > 0 else [r1, r3, r2]  # counter-clockwise in x, y
+        e = t
+        for k in range(3):
+            a, b = tri[k], tri[(k + 1) % 3]
+            e = clip(e, a, (b[0] - a[0], b[1] - a[1])) if e else e
+        e = [x for k, x in enumerate(e) if x not in e[:k]] if e else e
+        def cycle(vs):  # counter-clockwise about K from the lowest, then leftmost
+            vs = vs if kz > 0 else vs[::-1]
+            k = min(range(len(vs)), key=lambda i: key(vs[i]))
+            return vs[k:] + vs[:k]
+        e = cycle(e) if e and len(e) >= 3 else None
+        tie = e is not None and key(e[0])[0] == key(e[1])[0]  # the next one has the same height
+        recs.append(record(f"o{len(recs)}", contacts, mu))
+        expected.append((cycle(t), e, tie))
+    ties = 0
+    for flags in ((), ("--fast",)):
+        for j, (t, e, tie) in zip(judge(recs, *flags), expected):
+            for name, want in (("polygon", t), ("equilibrium_polygon", e)):
+                p = j[name]
+                if want is None or p["kind"] != "polygon":
+                    continue
+                got = p["vertices"]
+                assert len(got) == len(want), (j["id"], name)
+                for g, w in zip(got, want):
+                    nearest = min(want, key=lambda x: (Q(g[0]) - x[0]) ** 2 + (Q(g[1]) - x[1]) ** 2)
+                    assert nearest == w, (j["id"], name, got, [[float(c) for c in x] for x in want])
+                ties += name == "equilibrium_polygon" and tie
+    assert ties > 20  # exact ties in height were exercised
+
+
 def test_angles_are_within_their_stated_bound():
     # docs/cli.md: delta_deg and half_angle_deg within 2^-44 relatively of the
     # exact angles, from the exact tan^2 delta = c^2 / (N k - c^2) and
