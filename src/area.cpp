@@ -198,9 +198,15 @@ certified_area area_of(const prepared& pr, const region& r, std::vector<std::siz
   // Stage 2a: the interval frame's scale at the ladder's precision, built
   // once per grasp and shared with the signs (when the ladder pays).
   if (pr.signs().ladder_pays()) {
-    const frame<mp_interval>& fm = pr.mp_frame();
-    if (const auto p = mp_points(r.vertices.size(), [&](std::size_t k) { return point_of(fm, r.vertices[k]); }))
-      if (const auto a = area_from(*p, order, sc, ladder_precision, pr.apex_exponent())) return *a;
+    std::vector<mp_point> p;  // the vertices' points, shared with their approximations (prepared::mp_point)
+    p.reserve(r.vertices.size());
+    for (const vertex& v : r.vertices) {
+      const vec2<mp_interval>* q = pr.mp_point(v);
+      if (!q) break;
+      p.push_back({q->x, q->y});
+    }
+    if (p.size() == r.vertices.size())
+      if (const auto a = area_from(p, order, sc, ladder_precision, pr.apex_exponent())) return *a;
   }
   // Stage 2b: the exact frame's points, enclosed at rising precision.
   const frame<element>& f = pr.exact_frame();
@@ -293,11 +299,12 @@ std::optional<std::array<double, 3>> vertex_by_doubles(const interval_map& m, co
 std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const integer_map& m,
                                                  const homogeneous_point<element>& h);
 std::optional<certified_xyz> ladder_point_by_mpfr(const prepared& pr, const integer_map& m,
-                                                  const homogeneous_point<mp_interval>& h);
+                                                  const vec2<mp_interval>& q);
 
 certified_xyz vertex_by_mpfr(const prepared& pr, const integer_map& m, const vertex& v) {
   if (pr.signs().ladder_pays())
-    if (const auto p = ladder_point_by_mpfr(pr, m, point_of(pr.mp_frame(), v))) return *p;
+    if (const vec2<mp_interval>* q = pr.mp_point(v))
+      if (const auto p = ladder_point_by_mpfr(pr, m, *q)) return *p;
   if (const auto p = frame_point_by_mpfr(pr, m, point_of(pr.exact_frame(), v))) return *p;
   certified_xyz out;  // never seen
   out.value = pr.embedding().approx_3d(v.approx[0], v.approx[1], static_cast<int>(pr.apex_exponent()));
@@ -398,11 +405,9 @@ std::optional<certified_xyz> object_point(const prepared& pr, const integer_map&
 /// Stage 2a for a point given in the ladder's frame (the interval frame's
 /// scale, ladder_precision bits).
 std::optional<certified_xyz> ladder_point_by_mpfr(const prepared& pr, const integer_map& m,
-                                                  const homogeneous_point<mp_interval>& h) {
-  if (h.w.contains_zero()) return std::nullopt;
+                                                  const vec2<mp_interval>& q) {
   const long a = pr.apex_exponent();  // exact = interval frame point times 2^a
-  return object_point(pr, m, (h.x / h.w).times_power_of_two(a), (h.y / h.w).times_power_of_two(a), ladder_precision,
-                      true);
+  return object_point(pr, m, q.x.times_power_of_two(a), q.y.times_power_of_two(a), ladder_precision, true);
 }
 
 std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const integer_map& m,

@@ -40,9 +40,8 @@ std::array<double, 2> approximate(const prepared& pr, const vertex& v, const hom
     // The ladder's MPFR frame (the interval frame's scale, shared with the
     // signs): when both ends of a quotient round to one double, that double
     // is the quotient correctly rounded.
-    const homogeneous_point<mp_interval> m = point_of(pr.mp_frame(), v);
-    if (!m.w.contains_zero()) {
-      const mp_interval x = m.x / m.w, y = m.y / m.w;
+    if (const vec2<mp_interval>* m = pr.mp_point(v)) {
+      const mp_interval &x = m->x, &y = m->y;
       const double xl = mpfr_get_d(x.lo(), MPFR_RNDN), xh = mpfr_get_d(x.hi(), MPFR_RNDN);
       const double yl = mpfr_get_d(y.lo(), MPFR_RNDN), yh = mpfr_get_d(y.hi(), MPFR_RNDN);
       if (xl == xh && yl == yh && std::isfinite(xl) && std::isfinite(yl)) return {xl, yl};

@@ -22,4 +22,18 @@ std::array<double, 3> prepared::approx_position(int i) const {
   return {r[0].get_d(), r[1].get_d(), r[2].get_d()};
 }
 
+const vec2<mp_interval>* prepared::mp_point(const vertex& v) const {
+  auto index = [](const hp_line& l) { return static_cast<std::size_t>(l.kind) * 3 + static_cast<std::size_t>(l.apex); };
+  const std::size_t key = v.apex >= 0 ? 81 + static_cast<std::size_t>(v.apex) : index(v.a) * 9 + index(v.b);
+  if (!mp_points_) mp_points_ = std::make_unique<std::array<std::unique_ptr<mp_point_slot>, 84>>();
+  std::unique_ptr<mp_point_slot>& slot = (*mp_points_)[key];
+  if (!slot) {
+    slot = std::make_unique<mp_point_slot>();
+    const homogeneous_point<mp_interval> h = point_of(mp_frame(), v);
+    slot->ok = !h.w.contains_zero();
+    if (slot->ok) slot->p = {h.x / h.w, h.y / h.w};
+  }
+  return slot->ok ? &slot->p : nullptr;
+}
+
 }  // namespace concur::detail

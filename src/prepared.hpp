@@ -8,6 +8,8 @@
 /// Thread-safety: a prepared grasp is used by one thread (its parts complete
 /// caches lazily); prepare one per judgment, as judge() does.
 
+#include <array>
+#include <memory>
 #include <utility>
 
 #include "concur/grasp.hpp"
@@ -74,8 +76,21 @@ class prepared {
   /// The grasp prepared.
   const grasp& source() const { return grasp_; }
 
+  /// Vertex v's point P / W in the ladder's MPFR frame (mp_frame()), both
+  /// quotients enclosed, computed once per vertex of the grasp (the vertex
+  /// approximations, the certified area and the printed vertices read it);
+  /// null when W's enclosure holds 0.
+  const vec2<mp_interval>* mp_point(const vertex& v) const;
+
  private:
+  struct mp_point_slot {
+    bool ok = false;
+    vec2<mp_interval> p;
+  };
   const grasp& grasp_;
+  // mp_point's cache: by the vertex's ordered pair of lines (9 x 9), then
+  // the three apexes; allocated on first use.
+  mutable std::unique_ptr<std::array<std::unique_ptr<mp_point_slot>, 84>> mp_points_;
   plane_embedding embedding_;  // filled by data_'s setup
   planar_data data_;
   sign_oracle oracle_;

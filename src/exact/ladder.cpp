@@ -73,14 +73,12 @@ void make_mp_frame(const planar_data& data, frame<mp_interval>& out) {
     }
     const long g = data.direction_exponent(i);
     const mp_interval root = mp_interval::of(se.d, p).sqrt();
-    for (int sd = 0; sd < 2; ++sd) {
-      auto coordinate = [&](int c) {
-        const std::size_t k = static_cast<std::size_t>(c);
-        const mp_interval rw = root * mp_interval::of(se.w[k], p);
-        const mp_interval s = mp_interval::of(se.s[k], p);
-        return (sd == plus ? s + rw : s - rw).times_power_of_two(-g);
-      };
-      out.dir[i][sd] = {coordinate(0), coordinate(1)};
+    // s +- sqrt(d) w, coordinate by coordinate (each product once for both sides).
+    for (std::size_t k = 0; k < 2; ++k) {
+      const mp_interval rw = root * mp_interval::of(se.w[k], p);
+      const mp_interval s = mp_interval::of(se.s[k], p);
+      (k == 0 ? out.dir[i][minus].x : out.dir[i][minus].y) = (s - rw).times_power_of_two(-g);
+      (k == 0 ? out.dir[i][plus].x : out.dir[i][plus].y) = (s + rw).times_power_of_two(-g);
     }
   }
 }
