@@ -162,7 +162,6 @@ std::optional<std::vector<std::size_t>> matched(const region& r, const std::vect
   return out;
 }
 
-/// A bounded polygon's order from its lowest (then leftmost) vertex in the frame.
 /// sign(a.c - b.c) for vertices a, b and frame coordinate c (0: x, 1: y),
 /// exactly: from the interval points when they are apart, else by the cascade.
 int compare_coordinate(const prepared& pr, const region& r, const interval_points& at, std::size_t a, std::size_t b,
