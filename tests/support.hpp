@@ -206,4 +206,12 @@ inline vector_3 apply(const matrix_3& m, const vector_3& x) {
   return y;
 }
 
+/// g with every position times s (s > 0: the same grasp at another scale).
+inline grasp scaled(const grasp& g, const rational& s) {
+  std::array<contact, 3> cs = g.contacts();
+  for (auto& c : cs)
+    for (auto& x : c.position) x *= s;
+  return grasp(cs, g.friction_coefficient());
+}
+
 }  // namespace concur::test

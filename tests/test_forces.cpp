@@ -302,12 +302,7 @@ bool inside_cone(const std::array<double, 3>& f, const concur::vector_3& n, cons
   return fn > 0 && cx * cx + cy * cy + cz * cz < mu * mu * fn * fn;
 }
 
-concur::grasp scaled(const concur::grasp& g, const rational& s) {
-  std::array<concur::contact, 3> cs = g.contacts();
-  for (auto& c : cs)
-    for (auto& x : c.position) x *= s;
-  return concur::grasp(cs, g.friction_coefficient());
-}
+using concur::test::scaled;
 
 }  // namespace
 

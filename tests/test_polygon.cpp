@@ -459,3 +459,63 @@ TEST(polygon, generic_unbounded_polygon_is_no_tie) {
     EXPECT_EQ(j.stages.exact, 0) << boolean;
   }
 }
+
+// Scale invariance of the printed vertices and meeting point (issue #18):
+// positions x 2^+-300 and x 10^+-200 give the same polygons, their vertices
+// listed from the same vertex (the exact lowest: the scale moves no exact
+// comparison), each the scaled vertex to within the stated bound
+// (docs/cli.md: both within 2^-36 max(|v|, |r_1|) of the exact one), in
+// both modes.  The scaled grasps take the integer setup, the generated
+// doubles the lazy one.
+TEST(polygon, printed_vertices_scale_with_the_positions) {
+  mpz_class two300, ten200;
+  mpz_ui_pow_ui(two300.get_mpz_t(), 2, 300);
+  mpz_ui_pow_ui(ten200.get_mpz_t(), 10, 200);
+  int polygons = 0, points = 0;
+  for (const auto kind : {concur::generate_kind::random, concur::generate_kind::degenerate,
+                          concur::generate_kind::near, concur::generate_kind::tangent})
+    for (const concur::grasp& base : concur::generate(kind, 60, 14))
+      for (const bool fast : {false, true}) {
+        const auto j0 = concur::judge(base, concur::judge_settings{!fast});
+        for (const rational& s : std::vector<rational>{rational(two300), rational(1) / rational(two300),
+                                                       rational(ten200), rational(1) / rational(ten200)}) {
+          const concur::grasp g = concur::test::scaled(base, s);
+          const auto j = concur::judge(g, concur::judge_settings{!fast});
+          const double f = s.get_d();
+          double r1 = 0;
+          for (const rational& x : g[0].position) r1 = std::max(r1, std::fabs(x.get_d()));
+          for (const bool equilibrium : {false, true}) {
+            const concur::polygon_result& a = equilibrium ? j0.polygons.equilibrium : j0.polygons.concurrent;
+            const concur::polygon_result& b = equilibrium ? j.polygons.equilibrium : j.polygons.concurrent;
+            ASSERT_EQ(a.kind, b.kind);
+            ASSERT_EQ(a.bounded, b.bounded);
+            ASSERT_EQ(a.vertices.size(), b.vertices.size());
+            for (std::size_t k = 0; k < a.vertices.size(); ++k) {
+              double scale = r1;
+              for (double x : b.vertices[k]) scale = std::max(scale, std::fabs(x));
+              for (int d = 0; d < 3; ++d)
+                EXPECT_NEAR(b.vertices[k][d], a.vertices[k][d] * f, 0x1p-35 * scale)
+                    << static_cast<int>(kind) << " vertex " << k << " scale " << f;
+            }
+            polygons += a.kind == polygon_kind::polygon && a.bounded;
+          }
+          const auto &w0 = j0.forces.witness, &w = j.forces.witness;
+          ASSERT_EQ(w0.has_value(), w.has_value());
+          // The meeting point of the same witness scales with the positions
+          // (both within 2^-36 max(|p|, |r_1|) of the exact point).  The
+          // witness itself is scale invariant to within about 2^-35
+          // (docs/cli.md; tests/test_forces.cpp); where the printed forces
+          // differ, the point of an ill-conditioned crossing moves with them,
+          // so only identical witnesses are compared here.
+          if (w0 && w && w0->forces_inside && w->forces_inside && w0->point && w->point && w0->forces == w->forces) {
+            double scale = r1;
+            for (double x : *w->point) scale = std::max(scale, std::fabs(x));
+            for (int d = 0; d < 3; ++d)
+              EXPECT_NEAR((*w->point)[d], (*w0->point)[d] * f, 0x1p-35 * scale) << static_cast<int>(kind) << " scale " << f;
+            ++points;
+          }
+        }
+      }
+  EXPECT_GT(polygons, 400);
+  EXPECT_GT(points, 100);
+}
