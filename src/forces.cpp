@@ -215,54 +215,104 @@ std::array<T, 3> sum_over_kept(const std::array<std::array<T, 3>, 6>& unit, cons
   return sum;
 }
 
-/// The sum of the kept extreme rays of the rows normalised to unit length,
-/// in doubles from the interval frame's midpoints (an approximation; the
-/// caller checks the forces it gives).  Each row is the frame's cross
-/// product with one direction, so the frame's per-direction scales and the
-/// input's scale only scale rows: normalised, they are the geometry's own.
+/// The point of the grid 2^-bits Z (bits <= 52) nearest every real of
+/// [lo, hi] (floor(x 2^bits + 1/2), in exact operations), when they share one.
+std::optional<double> grid_point(double lo, double hi, int bits) {
+  auto nearest = [bits](double x) {  // x 2^bits and y - floor(y) are exact (|y| <= 2^54)
+    const double y = std::ldexp(x, bits), k = std::floor(y);
+    return y - k >= 0.5 ? k + 1 : k;
+  };
+  if (!(std::isfinite(lo) && std::isfinite(hi) && std::fabs(lo) <= 2 && std::fabs(hi) <= 2)) return std::nullopt;
+  const double a = nearest(lo), b = nearest(hi);
+  if (a != b) return std::nullopt;
+  return std::ldexp(a, -bits);
+}
+
+/// The same for an MPFR interval (floor(x 2^bits + 1/2) exactly, at more bits).
+std::optional<double> grid_point(const mp_interval& v, int bits) {
+  if (!mpfr_number_p(v.lo()) || !mpfr_number_p(v.hi())) return std::nullopt;
+  if (mpfr_cmpabs_ui(v.lo(), 2) > 0 || mpfr_cmpabs_ui(v.hi(), 2) > 0) return std::nullopt;
+  mpfr_t y;
+  mpfr_init2(y, v.precision() + 40);
+  auto nearest = [&](mpfr_srcptr x) {
+    mpfr_mul_2si(y, x, bits, MPFR_RNDN);  // exact
+    mpfr_add_d(y, y, 0.5, MPFR_RNDN);     // exact: |y| < 2^55 and 40 more bits
+    return mpfr_get_si(y, MPFR_RNDD);    // the floor
+  };
+  const long a = nearest(v.lo()), b = nearest(v.hi());
+  mpfr_clear(y);
+  if (a != b) return std::nullopt;
+  return std::ldexp(static_cast<double>(a), -bits);  // |a| <= 2^54: exact
+}
+
+/// The sum of the kept extreme rays of the rows normalised to unit length
+/// and rounded to the grid 2^-bits Z (an approximation; the caller checks the
+/// forces it gives).  Each row is the frame's cross product with one
+/// direction, so the frame's per-direction scales and the input's scale only
+/// scale rows: normalised, they are the geometry's own, and rounded to a
+/// fixed grid they are the same doubles however the frame was set up and at
+/// any input scale, so the witness, its forces and its lines' meeting point
+/// are too (docs/cli.md).
 ///
-/// The rows come from the interval frame when that determines the sum to
-/// 2^-36 of its size (the same sum, in intervals); otherwise (near ties, and
-/// the lazy setup's frame -- interval arithmetic on the double inputs, not
-/// each exact integer enclosed -- is looser) from MPFR enclosures of the
-/// exact rows (ladder precision), each rounded: the printed forces then do
-/// not depend on how the frame was set up (the same at any scale,
-/// docs/cli.md).
-std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ray_of_cone>& kept) {
+/// Each unit row comes from the interval frame when its enclosure fixes
+/// every coordinate's grid point; otherwise from MPFR enclosures of the
+/// exact rows (ladder precision), which fix it unless a coordinate lies
+/// within about 2^-300 of a grid cell's edge; a row neither fixes (a zero
+/// row, whose enclosures hold 0) is the MPFR row's midpoint normalised in
+/// doubles, as the witness was before it was rounded to the grid.
+std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ray_of_cone>& kept, int bits) {
   std::array<std::array<double, 3>, 6> g;
-  bool settled = false;
+  std::array<bool, 6> fixed{};
+  bool all = true;
   {
     CGAL::Protect_FPU_rounding<true> guard;
     const six_rows<interval> rows = internal_force_rows(pr.interval_frame());
-    for (int p = 0; p < 6; ++p)
-      for (int t = 0; t < 3; ++t) g[p][t] = midpoint(rows[p][t]);
-    // The sum over the normalised rows, enclosed.
-    std::array<std::array<interval, 3>, 6> unit;
-    for (int p = 0; p < 6; ++p) {
+    for (std::size_t p = 0; p < 6; ++p) {
       const interval n2 = rows[p][0] * rows[p][0] + rows[p][1] * rows[p][1] + rows[p][2] * rows[p][2];
       const interval n = CGAL::sqrt(n2);
-      for (int t = 0; t < 3; ++t) unit[p][t] = n.inf() > 0 ? rows[p][t] / n : interval(-HUGE_VAL, HUGE_VAL);
+      fixed[p] = n.inf() > 0;
+      for (std::size_t t = 0; t < 3 && fixed[p]; ++t) {
+        const interval u = rows[p][t] / n;
+        const std::optional<double> x = grid_point(u.inf(), u.sup(), bits);
+        fixed[p] = x.has_value();
+        if (x) g[p][t] = *x;
+      }
+      all = all && fixed[p];
     }
-    const std::array<interval, 3> sum = sum_over_kept(unit, kept);
-    double size = 0, width = 0;
-    bool finite = true;  // (an unbounded unit row can make NaN ends: never settled)
-    for (const interval& x : sum) {
-      finite = finite && std::isfinite(x.inf()) && std::isfinite(x.sup());
-      size = std::max({size, std::fabs(x.inf()), std::fabs(x.sup())});
-      width = std::max(width, x.sup() - x.inf());
-    }
-    settled = finite && width <= 0x1p-36 * size;
   }
-  if (!settled) {  // MPFR enclosures of the exact rows, at the interval frame's scale
+  if (!all) {  // MPFR enclosures of the exact rows, at the interval frame's scale
     const six_rows<mp_interval> rows = internal_force_rows(pr.mp_frame());
-    for (int p = 0; p < 6; ++p)
-      for (int t = 0; t < 3; ++t)
+    for (std::size_t p = 0; p < 6; ++p) {
+      if (fixed[p]) continue;
+      {  // the 320-bit row enclosed in doubles (one rounding outward each), normalised in intervals
+        CGAL::Protect_FPU_rounding<true> guard;
+        std::array<interval, 3> row;
+        for (std::size_t t = 0; t < 3; ++t)
+          row[t] = interval(mpfr_get_d(rows[p][t].lo(), MPFR_RNDD), mpfr_get_d(rows[p][t].hi(), MPFR_RNDU));
+        const interval n = CGAL::sqrt(row[0] * row[0] + row[1] * row[1] + row[2] * row[2]);
+        bool ok = n.inf() > 0 && std::isfinite(n.sup());
+        for (std::size_t t = 0; t < 3 && ok; ++t) {
+          const interval u = row[t] / n;
+          const std::optional<double> x = grid_point(u.inf(), u.sup(), bits);
+          ok = x.has_value();
+          if (x) g[p][t] = *x;
+        }
+        if (ok) continue;
+      }
+      const mp_interval n = (rows[p][0] * rows[p][0] + rows[p][1] * rows[p][1] + rows[p][2] * rows[p][2]).sqrt();
+      bool ok = mpfr_sgn(n.lo()) > 0;
+      for (std::size_t t = 0; t < 3 && ok; ++t) {
+        const std::optional<double> x = grid_point(rows[p][t] / n, bits);
+        ok = x.has_value();
+        if (x) g[p][t] = *x;
+      }
+      if (ok) continue;
+      for (std::size_t t = 0; t < 3; ++t)
         g[p][t] = 0.5 * mpfr_get_d(rows[p][t].lo(), MPFR_RNDN) + 0.5 * mpfr_get_d(rows[p][t].hi(), MPFR_RNDN);
-  }
-  for (auto& row : g) {
-    const double n = std::hypot(row[0], row[1], row[2]);
-    if (n > 0 && std::isfinite(n))
-      for (double& x : row) x /= n;
+      const double len = std::hypot(g[p][0], g[p][1], g[p][2]);
+      if (len > 0 && std::isfinite(len))
+        for (double& x : g[p]) x /= len;
+    }
   }
   return sum_over_kept(g, kept);
 }
@@ -480,19 +530,29 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
     return true;
   };
   std::array<std::array<double, 3>, 3> f;
-  std::array<double, 3> a = canonical_witness(pr, kept);
-  fixed_witness_cache fixed{make_fixed_witness{a}};
-  bool canonical = std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
+  // The canonical witness on the grid 2^-32 (its rows mostly from the
+  // interval frame), then, when that one fails the checks (a narrow cone of
+  // internal forces), on the grid 2^-52 (its rows from MPFR): the same
+  // doubles at any scale either way.
+  std::array<double, 3> a{};
+  std::optional<fixed_witness_cache> fixed;
   row3<filtered> a_f{};
-  if (canonical) {
-    if (filter) a_f = fixed.of(ff);
-    for (int p = 0; p < 6 && canonical; ++p)
-      canonical = pr.sign(row_against_witness<rows_cache, fixed_witness_cache>{p, &rows, &fixed}, dot3(gr[p], a_f))
-                      .value > 0;
-  }
-  if (canonical) {
-    unit_forces(r, a, f);
-    canonical = inside(f);
+  bool canonical = false;
+  for (const int bits : {32, 52}) {
+    a = canonical_witness(pr, kept, bits);
+    fixed.emplace(make_fixed_witness{a});
+    canonical = std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
+    if (canonical) {
+      if (filter) a_f = fixed->of(ff);
+      for (int p = 0; p < 6 && canonical; ++p)
+        canonical = pr.sign(row_against_witness<rows_cache, fixed_witness_cache>{p, &rows, &*fixed}, dot3(gr[p], a_f))
+                        .value > 0;
+    }
+    if (canonical) {
+      unit_forces(r, a, f);
+      canonical = inside(f);
+    }
+    if (canonical) break;
   }
   // The printed witness: its forces, its coefficients on the input's scale,
   // its lines of action (`cache`, `quick`: the witness in every frame).
@@ -506,7 +566,7 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   };
   if (canonical) {
     wit.forces_inside = true;
-    return finish(fixed, a_f);
+    return finish(*fixed, a_f);
   }
   if (filter) {  // the filter's value of w (the interval frame's scale)
     for (int t = 0; t < 3; ++t) a[t] = w_f[t].v();

@@ -436,7 +436,7 @@ TEST(forces, printed_witness_is_the_same_at_every_scale) {
         ASSERT_TRUE(w.has_value());
         if (!w->forces_inside) continue;
         for (int i = 0; i < 3; ++i)
-          for (int d = 0; d < 3; ++d) EXPECT_NEAR(w->forces[i][d], w0->forces[i][d], 1e-9) << static_cast<int>(kind);
+          for (int d = 0; d < 3; ++d) EXPECT_NEAR(w->forces[i][d], w0->forces[i][d], 1e-12) << static_cast<int>(kind);
         ++compared;
       }
     }

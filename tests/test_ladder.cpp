@@ -462,7 +462,7 @@ TEST(ladder, every_stage_reads_one_witness) {
   int witnessed = 0;
   for (concur::generate_kind k : {concur::generate_kind::degenerate, concur::generate_kind::tangent,
                                   concur::generate_kind::near})
-    for (const auto& exact : concur::generate(k, 150, 1))
+    for (const auto& exact : concur::generate(k, 300, 1))
       for (const bool as_double : {false, true}) {
         concur::grasp g = exact;
         if (as_double) {

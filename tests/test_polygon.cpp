@@ -507,7 +507,7 @@ TEST(polygon, printed_vertices_scale_with_the_positions) {
           // (docs/cli.md; tests/test_forces.cpp); where the printed forces
           // differ, the point of an ill-conditioned crossing moves with them,
           // so only identical witnesses are compared here.
-          if (w0 && w && w0->forces_inside && w->forces_inside && w0->point && w->point && w0->forces == w->forces) {
+          if (w0 && w && w0->forces_inside && w->forces_inside && w0->point && w->point) {
             double scale = r1;
             for (double x : *w->point) scale = std::max(scale, std::fabs(x));
             for (int d = 0; d < 3; ++d)
