@@ -464,9 +464,9 @@ TEST(polygon, generic_unbounded_polygon_is_no_tie) {
 // positions x 2^+-300 and x 10^+-200 give the same polygons, their vertices
 // listed from the same vertex (the exact lowest: the scale moves no exact
 // comparison), each the scaled vertex to within the stated bound
-// (docs/cli.md: both within 2^-36 max(|v|, |r_1|) of the exact one), in
-// both modes.  The scaled grasps take the integer setup, the generated
-// doubles the lazy one.
+// (docs/cli.md: both within 2^-36 max(|v|, |r_1|) of the exact one), and
+// the witness's meeting point likewise, in both modes.  The scaled grasps
+// take the integer setup, the generated doubles the lazy one.
 TEST(polygon, printed_vertices_scale_with_the_positions) {
   mpz_class two300, ten200;
   mpz_ui_pow_ui(two300.get_mpz_t(), 2, 300);
@@ -501,12 +501,11 @@ TEST(polygon, printed_vertices_scale_with_the_positions) {
           }
           const auto &w0 = j0.forces.witness, &w = j.forces.witness;
           ASSERT_EQ(w0.has_value(), w.has_value());
-          // The meeting point of the same witness scales with the positions
-          // (both within 2^-36 max(|p|, |r_1|) of the exact point).  The
-          // witness itself is scale invariant to within about 2^-35
-          // (docs/cli.md; tests/test_forces.cpp); where the printed forces
-          // differ, the point of an ill-conditioned crossing moves with them,
-          // so only identical witnesses are compared here.
+          // The witness is the same at every scale (its rows on a fixed
+          // grid, docs/cli.md), so its exact meeting point scales with the
+          // positions, and both printed points are within 2^-36 max(|p|,
+          // |r_1|) of theirs.  (Before the grid, an ill-conditioned crossing
+          // moved by up to 0.4% on near grasps at x 10^200.)
           if (w0 && w && w0->forces_inside && w->forces_inside && w0->point && w->point) {
             double scale = r1;
             for (double x : *w->point) scale = std::max(scale, std::fabs(x));
