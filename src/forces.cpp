@@ -202,7 +202,7 @@ void unit_forces(const std::array<std::array<double, 3>, 3>& r, std::array<doubl
 }
 
 /// The sum over the kept extreme rays of cross(unit[m], unit[n]) (each with
-/// its sign), in T: intervals (is the sum settled?) or doubles (its value).
+/// its sign), in T (the canonical witness's doubles).
 template <class T>
 std::array<T, 3> sum_over_kept(const std::array<std::array<T, 3>, 6>& unit, const std::vector<ray_of_cone>& kept) {
   std::array<T, 3> sum = {T(0), T(0), T(0)};
