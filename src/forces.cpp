@@ -201,15 +201,14 @@ void unit_forces(const std::array<std::array<double, 3>, 3>& r, std::array<doubl
   }
 }
 
-/// The sum over the kept extreme rays of cross(unit[m], unit[n]) (each with
-/// its sign), in T (the canonical witness's doubles).
-template <class T>
-std::array<T, 3> sum_over_kept(const std::array<std::array<T, 3>, 6>& unit, const std::vector<ray_of_cone>& kept) {
-  std::array<T, 3> sum = {T(0), T(0), T(0)};
+/// The sum over the kept extreme rays of cross(unit[m], unit[n]), each with its sign.
+std::array<double, 3> sum_over_kept(const std::array<std::array<double, 3>, 6>& unit,
+                                    const std::vector<ray_of_cone>& kept) {
+  std::array<double, 3> sum = {0, 0, 0};
   for (const ray_of_cone& k : kept) {
     const auto& u = unit[k.m];
     const auto& v = unit[k.n];
-    const std::array<T, 3> c = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const std::array<double, 3> c = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
     for (int t = 0; t < 3; ++t) sum[t] = k.sign > 0 ? sum[t] + c[t] : sum[t] - c[t];
   }
   return sum;
@@ -245,6 +244,21 @@ std::optional<double> grid_point(const mp_interval& v, int bits) {
   return std::ldexp(static_cast<double>(a), -bits);  // |a| <= 2^54: exact
 }
 
+/// The row enclosed by `row` normalised in intervals and rounded to the grid
+/// 2^-bits Z into `out`, when the enclosure fixes every grid point (upward
+/// rounding).
+bool unit_row_on_grid(const std::array<interval, 3>& row, int bits, std::array<double, 3>& out) {
+  const interval n = CGAL::sqrt(row[0] * row[0] + row[1] * row[1] + row[2] * row[2]);
+  if (!(n.inf() > 0)) return false;
+  for (std::size_t t = 0; t < 3; ++t) {
+    const interval u = row[t] / n;
+    const std::optional<double> x = grid_point(u.inf(), u.sup(), bits);
+    if (!x) return false;
+    out[t] = *x;
+  }
+  return true;
+}
+
 /// The sum of the kept extreme rays of the rows normalised to unit length
 /// and rounded to the grid 2^-bits Z (an approximation; the caller checks the
 /// forces it gives).  Each row is the frame's cross product with one
@@ -268,15 +282,7 @@ std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ra
     CGAL::Protect_FPU_rounding<true> guard;
     const six_rows<interval> rows = internal_force_rows(pr.interval_frame());
     for (std::size_t p = 0; p < 6; ++p) {
-      const interval n2 = rows[p][0] * rows[p][0] + rows[p][1] * rows[p][1] + rows[p][2] * rows[p][2];
-      const interval n = CGAL::sqrt(n2);
-      fixed[p] = n.inf() > 0;
-      for (std::size_t t = 0; t < 3 && fixed[p]; ++t) {
-        const interval u = rows[p][t] / n;
-        const std::optional<double> x = grid_point(u.inf(), u.sup(), bits);
-        fixed[p] = x.has_value();
-        if (x) g[p][t] = *x;
-      }
+      fixed[p] = unit_row_on_grid(rows[p], bits, g[p]);
       all = all && fixed[p];
     }
   }
@@ -289,15 +295,7 @@ std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ra
         std::array<interval, 3> row;
         for (std::size_t t = 0; t < 3; ++t)
           row[t] = interval(mpfr_get_d(rows[p][t].lo(), MPFR_RNDD), mpfr_get_d(rows[p][t].hi(), MPFR_RNDU));
-        const interval n = CGAL::sqrt(row[0] * row[0] + row[1] * row[1] + row[2] * row[2]);
-        bool ok = n.inf() > 0 && std::isfinite(n.sup());
-        for (std::size_t t = 0; t < 3 && ok; ++t) {
-          const interval u = row[t] / n;
-          const std::optional<double> x = grid_point(u.inf(), u.sup(), bits);
-          ok = x.has_value();
-          if (x) g[p][t] = *x;
-        }
-        if (ok) continue;
+        if (unit_row_on_grid(row, bits, g[p])) continue;
       }
       const mp_interval n = (rows[p][0] * rows[p][0] + rows[p][1] * rows[p][1] + rows[p][2] * rows[p][2]).sqrt();
       bool ok = mpfr_sgn(n.lo()) > 0;
