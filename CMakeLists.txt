@@ -90,6 +90,7 @@ add_library(concur
   src/json_line.cpp
   src/exact/field.cpp
   src/exact/ladder.cpp
+  src/exact/dw_frame.cpp
   src/exact/planar.cpp
   src/exact/pyramid.cpp
   src/exact/oracle.cpp

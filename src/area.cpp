@@ -12,11 +12,27 @@
 #include <cstring>
 #include <optional>
 
+#include "exact/dw_ball.hpp"
 #include "exact/ladder.hpp"
+#include "exact/rounding.hpp"
 #include "exact/mp_interval.hpp"
 
 namespace concur::detail {
 namespace {
+
+/// A faithful rounding of a real known to lie in [lo, hi] (any rounding
+/// mode): a double c with the real strictly between c's neighbours, so that
+/// c is one of the two doubles around it; exact when lo == hi.  Nothing when
+/// the interval is wider, or c is beyond [2^-1021, DBL_MAX / 2] (the next
+/// stages give those a decimal).
+std::optional<double> faithful_in(double lo, double hi) {
+  if (lo == 0 && hi == 0) return 0.0;
+  const double c = lo == hi ? lo : 0.5 * lo + 0.5 * hi;
+  if (!(std::fabs(c) >= 0x1p-1021 && std::fabs(c) <= DBL_MAX / 2)) return std::nullopt;  // also NaN
+  if (lo == hi) return c;
+  if (lo <= c && c <= hi && std::nextafter(c, -HUGE_VAL) < lo && hi < std::nextafter(c, HUGE_VAL)) return c;
+  return std::nullopt;
+}
 
 /// The integer setup's map (planar.cpp), recomputed from the grasp for the
 /// multi-precision stage: positions R_i = L r_i (L the lcm of their
@@ -35,9 +51,9 @@ integer_map integer_map_of(const prepared& pr) {
 }
 
 /// Stage 1: the vertices of the interval frame (the exact frame times powers
-/// of two), the shoelace and the scale in double intervals.  Certifies the
-/// area to 2^-36 relatively (half the accepted width 2^-35) when the order's turns are all proved left and
-/// the interval is that narrow, within the normal range.
+/// of two), the shoelace and the scale in double intervals.  A faithful
+/// rounding of the area when the order's turns are all proved left and the
+/// interval shows one (faithful_in).
 std::optional<double> by_doubles(const prepared& pr, const std::vector<std::size_t>& order, const interval_points& at) {
   const plane_embedding::interval_power& x = pr.embedding().area_divisor();
   CGAL::Protect_FPU_rounding<true> guard;
@@ -61,9 +77,33 @@ std::optional<double> by_doubles(const prepared& pr, const std::vector<std::size
   const long e = 2 * pr.apex_exponent() - x.exponent;
   if (e > 4000 || e < -4000) return std::nullopt;
   const double lo = std::ldexp(a.inf(), static_cast<int>(e)), hi = std::ldexp(a.sup(), static_cast<int>(e));
-  if (!(lo >= DBL_MIN && hi <= DBL_MAX)) return std::nullopt;  // out of the normal range (also NaN)
-  if (!(hi - lo <= 0x1p-35 * lo)) return std::nullopt;
-  return 0.5 * lo + 0.5 * hi;  // in [lo, hi]: both halves are exact
+  if (!(lo >= DBL_MIN && hi <= DBL_MAX)) return std::nullopt;  // out of the normal range (also NaN): ldexp inexact
+  return faithful_in(lo, hi);
+}
+
+/// Stage 2 (docs/math.md 8b): the vertices' points, the shoelace and the
+/// scale in double-word balls (dw_frame.hpp), from the exact data; a
+/// faithful rounding when the turns are proved left and the ball shows one.
+std::optional<double> by_double_words(const prepared& pr, const region& r, const std::vector<std::size_t>& order) {
+  const dw_setup* s = pr.dw();
+  if (!s) return std::nullopt;
+  const nearest_rounding nearest;
+  const std::size_t n = order.size();
+  if (n < 3) return std::nullopt;
+  std::vector<vec2<dw_ball>> p;
+  p.reserve(n);
+  for (std::size_t i : order) {
+    const homogeneous_point<dw_ball> h = point_of(s->f, r.vertices[i]);
+    p.push_back({h.x / h.w, h.y / h.w});
+  }
+  bool known = false;
+  for (std::size_t k = 0; k < n; ++k) {
+    const dw_ball turn = cross(p[(k + 1) % n] - p[k], p[(k + 2) % n] - p[(k + 1) % n]);
+    if (dw_sign(turn, known) <= 0 || !known) return std::nullopt;
+  }
+  dw_ball twice;
+  for (std::size_t k = 1; k + 1 < n; ++k) twice = twice + cross(p[k] - p[0], p[k + 1] - p[0]);
+  return faithful_double(twice * s->area_scale);
 }
 
 mp_interval enclose_mp(const element& x, const std::array<std::optional<mp_interval>, 3>& roots, long prec) {
@@ -194,6 +234,7 @@ std::optional<std::vector<mp_point>> mp_points(std::size_t n, Point&& point) {
 
 certified_area area_of(const prepared& pr, const region& r, std::vector<std::size_t>& order, const interval_points& at) {
   if (const auto v = by_doubles(pr, order, at)) return {*v, "", true};
+  if (const auto v = by_double_words(pr, r, order)) return {*v, "", true};
   const integer_map sc = integer_map_of(pr);
   // Stage 2a: the interval frame's scale at the ladder's precision, built
   // once per grasp and shared with the signs (when the ladder pays).
@@ -289,8 +330,23 @@ std::optional<std::array<double, 3>> vertex_by_doubles(const interval_map& m, co
   if (!std::isfinite(bound)) return std::nullopt;
   std::array<double, 3> out;
   for (int d = 0; d < 3; ++d) {
-    if (!(c[d].sup() - c[d].inf() <= 0x1p-35 * bound)) return std::nullopt;
-    out[d] = 0.5 * c[d].inf() + 0.5 * c[d].sup();
+    const std::optional<double> x = faithful_in(c[d].inf(), c[d].sup());
+    if (!x) return std::nullopt;
+    out[d] = *x;
+  }
+  return out;
+}
+
+/// Stage 2 for one point P / W of the balls' frame: each coordinate
+/// faithfully rounded, or nothing.
+std::optional<std::array<double, 3>> point_by_double_words(const dw_setup& s, const homogeneous_point<dw_ball>& h) {
+  const nearest_rounding nearest;
+  const dw_ball x = h.x / h.w, y = h.y / h.w;
+  std::array<double, 3> out;
+  for (int d = 0; d < 3; ++d) {
+    const std::optional<double> c = faithful_double(s.origin[d] + x * s.u[d] + y * s.v[d]);
+    if (!c) return std::nullopt;
+    out[d] = *c;
   }
   return out;
 }
@@ -329,6 +385,13 @@ std::vector<certified_xyz> vertices_of(const prepared& pr, const region& r, cons
   }
   std::optional<integer_map> m;  // once, for the vertices the doubles leave
   for (std::size_t k = 0; k < which.size(); ++k)
+    if (!done[k])
+      if (const dw_setup* s = pr.dw())
+        if (const auto p = point_by_double_words(*s, point_of(s->f, r.vertices[which[k]]))) {
+          out[k].value = *p;
+          done[k] = true;
+        }
+  for (std::size_t k = 0; k < which.size(); ++k)
     if (!done[k]) {
       if (!m) m = integer_map_of(pr);
       out[k] = vertex_by_mpfr(pr, *m, r.vertices[which[k]]);
@@ -352,54 +415,68 @@ struct mpfr_double {
 };
 
 /// The object-frame point r_1 + x u / (|u|^2 L 2^iso) + y v / (|v|^2 L) of
-/// the exact-frame point (x, y) enclosed at `prec` bits, if the enclosure is
-/// within 2^-80 of the point's scale (and, with `sure_of_zeros`, no
-/// coordinate's enclosure holds 0 unless it is exactly {0}: the exact frame's
-/// enclosures keep exact zeros exact, the ladder's do not).
+/// the exact-frame point (x, y) enclosed at `prec` bits, if each coordinate's
+/// enclosure is within 2^-80 of the coordinate relatively (so the one
+/// rounding of its midpoint is faithful), or is exactly {0}, or holds 0 and
+/// `is_zero(d)` proves coordinate d exactly 0 (null: nothing proves it).
 std::optional<certified_xyz> object_point(const prepared& pr, const integer_map& m, const mp_interval& x,
-                                          const mp_interval& y, long prec, bool sure_of_zeros = false) {
+                                          const mp_interval& y, long prec,
+                                          const std::function<bool(int)>& is_zero = nullptr) {
   const mpfr_double dbl_max(DBL_MAX), dbl_min(DBL_MIN);
   const grasp& g = pr.source();
   const std::array<mpz_class, 3>&u = m.u, &w = m.v;
   const mpz_class u_den = (m.uu * m.l) << static_cast<mp_bitcnt_t>(m.iso), w_den = m.vv * m.l;
   const mp_interval ud = mp_interval::of(u_den, prec), wd = mp_interval::of(w_den, prec);
   std::array<std::optional<mp_interval>, 3> c;
-  mpfr_t bound, width;
-  mpfr_inits2(64, bound, width, (mpfr_ptr) nullptr);
-  mpfr_set_ui(bound, 0, MPFR_RNDU);
-  for (int d = 0; d < 3; ++d) {
-    const mp_interval o = mp_interval::between(g[0].position[d], g[0].position[d], prec);
-    c[d] = o + x * mp_interval::of(u[d], prec) / ud + y * mp_interval::of(w[d], prec) / wd;
-    for (mpfr_srcptr e : {c[d]->lo(), c[d]->hi(), o.lo(), o.hi()}) {
-      mpfr_abs(width, e, MPFR_RNDU);
-      if (mpfr_greater_p(width, bound)) mpfr_set(bound, width, MPFR_RNDU);
-    }
-  }
+  std::array<bool, 3> zero{};
+  mpfr_t width, least;
+  mpfr_inits2(64, width, least, (mpfr_ptr) nullptr);
   bool ok = true;
   for (int d = 0; d < 3 && ok; ++d) {
-    if (sure_of_zeros && c[d]->contains_zero() && !(mpfr_zero_p(c[d]->lo()) && mpfr_zero_p(c[d]->hi()))) {
-      ok = false;
-      break;
+    const mp_interval o = mp_interval::between(g[0].position[d], g[0].position[d], prec);
+    c[d] = o + x * mp_interval::of(u[d], prec) / ud + y * mp_interval::of(w[d], prec) / wd;
+    if (c[d]->contains_zero()) {
+      zero[d] = (mpfr_zero_p(c[d]->lo()) && mpfr_zero_p(c[d]->hi())) || (is_zero && is_zero(d));
+      ok = zero[d];
+      continue;
     }
     mpfr_sub(width, c[d]->hi(), c[d]->lo(), MPFR_RNDU);
     mpfr_mul_2si(width, width, 80, MPFR_RNDU);
-    ok = mpfr_lessequal_p(width, bound);
+    mpfr_abs(least, mpfr_sgn(c[d]->lo()) > 0 ? c[d]->lo() : c[d]->hi(), MPFR_RNDD);  // the end nearer 0
+    ok = mpfr_lessequal_p(width, least);
   }
   certified_xyz out;
   if (ok)
     for (int d = 0; d < 3; ++d) {
+      if (zero[d]) {
+        out.value[d] = 0;
+        continue;
+      }
       mpfr_t mid;
       mpfr_init2(mid, prec + 1);
       mpfr_add(mid, c[d]->lo(), c[d]->hi(), MPFR_RNDN);  // exact at prec + 1 bits
       mpfr_div_2ui(mid, mid, 1, MPFR_RNDN);
       out.value[d] = mpfr_get_d(mid, MPFR_RNDN);
-      const bool beyond = mpfr_sgn(mid) != 0 && (mpfr_cmpabs(mid, dbl_max.get()) > 0 || mpfr_cmpabs(mid, dbl_min.get()) < 0);
+      const bool beyond = mpfr_cmpabs(mid, dbl_max.get()) > 0 || mpfr_cmpabs(mid, dbl_min.get()) < 0;
       if (beyond) out.decimal[d] = decimal_of(mid);
       mpfr_clear(mid);
     }
-  mpfr_clears(bound, width, (mpfr_ptr) nullptr);
+  mpfr_clears(width, least, (mpfr_ptr) nullptr);
   if (ok) return out;
   return std::nullopt;
+}
+
+/// Whether coordinate d of the exact-frame point P / W is exactly 0: with
+/// r_1's coordinate p / q, the element q (P_x u_d wd + P_y v_d ud) + p W ud wd
+/// (ud = |u|^2 L 2^iso, wd = |v|^2 L) is that coordinate times q W ud wd.
+bool exactly_zero(const prepared& pr, const integer_map& m, const homogeneous_point<element>& h, int d) {
+  const radicands* rad = h.w.r;
+  const mpq_class& o = pr.source()[0].position[static_cast<std::size_t>(d)];
+  const mpz_class ud = (m.uu * m.l) << static_cast<mp_bitcnt_t>(m.iso), wd = m.vv * m.l;
+  auto constant = [&](const mpz_class& z) { return element(rad, to_exact(z)); };
+  const element sum = constant(o.get_den()) * (h.x * constant(m.u[d] * wd) + h.y * constant(m.v[d] * ud)) +
+                      constant(o.get_num() * ud * wd) * h.w;
+  return sign(sum) == 0;
 }
 
 /// Stage 2a for a point given in the ladder's frame (the interval frame's
@@ -407,19 +484,25 @@ std::optional<certified_xyz> object_point(const prepared& pr, const integer_map&
 std::optional<certified_xyz> ladder_point_by_mpfr(const prepared& pr, const integer_map& m,
                                                   const vec2<mp_interval>& q) {
   const long a = pr.apex_exponent();  // exact = interval frame point times 2^a
-  return object_point(pr, m, q.x.times_power_of_two(a), q.y.times_power_of_two(a), ladder_precision, true);
+  return object_point(pr, m, q.x.times_power_of_two(a), q.y.times_power_of_two(a), ladder_precision);
 }
 
 std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const integer_map& m,
                                                  const homogeneous_point<element>& h) {
   const radicands* rad = pr.exact_frame().apex[0].x.r;
+  std::array<std::optional<bool>, 3> zero;  // exactly_zero's answers, once each
+  auto is_zero = [&](int d) {
+    std::optional<bool>& z = zero[static_cast<std::size_t>(d)];
+    if (!z) z = exactly_zero(pr, m, h, d);
+    return *z;
+  };
   for (long prec = 128; prec <= 16384; prec *= 2) {
     std::array<std::optional<mp_interval>, 3> roots;
     for (int j = 0; j < 3; ++j)
       roots[j] = mp_interval::of(static_cast<mpq_class>(rad->product[1 << j]).get_num(), prec).sqrt();
     const mp_interval hw = enclose_mp(h.w, roots, prec);
     if (hw.contains_zero()) continue;
-    if (auto p = object_point(pr, m, enclose_mp(h.x, roots, prec) / hw, enclose_mp(h.y, roots, prec) / hw, prec))
+    if (auto p = object_point(pr, m, enclose_mp(h.x, roots, prec) / hw, enclose_mp(h.y, roots, prec) / hw, prec, is_zero))
       return p;
   }
   return std::nullopt;
@@ -428,6 +511,7 @@ std::optional<certified_xyz> frame_point_by_mpfr(const prepared& pr, const integ
 }  // namespace
 
 std::optional<certified_xyz> certified_point(const prepared& pr, const homogeneous_point<interval>& quick,
+                                            const std::function<homogeneous_point<dw_ball>(const dw_setup&)>& balls,
                                             const std::function<homogeneous_point<element>()>& exact) {
   {
     CGAL::Protect_FPU_rounding<true> guard;
@@ -439,6 +523,12 @@ std::optional<certified_xyz> certified_point(const prepared& pr, const homogeneo
         return out;
       }
   }
+  if (const dw_setup* s = pr.dw())
+    if (const auto p = point_by_double_words(*s, balls(*s))) {
+      certified_xyz out;
+      out.value = *p;
+      return out;
+    }
   return frame_point_by_mpfr(pr, integer_map_of(pr), exact());
 }
 

@@ -56,6 +56,7 @@ std::vector<certified_xyz> vertices_of(const prepared& pr, const region& r, cons
 /// intervals cannot show the bound).  Nothing when 16,384 bits do not settle
 /// it or W is 0.
 std::optional<certified_xyz> certified_point(const prepared& pr, const homogeneous_point<interval>& quick,
+                                            const std::function<homogeneous_point<dw_ball>(const dw_setup&)>& balls,
                                             const std::function<homogeneous_point<element>()>& exact);
 
 }  // namespace concur::detail

@@ -248,6 +248,8 @@ struct make_fixed_witness {
     } else if constexpr (std::is_same_v<F, double_word>) {
       bool ok = true;  // the witness is finite (checked where it is made)
       return {double_word_exact(a[0], ok), double_word_exact(a[1], ok), double_word_exact(a[2], ok)};
+    } else if constexpr (std::is_same_v<F, dw_ball>) {
+      return {dw_exact(a[0]), dw_exact(a[1]), dw_exact(a[2])};
     } else if constexpr (std::is_same_v<F, mp_interval>) {
       const long p = f.apex[0].x.precision();  // >= 53: the doubles are exact
       auto of = [&](double x) { return mp_interval::between(mpq_class(x), mpq_class(x), p); };
@@ -311,7 +313,11 @@ void lines_of(const prepared& pr, Cache& cache, const row3<filtered>& w_f,
     CGAL::Protect_FPU_rounding<true> guard;
     quick = meeting(pr.interval_frame());
   }
-  if (const auto p = certified_point(pr, quick, [&] { return meeting(pr.exact_frame()); })) {
+  auto balls = [&](const dw_setup& s) {
+    const nearest_rounding nearest;
+    return meeting(s.f);
+  };
+  if (const auto p = certified_point(pr, quick, balls, [&] { return meeting(pr.exact_frame()); })) {
     wit.point = p->value;
     if (p->out_of_range()) wit.point_decimal = p->decimal;
     return;

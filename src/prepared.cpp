@@ -36,4 +36,9 @@ const vec2<mp_interval>* prepared::mp_point(const vertex& v) const {
   return slot->ok ? &slot->p : nullptr;
 }
 
+const dw_setup* prepared::dw() const {
+  if (!dw_) dw_ = std::make_unique<dw_setup>(make_dw_setup(data_, input_of(grasp_)));
+  return dw_->ok ? dw_.get() : nullptr;
+}
+
 }  // namespace concur::detail

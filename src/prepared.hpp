@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "concur/grasp.hpp"
+#include "exact/dw_frame.hpp"
 #include "exact/embedding.hpp"
 #include "exact/oracle.hpp"
 #include "exact/planar.hpp"
@@ -81,6 +82,10 @@ class prepared {
   /// approximations, the certified area and the printed vertices read it);
   /// null when W's enclosure holds 0.
   const vec2<mp_interval>* mp_point(const vertex& v) const;
+  /// The frame and its map to the object frame in double-word balls
+  /// (dw_frame.hpp), built on first use; null when a number fell out of the
+  /// balls' range.
+  const dw_setup* dw() const;
 
  private:
   struct mp_point_slot {
@@ -91,6 +96,7 @@ class prepared {
   // mp_point's cache: by the vertex's ordered pair of lines (9 x 9), then
   // the three apexes; allocated on first use.
   mutable std::unique_ptr<std::array<std::unique_ptr<mp_point_slot>, 84>> mp_points_;
+  mutable std::unique_ptr<dw_setup> dw_;  // dw()'s, on first use
   plane_embedding embedding_;  // filled by data_'s setup
   planar_data data_;
   sign_oracle oracle_;

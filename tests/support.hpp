@@ -52,6 +52,16 @@ std::vector<std::function<T(const std::vector<T>&)>> predicate_shapes() {
 /// Grasps of doubles appended to `out` until it holds `size`: coordinates
 /// and normals uniform in [-4, 4], positions scaled by 2^e with e uniform in
 /// [-range, range], mu = |x| / 2 (collinear draws skipped).
+/// Whether a and b are at most n doubles apart (|a - b| <= n ulp of the
+/// larger), for faithfully rounded values: two faithful roundings of one
+/// real are at most 1 apart.  Exact zeros only match exact zeros.
+inline bool within_ulps(double a, double b, int n) {
+  if (a == b) return true;
+  if (a == 0 || b == 0 || !std::isfinite(a) || !std::isfinite(b)) return false;
+  const double m = std::fmax(std::fabs(a), std::fabs(b));
+  return std::fabs(a - b) <= n * std::ldexp(1.0, std::ilogb(m) - 52);
+}
+
 inline void add_random_double_grasps(std::vector<grasp>& out, std::size_t size, std::mt19937_64& rng, int range) {
   std::uniform_real_distribution<double> x(-4, 4);
   std::uniform_int_distribution<int> e(-range, range);

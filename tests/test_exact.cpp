@@ -342,20 +342,18 @@ void expect_setups_judge_alike(const std::vector<concur::grasp>& grasps, int min
         ASSERT_EQ(q->bounded, r.bounded);
         ASSERT_EQ(q->vertices.size(), r.vertices.size());
         ASSERT_EQ(q->area.has_value(), r.area.has_value());
-        // Both within 2^-36 of the exact area (docs/cli.md).
-        if (q->area) EXPECT_NEAR(*q->area, *r.area, 0x1p-35 * std::fabs(*r.area));
+        // Both faithful roundings of the exact area (docs/cli.md): at most
+        // one double apart.
+        if (q->area) EXPECT_TRUE(concur::test::within_ulps(*q->area, *r.area, 1)) << *q->area << " " << *r.area;
         // A bounded polygon's vertices start at its exact lowest vertex in
         // both setups (not where the approximations put it), so the lists
-        // agree vertex by vertex: each within 2^-36 max(|v|, |r_1|).
-        if (q->kind == concur::polygon_kind::polygon && q->bounded) {
-          double scale = 0;
-          for (int d = 0; d < 3; ++d) scale = std::max(scale, std::fabs(g[0].position[d].get_d()));
-          for (const auto& v : r.vertices)
-            for (double x : v) scale = std::max(scale, std::fabs(x));
+        // agree vertex by vertex: each coordinate faithfully rounded in both,
+        // so at most one double apart (exact zeros 0 in both).
+        if (q->kind == concur::polygon_kind::polygon && q->bounded)
           for (std::size_t k = 0; k < q->vertices.size(); ++k)
             for (int d = 0; d < 3; ++d)
-              EXPECT_NEAR(q->vertices[k][d], r.vertices[k][d], 0x1p-35 * scale) << "vertex " << k << ", coordinate " << d;
-        }
+              EXPECT_TRUE(concur::test::within_ulps(q->vertices[k][d], r.vertices[k][d], 1))
+                  << "vertex " << k << ", coordinate " << d << ": " << q->vertices[k][d] << " " << r.vertices[k][d];
       }
       EXPECT_EQ(pa.cross_check.agree, pb.cross_check.agree);
       EXPECT_TRUE(same_exact_tie(pa.concurrent_tie, pb.concurrent_tie));

@@ -506,3 +506,160 @@ TEST(ladder, one_witness_for_numbers_of_mixed_magnitudes) {
   EXPECT_EQ(fa.witness->meet, fb.witness->meet);
   EXPECT_EQ(fa.witness->point_in_triangle, fb.witness->point_in_triangle);
 }
+
+// ---------------------------------------------------------------------------
+// Double-word balls (dw_ball.hpp): the printed approximations' second stage.
+
+namespace {
+
+/// A ball and three reals it stands for: its centre and the two ends.
+struct ball_case {
+  dw_ball b;
+  std::array<mpq_class, 3> reals;
+};
+
+mpq_class centre(const dw_ball& b) { return mpq_class(b.hi) + mpq_class(b.lo); }
+
+/// Random balls of the sorts the frames produce: exact doubles (radius 0),
+/// exact zeros, full double words with radii from 2^-110 to 2^-40 of the
+/// value, exponents 2^-70 to 2^70.
+ball_case random_ball(std::mt19937_64& rng, bool positive = false) {
+  std::uniform_real_distribution<double> mant(0.5, 1), frac(-0.5, 0.5);
+  std::uniform_int_distribution<int> expo(-70, 70), pick(0, 9), rad(40, 110);
+  ball_case c;
+  const int kind = pick(rng);
+  if (kind == 0 && !positive) {
+    c.reals = {0, 0, 0};
+    return c;
+  }
+  double h = std::ldexp(mant(rng), expo(rng));
+  if (!positive && pick(rng) < 5) h = -h;
+  c.b.hi = h;
+  if (kind >= 3) c.b.lo = std::ldexp(frac(rng), std::ilogb(h) - 52);  // |lo| <= ulp(h) / 2
+  if (kind >= 5) c.b.r = std::ldexp(std::fabs(h), -rad(rng));
+  const mpq_class v = centre(c.b), r(c.b.r);
+  c.reals = {v, v - r, v + r};
+  return c;
+}
+
+/// |x - v| <= r, exactly.
+bool encloses(const dw_ball& z, const mpq_class& x) {
+  if (!z.finite()) return true;  // decides nothing
+  return abs(x - centre(z)) <= mpq_class(z.r);
+}
+
+/// The operation in rounding to nearest, whatever the caller's mode.
+template <class Op>
+dw_ball nearest(int mode, Op&& op) {
+  std::fesetround(mode);
+  dw_ball z;
+  {
+    const nearest_rounding n;
+    z = op();
+  }
+  std::fesetround(FE_TONEAREST);
+  return z;
+}
+
+}  // namespace
+
+TEST(dw_ball, every_operation_encloses_the_exact_result) {
+  std::mt19937_64 rng(23);
+  int checked = 0, roots = 0, quotients = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const int mode = concur::test::rounding_modes[trial % 4];
+    ball_case a = random_ball(rng), b = random_ball(rng);
+    if (trial % 5 == 0) {  // near cancellation: b = -(a moved by its radius or a low word)
+      b = a;
+      b.b = -a.b;
+      b.b.lo = a.b.lo == 0 ? std::ldexp(a.b.hi, -70) : -a.b.lo * 0.5;
+      const mpq_class v = centre(b.b), r(b.b.r);
+      b.reals = {v, v - r, v + r};
+    }
+    const dw_ball sum = nearest(mode, [&] { return a.b + b.b; });
+    const dw_ball difference = nearest(mode, [&] { return a.b - b.b; });
+    const dw_ball product = nearest(mode, [&] { return a.b * b.b; });
+    const dw_ball quotient = nearest(mode, [&] { return a.b / b.b; });
+    for (const mpq_class& x : a.reals)
+      for (const mpq_class& y : b.reals) {
+        EXPECT_TRUE(encloses(sum, x + y)) << trial;
+        EXPECT_TRUE(encloses(difference, x - y)) << trial;
+        EXPECT_TRUE(encloses(product, x * y)) << trial;
+        if (quotient.finite()) {
+          ASSERT_NE(y, 0);
+          EXPECT_TRUE(encloses(quotient, x / y)) << trial;
+        }
+        ++checked;
+      }
+    quotients += quotient.finite();
+    // A chain: (a b + c) / b - a, whose exact value is c / b.
+    const ball_case c = random_ball(rng);
+    const dw_ball chain = nearest(mode, [&] { return (a.b * b.b + c.b) / b.b - a.b; });
+    if (chain.finite()) EXPECT_TRUE(encloses(chain, (a.reals[1] * b.reals[2] + c.reals[1]) / b.reals[2] - a.reals[1]));
+    // sqrt: (v - r)^2 <= x <= (v + r)^2 for every real x of the ball.
+    const ball_case p = random_ball(rng, true);
+    const dw_ball root = nearest(mode, [&] { return sqrt(p.b); });
+    if (!root.finite()) continue;
+    ++roots;
+    const mpq_class lo = centre(root) - mpq_class(root.r), hi = centre(root) + mpq_class(root.r);
+    for (const mpq_class& x : p.reals) {
+      EXPECT_GE(hi, 0);
+      EXPECT_LE(x, hi * hi) << trial;
+      if (lo > 0) EXPECT_GE(x, lo * lo) << trial;
+    }
+    // And its radius is about 2^-100 of the value plus the input's share.
+    EXPECT_LE(root.r, 0x1p-100 * root.hi + 2 * p.b.r / std::sqrt(p.b.hi) + 0x1p-1000);
+  }
+  EXPECT_EQ(checked, 20000 * 9);
+  EXPECT_GT(roots, 15000);
+  EXPECT_GT(quotients, 15000);
+}
+
+TEST(dw_ball, exact_zeros_stay_exact) {
+  const nearest_rounding n;
+  const dw_ball zero{}, x{3, 0x1p-60, 0x1p-90};
+  EXPECT_TRUE((zero * x).exact_zero());
+  EXPECT_TRUE((x * zero).exact_zero());
+  EXPECT_TRUE((zero / x).exact_zero());
+  const dw_ball s = x + zero;
+  EXPECT_EQ(s.hi, x.hi);
+  EXPECT_EQ(s.r, x.r);
+  bool known = false;
+  EXPECT_EQ(dw_sign(zero, known), 0);
+  EXPECT_TRUE(known);
+  EXPECT_EQ(faithful_double(zero), 0.0);
+  // Not exactly zero: x - x holds 0 and proves nothing.
+  dw_sign(x - x, known);
+  EXPECT_FALSE(known);
+  EXPECT_FALSE(faithful_double(x - x));
+}
+
+TEST(dw_ball, faithful_roundings_are_faithful_for_every_real_in_the_ball) {
+  std::mt19937_64 rng(29);
+  std::uniform_int_distribution<int> expo(-1000, 1000), rad(56, 120), pick(0, 3);
+  std::uniform_real_distribution<double> mant(0.5, 1);
+  int given = 0, trials = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double h = std::ldexp(mant(rng), expo(rng)) * (pick(rng) < 2 ? -1 : 1);
+    const double u = std::ldexp(1.0, std::ilogb(h) - 52);  // ulp(h)
+    dw_ball b{h, 0, 0};
+    switch (pick(rng)) {  // low words up to half an ulp, the rounding boundary itself included
+      case 0: b.lo = 0.5 * u; break;
+      case 1: b.lo = -0.5 * u; break;
+      case 2: b.lo = 0.4999 * u; break;
+      default: b.lo = std::ldexp(mant(rng), std::ilogb(u) - 10); break;
+    }
+    b.r = std::ldexp(std::fabs(h), -rad(rng));
+    ++trials;
+    const std::optional<double> c = faithful_double(b);
+    if (!c) continue;
+    ++given;
+    const mpq_class below(std::nextafter(*c, -HUGE_VAL)), above(std::nextafter(*c, HUGE_VAL));
+    const mpq_class v = centre(b), r(b.r);
+    for (const mpq_class& x : {mpq_class(v - r), v, mpq_class(v + r)}) {
+      EXPECT_LT(below, x) << trial;
+      EXPECT_LT(x, above) << trial;
+    }
+  }
+  EXPECT_GT(given, trials / 2);  // radii below 2^-56 of the value: most are decided
+}

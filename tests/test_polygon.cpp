@@ -463,10 +463,12 @@ TEST(polygon, generic_unbounded_polygon_is_no_tie) {
 // Scale invariance of the printed vertices and meeting point (issue #18):
 // positions x 2^+-300 and x 10^+-200 give the same polygons, their vertices
 // listed from the same vertex (the exact lowest: the scale moves no exact
-// comparison), each the scaled vertex to within the stated bound
-// (docs/cli.md: both within 2^-36 max(|v|, |r_1|) of the exact one), and
-// the witness's meeting point likewise, in both modes.  The scaled grasps
-// take the integer setup, the generated doubles the lazy one.
+// comparison), each the scaled vertex to within the stated accuracy
+// (docs/cli.md: both faithful roundings of the exact coordinate, so at
+// 2^+-300 at most one double apart; at 10^+-200, where the scale itself is
+// rounded to a double, within 4), and the witness's meeting point likewise,
+// in both modes.  The scaled grasps take the integer setup, the generated
+// doubles the lazy one.
 TEST(polygon, printed_vertices_scale_with_the_positions) {
   mpz_class two300, ten200;
   mpz_ui_pow_ui(two300.get_mpz_t(), 2, 300);
@@ -482,35 +484,32 @@ TEST(polygon, printed_vertices_scale_with_the_positions) {
           const concur::grasp g = concur::test::scaled(base, s);
           const auto j = concur::judge(g, concur::judge_settings{!fast});
           const double f = s.get_d();
-          double r1 = 0;
-          for (const rational& x : g[0].position) r1 = std::max(r1, std::fabs(x.get_d()));
+          const int ulps = mpz_popcount(s.get_num_mpz_t()) == 1 && mpz_popcount(s.get_den_mpz_t()) == 1 ? 1 : 4;
           for (const bool equilibrium : {false, true}) {
             const concur::polygon_result& a = equilibrium ? j0.polygons.equilibrium : j0.polygons.concurrent;
             const concur::polygon_result& b = equilibrium ? j.polygons.equilibrium : j.polygons.concurrent;
             ASSERT_EQ(a.kind, b.kind);
             ASSERT_EQ(a.bounded, b.bounded);
             ASSERT_EQ(a.vertices.size(), b.vertices.size());
-            for (std::size_t k = 0; k < a.vertices.size(); ++k) {
-              double scale = r1;
-              for (double x : b.vertices[k]) scale = std::max(scale, std::fabs(x));
+            for (std::size_t k = 0; k < a.vertices.size(); ++k)
               for (int d = 0; d < 3; ++d)
-                EXPECT_NEAR(b.vertices[k][d], a.vertices[k][d] * f, 0x1p-35 * scale)
-                    << static_cast<int>(kind) << " vertex " << k << " scale " << f;
-            }
+                EXPECT_TRUE(concur::test::within_ulps(b.vertices[k][d], a.vertices[k][d] * f, ulps))
+                    << static_cast<int>(kind) << " vertex " << k << " scale " << f << ": " << b.vertices[k][d]
+                    << " against " << a.vertices[k][d] * f;
             polygons += a.kind == polygon_kind::polygon && a.bounded;
           }
           const auto &w0 = j0.forces.witness, &w = j.forces.witness;
           ASSERT_EQ(w0.has_value(), w.has_value());
           // The witness is the same at every scale (its rows on a fixed
           // grid, docs/cli.md), so its exact meeting point scales with the
-          // positions, and both printed points are within 2^-36 max(|p|,
-          // |r_1|) of theirs.  (Before the grid, an ill-conditioned crossing
-          // moved by up to 0.4% on near grasps at x 10^200.)
+          // positions, and both printed points are faithful roundings of
+          // theirs.  (Before the grid, an ill-conditioned crossing moved by
+          // up to 0.4% on near grasps at x 10^200.)
           if (w0 && w && w0->forces_inside && w->forces_inside && w0->point && w->point) {
-            double scale = r1;
-            for (double x : *w->point) scale = std::max(scale, std::fabs(x));
             for (int d = 0; d < 3; ++d)
-              EXPECT_NEAR((*w->point)[d], (*w0->point)[d] * f, 0x1p-35 * scale) << static_cast<int>(kind) << " scale " << f;
+              EXPECT_TRUE(concur::test::within_ulps((*w->point)[d], (*w0->point)[d] * f, ulps))
+                  << static_cast<int>(kind) << " scale " << f << ": " << (*w->point)[d] << " against "
+                  << (*w0->point)[d] * f;
             ++points;
           }
         }

@@ -65,31 +65,41 @@ namespace double_word_detail {
 }
 }  // namespace double_word_detail
 
-/// AccurateDWPlusDW (JMP Algorithm 6).
-inline double_word operator+(const double_word& a, const double_word& b) {
-  using namespace double_word_detail;
-  double sh, sl, th, tl, vh, vl, zh, zl;
-  two_sum(a.hi, b.hi, sh, sl);
-  two_sum(a.lo, b.lo, th, tl);
+namespace double_word_detail {
+/// AccurateDWPlusDW (JMP Algorithm 6): zh + zl = (ah + al) + (bh + bl) within
+/// 3u^2 / (1 - 4u) relatively, for double words a and b.
+[[gnu::always_inline]] inline void plus(double ah, double al, double bh, double bl, double& zh, double& zl) {
+  double sh, sl, th, tl, vh, vl;
+  two_sum(ah, bh, sh, sl);
+  two_sum(al, bl, th, tl);
   const double c = sl + th;
   fast_two_sum(sh, c, vh, vl);
   const double w = tl + vl;
   fast_two_sum(vh, w, zh, zl);
+}
+/// DWTimesDW3 (JMP Algorithm 12): zh + zl = (ah + al)(bh + bl) within 5u^2
+/// relatively.
+[[gnu::always_inline]] inline void times(double ah, double al, double bh, double bl, double& zh, double& zl) {
+  const double ch = ah * bh;
+  const double cl1 = std::fma(ah, bh, -ch);  // ch + cl1 = ah bh exactly
+  const double tl0 = al * bl;
+  const double tl1 = std::fma(ah, bl, tl0);
+  const double cl2 = std::fma(al, bh, tl1);
+  const double cl3 = cl1 + cl2;
+  fast_two_sum(ch, cl3, zh, zl);
+}
+}  // namespace double_word_detail
+
+inline double_word operator+(const double_word& a, const double_word& b) {
+  double zh, zl;
+  double_word_detail::plus(a.hi, a.lo, b.hi, b.lo, zh, zl);
   return {zh, zl, a.m + b.m, (a.e > b.e ? a.e : b.e) + 1};
 }
 inline double_word operator-(const double_word& a) { return {-a.hi, -a.lo, a.m, a.e}; }
 inline double_word operator-(const double_word& a, const double_word& b) { return a + (-b); }
-/// DWTimesDW3 (JMP Algorithm 12).
 inline double_word operator*(const double_word& a, const double_word& b) {
-  using namespace double_word_detail;
-  const double ch = a.hi * b.hi;
-  const double cl1 = std::fma(a.hi, b.hi, -ch);  // ch + cl1 = a.hi b.hi exactly
-  const double tl0 = a.lo * b.lo;
-  const double tl1 = std::fma(a.hi, b.lo, tl0);
-  const double cl2 = std::fma(a.lo, b.hi, tl1);
-  const double cl3 = cl1 + cl2;
   double zh, zl;
-  fast_two_sum(ch, cl3, zh, zl);
+  double_word_detail::times(a.hi, a.lo, b.hi, b.lo, zh, zl);
   return {zh, zl, a.m * b.m, a.e + b.e + 1};
 }
 

@@ -2,14 +2,15 @@
 /// @file frame.hpp
 /// Planar vectors over any number type, and the frame every predicate reads:
 /// the three sector apexes and boundary directions over one number type
-/// (filter, interval, double word, MPFR interval, plain exact integers or
-/// Q(sqrt D1, sqrt D2, sqrt D3)).
+/// (filter, interval, double word, double-word ball, MPFR interval, plain
+/// exact integers or Q(sqrt D1, sqrt D2, sqrt D3)).
 
 #include <array>
 #include <memory>
 #include <type_traits>
 
 #include "exact/double_word.hpp"
+#include "exact/dw_ball.hpp"
 #include "exact/field.hpp"
 #include "exact/mp_interval.hpp"
 
@@ -102,6 +103,7 @@ class per_frame {
     if constexpr (std::is_same_v<F, filtered>) return filtered_;
     else if constexpr (std::is_same_v<F, interval>) return interval_;
     else if constexpr (std::is_same_v<F, double_word>) return double_word_;
+    else if constexpr (std::is_same_v<F, dw_ball>) return dw_ball_;
     else if constexpr (std::is_same_v<F, mp_interval>) return mp_interval_;
     else if constexpr (std::is_same_v<F, exact_int>) return rational_;
     else return exact_;
@@ -109,6 +111,7 @@ class per_frame {
   std::unique_ptr<V<filtered>> filtered_;
   std::unique_ptr<V<interval>> interval_;
   std::unique_ptr<V<double_word>> double_word_;
+  std::unique_ptr<V<dw_ball>> dw_ball_;
   std::unique_ptr<V<mp_interval>> mp_interval_;
   std::unique_ptr<V<exact_int>> rational_;
   std::unique_ptr<V<element>> exact_;

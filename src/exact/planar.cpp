@@ -276,7 +276,7 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
   std::array<vec2<interval>, 3> apex;
   interval kk_i, uu_i, vv_i;
   ivec3 u_i, v_i;
-  long iso_r = 0;
+  long iso_r = 0, a_r = 0;
   std::array<long, 3> g_r{};
   std::array<tie_level, 3> tie{};
   bool ok = true;
@@ -304,7 +304,7 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
     apex[2] = map(isub(r[2], r[0]));
     double big = 0;
     for (int i = 1; i < 3; ++i) big = std::max({big, magnitude(apex[i].x), magnitude(apex[i].y)});
-    const long a_r = big > 0 ? exponent_of(big) : 0;
+    a_r = big > 0 ? exponent_of(big) : 0;
     for (int i = 0; i < 3; ++i) interval_frame_.apex[i] = {iscale(apex[i].x, -a_r), iscale(apex[i].y, -a_r)};
     apex_exponent_ = 4 * m + a_r;
     for (int i = 0; i < 3 && ok; ++i) {
@@ -384,6 +384,9 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
     }
   }
   emb.stretch_ = static_cast<double>(std::sqrt(k_mid) * p_iso);
+  in->a_r = a_r;
+  in->iso_r = iso_r;
+  in->g_r = g_r;
   input_ = g;
   doubles_ = std::move(in);
   return true;

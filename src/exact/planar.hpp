@@ -102,6 +102,8 @@ class planar_data {
     return sectors_[static_cast<std::size_t>(i)];
   }
   bool all_sectors_exist() const { return sectors_[0].exists && sectors_[1].exists && sectors_[2].exists; }
+  /// Whether sector i exists (exact; without its tie level).
+  bool sector_exists(int i) const { return sectors_[static_cast<std::size_t>(i)].exists; }
   /// Integer 2D apex of contact i.
   const std::array<mpz_class, 2>& apex(int i) const {
     ensure_integers();
@@ -130,6 +132,17 @@ class planar_data {
   bool from_doubles() const { return doubles_ != nullptr; }
   /// Contact i's position as the double inputs, when from_doubles().
   const std::array<double, 3>& double_position(int i) const { return doubles_->position[static_cast<std::size_t>(i)]; }
+  /// The lazy setup's inputs and its scales in the inputs' own terms (L = 1):
+  /// the interval frame's apexes are M_r(r_i - r_1) 2^-a_r, its directions
+  /// (N k M_r(n) -+ sqrt(num N) M_r(K_r x n)) 2^-g_r[i], M_r's first axis
+  /// scaled by 2^iso_r (set_up_lazily).  Only when from_doubles().
+  struct double_inputs {
+    std::array<std::array<double, 3>, 3> position, normal;
+    std::array<double, 3> mu;
+    long a_r = 0, iso_r = 0;
+    std::array<long, 3> g_r{};
+  };
+  const double_inputs& doubles() const { return *doubles_; }
 
  private:
   // Two setups.  Inputs that are all doubles of moderate exponent: the
@@ -150,10 +163,6 @@ class planar_data {
   /// The approximate angles of every sector whose angles wait, from the
   /// exact integers (the lazy setup's intervals were too loose for them).
   void exact_angles() const;
-  struct double_inputs {
-    std::array<std::array<double, 3>, 3> position, normal;
-    std::array<double, 3> mu;
-  };
   std::unique_ptr<double_inputs> doubles_;  ///< the lazy setup's inputs as doubles
   planar_input input_;                       ///< and as the rationals (viewed)
   mutable bool integers_ready_ = false;

@@ -4,9 +4,10 @@ fractions alone (nothing from concur):
 - planar grasps (contact plane z = 0, in-plane normals, rational mu) have
   rational sector boundaries n +- mu Jn, so T is a rational polygon: it is
   clipped out of a box exactly (Sutherland-Hodgman over Q) and its shoelace
-  area is exact.  concur's printed area must be within 2^-36 of it
-  (docs/cli.md), in the default and the --fast path alike, with the same
-  bytes in both;
+  area is exact.  concur's printed area must be a faithful rounding of it
+  (one of the two doubles around it, docs/cli.md), and so must every vertex
+  coordinate, in the default and the --fast path alike, with the same bytes
+  in both;
 - the same grasps turned by rational rotations (the area is unchanged);
 - thin and tiny polygons: the issue's sliver (exact area 6.658e-21 where a
   double shoelace printed 3.951e-13), slivers of ever smaller mu, and
@@ -16,13 +17,23 @@ fractions alone (nothing from concur):
 Run by ctest with CONCUR_CLI set to the program."""
 
 import json
+import math
 import os
 import random
 import subprocess
 from fractions import Fraction as Q
 
 CLI = os.environ["CONCUR_CLI"]
-BOUND = Q(1, 2 ** 36)
+
+
+def faithful(printed, exact):
+    """Whether the printed double is one of the two doubles around the exact
+    rational (exact when that is a double itself)."""
+    if isinstance(printed, str):
+        return False
+    if Q(printed) == exact:
+        return True
+    return Q(math.nextafter(printed, -math.inf)) < exact < Q(math.nextafter(printed, math.inf))
 
 
 def judge(records, *flags):
@@ -132,7 +143,7 @@ def test_areas_of_rational_polygons_match_the_exact_shoelace():
     for j, f, a in zip(default, fast, exact):
         assert j["polygon"]["kind"] == "polygon" and j["polygon"]["bounded"], j["id"]
         assert j["polygon"] == f["polygon"]  # the same numbers in both paths
-        assert abs(area_value(j["polygon"]) / a - 1) <= BOUND, (j["id"], j["polygon"]["area"], float(a))
+        assert faithful(j["polygon"]["area"], a), (j["id"], j["polygon"]["area"], float(a))
 
 
 def rotation(a, b, c, d):
@@ -159,7 +170,7 @@ def test_rotations_keep_the_area():
     for q in [(1, 2, 3, 4), (5, -1, 2, 7)]:
         turned = [transformed(r, rotation(*q)) for r in recs]
         for j, a in zip(judge(turned), exact):
-            assert abs(area_value(j["polygon"]) / a - 1) <= BOUND, j["id"]
+            assert faithful(j["polygon"]["area"], a), j["id"]
 
 
 SLIVER = {"id": "angles-narrow-28", "mu": "1/1099511627776", "contacts": [
@@ -190,7 +201,7 @@ def test_thin_and_tiny_polygons():
     for flags in ((), ("--fast",)):
         for j, e in zip(judge(recs, *flags), exact):
             got = area_value(j["polygon"])
-            assert got > 0 and abs(got / e - 1) <= BOUND, (j["id"], j["polygon"]["area"], float(e))
+            assert got > 0 and faithful(j["polygon"]["area"], e), (j["id"], j["polygon"]["area"], float(e))
 
 
 def test_scaled_positions_scale_the_area():
@@ -202,7 +213,7 @@ def test_scaled_positions_scale_the_area():
         # small-integer grasps take the double setup, the scaled ones the
         # integer setup, whose intervals differ).
         for j, a in zip(judge([transformed(r, scale=s) for r in recs]), exact):
-            assert abs(area_value(j["polygon"]) / (a * s * s) - 1) <= BOUND, j["id"]
+            assert faithful(j["polygon"]["area"], a * s * s), j["id"]
     for s in (Q(10) ** 200, Q(10) ** -200):
         for flags in ((), ("--fast",)):
             out = judge([transformed(r, scale=s) for r in recs], *flags)
@@ -234,7 +245,8 @@ def test_default_and_fast_print_the_same_bytes_on_every_generated_kind():
 
 
 def test_vertices_are_within_their_stated_bound_of_the_exact_ones():
-    # docs/cli.md: each coordinate within 2^-36 max(|v|, |r_1|) (max norms).
+    # docs/cli.md: each coordinate a faithful rounding of the exact one (exact
+    # zeros print as 0), also when the grasp is turned into 3-space.
     recs, cases = planar_cases(13, 200, "v")
     exact = [(vs, r1) for vs, _, r1 in cases]
     recs.append(SLIVER)
@@ -246,9 +258,15 @@ def test_vertices_are_within_their_stated_bound_of_the_exact_ones():
         for p in printed:
             assert p[2] == 0.0
             v = min(vs, key=lambda e: (Q(p[0]) - e[0]) ** 2 + (Q(p[1]) - e[1]) ** 2)
-            scale = max(abs(v[0]), abs(v[1]), abs(r1[0]), abs(r1[1]))
             for k in range(2):
-                assert abs(Q(p[k]) - v[k]) <= scale / 2 ** 36, (j["id"], p, [float(x) for x in v])
+                assert faithful(p[k], v[k]), (j["id"], p, [float(x) for x in v])
+    turn = rotation(1, 2, 3, 4)
+    for flags in ((), ("--fast",)):
+        for j, (vs, r1) in zip(judge([transformed(r, turn=turn) for r in recs], *flags), exact):
+            turned = [tuple(sum(row[k] * (v[0], v[1], Q(0))[k] for k in range(3)) for row in turn) for v in vs]
+            for p in j["polygon"]["vertices"]:
+                v = min(turned, key=lambda e: sum((Q(p[k]) - e[k]) ** 2 for k in range(3)))
+                assert all(faithful(p[k], v[k]) for k in range(3)), (j["id"], p, [float(x) for x in v])
 
 
 def test_polygons_start_at_their_exact_lowest_vertex():
@@ -365,8 +383,9 @@ def test_beyond_binary64_vertices_points_and_areas_are_decimal_strings():
                 got = [Q(x) if isinstance(x, str) else Q(x) for x in p[:2]]
                 assert all(isinstance(x, str) or x == 0.0 for x in p[:2]), p
                 v = min(vs, key=lambda e: (got[0] - e[0] * s) ** 2 + (got[1] - e[1] * s) ** 2)
-                scale = max(abs(v[0]), abs(v[1]), abs(r1[0]), abs(r1[1])) * s
-                assert all(abs(got[k] - v[k] * s) <= scale / 2 ** 36 for k in range(2)), (j["id"], p)
+                # 17 significant digits, the last within one unit: relatively
+                # within 10^-15 of each coordinate (exact zeros 0).
+                assert all(abs(got[k] - v[k] * s) <= abs(v[k] * s) / 10 ** 15 for k in range(2)), (j["id"], p)
             w = j["internal_force"]
             if w is not None:
                 assert w["forces"] is not None

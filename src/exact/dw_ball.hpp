@@ -1,0 +1,153 @@
+#pragma once
+/// @file dw_ball.hpp
+/// Double-word balls: a real x known to lie within r of the double word
+/// v = hi + lo (|lo| <= ulp(hi) / 2), about 106 bits with a rigorous radius.
+/// The printed approximations' second stage (area.cpp): vertices, areas and
+/// meeting points computed from the exact data in these balls, then rounded
+/// faithfully when the ball shows that the rounding is faithful
+/// (`faithful_double`).  Unlike double_word.hpp's filter (one error count for
+/// a sign) a ball carries its own radius through +, -, *, / and sqrt.
+///
+/// The bounds (docs/math.md section 8b), u = 2^-53, every operation in
+/// rounding to nearest (nearest_rounding; the double-word algorithms'
+/// proofs need it), each radius computed in rounding to nearest and
+/// enlarged by a factor that covers its own roundings, plus 2^-1060 for
+/// underflow (each subnormal rounding errs by 2^-1075 at most):
+///  - a + b: AccurateDWPlusDW errs by 3u^2 / (1 - 4u) |v_a + v_b| <
+///    2^-103 (|hi_a| + |hi_b|), so r = (r_a + r_b + 2^-103 (|hi_a| +
+///    |hi_b|)) (1 + 2^-50);
+///  - a b: |x y - v_a v_b| <= (|v_a| + r_a) r_b + |v_b| r_a, DWTimesDW3 errs
+///    by 5u^2 |v_a v_b| < 2^-102 |hi_a hi_b|, so r = ((|hi_a| + r_a) r_b +
+///    |hi_b| r_a + 2^-102 |hi_a hi_b|) (1 + 2^-49);
+///  - a / b (r_b <= 2^-10 |hi_b|): q = RN(hi_a / hi_b), the remainder
+///    R = a - b q as a ball, q2 = RN(hi_R / hi_b), value q + q2 (TwoSum,
+///    exact); x / y - q = R / y, and |R / y - q2| <= (r_R + |q2| (1 +
+///    2^-51) r_b) / (|hi_b| - r_b)(1 - 2^-49) + 2^-51 |q2|;
+///  - sqrt(a) (hi_a > 0, r_a <= hi_a / 4): s = RN(sqrt(hi_a)), one Newton
+///    step in double words, c = RN(RN(RN(hi_a - s^2) + lo_a) / 2s), value
+///    s + c (TwoSum), which is within 5.2 u^2 s of sqrt(v_a); and
+///    |sqrt(x) - sqrt(v_a)| <= r_a / sqrt(v_a) <= (1 + 2^-51) r_a / s.
+/// Exact zeros stay exact (a product with an exact zero, a sum with one),
+/// so structural zeros (a planar grasp's z) print as 0.
+///
+/// Exactness: every ball encloses the real it stands for (tests/
+/// test_dw_ball.cpp checks it against rationals, the caller in every
+/// rounding mode); overflow gives a non-finite ball, which decides nothing.
+
+#include <cfloat>
+#include <cmath>
+#include <optional>
+
+#include "exact/double_word.hpp"
+
+namespace concur::detail {
+
+struct dw_ball {
+  double hi = 0, lo = 0, r = 0;
+  bool exact_zero() const { return hi == 0 && lo == 0 && r == 0; }
+  bool finite() const { return std::isfinite(hi) && std::isfinite(lo) && std::isfinite(r); }
+};
+
+namespace dw_ball_detail {
+constexpr double underflow = 0x1p-1060;
+}  // namespace dw_ball_detail
+
+/// An exact double as a ball (radius 0).
+inline dw_ball dw_exact(double d) { return {d, 0, 0}; }
+
+inline dw_ball operator-(const dw_ball& a) { return {-a.hi, -a.lo, a.r}; }
+
+inline dw_ball operator+(const dw_ball& a, const dw_ball& b) {
+  if (a.exact_zero()) return b;
+  if (b.exact_zero()) return a;
+  dw_ball z;
+  double_word_detail::plus(a.hi, a.lo, b.hi, b.lo, z.hi, z.lo);
+  z.r = (a.r + b.r + 0x1p-103 * (std::fabs(a.hi) + std::fabs(b.hi))) * (1 + 0x1p-50) + dw_ball_detail::underflow;
+  return z;
+}
+inline dw_ball operator-(const dw_ball& a, const dw_ball& b) { return a + (-b); }
+
+inline dw_ball operator*(const dw_ball& a, const dw_ball& b) {
+  if (a.exact_zero() || b.exact_zero()) return {};
+  dw_ball z;
+  double_word_detail::times(a.hi, a.lo, b.hi, b.lo, z.hi, z.lo);
+  const double ah = std::fabs(a.hi), bh = std::fabs(b.hi);
+  z.r = ((ah + a.r) * b.r + bh * a.r + 0x1p-102 * (ah * bh)) * (1 + 0x1p-49) + dw_ball_detail::underflow;
+  return z;
+}
+
+/// A ball that decides nothing (NaN radius).
+inline dw_ball dw_unknown() { return {0, 0, NAN}; }
+
+inline dw_ball operator/(const dw_ball& a, const dw_ball& b) {
+  const double bh = std::fabs(b.hi);
+  if (!(bh > 0 && b.r <= 0x1p-10 * bh) || !b.finite()) return dw_unknown();  // b not clearly away from 0
+  if (a.exact_zero()) return {};
+  const double q = a.hi / b.hi;
+  const dw_ball rem = a - b * dw_exact(q);
+  const double q2 = rem.hi / b.hi;
+  dw_ball z;
+  double_word_detail::two_sum(q, q2, z.hi, z.lo);
+  const double aq2 = std::fabs(q2);
+  const double den = (bh - b.r) * (1 - 0x1p-49);
+  z.r = ((rem.r + aq2 * (1 + 0x1p-51) * b.r) / den + 0x1p-51 * aq2) * (1 + 0x1p-49) + dw_ball_detail::underflow;
+  return z;
+}
+
+/// sqrt of a ball clearly positive (hi > 0, r <= hi / 4) within [2^-900, 2^900].
+inline dw_ball sqrt(const dw_ball& a) {
+  if (!(a.hi >= 0x1p-900 && a.hi <= 0x1p900) || !(a.r <= 0.25 * a.hi) || !a.finite()) return dw_unknown();
+  const double s = std::sqrt(a.hi);
+  const double t = std::fma(-s, s, a.hi);
+  const double c = (t + a.lo) / (2 * s);
+  dw_ball z;
+  double_word_detail::two_sum(s, c, z.hi, z.lo);
+  z.r = (a.r / s + 0x1p-102 * s) * (1 + 0x1p-49) + dw_ball_detail::underflow;
+  return z;
+}
+
+/// x 2^e exactly as a ball (two exact power-of-two factors; |e| <= 2000).
+inline dw_ball dw_times_power_of_two(const dw_ball& a, long e) {
+  const long e1 = e / 2, e2 = e - e1;
+  return a * dw_exact(std::ldexp(1.0, static_cast<int>(e1))) * dw_exact(std::ldexp(1.0, static_cast<int>(e2)));
+}
+
+/// The sign the ball proves: +1 or -1 when it excludes 0, 0 when it is an
+/// exact zero, else none (0 returned with `known` false).
+inline int dw_sign(const dw_ball& a, bool& known) {
+  known = false;
+  if (!a.finite()) return 0;
+  if (a.exact_zero()) {
+    known = true;
+    return 0;
+  }
+  // |v| >= |hi| (1 - 2^-53) > RN(|hi| (1 - 2^-52)).
+  if (std::fabs(a.hi) * (1 - 0x1p-52) > a.r) {
+    known = true;
+    return a.hi > 0 ? 1 : -1;
+  }
+  return 0;
+}
+
+/// A faithful rounding of the ball's real, when the ball shows one: the
+/// double c = hi, when the real lies strictly between c's neighbours (so c
+/// is one of the two doubles around it: within one ulp).  Exact zeros give
+/// 0.  Nothing outside [2^-1021, DBL_MAX / 2] in magnitude (the caller's
+/// next stage handles the range's ends).
+inline std::optional<double> faithful_double(const dw_ball& a) {
+  if (!a.finite()) return std::nullopt;
+  if (a.exact_zero()) return 0.0;
+  const double c = a.hi, m = std::fabs(c);
+  if (!(m >= 0x1p-1021 && m <= DBL_MAX / 2)) return std::nullopt;
+  // c's neighbours are at g1 = c - below and g2 = above - c (exact: Sterbenz);
+  // the real lies in (below, above) when r < min(g1, g2) - |lo|.
+  const double g = std::fmin(c - std::nextafter(c, -HUGE_VAL), std::nextafter(c, HUGE_VAL) - c);
+  if (a.r < (g - std::fabs(a.lo)) * (1 - 0x1p-52)) return c;
+  return std::nullopt;
+}
+
+/// The constants of the ball type, for frame.hpp's generic code.
+inline dw_ball zero_like(const dw_ball&) { return {}; }
+inline dw_ball one_like(const dw_ball&) { return {1, 0, 0}; }
+
+}  // namespace concur::detail

@@ -1,0 +1,179 @@
+// A grasp's frame and its map back to the object frame in double-word balls
+// (dw_frame.hpp): the printed approximations' second stage.
+#include "exact/dw_frame.hpp"
+
+#include <gmpxx.h>
+
+#include <cstdlib>
+
+#include "exact/planar.hpp"
+#include "exact/rounding.hpp"
+
+namespace concur::detail {
+
+namespace {
+
+using bvec3 = std::array<dw_ball, 3>;
+
+bvec3 sub3(const bvec3& a, const bvec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+bvec3 cross3(const bvec3& a, const bvec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+dw_ball dot3(const bvec3& a, const bvec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+/// x 2^e, or `ok` cleared when |e| is beyond the balls' powers of two.
+dw_ball scaled(const dw_ball& x, long e, bool& ok) {
+  if (e > 2000 || e < -2000) {
+    ok = false;
+    return {};
+  }
+  return dw_times_power_of_two(x, e);
+}
+vec2<dw_ball> scaled(const vec2<dw_ball>& x, long e, bool& ok) { return {scaled(x.x, e, ok), scaled(x.y, e, ok)}; }
+
+/// The lazy setup's formulas (planar.cpp, set_up_lazily) on the double inputs.
+dw_setup from_doubles(const planar_data& data) {
+  const planar_data::double_inputs& in = data.doubles();
+  dw_setup out;
+  bool ok = true;
+  std::array<bvec3, 3> r, n;
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) {
+      r[i][d] = dw_exact(in.position[i][d]);
+      n[i][d] = dw_exact(in.normal[i][d]);
+    }
+  const bvec3 u = sub3(r[1], r[0]);
+  const bvec3 k3 = cross3(u, sub3(r[2], r[1]));
+  const bvec3 v = cross3(k3, u);
+  const dw_ball kk = dot3(k3, k3), uu = dot3(u, u), vv = dot3(v, v);
+  const long a_r = in.a_r, iso_r = in.iso_r;
+  const bvec3 w = sub3(r[2], r[0]);
+  out.f.apex[0] = {dw_ball{}, dw_ball{}};
+  out.f.apex[1] = {scaled(uu, iso_r - a_r, ok), dw_ball{}};
+  out.f.apex[2] = {scaled(dot3(w, u), iso_r - a_r, ok), scaled(dot3(w, v), -a_r, ok)};
+  for (int i = 0; i < 3; ++i) {
+    if (!data.sector_exists(i)) {
+      out.f.dir[i] = {};
+      continue;
+    }
+    const dw_ball mu = dw_exact(in.mu[i]);
+    const dw_ball c = dot3(n[i], k3), nn = dot3(n[i], n[i]), nk = nn * kk;
+    const bvec3 nxk = cross3(n[i], k3);
+    const dw_ball num = mu * mu * dot3(nxk, nxk) - c * c;
+    const dw_ball root = sqrt(num * nn);
+    const dw_ball nu = dot3(n[i], u), nv = dot3(n[i], v);
+    const vec2<dw_ball> mnv{scaled(nu, iso_r, ok), nv}, mkn{-scaled(nv, iso_r, ok), kk * nu};
+    const vec2<dw_ball> sv{nk * mnv.x, nk * mnv.y}, rw{root * mkn.x, root * mkn.y};
+    const long g = in.g_r[static_cast<std::size_t>(i)];
+    out.f.dir[i] = {scaled(sv - rw, -g, ok), scaled(sv + rw, -g, ok)};
+  }
+  // The map: r_1 + x u / |u|^2 2^(a_r - iso_r) + y v / |v|^2 2^a_r (the
+  // embedding's enclosures times the frame's scale), and the area's
+  // 2^(2 a_r - iso_r - 1) / (|u|^2 |K|).
+  for (int d = 0; d < 3; ++d) {
+    out.origin[d] = r[0][d];
+    out.u[d] = scaled(u[d] / uu, a_r - iso_r, ok);
+    out.v[d] = scaled(v[d] / vv, a_r, ok);
+  }
+  out.area_scale = scaled(dw_exact(1) / (uu * sqrt(kk)), 2 * a_r - iso_r - 1, ok);
+  out.ok = ok;
+  return out;
+}
+
+/// b 2^e: an integer's ball at its own scale.
+struct scaled_ball {
+  dw_ball b;
+  long e = 0;
+};
+scaled_ball operator*(const scaled_ball& x, const scaled_ball& y) { return {x.b * y.b, x.e + y.e}; }
+scaled_ball operator/(const scaled_ball& x, const scaled_ball& y) { return {x.b / y.b, x.e - y.e}; }
+scaled_ball sqrt(const scaled_ball& x) {
+  if (x.e % 2 == 0) return {sqrt(x.b), x.e / 2};
+  return {sqrt(x.b * dw_exact(2)), (x.e - 1) / 2};
+}
+
+/// z as a ball: its top 53 bits h (exact), then the rest's top 53 bits l
+/// (truncated: within 2^-52 |l|); h + l normalised by Fast2Sum, exact.
+scaled_ball ball_of(const mpz_class& z, mpz_class& tmp) {
+  const long bits = sgn(z) == 0 ? 0 : static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2));
+  if (bits <= 53) return {dw_exact(mpz_get_d(z.get_mpz_t())), 0};
+  const long e = bits - 53;
+  mpz_tdiv_q_2exp(tmp.get_mpz_t(), z.get_mpz_t(), static_cast<mp_bitcnt_t>(e));
+  const double h = mpz_get_d(tmp.get_mpz_t());  // exact: 53 bits
+  mpz_mul_2exp(tmp.get_mpz_t(), tmp.get_mpz_t(), static_cast<mp_bitcnt_t>(e));
+  mpz_sub(tmp.get_mpz_t(), z.get_mpz_t(), tmp.get_mpz_t());  // |rest| < 2^e
+  long ex = 0;
+  const double m = mpz_get_d_2exp(&ex, tmp.get_mpz_t());  // rest = m 2^ex, m truncated
+  const double l = std::ldexp(m, static_cast<int>(ex - e));
+  scaled_ball out;
+  double_word_detail::fast_two_sum(h, l, out.b.hi, out.b.lo);
+  out.b.r = std::fabs(l) * 0x1p-52 + 0x1p-1060;
+  out.e = e;
+  return out;
+}
+
+dw_ball at(const scaled_ball& x, long extra, bool& ok) { return scaled(x.b, x.e + extra, ok); }
+
+/// From the integer data (either setup; planar.hpp says how the interval
+/// frame scales them).
+dw_setup from_integers(const planar_data& data, const planar_input& in) {
+  dw_setup out;
+  bool ok = true;
+  mpz_class tmp;
+  auto ball = [&](const mpz_class& z) { return ball_of(z, tmp); };
+  const long a = data.apex_exponent();
+  for (int i = 0; i < 3; ++i) {
+    const std::array<mpz_class, 2>& p = data.apex(i);
+    out.f.apex[i] = {at(ball(p[0]), -a, ok), at(ball(p[1]), -a, ok)};
+  }
+  for (int i = 0; i < 3; ++i) {
+    const sector_exact& se = data.exact_sector(i);
+    if (!se.exists) {
+      out.f.dir[i] = {};
+      continue;
+    }
+    const long g = data.direction_exponent(i), h = data.radicand_exponent(i);
+    const dw_ball root = sqrt(at(ball(se.d), -2 * h, ok));
+    const vec2<dw_ball> s{at(ball(se.s[0]), -g, ok), at(ball(se.s[1]), -g, ok)};
+    const vec2<dw_ball> w{at(ball(se.w[0]), h - g, ok), at(ball(se.w[1]), h - g, ok)};
+    const vec2<dw_ball> rw{root * w.x, root * w.y};
+    out.f.dir[i] = {s - rw, s + rw};
+  }
+  // r_1 + x 2^a u / (|u|^2 L 2^iso) + y 2^a v / (|v|^2 L) (area.cpp's
+  // integer map), the area 2^(2a - 1 - iso) / (L^2 |u|^2 |K|).
+  const integer_axes ax = integer_axes_of(in);
+  const long iso = data.iso();
+  const scaled_ball l = ball(ax.l), uu = ball(ax.uu), vv = ball(ax.vv), kk = ball(ax.kk);
+  for (int d = 0; d < 3; ++d) {
+    const mpq_class& o = (*in.position[0])[static_cast<std::size_t>(d)];
+    out.origin[d] = at(ball(o.get_num()) / ball(o.get_den()), 0, ok);
+    out.u[d] = at(ball(ax.u[d]) / (uu * l), a - iso, ok);
+    out.v[d] = at(ball(ax.v[d]) / (vv * l), a, ok);
+  }
+  out.area_scale = at(scaled_ball{dw_exact(1), 0} / (l * l * uu * sqrt(kk)), 2 * a - 1 - iso, ok);
+  out.ok = ok;
+  return out;
+}
+
+bool finite_frame(const dw_setup& s) {
+  auto fine = [](const dw_ball& x) { return x.finite(); };
+  for (int i = 0; i < 3; ++i) {
+    if (!fine(s.f.apex[i].x) || !fine(s.f.apex[i].y)) return false;
+    for (int sd = 0; sd < 2; ++sd)
+      if (!fine(s.f.dir[i][sd].x) || !fine(s.f.dir[i][sd].y)) return false;
+  }
+  for (int d = 0; d < 3; ++d)
+    if (!fine(s.origin[d]) || !fine(s.u[d]) || !fine(s.v[d])) return false;
+  return fine(s.area_scale);
+}
+
+}  // namespace
+
+dw_setup make_dw_setup(const planar_data& data, const planar_input& in) {
+  const nearest_rounding nearest;
+  dw_setup out = data.from_doubles() ? from_doubles(data) : from_integers(data, in);
+  out.ok = out.ok && finite_frame(out);
+  return out;
+}
+
+}  // namespace concur::detail
