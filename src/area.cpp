@@ -30,7 +30,11 @@ std::optional<double> faithful_in(double lo, double hi) {
   const double c = lo == hi ? lo : 0.5 * lo + 0.5 * hi;
   if (!(std::fabs(c) >= 0x1p-1021 && std::fabs(c) <= DBL_MAX / 2)) return std::nullopt;  // also NaN
   if (lo == hi) return c;
-  if (lo <= c && c <= hi && std::nextafter(c, -HUGE_VAL) < lo && hi < std::nextafter(c, HUGE_VAL)) return c;
+  // The neighbours are c -+ g or closer, g the nearer one's distance.
+  const double g = dw_ball_detail::gap_to_neighbours(c);  // exact
+  // Rounding is monotone and g a double, so a rounded c - lo below g shows
+  // c - lo < g, in any mode: then lo > c - g and hi < c + g.
+  if (lo <= c && c <= hi && c - lo < g && hi - c < g) return c;
   return std::nullopt;
 }
 
@@ -53,8 +57,11 @@ integer_map integer_map_of(const prepared& pr) {
 /// Stage 1: the vertices of the interval frame (the exact frame times powers
 /// of two), the shoelace and the scale in double intervals.  A faithful
 /// rounding of the area when the order's turns are all proved left and the
-/// interval shows one (faithful_in).
-std::optional<double> by_doubles(const prepared& pr, const std::vector<std::size_t>& order, const interval_points& at) {
+/// interval shows one (faithful_in).  `turns_proved` tells whether the
+/// turns were.
+std::optional<double> by_doubles(const prepared& pr, const std::vector<std::size_t>& order, const interval_points& at,
+                                 bool& turns_proved) {
+  turns_proved = false;
   const plane_embedding::interval_power& x = pr.embedding().area_divisor();
   CGAL::Protect_FPU_rounding<true> guard;
   std::vector<vec2<interval>> p;
@@ -69,6 +76,7 @@ std::optional<double> by_doubles(const prepared& pr, const std::vector<std::size
     const interval turn = cross(p[(k + 1) % n] - p[k], p[(k + 2) % n] - p[(k + 1) % n]);
     if (!(turn.inf() > 0)) return std::nullopt;
   }
+  turns_proved = true;
   interval twice(0);
   for (std::size_t k = 1; k + 1 < n; ++k) twice += cross(p[k] - p[0], p[k + 1] - p[0]);
   if (!(twice.inf() > 0)) return std::nullopt;
@@ -83,8 +91,10 @@ std::optional<double> by_doubles(const prepared& pr, const std::vector<std::size
 
 /// Stage 2 (docs/math.md 8b): the vertices' points, the shoelace and the
 /// scale in double-word balls (dw_frame.hpp), from the exact data; a
-/// faithful rounding when the turns are proved left and the ball shows one.
-std::optional<double> by_double_words(const prepared& pr, const region& r, const std::vector<std::size_t>& order) {
+/// faithful rounding when the turns are proved left (here, or already:
+/// `turns_proved`) and the ball shows one.
+CONCUR_DW_HOT std::optional<double> by_double_words(const prepared& pr, const region& r,
+                                                    const std::vector<std::size_t>& order, bool turns_proved) {
   const dw_setup* s = pr.dw();
   if (!s) return std::nullopt;
   const nearest_rounding nearest;
@@ -92,12 +102,9 @@ std::optional<double> by_double_words(const prepared& pr, const region& r, const
   if (n < 3) return std::nullopt;
   std::vector<vec2<dw_ball>> p;
   p.reserve(n);
-  for (std::size_t i : order) {
-    const homogeneous_point<dw_ball> h = point_of(s->f, r.vertices[i]);
-    p.push_back({h.x / h.w, h.y / h.w});
-  }
+  for (std::size_t i : order) p.push_back(pr.dw_point(r.vertices[i]));
   bool known = false;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = 0; k < n && !turns_proved; ++k) {
     const dw_ball turn = cross(p[(k + 1) % n] - p[k], p[(k + 2) % n] - p[(k + 1) % n]);
     if (dw_sign(turn, known) <= 0 || !known) return std::nullopt;
   }
@@ -233,8 +240,9 @@ std::optional<std::vector<mp_point>> mp_points(std::size_t n, Point&& point) {
 }  // namespace
 
 certified_area area_of(const prepared& pr, const region& r, std::vector<std::size_t>& order, const interval_points& at) {
-  if (const auto v = by_doubles(pr, order, at)) return {*v, "", true};
-  if (const auto v = by_double_words(pr, r, order)) return {*v, "", true};
+  bool turns_proved = false;
+  if (const auto v = by_doubles(pr, order, at, turns_proved)) return {*v, "", true};
+  if (const auto v = by_double_words(pr, r, order, turns_proved)) return {*v, "", true};
   const integer_map sc = integer_map_of(pr);
   // Stage 2a: the interval frame's scale at the ladder's precision, built
   // once per grasp and shared with the signs (when the ladder pays).
@@ -337,14 +345,13 @@ std::optional<std::array<double, 3>> vertex_by_doubles(const interval_map& m, co
   return out;
 }
 
-/// Stage 2 for one point P / W of the balls' frame: each coordinate
+/// Stage 2 for one point (x, y) of the balls' frame: each coordinate
 /// faithfully rounded, or nothing.
-std::optional<std::array<double, 3>> point_by_double_words(const dw_setup& s, const homogeneous_point<dw_ball>& h) {
+CONCUR_DW_HOT std::optional<std::array<double, 3>> point_by_double_words(const dw_setup& s, const vec2<dw_ball>& p) {
   const nearest_rounding nearest;
-  const dw_ball x = h.x / h.w, y = h.y / h.w;
   std::array<double, 3> out;
   for (int d = 0; d < 3; ++d) {
-    const std::optional<double> c = faithful_double(s.origin[d] + x * s.u[d] + y * s.v[d]);
+    const std::optional<double> c = faithful_double(s.origin[d] + p.x * s.u[d] + p.y * s.v[d]);
     if (!c) return std::nullopt;
     out[d] = *c;
   }
@@ -387,7 +394,7 @@ std::vector<certified_xyz> vertices_of(const prepared& pr, const region& r, cons
   for (std::size_t k = 0; k < which.size(); ++k)
     if (!done[k])
       if (const dw_setup* s = pr.dw())
-        if (const auto p = point_by_double_words(*s, point_of(s->f, r.vertices[which[k]]))) {
+        if (const auto p = point_by_double_words(*s, pr.dw_point(r.vertices[which[k]]))) {
           out[k].value = *p;
           done[k] = true;
         }
@@ -524,7 +531,11 @@ std::optional<certified_xyz> certified_point(const prepared& pr, const homogeneo
       }
   }
   if (const dw_setup* s = pr.dw())
-    if (const auto p = point_by_double_words(*s, balls(*s))) {
+    if (const auto p = point_by_double_words(*s, [&] {
+          const nearest_rounding nearest;
+          const homogeneous_point<dw_ball> h = balls(*s);
+          return vec2<dw_ball>{h.x / h.w, h.y / h.w};
+        }())) {
       certified_xyz out;
       out.value = *p;
       return out;

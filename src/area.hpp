@@ -15,7 +15,7 @@
 namespace concur::detail {
 
 struct certified_area {
-  double value = 0;     ///< within 2^-36 relatively, or correctly rounded (see polygon_result::area)
+  double value = 0;     ///< a faithful rounding of the area (see polygon_result::area)
   std::string decimal;  ///< 17 significant digits, when beyond binary64's normal range
   bool certified = false;  ///< false only when 16,384-bit intervals could not settle it
 };
@@ -24,8 +24,9 @@ struct certified_area {
 /// `order` lists r's vertex indices counter-clockwise as the approximations
 /// put them; when exact signs show that order wrong (vertices closer than
 /// their approximations' error), it is replaced by the true one.
-/// Stage 1: double intervals on the interval frame; stage 2: MPFR intervals
-/// on the exact frame at 128, 256, ..., 16384 bits.
+/// Stage 1: double intervals on the interval frame; stage 2: double-word
+/// balls on the exact data; stage 3: MPFR intervals (the ladder's frame,
+/// then the exact frame at 128, 256, ..., 16384 bits).
 /// Each vertex's point P / W in the interval frame, as double intervals
 /// (nothing where W's interval holds 0): computed once, read by both below.
 using interval_points = std::vector<std::optional<vec2<interval>>>;
@@ -42,19 +43,21 @@ struct certified_xyz {
   bool out_of_range() const { return !decimal[0].empty() || !decimal[1].empty() || !decimal[2].empty(); }
 };
 
-/// The vertices r.vertices[which[k]] in the object frame, from their exact values: each coordinate
-/// within 2^-36 max(|v|, |r_1|) (max norms; double intervals), or, when
-/// those cannot show that, within 2^-80 of that relatively before the one
-/// rounding to double (MPFR intervals at 128 to 16,384 bits).  Falls back to
-/// the plain approximation only if 16,384 bits do not suffice (never seen).
+/// The vertices r.vertices[which[k]] in the object frame, from their exact
+/// values: each coordinate a faithful rounding of the exact one, exact zeros
+/// 0 (docs/math.md 8: double intervals, double-word balls, then MPFR
+/// intervals at 128 to 16,384 bits within 2^-80 of each coordinate before
+/// the one rounding).  Falls back to the plain approximation only if 16,384
+/// bits do not suffice (never seen).
 std::vector<certified_xyz> vertices_of(const prepared& pr, const region& r, const std::vector<std::size_t>& which,
                                        const interval_points& at);
 
 /// Any point P / W of the frames in the object frame, as vertices_of gives
 /// a vertex: `quick` is it in the interval frame (computed in upward
-/// rounding), `exact()` it in the exact frame (called only when the
-/// intervals cannot show the bound).  Nothing when 16,384 bits do not settle
-/// it or W is 0.
+/// rounding), `balls(s)` it in the balls' frame s.f (called when the
+/// intervals show no faithful rounding), `exact()` it in the exact frame
+/// (called when the balls do not either).  Nothing when 16,384 bits do not
+/// settle it or W is 0.
 std::optional<certified_xyz> certified_point(const prepared& pr, const homogeneous_point<interval>& quick,
                                             const std::function<homogeneous_point<dw_ball>(const dw_setup&)>& balls,
                                             const std::function<homogeneous_point<element>()>& exact);

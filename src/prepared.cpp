@@ -2,6 +2,8 @@
 // approximate positions the force witness is written in.
 #include "prepared.hpp"
 
+#include "exact/rounding.hpp"
+
 namespace concur::detail {
 
 planar_input input_of(const grasp& g) {
@@ -22,9 +24,17 @@ std::array<double, 3> prepared::approx_position(int i) const {
   return {r[0].get_d(), r[1].get_d(), r[2].get_d()};
 }
 
-const vec2<mp_interval>* prepared::mp_point(const vertex& v) const {
+namespace {
+/// A vertex's slot in the per-grasp caches: by its ordered pair of lines
+/// (9 x 9), then the three apexes.
+std::size_t vertex_key(const vertex& v) {
   auto index = [](const hp_line& l) { return static_cast<std::size_t>(l.kind) * 3 + static_cast<std::size_t>(l.apex); };
-  const std::size_t key = v.apex >= 0 ? 81 + static_cast<std::size_t>(v.apex) : index(v.a) * 9 + index(v.b);
+  return v.apex >= 0 ? 81 + static_cast<std::size_t>(v.apex) : index(v.a) * 9 + index(v.b);
+}
+}  // namespace
+
+const vec2<mp_interval>* prepared::mp_point(const vertex& v) const {
+  const std::size_t key = vertex_key(v);
   if (!mp_points_) mp_points_ = std::make_unique<std::array<std::unique_ptr<mp_point_slot>, 84>>();
   std::unique_ptr<mp_point_slot>& slot = (*mp_points_)[key];
   if (!slot) {
@@ -34,6 +44,17 @@ const vec2<mp_interval>* prepared::mp_point(const vertex& v) const {
     if (slot->ok) slot->p = {h.x / h.w, h.y / h.w};
   }
   return slot->ok ? &slot->p : nullptr;
+}
+
+CONCUR_DW_HOT const vec2<dw_ball>& prepared::dw_point(const vertex& v) const {
+  if (!dw_points_) dw_points_ = std::make_unique<std::array<std::optional<vec2<dw_ball>>, 84>>();
+  std::optional<vec2<dw_ball>>& slot = (*dw_points_)[vertex_key(v)];
+  if (!slot) {
+    const nearest_rounding nearest;
+    const homogeneous_point<dw_ball> h = point_of(dw_->f, v);
+    slot = vec2<dw_ball>{h.x / h.w, h.y / h.w};
+  }
+  return *slot;
 }
 
 const dw_setup* prepared::dw() const {

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <utility>
 
 #include "concur/grasp.hpp"
@@ -86,6 +87,9 @@ class prepared {
   /// (dw_frame.hpp), built on first use; null when a number fell out of the
   /// balls' range.
   const dw_setup* dw() const;
+  /// Vertex v's point P / W in dw()'s frame (dw() must be non-null), once
+  /// per vertex of the grasp (the area and the printed vertices read it).
+  const vec2<dw_ball>& dw_point(const vertex& v) const;
 
  private:
   struct mp_point_slot {
@@ -97,6 +101,8 @@ class prepared {
   // the three apexes; allocated on first use.
   mutable std::unique_ptr<std::array<std::unique_ptr<mp_point_slot>, 84>> mp_points_;
   mutable std::unique_ptr<dw_setup> dw_;  // dw()'s, on first use
+  // dw_point's cache, keyed as mp_point's.
+  mutable std::unique_ptr<std::array<std::optional<vec2<dw_ball>>, 84>> dw_points_;
   plane_embedding embedding_;  // filled by data_'s setup
   planar_data data_;
   sign_oracle oracle_;

@@ -296,7 +296,9 @@ TEST(io, nothing_of_a_line_carries_over_to_the_next) {
   // and leaves the line to the full reader.
   const std::string unknown = per.substr(0, per.size() - 1) + R"(, "extra": 1})";
   const std::string refused = line(R"("mu": 1)", R"("mu": -1)");  // read whole, refused by the checks
-  const std::string big = line(R"("position": [4,0,0])", R"("position": [4.00000000000000000000000000001,0,0])");
+  // (A long decimal that is no double, and far enough from 4 to show in the
+  // faithfully rounded vertices.)
+  const std::string big = line(R"("position": [4,0,0])", R"("position": [4.10000000000000000000000000001,0,0])");
   const std::vector<std::string> lines{per,   half, unknown, plain, refused, half,
                                        big,   per,  per,     plain, big,     plain};
   ASSERT_EQ(plain.find("{\"id\": \"g\", "), 0u) << plain;

@@ -23,9 +23,9 @@ struct polygon_result {
   polygon_kind kind = polygon_kind::empty;  ///< Exactness: exact.
   bool bounded = true;                      ///< Exactness: exact (the empty set is bounded).
   /// Area in the object frame's units, for bounded polygons only, computed
-  /// from the exact area (docs/cli.md, "area"): within 2^-36 of it
-  /// relatively, correctly rounded whenever the double interval stage could
-  /// not certify that; never 0 for a polygon within binary64's range.
+  /// from the exact area (docs/cli.md, "area"): a faithful rounding of it
+  /// (one of the two doubles around it); never 0 for a polygon within
+  /// binary64's range.
   /// Beyond binary64's normal range it is the nearest double (0 or inf, or
   /// a subnormal) and `area_decimal` holds the value.
   /// Exactness: certified approximation.
@@ -37,7 +37,8 @@ struct polygon_result {
   /// The finite vertices, object frame.  Bounded polygon: counter-clockwise
   /// about K.  Point: the point.  Segment: its endpoints (one for a ray).
   /// Unbounded polygon: the finite vertices along the boundary.
-  /// Exactness: double approximations of exact vertices.
+  /// Exactness: each coordinate a faithful rounding of the exact vertex's
+  /// (exactly 0 prints as 0; docs/cli.md, "vertices").
   std::vector<std::array<double, 3>> vertices;
   /// Empty unless some vertex coordinate is beyond binary64's normal range
   /// (|x| > DBL_MAX, or 0 < |x| < DBL_MIN): then one entry per vertex, the

@@ -36,6 +36,8 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <optional>
 
 #include "exact/double_word.hpp"
@@ -53,11 +55,11 @@ constexpr double underflow = 0x1p-1060;
 }  // namespace dw_ball_detail
 
 /// An exact double as a ball (radius 0).
-inline dw_ball dw_exact(double d) { return {d, 0, 0}; }
+[[gnu::always_inline]] inline dw_ball dw_exact(double d) { return {d, 0, 0}; }
 
-inline dw_ball operator-(const dw_ball& a) { return {-a.hi, -a.lo, a.r}; }
+[[gnu::always_inline]] inline dw_ball operator-(const dw_ball& a) { return {-a.hi, -a.lo, a.r}; }
 
-inline dw_ball operator+(const dw_ball& a, const dw_ball& b) {
+[[gnu::always_inline]] inline dw_ball operator+(const dw_ball& a, const dw_ball& b) {
   if (a.exact_zero()) return b;
   if (b.exact_zero()) return a;
   dw_ball z;
@@ -65,9 +67,9 @@ inline dw_ball operator+(const dw_ball& a, const dw_ball& b) {
   z.r = (a.r + b.r + 0x1p-103 * (std::fabs(a.hi) + std::fabs(b.hi))) * (1 + 0x1p-50) + dw_ball_detail::underflow;
   return z;
 }
-inline dw_ball operator-(const dw_ball& a, const dw_ball& b) { return a + (-b); }
+[[gnu::always_inline]] inline dw_ball operator-(const dw_ball& a, const dw_ball& b) { return a + (-b); }
 
-inline dw_ball operator*(const dw_ball& a, const dw_ball& b) {
+[[gnu::always_inline]] inline dw_ball operator*(const dw_ball& a, const dw_ball& b) {
   if (a.exact_zero() || b.exact_zero()) return {};
   dw_ball z;
   double_word_detail::times(a.hi, a.lo, b.hi, b.lo, z.hi, z.lo);
@@ -106,11 +108,37 @@ inline dw_ball sqrt(const dw_ball& a) {
   return z;
 }
 
-/// x 2^e exactly as a ball (two exact power-of-two factors; |e| <= 2000).
-inline dw_ball dw_times_power_of_two(const dw_ball& a, long e) {
-  const long e1 = e / 2, e2 = e - e1;
-  return a * dw_exact(std::ldexp(1.0, static_cast<int>(e1))) * dw_exact(std::ldexp(1.0, static_cast<int>(e2)));
+namespace dw_ball_detail {
+/// 2^e for |e| <= 1022, built from its bits.
+inline double power_of_two(long e) {
+  const std::uint64_t bits = static_cast<std::uint64_t>(e + 1023) << 52;
+  double out;
+  std::memcpy(&out, &bits, sizeof out);
+  return out;
 }
+}  // namespace dw_ball_detail
+
+/// x 2^e as a ball (|e| <= 2000): each part times two powers of two, exact
+/// unless a result leaves the normal range; an underflowing one errs by at
+/// most 2^-1075 per product, which the added 2^-1060 covers, and an
+/// overflowing one is not finite.
+[[gnu::always_inline]] inline dw_ball dw_times_power_of_two(const dw_ball& a, long e) {
+  if (a.exact_zero()) return a;
+  const long e1 = e / 2, e2 = e - e1;
+  const double p1 = dw_ball_detail::power_of_two(e1), p2 = dw_ball_detail::power_of_two(e2);
+  return {a.hi * p1 * p2, a.lo * p1 * p2, a.r * p1 * p2 + dw_ball_detail::underflow};
+}
+
+/// The balls' hot functions are compiled twice, with and without the FMA
+/// instruction (chosen when the program loads): without it every std::fma
+/// is a call into libm.  A fused multiply-add rounds once instead of twice,
+/// which the bounds above allow (each counts at most one rounding per
+/// operation).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define CONCUR_DW_HOT __attribute__((target_clones("fma", "default")))
+#else
+#define CONCUR_DW_HOT
+#endif
 
 /// The sign the ball proves: +1 or -1 when it excludes 0, 0 when it is an
 /// exact zero, else none (0 returned with `known` false).
@@ -129,6 +157,21 @@ inline int dw_sign(const dw_ball& a, bool& known) {
   return 0;
 }
 
+namespace dw_ball_detail {
+/// The distance from a finite double c != 0 to the nearer of its two
+/// neighbours (an exact difference: Sterbenz), from c's bits.
+inline double gap_to_neighbours(double c) {
+  const double a = std::fabs(c);
+  std::uint64_t bits;
+  std::memcpy(&bits, &a, sizeof a);
+  double below, above;
+  const std::uint64_t b = bits - 1, t = bits + 1;
+  std::memcpy(&below, &b, sizeof below);
+  std::memcpy(&above, &t, sizeof above);
+  return std::fmin(a - below, above - a);
+}
+}  // namespace dw_ball_detail
+
 /// A faithful rounding of the ball's real, when the ball shows one: the
 /// double c = hi, when the real lies strictly between c's neighbours (so c
 /// is one of the two doubles around it: within one ulp).  Exact zeros give
@@ -141,7 +184,7 @@ inline std::optional<double> faithful_double(const dw_ball& a) {
   if (!(m >= 0x1p-1021 && m <= DBL_MAX / 2)) return std::nullopt;
   // c's neighbours are at g1 = c - below and g2 = above - c (exact: Sterbenz);
   // the real lies in (below, above) when r < min(g1, g2) - |lo|.
-  const double g = std::fmin(c - std::nextafter(c, -HUGE_VAL), std::nextafter(c, HUGE_VAL) - c);
+  const double g = dw_ball_detail::gap_to_neighbours(c);
   if (a.r < (g - std::fabs(a.lo)) * (1 - 0x1p-52)) return c;
   return std::nullopt;
 }

@@ -15,11 +15,11 @@ namespace {
 
 using bvec3 = std::array<dw_ball, 3>;
 
-bvec3 sub3(const bvec3& a, const bvec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-bvec3 cross3(const bvec3& a, const bvec3& b) {
+[[gnu::always_inline]] inline bvec3 sub3(const bvec3& a, const bvec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+[[gnu::always_inline]] inline bvec3 cross3(const bvec3& a, const bvec3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-dw_ball dot3(const bvec3& a, const bvec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+[[gnu::always_inline]] inline dw_ball dot3(const bvec3& a, const bvec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 /// x 2^e, or `ok` cleared when |e| is beyond the balls' powers of two.
 dw_ball scaled(const dw_ball& x, long e, bool& ok) {
@@ -32,7 +32,7 @@ dw_ball scaled(const dw_ball& x, long e, bool& ok) {
 vec2<dw_ball> scaled(const vec2<dw_ball>& x, long e, bool& ok) { return {scaled(x.x, e, ok), scaled(x.y, e, ok)}; }
 
 /// The lazy setup's formulas (planar.cpp, set_up_lazily) on the double inputs.
-dw_setup from_doubles(const planar_data& data) {
+CONCUR_DW_HOT dw_setup from_doubles(const planar_data& data) {
   const planar_data::double_inputs& in = data.doubles();
   dw_setup out;
   bool ok = true;

@@ -57,6 +57,20 @@ F dot(const vec2<F>& a, const vec2<F>& b) {
   return a.x * b.x + a.y * b.y;
 }
 
+// The balls' vector operations likewise: inlined into the balls' hot
+// functions, they are compiled with those functions' instruction set
+// (CONCUR_DW_HOT, dw_ball.hpp).
+[[gnu::always_inline]] inline vec2<dw_ball> operator-(const vec2<dw_ball>& a, const vec2<dw_ball>& b) {
+  return {a.x - b.x, a.y - b.y};
+}
+[[gnu::always_inline]] inline vec2<dw_ball> operator+(const vec2<dw_ball>& a, const vec2<dw_ball>& b) {
+  return {a.x + b.x, a.y + b.y};
+}
+[[gnu::always_inline]] inline vec2<dw_ball> operator-(const vec2<dw_ball>& a) { return {-a.x, -a.y}; }
+[[gnu::always_inline]] inline dw_ball cross(const vec2<dw_ball>& a, const vec2<dw_ball>& b) {
+  return a.x * b.y - a.y * b.x;
+}
+
 /// The constant 0 in the number type of x (exactly 0, so the filter knows it).
 inline interval zero_like(const interval&) { return interval(0); }
 inline filtered zero_like(const filtered&) { return {}; }

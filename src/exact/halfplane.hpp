@@ -56,14 +56,15 @@ struct homogeneous_point {
 /// The crossing of the lines r_a + t d_a and r_b + s d_b: P / W with
 /// W = cross(d_a, d_b), P = W r_a + cross(r_b - r_a, d_b) d_a.
 template <class F>
-homogeneous_point<F> crossing(const vec2<F>& ra, const vec2<F>& da, const vec2<F>& rb, const vec2<F>& db) {
+[[gnu::always_inline]] inline homogeneous_point<F> crossing(const vec2<F>& ra, const vec2<F>& da, const vec2<F>& rb,
+                                                            const vec2<F>& db) {
   const F w = cross(da, db);
   const F n = cross(rb - ra, db);
   return {w * ra.x + n * da.x, w * ra.y + n * da.y, w};
 }
 
 template <class F>
-homogeneous_point<F> point_of(const frame<F>& f, const vertex& v) {
+[[gnu::always_inline]] inline homogeneous_point<F> point_of(const frame<F>& f, const vertex& v) {
   if (v.apex >= 0) {
     const F& x = f.apex[v.apex].x;
     return {x, f.apex[v.apex].y, one_like(x)};
