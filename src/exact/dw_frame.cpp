@@ -116,7 +116,7 @@ dw_ball at(const scaled_ball& x, long extra, bool& ok) { return scaled(x.b, x.e 
 
 /// From the integer data (either setup; planar.hpp says how the interval
 /// frame scales them).
-dw_setup from_integers(const planar_data& data, const planar_input& in) {
+CONCUR_DW_HOT dw_setup from_integers(const planar_data& data, const planar_input& in) {
   dw_setup out;
   bool ok = true;
   mpz_class tmp;
