@@ -92,6 +92,7 @@ add_library(concur
   src/exact/ladder.cpp
   src/exact/dw_frame.cpp
   src/exact/planar.cpp
+  src/exact/planar_lazy.cpp
   src/exact/pyramid.cpp
   src/exact/oracle.cpp
   src/exact/embedding.cpp

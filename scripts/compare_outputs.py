@@ -24,13 +24,18 @@ field (verdicts, kinds, counts, strings, nulls, exit status, standard error)
 exactly, and each approximation within twice its documented bound of the
 other binary's (so both may be within the bound of the exact value):
 angles 2^-43 relatively, areas 2^-35, vertex and meeting-point coordinates
-2^-35 max(|v|, |r_1|).  The witness (internal_force: forces, lines_meet,
+2^-35 max(|v|, |r_1|) (the bounds before 2026-12-23, so that older binaries
+compare).  With --faithful as well (both binaries from 2026-12-23 on, when
+areas and coordinates are faithfully rounded): areas and vertex coordinates
+at most one double apart, exact zeros equal, decimal strings within 10^-15
+relatively.  The witness (internal_force: forces, lines_meet,
 point, point_in_triangle) is another valid witness when the approximations
 move, so only whether there is one is compared; draw and validate outputs
 (which print approximations and the tie classes that follow the double
 stages) are counted, not failed.
 """
 import json
+import math
 import os
 from fractions import Fraction
 import random
@@ -143,6 +148,18 @@ def _num(x):
     return float(x) if isinstance(x, str) else x
 
 
+FAITHFUL = "--faithful" in sys.argv
+
+
+def _one_double_apart(a, b):
+    """Two faithful roundings of one real: equal or neighbours (decimal
+    strings beyond binary64: within 10^-15 relatively)."""
+    if isinstance(a, str) or isinstance(b, str):
+        x, y = Fraction(str(a)), Fraction(str(b))
+        return x == y or abs(x - y) <= abs(x) / 10 ** 15
+    return a == b or (a != 0 and b != 0 and abs(a - b) <= math.ulp(max(abs(a), abs(b))))
+
+
 def _close(a, b, tol):
     if isinstance(a, str) or isinstance(b, str):
         return a == b or abs(_num(a) - _num(b)) <= tol
@@ -192,6 +209,9 @@ def judge_lines_agree(old_out, new_out, inputs):
                     return path + ": vertex counts"
 
                 def same(u, v):
+                    if FAITHFUL:
+                        return all((c is None) == (d is None) and (c is None or _one_double_apart(c, d))
+                                   for c, d in zip(u, v))
                     return all((c is None) == (d is None) and
                                (c is None or _close(c, d, 2 ** -35 * max(abs(_num(c)), r1))) for c, d in zip(u, v))
 
@@ -220,7 +240,7 @@ def judge_lines_agree(old_out, new_out, inputs):
                 if key in ("delta_deg", "half_angle_deg", "cone_half_angle_deg") and \
                         _close(x, y, 2 ** -43 * abs(_num(x))):
                     return None
-                if key == "area" and _close(x, y, 2 ** -35 * abs(_num(x))):
+                if key == "area" and (_one_double_apart(x, y) if FAITHFUL else _close(x, y, 2 ** -35 * abs(_num(x)))):
                     return None
             return "%s: %r vs %r" % (path, x, y)
 

@@ -133,8 +133,10 @@ inline double power_of_two(long e) {
 /// instruction (chosen when the program loads): without it every std::fma
 /// is a call into libm.  A fused multiply-add rounds once instead of twice,
 /// which the bounds above allow (each counts at most one rounding per
-/// operation).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+/// operation).  Not under ThreadSanitizer: its runtime is not up yet when
+/// the loader runs the (instrumented) resolver that picks the copy.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(__SANITIZE_THREAD__)
 #define CONCUR_DW_HOT __attribute__((target_clones("fma", "default")))
 #else
 #define CONCUR_DW_HOT
@@ -149,8 +151,10 @@ inline int dw_sign(const dw_ball& a, bool& known) {
     known = true;
     return 0;
   }
-  // |v| >= |hi| (1 - 2^-53) > RN(|hi| (1 - 2^-52)).
-  if (std::fabs(a.hi) * (1 - 0x1p-52) > a.r) {
+  // |v| >= |hi| (1 - 2^-53) > RN(|hi| (1 - 2^-52)) for a normalised word
+  // (in the normal range: a power-of-two scaling into the subnormals may
+  // leave |lo| above half an ulp of hi).
+  if (std::fabs(a.hi) >= 0x1p-1021 && std::fabs(a.hi) * (1 - 0x1p-52) > a.r) {
     known = true;
     return a.hi > 0 ? 1 : -1;
   }
