@@ -517,3 +517,34 @@ TEST(polygon, printed_vertices_scale_with_the_positions) {
   EXPECT_GT(polygons, 400);
   EXPECT_GT(points, 100);
 }
+
+// The printed areas and vertices do not depend on the caller's rounding
+// mode (docs/math.md 8: the interval stage rounds upward, the double-word
+// stage to nearest, each setting its own mode; MPFR rounds as asked): the
+// same doubles whatever mode judge() is called in.  (The witness is not
+// compared: its normalisation to unit length is rounded in the caller's
+// mode, so its exact value, and the point its lines meet at, may move by
+// an ulp.)
+TEST(polygon, printed_areas_and_vertices_are_the_same_in_every_rounding_mode) {
+  int polygons = 0;
+  for (const auto kind : {concur::generate_kind::random, concur::generate_kind::degenerate,
+                          concur::generate_kind::near})
+    for (const concur::grasp& g : concur::generate(kind, 60, 31))
+      for (const bool fast : {false, true}) {
+        const auto ref = concur::judge(g, concur::judge_settings{!fast});
+        for (const int mode : {FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO}) {
+          std::fesetround(mode);
+          const auto j = concur::judge(g, concur::judge_settings{!fast});
+          std::fesetround(FE_TONEAREST);
+          for (const bool equilibrium : {false, true}) {
+            const concur::polygon_result& a = equilibrium ? ref.polygons.equilibrium : ref.polygons.concurrent;
+            const concur::polygon_result& b = equilibrium ? j.polygons.equilibrium : j.polygons.concurrent;
+            ASSERT_EQ(a.kind, b.kind);
+            EXPECT_EQ(a.area, b.area) << static_cast<int>(kind) << " mode " << mode;
+            EXPECT_EQ(a.vertices, b.vertices) << static_cast<int>(kind) << " mode " << mode;
+            polygons += a.kind == polygon_kind::polygon && a.bounded;
+          }
+        }
+      }
+  EXPECT_GT(polygons, 300);
+}
