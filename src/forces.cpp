@@ -491,6 +491,9 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
 
 }  // namespace detail
 
-force_closure_result decide_force_closure(const grasp& g) { return detail::force_closure_of(detail::prepared(g)); }
+force_closure_result decide_force_closure(const grasp& g) {
+  const detail::nearest_everywhere nearest;  // as judge(): the same doubles in every mode
+  return detail::force_closure_of(detail::prepared(g));
+}
 
 }  // namespace concur

@@ -4,6 +4,7 @@
 /// result, shared by judge() and draw() (which pictures the same regions).
 
 #include "concur/judge.hpp"
+#include "exact/rounding.hpp"
 #include "halfplane.hpp"
 #include "internal.hpp"
 
@@ -25,6 +26,10 @@ polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit, c
 /// grasp's caches belong to it.
 struct judgment {
   judgment(const grasp& g, const judge_settings& settings);
+  /// Rounding to nearest for the whole judgment, whatever the caller's
+  /// mode (first, so that it covers the setup too): every printed double is
+  /// then the same in every mode (tests/test_polygon.cpp).
+  nearest_everywhere rounding;
   prepared pr;
   exact_regions regions;
   judge_result result;

@@ -12,6 +12,7 @@
 
 #include "area.hpp"
 #include "cgal_core_report.hpp"
+#include "exact/rounding.hpp"
 #include "explain.hpp"
 #include "halfplane.hpp"
 #include "internal.hpp"
@@ -333,6 +334,7 @@ polygon_analysis polygons_of(const prepared& pr, const criterion_result& crit, c
 }  // namespace detail
 
 polygon_analysis analyse_polygons(const grasp& g) {
+  const detail::nearest_everywhere nearest;  // as judge(): the same doubles in every mode
   const detail::prepared p(g);
   return detail::polygons_of(p, detail::criterion_of(p), detail::regions_of(p), true);
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "exact/rounding.hpp"
 #include "internal.hpp"
 
 namespace concur {
@@ -37,6 +38,7 @@ std::array<sector_info, 3> sectors_of(const prepared& p) {
 }  // namespace detail
 
 std::array<sector_info, 3> frictional_sectors(const grasp& g) {
+  const detail::nearest_everywhere nearest;  // as judge(): the same doubles in every mode
   return detail::sectors_of(detail::prepared(g));
 }
 

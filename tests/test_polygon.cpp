@@ -518,15 +518,14 @@ TEST(polygon, printed_vertices_scale_with_the_positions) {
   EXPECT_GT(points, 100);
 }
 
-// The printed areas and vertices do not depend on the caller's rounding
-// mode (docs/math.md 8: the interval stage rounds upward, the double-word
-// stage to nearest, each setting its own mode; MPFR rounds as asked): the
-// same doubles whatever mode judge() is called in.  (The witness is not
-// compared: its normalisation to unit length is rounded in the caller's
-// mode, so its exact value, and the point its lines meet at, may move by
-// an ulp.)
-TEST(polygon, printed_areas_and_vertices_are_the_same_in_every_rounding_mode) {
-  int polygons = 0;
+// The printed numbers do not depend on the caller's rounding mode: the
+// interval stage rounds upward, the double-word stage to nearest, each
+// setting its own mode, MPFR rounds as asked (docs/math.md 8), and judge()
+// runs the rest (angles, the witness's normalisation) to nearest.  Areas,
+// vertices, angles, forces and meeting points are the same doubles
+// whatever mode judge() is called in.
+TEST(polygon, printed_numbers_are_the_same_in_every_rounding_mode) {
+  int polygons = 0, points = 0;
   for (const auto kind : {concur::generate_kind::random, concur::generate_kind::degenerate,
                           concur::generate_kind::near})
     for (const concur::grasp& g : concur::generate(kind, 60, 31))
@@ -544,7 +543,19 @@ TEST(polygon, printed_areas_and_vertices_are_the_same_in_every_rounding_mode) {
             EXPECT_EQ(a.vertices, b.vertices) << static_cast<int>(kind) << " mode " << mode;
             polygons += a.kind == polygon_kind::polygon && a.bounded;
           }
+          for (int i = 0; i < 3; ++i) {
+            EXPECT_EQ(ref.sectors[i].delta_deg, j.sectors[i].delta_deg) << "mode " << mode;
+            EXPECT_EQ(ref.sectors[i].half_angle_deg, j.sectors[i].half_angle_deg) << "mode " << mode;
+          }
+          const auto &w0 = ref.forces.witness, &w = j.forces.witness;
+          ASSERT_EQ(w0.has_value(), w.has_value());
+          if (w0 && w) {
+            EXPECT_EQ(w0->forces, w->forces) << static_cast<int>(kind) << " mode " << mode;
+            EXPECT_EQ(w0->point, w->point) << static_cast<int>(kind) << " mode " << mode;
+            points += w0->point.has_value();
+          }
         }
       }
   EXPECT_GT(polygons, 300);
+  EXPECT_GT(points, 100);
 }

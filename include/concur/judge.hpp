@@ -51,6 +51,9 @@ struct judge_settings {
 /// labelled approximations.
 /// Thread-safety: may run on many threads at once, on the same grasp or on
 /// different ones (each call prepares its own state; docs/architecture.md).
+/// Rounding: runs in rounding to nearest (SSE and x87) whatever the calling
+/// thread's mode, which it restores: the result is the same in every mode
+/// (so are frictional_sectors, analyse_polygons and decide_force_closure).
 judge_result judge(const grasp& g, const judge_settings& settings = {});
 
 }  // namespace concur

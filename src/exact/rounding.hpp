@@ -5,6 +5,8 @@
 
 #include <CGAL/FPU.h>
 
+#include <cfenv>
+
 namespace concur::detail {
 
 /// Rounding mode `Mode` to the end of the scope; switches (and switches
@@ -25,6 +27,25 @@ class rounding_scope {
  private:
   CGAL::FPU_CW_t old_;
   bool set_;
+};
+
+/// Rounding to nearest to the end of the scope in every unit that rounds:
+/// the SSE unit that CGAL's scopes set, and the x87 unit (long double), which
+/// they leave alone (std::fesetround sets both).  For a whole judgment,
+/// whatever the caller's mode.
+class nearest_everywhere {
+ public:
+  nearest_everywhere() : old_(std::fegetround()) {
+    if (old_ != FE_TONEAREST) std::fesetround(FE_TONEAREST);
+  }
+  ~nearest_everywhere() {
+    if (old_ != FE_TONEAREST) std::fesetround(old_);
+  }
+  nearest_everywhere(const nearest_everywhere&) = delete;
+  nearest_everywhere& operator=(const nearest_everywhere&) = delete;
+
+ private:
+  int old_;
 };
 
 /// Rounding upward (the interval stage).
