@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config python3 libcgal-dev libgmp-dev libmpfr-dev libboost-dev
           nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev libgoogle-perftools-dev
-          pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed python3-pil python3-scipy librsvg2-bin
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed python3-pil python3-scipy python3-mpmath librsvg2-bin
           python3-pip python3-setuptools python3-wheel python3-venv
           clang libclang-rt-14-dev)
 missing=()
