@@ -19,6 +19,8 @@ import subprocess
 import mpmath
 from mpmath import mpf
 
+from test_area import clip
+
 CLI = os.environ["CONCUR_CLI"]
 mpmath.mp.dps = 200
 
@@ -86,17 +88,7 @@ def polygon(rec):
     box = mpf(10) ** 30
     poly = [(-box, -box), (box, -box), (box, box), (-box, box)]
     for p, d in halfplanes:
-        side = lambda x: d[0] * (x[1] - p[1]) - d[1] * (x[0] - p[0])
-        out = []
-        for j in range(len(poly)):
-            a, b = poly[j], poly[(j + 1) % len(poly)]
-            sa, sb = side(a), side(b)
-            if sa >= 0:
-                out.append(a)
-            if (sa > 0 > sb) or (sa < 0 < sb):
-                t = sa / (sa - sb)
-                out.append((a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])))
-        poly = out
+        poly = clip(poly, p, d)  # test_area's Sutherland-Hodgman step, here over mpf
         if not poly:
             return None
     if any(abs(x) == box or abs(y) == box for x, y in poly):
