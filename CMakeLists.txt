@@ -91,6 +91,8 @@ add_library(concur
   src/exact/field.cpp
   src/exact/ladder.cpp
   src/exact/dw_frame.cpp
+  src/exact/dw_atan.cpp
+  src/exact/angles.cpp
   src/exact/planar.cpp
   src/exact/planar_lazy.cpp
   src/exact/pyramid.cpp

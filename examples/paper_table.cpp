@@ -49,12 +49,20 @@ int main() {
     }
     std::printf("Configuration (%s)\n", id.c_str());
     std::printf("  contact  sector   delta_i [deg]  psi_i [deg]\n");
+    // An angle is a number, null (no sector), or a decimal string when it is
+    // below binary64's normal range (docs/cli.md).
+    auto angle = [](const nlohmann::json& a) -> std::string {
+      if (a.is_null()) return "-";
+      if (a.is_string()) return a.get<std::string>();
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.6f", a.get<double>());
+      return buf;
+    };
     for (int i = 0; i < 3; ++i) {
       const auto& s = r["sectors"][i];
-      std::printf("  C%d       %-7s  %13.6f  %s\n", i + 1,
+      std::printf("  C%d       %-7s  %13s  %s\n", i + 1,
                   s["exists"].get<bool>() ? "exists" : (s["tangent"].get<bool>() ? "tangent" : "none"),
-                  s["delta_deg"].get<double>(),
-                  s["half_angle_deg"].is_null() ? "-" : std::to_string(s["half_angle_deg"].get<double>()).c_str());
+                  angle(s["delta_deg"]).c_str(), angle(s["half_angle_deg"]).c_str());
     }
     const auto& c = r["criterion"];
     if (!c["permutations"].empty()) {

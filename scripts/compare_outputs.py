@@ -238,7 +238,7 @@ def judge_lines_agree(old_out, new_out, inputs):
             if isinstance(x, (int, float, str)) and isinstance(y, (int, float, str)) and \
                     not isinstance(x, bool) and not isinstance(y, bool):
                 if key in ("delta_deg", "half_angle_deg", "cone_half_angle_deg") and \
-                        _close(x, y, 2 ** -43 * abs(_num(x))):
+                        (_one_double_apart(x, y) if FAITHFUL else _close(x, y, 2 ** -43 * abs(_num(x)))):
                     return None
                 if key == "area" and (_one_double_apart(x, y) if FAITHFUL else _close(x, y, 2 ** -35 * abs(_num(x)))):
                     return None

@@ -133,19 +133,6 @@ mp_interval cross_mp(const mp_point& o, const mp_point& a, const mp_point& b) { 
   return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
 }
 
-std::string decimal_of(mpfr_srcptr x) {
-  mpfr_exp_t e = 0;
-  char* s = mpfr_get_str(nullptr, &e, 10, 17, x, MPFR_RNDN);
-  std::string digits(s);
-  mpfr_free_str(s);
-  std::string sign;
-  if (!digits.empty() && digits[0] == '-') {
-    sign = "-";
-    digits.erase(0, 1);
-  }
-  return sign + digits.substr(0, 1) + "." + digits.substr(1) + "e" + std::to_string(static_cast<long>(e) - 1);
-}
-
 /// Whether hi - lo < 2^-bits lo (lo > 0).
 bool narrow(const mp_interval& v, long bits) {
   mpfr_t w;

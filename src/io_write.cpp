@@ -121,8 +121,14 @@ void write_judgment(json_text& o, const judge_result& r) {
     o.open('{');
     o.key("exists").boolean(s.exists);
     o.key("tangent").boolean(s.tangent);
-    o.key("delta_deg").number(s.delta_deg);
-    o.key("half_angle_deg").number(s.half_angle_deg);
+    // An angle below binary64's normal range is its decimal (docs/cli.md).
+    auto angle = [&](const char* key, const std::optional<double>& x, const std::string& decimal) {
+      o.key(key);
+      if (!decimal.empty()) o.string(decimal);
+      else o.number(x);
+    };
+    angle("delta_deg", s.delta_deg, s.delta_decimal);
+    angle("half_angle_deg", s.half_angle_deg, s.half_angle_decimal);
     if (s.pyramid_edges > 0) {  // additive, for pyramid contacts only
       o.key("model").string("pyramid");
       o.key("edges").integer(static_cast<int>(s.pyramid_edges));
@@ -138,7 +144,7 @@ void write_judgment(json_text& o, const judge_result& r) {
       } else {
         o.null();
       }
-      o.key("cone_half_angle_deg").number(s.cone_half_angle_deg);
+      angle("cone_half_angle_deg", s.cone_half_angle_deg, s.cone_half_angle_decimal);
     }
     o.close('}');
   }

@@ -1,8 +1,8 @@
-// The frictional sectors' report: existence exactly, angles approximated.
+// The frictional sectors' report: existence exactly, angles faithfully
+// rounded (exact/angles.hpp).
 #include "concur/sector.hpp"
 
-#include <cmath>
-
+#include "exact/angles.hpp"
 #include "exact/rounding.hpp"
 #include "internal.hpp"
 
@@ -10,20 +10,27 @@ namespace concur {
 namespace detail {
 
 std::array<sector_info, 3> sectors_of(const prepared& p) {
-  constexpr double deg = 180.0 / 3.14159265358979323846;
   std::array<sector_info, 3> out;
+  const std::array<sector_angles, 3> angles = angles_of(p.data(), input_of(p.source()));
   for (int i = 0; i < 3; ++i) {
-    const sector_exact& se = p.data().sector_with_angles(i);
+    const sector_exact& se = p.data().sector(i);
+    const sector_angles& a = angles[static_cast<std::size_t>(i)];
     sector_info& s = out[static_cast<std::size_t>(i)];
     s.exists = se.exists;
     s.tangent = se.tangent;
     s.tie = se.tie;
-    // Approximations only: the decisions above were made exactly.
-    s.delta_deg = std::isinf(se.tan2_delta) ? 90.0 : std::atan(std::sqrt(se.tan2_delta)) * deg;
-    if (se.exists) s.half_angle_deg = std::atan(std::sqrt(se.tan2_half_angle)) * deg;
+    s.delta_deg = a.delta.value;
+    s.delta_decimal = a.delta.decimal;
+    if (a.half) {
+      s.half_angle_deg = a.half->value;
+      s.half_angle_decimal = a.half->decimal;
+    }
     if (se.pyramid_edges > 0) {
       s.pyramid_edges = se.pyramid_edges;
-      if (se.cone_tan2_half_angle >= 0) s.cone_half_angle_deg = std::atan(std::sqrt(se.cone_tan2_half_angle)) * deg;
+      if (a.cone_half) {
+        s.cone_half_angle_deg = a.cone_half->value;
+        s.cone_half_angle_decimal = a.cone_half->decimal;
+      }
       if (se.exists) {
         std::array<vector_3, 2> b;
         for (int sd = 0; sd < 2; ++sd)

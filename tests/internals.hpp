@@ -11,6 +11,7 @@
 
 #include "cgal_core_report.hpp"
 #include "cgal_reference.hpp"
+#include "exact/dw_atan.hpp"
 #include "exact/field.hpp"
 #include "exact/oracle.hpp"
 #include "exact/predicates.hpp"

@@ -663,3 +663,103 @@ TEST(dw_ball, faithful_roundings_are_faithful_for_every_real_in_the_ball) {
   }
   EXPECT_GT(given, trials / 2);  // radii below 2^-56 of the value: most are decided
 }
+
+// The balls' arctangent (dw_atan.hpp): the printed angles' second stage.
+
+namespace {
+
+/// atan(sqrt(x)) 180 / pi for a rational x >= 0, bounded at 300 bits with
+/// directed rounding (each step monotone increasing): [lo, hi] as rationals.
+std::array<mpq_class, 2> degrees_of_sqrt(const mpq_class& x) {
+  std::array<mpq_class, 2> out;
+  const mpfr_rnd_t dir[2] = {MPFR_RNDD, MPFR_RNDU};
+  for (int s = 0; s < 2; ++s) {
+    mpfr_t t, pi;
+    mpfr_inits2(300, t, pi, (mpfr_ptr) nullptr);
+    mpfr_set_q(t, x.get_mpq_t(), dir[s]);
+    mpfr_sqrt(t, t, dir[s]);
+    mpfr_atan(t, t, dir[s]);
+    mpfr_mul_ui(t, t, 180, dir[s]);
+    mpfr_const_pi(pi, dir[1 - s]);
+    mpfr_div(t, t, pi, dir[s]);
+    mpfr_get_q(out[static_cast<std::size_t>(s)].get_mpq_t(), t);
+    mpfr_clears(t, pi, (mpfr_ptr) nullptr);
+  }
+  return out;
+}
+
+/// The ball holds the whole of [lo, hi].
+bool holds(const dw_ball& z, const std::array<mpq_class, 2>& b) {
+  const mpq_class c = centre(z), r(z.r);
+  return c - r <= b[0] && b[1] <= c + r;
+}
+
+}  // namespace
+
+TEST(dw_atan, encloses_the_arctangent_in_degrees_for_every_real_of_the_ball) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> unit(0, 1), mant(1, 2);
+  std::uniform_int_distribution<int> pick(0, 5), rad(60, 110), expo(-1700, 1700), k(0, 64);
+  int decided = 0, trials = 0;
+  for (int trial = 0; trial < 6000; ++trial) {
+    const int mode = concur::test::rounding_modes[trial % 4];
+    dw_ball t;
+    switch (pick(rng)) {
+      case 0: t.hi = unit(rng); break;
+      case 1: t.hi = (k(rng) % 64 + 0.5) / 64; break;  // halfway between table points: |r| largest
+      case 2: t.hi = std::nextafter(1.0, trial % 2 ? 0.0 : 2.0); break;
+      case 3: t.hi = std::ldexp(mant(rng), -8 - std::abs(expo(rng)) % 60); break;  // small: no reduction
+      default: t.hi = unit(rng); t.lo = std::ldexp(mant(rng), std::ilogb(t.hi) - 55); break;
+    }
+    if (trial % 3 == 0) t.r = std::ldexp(t.hi, -rad(rng));
+    ++trials;
+    const dw_ball a = nearest(mode, [&] { return dw_atan_degrees(t); });
+    ASSERT_TRUE(a.finite()) << trial << " t = " << t.hi << " " << t.lo << " " << t.r;
+    const mpq_class v = centre(t), r(t.r);
+    for (const mpq_class& x : {mpq_class(v - r), v, mpq_class(v + r)}) {
+      if (x < 0) continue;
+      EXPECT_TRUE(holds(a, degrees_of_sqrt(x * x))) << trial << " t = " << t.hi;
+    }
+    // Narrow enough to round faithfully whenever t is narrow: the series'
+    // rest, below (1/128)^11 / 11 radians, dominates (2^-73.4 of the angle
+    // at t = 1/128, where nothing is reduced).
+    if (t.r <= 0x1p-100 * t.hi) {
+      EXPECT_LE(a.r, 0x1p-73 * std::fabs(a.hi)) << trial;
+      decided += faithful_double(a).has_value();
+    }
+  }
+  EXPECT_GT(decided, trials / 2);
+  // Through tan^2 = x 2^e, both sides of 1 and far out.
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int mode = concur::test::rounding_modes[trial % 4];
+    const long e = trial < 100 ? trial - 50 : expo(rng);
+    dw_ball x{mant(rng), 0, 0};
+    if (trial % 2) x.lo = std::ldexp(mant(rng), -56);
+    if (trial % 3 == 0) x.r = std::ldexp(x.hi, -rad(rng));
+    const dw_ball a = nearest(mode, [&] { return dw_atan_sqrt_degrees(x, e); });
+    ASSERT_TRUE(a.finite()) << trial << " e = " << e;
+    const mpq_class v = centre(x), r(x.r);
+    for (const mpq_class& y : {mpq_class(v - r), v, mpq_class(v + r)}) {
+      mpq_class s = y;
+      if (e >= 0) mpq_mul_2exp(s.get_mpq_t(), s.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
+      else mpq_div_2exp(s.get_mpq_t(), s.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
+      EXPECT_TRUE(holds(a, degrees_of_sqrt(s))) << trial << " e = " << e;
+    }
+  }
+}
+
+TEST(dw_atan, angles_that_are_doubles_round_to_themselves) {
+  const nearest_rounding n;
+  // tan^2 = 1, 3, 1/3: 45, 60 and 30 degrees exactly; 0 exactly.
+  EXPECT_EQ(faithful_double(dw_atan_sqrt_degrees(dw_exact(1), 0)), 45.0);
+  EXPECT_EQ(faithful_double(dw_atan_sqrt_degrees(dw_exact(3), 0)), 60.0);
+  EXPECT_EQ(faithful_double(dw_atan_sqrt_degrees(dw_exact(1) / dw_exact(3), 0)), 30.0);
+  EXPECT_EQ(faithful_double(dw_atan_sqrt_degrees(dw_exact(0.75), 2)), 60.0);  // 3 as 0.75 2^2
+  EXPECT_TRUE(dw_atan_sqrt_degrees(dw_ball{}, 0).exact_zero());
+  // Far out: 90 within the double's resolution.
+  EXPECT_EQ(faithful_double(dw_atan_sqrt_degrees(dw_exact(1.5), 1900)), 90.0);
+  // Too close to 0 for the balls: left to the next stage, never a wrong double.
+  EXPECT_FALSE(dw_atan_sqrt_degrees(dw_exact(1.5), -1900).finite());
+  // A ball that straddles 0 decides nothing.
+  EXPECT_FALSE(dw_atan_sqrt_degrees(dw_ball{1e-20, 0, 1e-19}, 0).finite());
+}

@@ -80,17 +80,14 @@ CONCUR_DW_HOT dw_setup from_doubles(const planar_data& data) {
   return out;
 }
 
-/// b 2^e: an integer's ball at its own scale.
-struct scaled_ball {
-  dw_ball b;
-  long e = 0;
-};
 scaled_ball operator*(const scaled_ball& x, const scaled_ball& y) { return {x.b * y.b, x.e + y.e}; }
 scaled_ball operator/(const scaled_ball& x, const scaled_ball& y) { return {x.b / y.b, x.e - y.e}; }
 scaled_ball sqrt(const scaled_ball& x) {
   if (x.e % 2 == 0) return {sqrt(x.b), x.e / 2};
   return {sqrt(x.b * dw_exact(2)), (x.e - 1) / 2};
 }
+
+}  // namespace
 
 /// z as a ball: its top 53 bits h (exact), then the rest's top 53 bits l
 /// (truncated: within 2^-52 |l|); h + l normalised by Fast2Sum, exact.
@@ -111,6 +108,8 @@ scaled_ball ball_of(const mpz_class& z, mpz_class& tmp) {
   out.e = e;
   return out;
 }
+
+namespace {
 
 dw_ball at(const scaled_ball& x, long extra, bool& ok) { return scaled(x.b, x.e + extra, ok); }
 

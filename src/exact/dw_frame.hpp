@@ -10,6 +10,8 @@
 /// Exactness: every ball encloses the exact number it stands for; `ok` is
 /// false when a number fell out of the balls' range (the stage is skipped).
 
+#include <gmpxx.h>
+
 #include <array>
 
 #include "exact/dw_ball.hpp"
@@ -28,6 +30,15 @@ struct dw_setup {
   /// A polygon's area in the object frame is its area in f times this.
   dw_ball area_scale;
 };
+
+/// b 2^e: an integer's ball at its own scale.
+struct scaled_ball {
+  dw_ball b;
+  long e = 0;
+};
+/// z as a ball at its own scale (tmp: scratch): its top 53 bits, then the
+/// top 53 bits of the rest, within 2^-104 of z relatively.
+scaled_ball ball_of(const mpz_class& z, mpz_class& tmp);
 
 /// The frame and map of `data` (whose inputs are `in`).  Rounding: sets
 /// its own (to nearest).

@@ -10,8 +10,25 @@
 #include <mpfr.h>
 
 #include <cstddef>
+#include <string>
 
 namespace concur::detail {
+
+/// x as a decimal with 17 significant digits, rounded to nearest
+/// ("6.6581693696864714e-421"): the printed form of a value beyond
+/// binary64's normal range (docs/cli.md).
+inline std::string decimal_of(mpfr_srcptr x) {
+  mpfr_exp_t e = 0;
+  char* s = mpfr_get_str(nullptr, &e, 10, 17, x, MPFR_RNDN);
+  std::string digits(s);
+  mpfr_free_str(s);
+  std::string sign;
+  if (!digits.empty() && digits[0] == '-') {
+    sign = "-";
+    digits.erase(0, 1);
+  }
+  return sign + digits.substr(0, 1) + "." + digits.substr(1) + "e" + std::to_string(static_cast<long>(e) - 1);
+}
 
 /// A closed interval of MPFR numbers, rounded outwards.  Up to
 /// inline_precision bits the ends live inside the object (no allocation: the

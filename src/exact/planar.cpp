@@ -32,7 +32,6 @@ long double approx_ld(const mpz_class& z, const mpz_class& d = 1) {
   if (k > 20000) return (mz / md > 0 ? 1 : -1) * HUGE_VALL;
   return std::ldexp(mz / md, static_cast<int>(std::max(k, -20000L)));
 }
-double approx(const mpz_class& z, const mpz_class& d = 1) { return static_cast<double>(approx_ld(z, d)); }
 
 /// z / d (d > 0) enclosed as [lo, hi] 2^exponent: mpz_get_d_2exp truncates
 /// towards zero, so each mantissa lies between it and the next double away
@@ -144,45 +143,28 @@ void sector_numerator(const mpq_class& mu, setup_scratch& sc) {
   mpz_mul(sc.b2.get_mpz_t(), sc.b2.get_mpz_t(), sc.b2.get_mpz_t());
   mpz_sub(sc.num.get_mpz_t(), sc.a2.get_mpz_t(), sc.b2.get_mpz_t());
 }
-/// tan^2 delta = c^2 / perp (infinite when perp = 0), from the leading bits.
-double tan2_delta_of(setup_scratch& sc) {
-  if (sgn(sc.perp) == 0) return HUGE_VAL;
-  mpz_mul(sc.tmp.get_mpz_t(), sc.c.get_mpz_t(), sc.c.get_mpz_t());
-  return approx(sc.tmp, sc.perp);
-}
-/// tan^2 psi = D_spec |K|^2 = num / (q^2 N k), from the leading bits (after
-/// sector_numerator).
-double tan2_half_angle_of(const mpq_class& mu, setup_scratch& sc) {
-  mpz_mul(sc.tmp.get_mpz_t(), mu.get_den_mpz_t(), mu.get_den_mpz_t());
-  mpz_mul(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), sc.nn.get_mpz_t());
-  mpz_mul(sc.tmp.get_mpz_t(), sc.tmp.get_mpz_t(), sc.kk.get_mpz_t());
-  return approx(sc.num, sc.tmp);
-}
-
 }  // namespace
 
 void planar_data::build_integers() const { integers(input_, nullptr); }
 
-void planar_data::exact_angles() const {
-  // The integer setup's approximations (integers()): tan^2 delta = c^2 /
-  // perp, tan^2 psi = num / (q^2 N k), from the exact integers' leading
-  // bits, for every contact whose angles wait (the positions' integers and K
-  // once for all).
+std::array<angle_integers, 3> angle_integers_of(const planar_input& g) {
   setup_scratch& sc = scratch();
-  const planar_input& g = input_;
   integer_positions(g, sc);
   dot_into(sc.kk, sc.k, sc.k);
+  std::array<angle_integers, 3> out;
   for (int i = 0; i < 3; ++i) {
-    if (!angles_pending_[static_cast<std::size_t>(i)]) continue;
     contact_integers(g, i, sc);
-    sector_exact& se = sectors_[static_cast<std::size_t>(i)];
-    se.tan2_delta = tan2_delta_of(sc);
-    if (se.exists) {
-      sector_numerator(*g.mu[i], sc);
-      se.tan2_half_angle = tan2_half_angle_of(*g.mu[i], sc);
-    }
-    angles_pending_[static_cast<std::size_t>(i)] = false;
+    sector_numerator(*g.mu[i], sc);
+    angle_integers& a = out[static_cast<std::size_t>(i)];
+    const mpz_class& q = g.mu[i]->get_den();
+    mpz_mul(a.c2.get_mpz_t(), sc.c.get_mpz_t(), sc.c.get_mpz_t());
+    a.perp = sc.perp;
+    a.num = sc.num;
+    mpz_mul(a.den.get_mpz_t(), q.get_mpz_t(), q.get_mpz_t());
+    mpz_mul(a.den.get_mpz_t(), a.den.get_mpz_t(), sc.nn.get_mpz_t());
+    mpz_mul(a.den.get_mpz_t(), a.den.get_mpz_t(), sc.kk.get_mpz_t());
   }
+  return out;
 }
 
 integer_axes integer_axes_of(const planar_input& in) {
@@ -272,14 +254,10 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
     const z3& n = sc.n;
     contact_integers(g, i, sc);  // c, N, perp = |K|^2 |n_proj|^2 |n|-scaled
     const mpq_class& mu = *g.mu[i];
-    const mpz_class& p = mu.get_num();
     const mpz_class& q = mu.get_den();
-    const mpz_class &c = sc.c, &nn = sc.nn, &perp = sc.perp;
-    if (full) se.tan2_delta = tan2_delta_of(sc);
-    if (g.edges[i]) {  // the pyramid model: the wedge, and the circular cone's angle beside it
+    const mpz_class &nn = sc.nn, &perp = sc.perp;
+    if (g.edges[i]) {  // the pyramid model: the wedge (the angles: angles.cpp)
       assert(full);    // a pyramid never takes the double setup
-      mpz_class cone_num = p * p * perp - q * q * c * c;
-      se.cone_tan2_half_angle = sgn(perp) > 0 && sgn(cone_num) > 0 ? approx(cone_num, q * q * nn * kk) : -1;
       pyramid_sector(*g.edges[i], k, kk, u, v, iso, se);
       continue;
     }
@@ -294,7 +272,6 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
                : sector_near_tie(bits(num), bits(a2), bits(b2)) ? tie_level::near
                                                                  : tie_level::none;
       se.exists = sd > 0;
-      se.tan2_half_angle = tan2_half_angle_of(mu, sc);  // D_spec |K|^2
     } else if (tie_pending_[i]) {  // the double setup's exponents left it open
       se.tie = sector_near_tie(bits(num), bits(a2), bits(b2)) ? tie_level::near : tie_level::none;
       tie_pending_[i] = false;

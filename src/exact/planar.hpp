@@ -50,8 +50,6 @@ struct sector_exact {
   bool tangent = false;
   std::array<mpz_class, 2> s, w;  ///< 2D images of s_i, w_i, scaled (s also when tangent)
   mpz_class d;                    ///< radicand (0 when the sector does not exist)
-  double tan2_delta = 0;          ///< approximation; +inf when the normal is along K
-  double tan2_half_angle = 0;     ///< approximation; meaningful when exists
   /// How close existence was: exact when tangent (D = 0), near when a double
   /// evaluation of D's numerator could not know its sign (sector_near_tie).
   tie_level tie = tie_level::none;
@@ -59,7 +57,6 @@ struct sector_exact {
   // M(b+) - M(b-), D = 1, so that the boundaries are 2 M(b-+).
   std::size_t pyramid_edges = 0;                      ///< m for a pyramid, 0 for the circular cone
   std::array<std::array<mpz_class, 3>, 2> boundary3;  ///< pyramid: b-, b+ in the object frame (integers), when exists
-  double cone_tan2_half_angle = -1;                   ///< pyramid: the circular cone's tan^2 psi (-1: no sector)
 };
 
 /// The integer setup's axes, for the multi-precision stages that map frame
@@ -71,6 +68,16 @@ struct integer_axes {
   std::array<mpz_class, 3> u, v;
 };
 integer_axes integer_axes_of(const planar_input& in);
+
+/// Contact i's integers for its angles (angles.hpp), with c = n.K, N =
+/// |n|^2, k = |K|^2, perp = N k - c^2 and mu = p / q: tan^2 delta = c2 /
+/// perp (perp = 0: 90 degrees), and the circular cone's tan^2 psi = num /
+/// den, num = p^2 perp - q^2 c^2, den = q^2 N k (no sector when num <= 0).
+/// Exact.
+struct angle_integers {
+  mpz_class c2, perp, num, den;
+};
+std::array<angle_integers, 3> angle_integers_of(const planar_input& in);
 
 class planar_data {
  public:
@@ -87,14 +94,6 @@ class planar_data {
   const sector_exact& sector(int i) const {
     if (tie_pending_[static_cast<std::size_t>(i)]) ensure_integers();  // its tie level needs them
     return sectors_[static_cast<std::size_t>(i)];
-  }
-  /// Sector i with its approximate angles (tan2_delta, tan2_half_angle) as
-  /// docs/cli.md states them: from intervals no looser than 2^-45
-  /// relatively, or from the exact integers.
-  const sector_exact& sector_with_angles(int i) const {
-    const sector_exact& se = sector(i);
-    if (angles_pending_[static_cast<std::size_t>(i)]) exact_angles();
-    return se;
   }
   /// Sector i with its integer data.
   const sector_exact& exact_sector(int i) const {
@@ -160,9 +159,6 @@ class planar_data {
     if (doubles_ && !integers_ready_) build_integers();
   }
   void build_integers() const;
-  /// The approximate angles of every sector whose angles wait, from the
-  /// exact integers (the lazy setup's intervals were too loose for them).
-  void exact_angles() const;
   std::unique_ptr<double_inputs> doubles_;  ///< the lazy setup's inputs as doubles
   planar_input input_;                       ///< and as the rationals (viewed)
   mutable bool integers_ready_ = false;
@@ -174,9 +170,6 @@ class planar_data {
   /// Sector i's tie level waits for the integers (the double setup could not
   /// settle its exponents).
   mutable std::array<bool, 3> tie_pending_{};
-  /// Sector i's angles wait for exact_angles (the lazy setup's intervals
-  /// were looser than 2^-45 relatively).
-  mutable std::array<bool, 3> angles_pending_{};
   frame<interval> interval_frame_;
   long apex_exponent_ = 0;
   std::array<long, 3> direction_exponent_{};

@@ -173,11 +173,6 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
       const std::optional<long> bn = interval_bits(num_i[i]), ba = interval_bits(a2_i[i]), bc = interval_bits(c2_i[i]);
       if (!bn || !ba || !bc) tie_pending_[i] = true;  // the integers decide it, on first use
       else tie[i] = sector_near_tie(*bn, *ba, *bc) ? tie_level::near : tie_level::none;
-      // The reported angles come from these: when cancellation has made an
-      // interval loose, they are computed from the exact integers on first
-      // use instead (sector_with_angles).
-      auto loose = [](const interval& x) { return x.sup() - x.inf() > 0x1p-45 * magnitude(x); };
-      angles_pending_[i] = loose(num_i[i]) || loose(perp_i[i]) || loose(c2_i[i]);
       if (!ok || num_i[i].sup() < 0) continue;
       // M(n) = (2^iso n.u, n.v) and M(K x n) = (-2^iso n.v, |K|^2 n.u): the
       // triple product (K x n).u = -n.(K x u), and Binet-Cauchy with K.u = 0.
@@ -198,7 +193,6 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
   if (!ok) {  // the integer setup overwrites the interval frame and the exponents
     direction_exponent_ = {};
     tie_pending_ = {};
-    angles_pending_ = {};
     return false;
   }
   for (int i = 0; i < 3; ++i) {
@@ -206,8 +200,6 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
     se.exists = num_i[i].inf() > 0;
     se.tangent = false;
     se.tie = tie[i];
-    se.tan2_delta = midpoint(c2_i[i]) / midpoint(perp_i[i]);
-    se.tan2_half_angle = midpoint(num_i[i]) / midpoint(perp_i[i] + c2_i[i]);  // num / (N k)
     if (!se.exists) interval_frame_.dir[i] = {};
   }
   iso_ = iso_r + 2 * m;

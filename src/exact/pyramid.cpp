@@ -35,23 +35,6 @@ void reduce(z3& x) {
     for (mpz_class& c : x) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), g.get_mpz_t());
 }
 
-/// x scaled to unit size in long double: an approximation only.
-std::array<long double, 3> approx_unit(const z3& x) {
-  long e = 0;
-  for (const mpz_class& c : x) e = std::max(e, bits(c));
-  std::array<long double, 3> a;
-  long double n = 0;
-  for (int d = 0; d < 3; ++d) {
-    long ec = 0;
-    const long double m = sgn(x[d]) == 0 ? 0.0L : mpz_get_d_2exp(&ec, x[d].get_mpz_t());
-    a[d] = std::ldexp(m, static_cast<int>(std::max(ec - e, -16000L)));
-    n += a[d] * a[d];
-  }
-  n = std::sqrt(n);
-  for (long double& c : a) c /= n;
-  return a;
-}
-
 }  // namespace
 
 void pyramid_sector(const std::vector<std::array<mpq_class, 3>>& edges, const z3& k, const mpz_class& kk, const z3& u,
@@ -134,10 +117,6 @@ void pyramid_sector(const std::vector<std::array<mpq_class, 3>>& edges, const z3
   }
   se.d = 1;
   se.boundary3 = {minus_dir, plus_dir};
-  // tan^2 of half the wedge's opening angle theta: (1 - cos theta) / (1 + cos theta).
-  const auto a = approx_unit(minus_dir), b = approx_unit(plus_dir);
-  const long double cos_theta = std::clamp(a[0] * b[0] + a[1] * b[1] + a[2] * b[2], -1.0L, 1.0L);
-  se.tan2_half_angle = static_cast<double>((1 - cos_theta) / (1 + cos_theta));
 }
 
 }  // namespace concur::detail
