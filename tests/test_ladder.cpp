@@ -720,11 +720,11 @@ TEST(dw_atan, encloses_the_arctangent_in_degrees_for_every_real_of_the_ball) {
       if (x < 0) continue;
       EXPECT_TRUE(holds(a, degrees_of_sqrt(x * x))) << trial << " t = " << t.hi;
     }
-    // Narrow enough to round faithfully whenever t is narrow: the series'
-    // rest, below (1/128)^11 / 11 radians, dominates (2^-73.4 of the angle
-    // at t = 1/128, where nothing is reduced).
+    // Narrow enough to round faithfully whenever t is narrow: Q's 2^-50
+    // times z <= 2^-14 dominates (about 2^-61 of the angle when t is about
+    // 1/128, where nothing is reduced); faithful needs below 2^-54.
     if (t.r <= 0x1p-100 * t.hi) {
-      EXPECT_LE(a.r, 0x1p-73 * std::fabs(a.hi)) << trial;
+      EXPECT_LE(a.r, 0x1p-58 * std::fabs(a.hi)) << trial;
       decided += faithful_double(a).has_value();
     }
   }

@@ -99,20 +99,19 @@ certified_angle faithful_by_mpfr(const Bound& bound) {
   }
 }
 
-// --- The ball stage.
-
 /// atan(sqrt(n / d)) 180 / pi faithfully rounded, n >= 0, d >= 0, not both
-/// 0 (d = 0: 90): balls from the integers, else MPFR.
+/// 0 (d = 0: 90).
 certified_angle angle_of_tan2(const mpz_class& n, const mpz_class& d) {
   if (sgn(n) == 0) return {0, ""};
   if (sgn(d) == 0) return {90, ""};
-  mpz_class tmp;
-  const scaled_ball bn = ball_of(n, tmp), bd = ball_of(d, tmp);
-  // (faithful_double gives nothing below 2^-1021: those go on to MPFR.)
-  const std::optional<double> c = faithful_double(dw_atan_sqrt_degrees(bn.b / bd.b, bn.e - bd.e));
-  if (c) return {*c, ""};
   return faithful_by_mpfr([&](mpfr_t out, mpfr_rnd_t rnd) { bound_of_tan2(out, n, d, rnd); });
 }
+
+// --- The ball stage.
+
+/// The faithful rounding the ball stage shows for tan^2 = x (a scaled ball),
+/// if any (faithful_double gives nothing below 2^-1021: those go on to MPFR).
+std::optional<double> by_balls(const scaled_ball& x) { return faithful_double(dw_atan_sqrt_degrees(x.b, x.e)); }
 
 using bvec3 = std::array<dw_ball, 3>;
 [[gnu::always_inline]] inline bvec3 cross3(const bvec3& a, const bvec3& b) {
@@ -120,13 +119,15 @@ using bvec3 = std::array<dw_ball, 3>;
 }
 [[gnu::always_inline]] inline dw_ball dot3(const bvec3& a, const bvec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
-/// The lazy setup's angles straight from the double inputs (planar_lazy.cpp's
-/// formulas in balls: K = (r_2 - r_1) x (r_3 - r_2), c = n.K, perp = |n x
-/// K|^2, num = mu^2 perp - c^2, N k = |n|^2 |K|^2); each one the balls do
-/// not settle stays empty.
+/// The ball stage's angles, each empty when the balls do not settle it.
 struct double_angles {
   std::array<std::optional<double>, 3> delta, half;
 };
+
+/// The lazy setup's angles straight from the double inputs, in balls: K =
+/// (r_2 - r_1) x (r_3 - r_2), c = n.K, N k = |n|^2 |K|^2, perp = N k - c^2
+/// (Lagrange; a normal within about 2^-30 of K cancels too much for the
+/// balls and goes on to MPFR), num = mu^2 perp - c^2.
 CONCUR_DW_HOT double_angles angles_from_doubles(const planar_data& data) {
   const planar_data::double_inputs& in = data.doubles();
   std::array<bvec3, 3> r;
@@ -143,13 +144,23 @@ CONCUR_DW_HOT double_angles angles_from_doubles(const planar_data& data) {
   for (int i = 0; i < 3; ++i) {
     bvec3 n;
     for (int d = 0; d < 3; ++d) n[d] = dw_exact(in.normal[i][d]);
-    const dw_ball c = dot3(n, k3), c2 = c * c;
-    const bvec3 nxk = cross3(n, k3);
-    const dw_ball perp = dot3(nxk, nxk);
-    out.delta[i] = faithful_double(dw_atan_sqrt_degrees(c2 / perp, 0));
+    const dw_ball c = dot3(n, k3), c2 = c * c, nk = dot3(n, n) * kk, perp = nk - c2;
+    out.delta[i] = by_balls({c2 / perp, 0});
     if (!data.sector_exists(i)) continue;
     const dw_ball mu = dw_exact(in.mu[i]);
-    out.half[i] = faithful_double(dw_atan_sqrt_degrees((mu * mu * perp - c2) / (dot3(n, n) * kk), 0));
+    out.half[i] = by_balls({(mu * mu * perp - c2) / nk, 0});
+  }
+  return out;
+}
+
+/// The integer setup's angles from its balls (planar.cpp, angle_balls).
+double_angles angles_from_integer_balls(const planar_data& data) {
+  double_angles out;
+  for (int i = 0; i < 3; ++i) {
+    const sector_exact& se = data.sector(i);
+    if (!se.angle_balls) continue;
+    out.delta[i] = by_balls(se.tan2_delta);
+    if (se.pyramid_edges > 0 ? se.cone_sector : se.exists) out.half[i] = by_balls(se.tan2_psi);
   }
   return out;
 }
@@ -175,8 +186,7 @@ certified_angle half_wedge_angle(const std::array<mpz_class, 3>& a, const std::a
 std::array<sector_angles, 3> angles_of(const planar_data& data, const planar_input& in) {
   const nearest_rounding nearest;  // the balls' algorithms need it
   std::array<sector_angles, 3> out;
-  double_angles fast;
-  if (data.from_doubles()) fast = angles_from_doubles(data);
+  const double_angles fast = data.from_doubles() ? angles_from_doubles(data) : angles_from_integer_balls(data);
   std::optional<std::array<angle_integers, 3>> ints;  // on first need
   auto integers = [&]() -> const std::array<angle_integers, 3>& {
     if (!ints) ints = angle_integers_of(in);
@@ -189,8 +199,9 @@ std::array<sector_angles, 3> angles_of(const planar_data& data, const planar_inp
     if (fast.delta[ui]) s.delta.value = *fast.delta[ui];
     else s.delta = angle_of_tan2(integers()[ui].c2, integers()[ui].perp);
     if (se.pyramid_edges > 0) {
-      const angle_integers& a = integers()[ui];
-      if (sgn(a.perp) > 0 && sgn(a.num) > 0) s.cone_half = angle_of_tan2(a.num, a.den);
+      if (se.cone_sector)  // the circular cone's psi, beside the wedge
+        s.cone_half = fast.half[ui] ? certified_angle{*fast.half[ui], ""}
+                                    : angle_of_tan2(integers()[ui].num, integers()[ui].den);
       if (se.exists) s.half = half_wedge_angle(se.boundary3[0], se.boundary3[1]);
       continue;
     }

@@ -23,9 +23,8 @@ dw_ball ball_of(const mpfr_t v) {
 }
 
 struct atan_constants {
-  std::array<dw_ball, 65> table;   ///< atan(k / 64) 180 / pi
-  dw_ball degrees;                 ///< 180 / pi
-  std::array<dw_ball, 5> inverse;  ///< 1 / (2j + 1), j = 0..4 (1/1 unused)
+  std::array<dw_ball, 65> table;  ///< atan(k / 64) 180 / pi
+  dw_ball degrees;                ///< 180 / pi
   atan_constants() {
     // Each value a few correctly rounded MPFR operations at 256 bits: within
     // 2^-250 relatively.
@@ -42,11 +41,6 @@ struct atan_constants {
       mpfr_div(x, x, pi, MPFR_RNDN);
       table[static_cast<std::size_t>(k)] = k == 0 ? dw_ball{} : ball_of(x);
     }
-    for (int j = 0; j < 5; ++j) {
-      mpfr_set_ui(x, 1, MPFR_RNDN);
-      mpfr_div_ui(x, x, static_cast<unsigned long>(2 * j + 1), MPFR_RNDN);
-      inverse[static_cast<std::size_t>(j)] = ball_of(x);
-    }
     mpfr_clears(pi, x, (mpfr_ptr) nullptr);
   }
 };
@@ -57,7 +51,7 @@ const atan_constants& constants() {
 
 /// sqrt(y 2^f) for y in [1/2, 4) (a ball with a small radius) and |f| <= 1800:
 /// sqrt(y 2^(f mod 2)) 2^((f - f mod 2) / 2), the scaling exact.
-dw_ball sqrt_scaled(const dw_ball& y, long f) {
+[[gnu::always_inline]] inline dw_ball sqrt_scaled(const dw_ball& y, long f) {
   const long odd = f & 1;
   return dw_times_power_of_two(sqrt(dw_times_power_of_two(y, odd)), (f - odd) / 2);
 }
@@ -77,15 +71,17 @@ CONCUR_DW_HOT dw_ball dw_atan_degrees(const dw_ball& t) {
   // 1/128 when t's radius is small.
   const double rho = (std::fabs(r.hi) + std::fabs(r.lo) + r.r) * (1 + 0x1p-50);
   if (!(rho <= 1.0 / 64)) return dw_unknown();
-  // atan r = r (1 - z/3 + z^2/5 - z^3/7 + z^4/9) + R, z = r^2, |R| <= rho^11
-  // / 11 (an alternating series whose terms decrease for |r| < 1).
+  // atan r = r (1 - z Q(z)) + R, z = r^2, Q(z) = 1/3 - z/5 + z^2/7 - z^3/9,
+  // |R| <= rho^11 / 11 (an alternating series whose terms decrease for
+  // |r| < 1).  z <= 2^-12, so z Q needs only about 2^-50 absolutely: Q by
+  // Horner in doubles at z's leading word, within 2^-50 of Q there (the
+  // coefficients' roundings, 2^-55 each, and the steps', below 2^-53 (1/3 +
+  // 1/5 + 1/7 + 2^-12)), plus |Q'| <= 1/4 times |z - hi_z| <= |lo_z| + r_z.
   const dw_ball z = r * r;
-  dw_ball p = k.inverse[4] * z;
-  p = (k.inverse[3] - p) * z;
-  p = (k.inverse[2] - p) * z;
-  p = (k.inverse[1] - p) * z;
-  p = dw_exact(1) - p;
-  dw_ball a = r * p;
+  const double zh = z.hi;
+  const double q = 1.0 / 3 - zh * (1.0 / 5 - zh * (1.0 / 7 - zh * (1.0 / 9)));
+  const dw_ball qb{q, 0, (0x1p-50 + 0.25 * (std::fabs(z.lo) + z.r)) * (1 + 0x1p-50)};
+  dw_ball a = r * (dw_exact(1) - z * qb);
   const double rho2 = rho * rho, rho4 = rho2 * rho2, rho8 = rho4 * rho4;
   const double rest = rho8 * rho2 * rho / 11 * (1 + 0x1p-48);  // six roundings, each within 2^-53
   a.r = (a.r + rest) * (1 + 0x1p-50) + dw_ball_detail::underflow;

@@ -6,10 +6,12 @@
 ///
 /// atan t = atan c + atan r with c = k / 64 (k = round(64 t), exact) and
 /// r = (t - c) / (1 + t c), |r| <= 1/128 plus t's radius; atan r by its
-/// alternating series to r^9 / 9, the rest below rho^11 / 11 for rho the
-/// ball's bound on |r|.  atan(k / 64) 180 / pi, 180 / pi and 1 / (2j + 1)
-/// are balls made once from MPFR at 256 bits.  Every operation is a ball
-/// operation, so the result encloses the angle of every real in t.
+/// alternating series to r^9 / 9, r (1 - r^2 Q(r^2)), the rest below
+/// rho^11 / 11 for rho the ball's bound on |r|; Q (about 1/3, and only
+/// needed to about 2^-50 since r^2 <= 2^-12) in doubles with a proved
+/// bound.  atan(k / 64) 180 / pi and 180 / pi are balls made once from
+/// MPFR at 256 bits.  Every other operation is a ball operation, so the
+/// result encloses the angle of every real in t, within about 2^-61 of it.
 ///
 /// Rounding: to nearest, which the caller sets (nearest_rounding), as for
 /// every ball operation.

@@ -193,6 +193,12 @@ inline std::optional<double> faithful_double(const dw_ball& a) {
   return std::nullopt;
 }
 
+/// b 2^e: a ball at its own scale (an integer's, or a ratio of them).
+struct scaled_ball {
+  dw_ball b;
+  long e = 0;
+};
+
 /// The constants of the ball type, for frame.hpp's generic code.
 inline dw_ball zero_like(const dw_ball&) { return {}; }
 inline dw_ball one_like(const dw_ball&) { return {1, 0, 0}; }

@@ -31,11 +31,6 @@ struct dw_setup {
   dw_ball area_scale;
 };
 
-/// b 2^e: an integer's ball at its own scale.
-struct scaled_ball {
-  dw_ball b;
-  long e = 0;
-};
 /// z as a ball at its own scale (tmp: scratch): its top 53 bits, then the
 /// top 53 bits of the rest, within 2^-104 of z relatively.
 scaled_ball ball_of(const mpz_class& z, mpz_class& tmp);

@@ -3,7 +3,9 @@
 // grasp first set up from doubles (planar_lazy.cpp), on first use.
 #include "exact/planar.hpp"
 
+#include "exact/dw_frame.hpp"
 #include "exact/planar_internal.hpp"
+#include "exact/rounding.hpp"
 #include "exact/pyramid.hpp"
 
 #include <algorithm>
@@ -143,6 +145,20 @@ void sector_numerator(const mpq_class& mu, setup_scratch& sc) {
   mpz_mul(sc.b2.get_mpz_t(), sc.b2.get_mpz_t(), sc.b2.get_mpz_t());
   mpz_sub(sc.num.get_mpz_t(), sc.a2.get_mpz_t(), sc.b2.get_mpz_t());
 }
+/// The angles' tangents as balls from contact_integers' (and, with `psi`,
+/// sector_numerator's) integers: tan^2 delta = c^2 / perp and tan^2 psi =
+/// num / (q^2 N k) (angle_integers_of's, within a few 2^-104).
+void angle_balls(setup_scratch& sc, const mpz_class& q, bool psi, sector_exact& se) {
+  const nearest_rounding nearest;  // the balls' algorithms need it
+  se.angle_balls = true;
+  const scaled_ball c = ball_of(sc.c, sc.tmp), perp = ball_of(sc.perp, sc.tmp);
+  se.tan2_delta = {c.b * c.b / perp.b, 2 * c.e - perp.e};
+  if (!psi) return;
+  const scaled_ball num = ball_of(sc.num, sc.tmp), qb = ball_of(q, sc.tmp), nn = ball_of(sc.nn, sc.tmp),
+                    kk = ball_of(sc.kk, sc.tmp);
+  se.tan2_psi = {num.b / (qb.b * qb.b * nn.b * kk.b), num.e - 2 * qb.e - nn.e - kk.e};
+}
+
 }  // namespace
 
 void planar_data::build_integers() const { integers(input_, nullptr); }
@@ -256,12 +272,18 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
     const mpq_class& mu = *g.mu[i];
     const mpz_class& q = mu.get_den();
     const mpz_class &nn = sc.nn, &perp = sc.perp;
-    if (g.edges[i]) {  // the pyramid model: the wedge (the angles: angles.cpp)
+    if (g.edges[i]) {  // the pyramid model: the wedge, and the circular cone's angle beside it
       assert(full);    // a pyramid never takes the double setup
+      sector_numerator(mu, sc);
+      se.cone_sector = sgn(perp) > 0 && sgn(sc.num) > 0;
+      angle_balls(sc, q, se.cone_sector, se);
       pyramid_sector(*g.edges[i], k, kk, u, v, iso, se);
       continue;
     }
-    if (sgn(perp) == 0) continue;  // normal along K: the plane meets the cone at the apex only
+    if (sgn(perp) == 0) {  // normal along K: the plane meets the cone at the apex only
+      if (full) angle_balls(sc, q, false, se);
+      continue;
+    }
     // D_spec = (mu^2 (N k - c^2) - c^2) / (N k^2) = num / (q^2 N k^2).
     sector_numerator(mu, sc);
     const mpz_class &a2 = sc.a2, &b2 = sc.b2, &num = sc.num;
@@ -272,6 +294,7 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
                : sector_near_tie(bits(num), bits(a2), bits(b2)) ? tie_level::near
                                                                  : tie_level::none;
       se.exists = sd > 0;
+      angle_balls(sc, q, se.exists, se);
     } else if (tie_pending_[i]) {  // the double setup's exponents left it open
       se.tie = sector_near_tie(bits(num), bits(a2), bits(b2)) ? tie_level::near : tie_level::none;
       tie_pending_[i] = false;

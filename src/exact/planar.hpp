@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "concur/tie_level.hpp"
+#include "exact/dw_ball.hpp"
 #include "exact/embedding.hpp"
 #include "exact/frame.hpp"
 
@@ -57,6 +58,12 @@ struct sector_exact {
   // M(b+) - M(b-), D = 1, so that the boundaries are 2 M(b-+).
   std::size_t pyramid_edges = 0;                      ///< m for a pyramid, 0 for the circular cone
   std::array<std::array<mpz_class, 3>, 2> boundary3;  ///< pyramid: b-, b+ in the object frame (integers), when exists
+  // The integer setup's tangents for the printed angles (angles.cpp), as
+  // balls from the exact integers (angle_integers): tan^2 delta = c2 / perp
+  // and the circular cone's tan^2 psi = num / den (when it has a sector).
+  bool angle_balls = false;  ///< set (the integer setup, not the lazy one)
+  bool cone_sector = false;  ///< the circular cone at mu has a sector (perp > 0, num > 0): exact
+  scaled_ball tan2_delta, tan2_psi;
 };
 
 /// The integer setup's axes, for the multi-precision stages that map frame
