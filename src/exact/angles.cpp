@@ -99,19 +99,24 @@ certified_angle faithful_by_mpfr(const Bound& bound) {
   }
 }
 
-/// atan(sqrt(n / d)) 180 / pi faithfully rounded, n >= 0, d >= 0, not both
-/// 0 (d = 0: 90).
-certified_angle angle_of_tan2(const mpz_class& n, const mpz_class& d) {
-  if (sgn(n) == 0) return {0, ""};
-  if (sgn(d) == 0) return {90, ""};
-  return faithful_by_mpfr([&](mpfr_t out, mpfr_rnd_t rnd) { bound_of_tan2(out, n, d, rnd); });
-}
-
 // --- The ball stage.
 
 /// The faithful rounding the ball stage shows for tan^2 = x (a scaled ball),
 /// if any (faithful_double gives nothing below 2^-1021: those go on to MPFR).
 std::optional<double> by_balls(const scaled_ball& x) { return faithful_double(dw_atan_sqrt_degrees(x.b, x.e)); }
+
+/// atan(sqrt(n / d)) 180 / pi faithfully rounded, n >= 0, d >= 0, not both
+/// 0 (d = 0: 90), for an angle the first balls left: balls of the exact
+/// integers (which settle what cancellation in the doubles' balls left
+/// open, e.g. num near a tie), then MPFR.
+certified_angle angle_of_tan2(const mpz_class& n, const mpz_class& d) {
+  if (sgn(n) == 0) return {0, ""};
+  if (sgn(d) == 0) return {90, ""};
+  mpz_class tmp;
+  const scaled_ball bn = ball_of(n, tmp), bd = ball_of(d, tmp);
+  if (const std::optional<double> c = by_balls({bn.b / bd.b, bn.e - bd.e})) return {*c, ""};
+  return faithful_by_mpfr([&](mpfr_t out, mpfr_rnd_t rnd) { bound_of_tan2(out, n, d, rnd); });
+}
 
 using bvec3 = std::array<dw_ball, 3>;
 [[gnu::always_inline]] inline bvec3 cross3(const bvec3& a, const bvec3& b) {
@@ -165,8 +170,28 @@ double_angles angles_from_integer_balls(const planar_data& data) {
   return out;
 }
 
+/// sqrt of b 2^e (b > 0): the exponent made even first (doubling is exact).
+scaled_ball root(const scaled_ball& x) {
+  if (x.e % 2 == 0) return {sqrt(x.b), x.e / 2};
+  return {sqrt(x.b * dw_exact(2)), (x.e - 1) / 2};
+}
+
+/// The wedge's half-angle (bound_of_half_wedge's forms) in balls of the
+/// integers x, y, z, if they settle it.
+std::optional<double> half_wedge_by_balls(const mpz_class& x, const mpz_class& y, const mpz_class& z) {
+  mpz_class tmp;
+  const scaled_ball sx = root(ball_of(x, tmp)), sy = root(ball_of(y, tmp)), bz = ball_of(z, tmp);
+  const long dz = bz.e - sy.e;  // z at sqrt(y)'s scale
+  if (dz > 2000 || dz < -2000) return std::nullopt;
+  const dw_ball zb = dw_times_power_of_two(bz.b, dz);
+  const scaled_ball t = sgn(z) >= 0 ? scaled_ball{sx.b / (sy.b + zb), sx.e - sy.e}
+                                    : scaled_ball{(sy.b - zb) / sx.b, sy.e - sx.e};
+  return by_balls({t.b * t.b, 2 * t.e});
+}
+
 /// Half the opening angle of the wedge between the integer directions a and
-/// b (not parallel), by MPFR (pyramids always take the integer setup).
+/// b (not parallel): balls of the integers, then MPFR (pyramids always take
+/// the integer setup).
 certified_angle half_wedge_angle(const std::array<mpz_class, 3>& a, const std::array<mpz_class, 3>& b) {
   mpz_class x = 0, y, z = 0, aa = 0, bb = 0;
   for (int d = 0; d < 3; ++d) {
@@ -178,6 +203,7 @@ certified_angle half_wedge_angle(const std::array<mpz_class, 3>& a, const std::a
     bb += b[d] * b[d];
   }
   y = aa * bb;
+  if (const std::optional<double> c = half_wedge_by_balls(x, y, z)) return {*c, ""};
   return faithful_by_mpfr([&](mpfr_t out, mpfr_rnd_t rnd) { bound_of_half_wedge(out, x, y, z, rnd); });
 }
 
