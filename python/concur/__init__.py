@@ -60,7 +60,7 @@ def judge(grasp, outward_normals=False, certificate=False):
 
     Returns the contract's dict (docs/cli.md): ``id``; ``exists`` (the paper's
     "the polygon exists", exact); ``sectors`` (``exists``, ``tangent`` exact;
-    ``delta_deg``, ``half_angle_deg`` approximations); ``criterion``
+    ``delta_deg``, ``half_angle_deg`` faithfully rounded); ``criterion``
     (``verdict``, ``failed_step``, ``permutations`` with ``i, j, k, inside,
     boundary, outside, satisfied``, exact); ``polygon`` and
     ``equilibrium_polygon`` (``kind``, ``bounded`` exact; ``area``,

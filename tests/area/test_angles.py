@@ -25,6 +25,8 @@ from fractions import Fraction
 import mpmath
 from mpmath import mpf
 
+from test_irrational import cross, dot, sub  # vector helpers, over fractions here
+
 CLI = os.environ["CONCUR_CLI"]
 mpmath.mp.dps = 200
 
@@ -33,18 +35,6 @@ def frac(x):
     if isinstance(x, str):
         return Fraction(x)
     return Fraction(x)  # a JSON double, exactly
-
-
-def sub(a, b):
-    return [a[i] - b[i] for i in range(3)]
-
-
-def dot(a, b):
-    return sum(a[i] * b[i] for i in range(3))
-
-
-def cross(a, b):
-    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 
 
 def m(q):
