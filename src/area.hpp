@@ -54,8 +54,9 @@ std::vector<certified_xyz> vertices_of(const prepared& pr, const region& r, cons
 
 /// Any point P / W of the frames in the object frame, as vertices_of gives
 /// a vertex: `quick` is it in the interval frame (computed in upward
-/// rounding), `balls(s)` it in the balls' frame s.f (called when the
-/// intervals show no faithful rounding), `exact()` it in the exact frame
+/// rounding), `balls(s)` it in the balls' frame s.f (called in rounding to
+/// nearest, when the intervals show no faithful rounding), `exact()` it in
+/// the exact frame
 /// (called when the balls do not either).  Nothing when 16,384 bits do not
 /// settle it or W is 0.
 std::optional<certified_xyz> certified_point(const prepared& pr, const homogeneous_point<interval>& quick,

@@ -313,10 +313,7 @@ void lines_of(const prepared& pr, Cache& cache, const row3<filtered>& w_f,
     CGAL::Protect_FPU_rounding<true> guard;
     quick = meeting(pr.interval_frame());
   }
-  auto balls = [&](const dw_setup& s) {
-    const nearest_rounding nearest;
-    return meeting(s.f);
-  };
+  auto balls = [&](const dw_setup& s) { return meeting(s.f); };  // certified_point sets rounding to nearest
   if (const auto p = certified_point(pr, quick, balls, [&] { return meeting(pr.exact_frame()); })) {
     wit.point = p->value;
     if (p->out_of_range()) wit.point_decimal = p->decimal;
