@@ -12,6 +12,7 @@
 
 #include "area.hpp"
 #include "canonical_witness.hpp"
+#include "exact/pyramid.hpp"
 #include "internal.hpp"
 
 namespace concur {
@@ -100,11 +101,6 @@ mpq_class dot(const vector_3& a, const std::array<mpz_class, 3>& b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-/// Whether the exact value of the doubles f lies strictly inside contact c's
-/// friction cone (mu its coefficient): circular, |f x n|^2 < mu^2 (f.n)^2
-/// with f.n > 0, i.e. |f|^2 |n|^2 < (1 + mu^2) (f.n)^2 (decided by interval
-/// arithmetic when it can, exactly otherwise); a pyramid, strictly inside
-/// every plane through two edges that supports it (exactly).
 /// An interval enclosing the rational x (mpq_get_d truncates: x lies
 /// between d and the next double away from zero), or nothing when x is
 /// beyond the doubles' normal range.
@@ -137,7 +133,14 @@ int inside_by_intervals(const contact& c, const rational& mu, const std::array<d
   return 0;
 }
 
-bool strictly_inside(const contact& c, const rational& mu, const std::array<double, 3>& f) {
+/// Whether the exact value of the doubles f lies strictly inside contact c's
+/// friction cone (mu its coefficient): circular, |f x n|^2 < mu^2 (f.n)^2
+/// with f.n > 0, i.e. |f|^2 |n|^2 < (1 + mu^2) (f.n)^2 (decided by interval
+/// arithmetic when it can, exactly otherwise); a pyramid, strictly inside
+/// each of its facets (exactly; the facets by gift wrapping, pyramid.hpp,
+/// computed into `facets` on first need).
+bool strictly_inside(const contact& c, const rational& mu, const std::array<double, 3>& f,
+                     std::optional<std::vector<std::array<mpz_class, 3>>>& facets) {
   for (double x : f)
     if (!std::isfinite(x)) return false;  // (GMP cannot take it, and it is no witness)
   if (c.edges.empty())
@@ -152,20 +155,10 @@ bool strictly_inside(const contact& c, const rational& mu, const std::array<doub
                          c.inward_normal[2] * c.inward_normal[2];
     return mpq_class(ff * nn) < (1 + mu * mu) * fn * fn;
   }
-  const std::size_t m = c.edges.size();
-  for (std::size_t a = 0; a < m; ++a)
-    for (std::size_t b = a + 1; b < m; ++b) {
-      const vector_3 h = cross3(c.edges[a], c.edges[b]);
-      if (sgn(h[0]) == 0 && sgn(h[1]) == 0 && sgn(h[2]) == 0) continue;
-      int side = 0;  // the sign every edge takes, when the plane supports P
-      bool supporting = true;
-      for (std::size_t j = 0; j < m && supporting; ++j) {
-        const int s = sgn(dot3(h, c.edges[j]));
-        if (s != 0 && side != 0 && s != side) supporting = false;
-        if (s != 0) side = s;
-      }
-      if (supporting && side != 0 && sgn(dot(h, z)) != side) return false;
-    }
+  if (!facets) facets = pyramid_facets(c.edges, c.inward_normal);
+  if (facets->empty()) return false;  // (never: concur::grasp admits solid pointed pyramids only)
+  for (const std::array<mpz_class, 3>& h : *facets)
+    if (sgn(dot3(h, z)) <= 0) return false;
   return true;
 }
 
@@ -408,9 +401,12 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   // are the same, the coefficients are scaled back.
   long shift = 0;
   const std::array<std::array<double, 3>, 3> r = positions_in_range(pr, shift);
+  std::array<std::optional<std::vector<std::array<mpz_class, 3>>>, 3> facets;  // pyramids', once
   auto inside = [&](const std::array<std::array<double, 3>, 3>& x) {
-    for (int i = 0; i < 3; ++i)
-      if (!strictly_inside(g[i], g.friction_coefficient(i), x[static_cast<std::size_t>(i)])) return false;
+    for (int i = 0; i < 3; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      if (!strictly_inside(g[i], g.friction_coefficient(i), x[ui], facets[ui])) return false;
+    }
     return true;
   };
   std::array<std::array<double, 3>, 3> f;

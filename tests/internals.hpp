@@ -14,6 +14,7 @@
 #include "exact/dw_atan.hpp"
 #include "exact/field.hpp"
 #include "exact/oracle.hpp"
+#include "exact/pyramid.hpp"
 #include "exact/predicates.hpp"
 #include "halfplane.hpp"
 #include "internal.hpp"

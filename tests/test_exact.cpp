@@ -9,6 +9,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <set>
+#include <string>
 
 #include <concur/generate.hpp>
 
@@ -425,4 +427,95 @@ TEST(exact_layer, both_arrangements_of_the_side_predicate_are_the_same_polynomia
   }
   EXPECT_GT(compared, 5000);
   EXPECT_GT(zeros, 500);  // points on lines: their own, and degenerate coincidences
+}
+
+// A pyramid's facets by gift wrapping (pyramid_facets) against every
+// supporting plane through two edges, found by brute force (the O(m^3) test
+// the witness check used before).
+
+namespace {
+
+using z3 = std::array<mpz_class, 3>;
+
+z3 cross_z(const z3& a, const z3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+mpz_class dot_z(const z3& a, const z3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+/// h divided by the gcd of its coordinates (a canonical form of its direction).
+z3 primitive(z3 h) {
+  mpz_class g;
+  mpz_gcd(g.get_mpz_t(), h[0].get_mpz_t(), h[1].get_mpz_t());
+  mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), h[2].get_mpz_t());
+  for (mpz_class& c : h) c /= g;
+  return h;
+}
+
+std::set<std::array<std::string, 3>> as_set(const std::vector<z3>& hs) {
+  std::set<std::array<std::string, 3>> out;
+  for (const z3& h : hs) {
+    const z3 p = primitive(h);
+    out.insert({p[0].get_str(), p[1].get_str(), p[2].get_str()});
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(pyramid, facets_by_gift_wrapping_are_the_supporting_planes_through_two_edges) {
+  std::mt19937_64 rng(37);
+  std::uniform_int_distribution<int> coord(-40, 40), count(3, 64), pick(0, 9);
+  int pyramids = 0, with_extra = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    z3 n{coord(rng), coord(rng), coord(rng)};
+    if (sgn(n[0]) == 0 && sgn(n[1]) == 0 && sgn(n[2]) == 0) continue;
+    std::vector<z3> e;
+    const int m = count(rng);
+    while (static_cast<int>(e.size()) < m) {
+      const z3 x{coord(rng), coord(rng), coord(rng)};
+      if (sgn(dot_z(x, n)) > 0) e.push_back(x);
+    }
+    // Degenerate edges: a repeated direction (scaled), and sums of two
+    // edges (on a facet when the two span one, inside otherwise).
+    const std::size_t base = e.size();
+    while (e.size() < 64 && pick(rng) < 4) {
+      const std::size_t a = static_cast<std::size_t>(pick(rng)) % base, b = static_cast<std::size_t>(pick(rng) + 3) % base;
+      if (pick(rng) < 5) e.push_back({2 * e[a][0], 2 * e[a][1], 2 * e[a][2]});
+      else e.push_back({e[a][0] + e[b][0], e[a][1] + e[b][1], e[a][2] + e[b][2]});
+      ++with_extra;
+    }
+    bool solid = false;  // some three edges span space
+    for (std::size_t a = 0; a < e.size() && !solid; ++a)
+      for (std::size_t b = a + 1; b < e.size() && !solid; ++b)
+        for (std::size_t c = b + 1; c < e.size() && !solid; ++c) solid = sgn(dot_z(cross_z(e[a], e[b]), e[c])) != 0;
+    if (!solid) continue;
+    ++pyramids;
+    std::vector<z3> brute;
+    for (std::size_t a = 0; a < e.size(); ++a)
+      for (std::size_t b = a + 1; b < e.size(); ++b) {
+        z3 h = cross_z(e[a], e[b]);
+        if (sgn(h[0]) == 0 && sgn(h[1]) == 0 && sgn(h[2]) == 0) continue;
+        int side = 0;
+        bool supporting = true;
+        for (const z3& x : e) {
+          const int s = sgn(dot_z(h, x));
+          if (s != 0 && side != 0 && s != side) supporting = false;
+          if (s != 0) side = s;
+        }
+        if (!supporting || side == 0) continue;
+        if (side < 0)
+          for (mpz_class& c : h) c = -c;
+        brute.push_back(h);
+      }
+    std::vector<std::array<mpq_class, 3>> edges;
+    for (const z3& x : e) edges.push_back({mpq_class(x[0]), mpq_class(x[1]), mpq_class(x[2])});
+    const std::vector<z3> facets = pyramid_facets(edges, {mpq_class(n[0]), mpq_class(n[1]), mpq_class(n[2])});
+    ASSERT_FALSE(facets.empty()) << trial;
+    for (const z3& h : facets)
+      for (const z3& x : e) EXPECT_GE(sgn(dot_z(h, x)), 0) << trial;  // inward
+    EXPECT_EQ(as_set(facets), as_set(brute)) << trial;
+    EXPECT_EQ(facets.size(), as_set(facets).size()) << trial;  // each facet once
+  }
+  EXPECT_GT(pyramids, 250);
+  EXPECT_GT(with_extra, 100);
 }

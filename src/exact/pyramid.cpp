@@ -35,7 +35,72 @@ void reduce(z3& x) {
     for (mpz_class& c : x) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), g.get_mpz_t());
 }
 
+bool same_direction(const z3& a, const z3& b) {  // parallel (in a pointed cone: the same direction)
+  const z3 c = cross3(a, b);
+  return sgn(c[0]) == 0 && sgn(c[1]) == 0 && sgn(c[2]) == 0;
+}
+
 }  // namespace
+
+std::vector<z3> pyramid_facets(const std::vector<std::array<mpq_class, 3>>& edges,
+                               const std::array<mpq_class, 3>& normal) {
+  const std::size_t m = edges.size();
+  std::vector<z3> e(m);
+  for (std::size_t j = 0; j < m; ++j) e[j] = cleared(edges[j]);
+  // Affine coordinates on the plane x.n = 1: x.u / x.n and x.v / x.n with
+  // u, v and n independent (u = n x axis, v = n x u).
+  const z3 n = cleared(normal);
+  z3 u = cross3(n, z3{1, 0, 0});
+  if (sgn(u[0]) == 0 && sgn(u[1]) == 0 && sgn(u[2]) == 0) u = cross3(n, z3{0, 1, 0});
+  const z3 v = cross3(n, u);
+  std::vector<mpz_class> eu(m), ev(m), en(m);
+  for (std::size_t j = 0; j < m; ++j) {
+    eu[j] = dot3(e[j], u);
+    ev[j] = dot3(e[j], v);
+    en[j] = dot3(e[j], n);  // > 0
+  }
+  // The start: the lexicographically least projected point, a vertex of the
+  // projection's hull (comparing a / b with c / d, b, d > 0, as a d vs c b).
+  auto less = [&](std::size_t a, std::size_t b) {
+    const int x = cmp(mpz_class(eu[a] * en[b]), mpz_class(eu[b] * en[a]));
+    if (x != 0) return x < 0;
+    return cmp(mpz_class(ev[a] * en[b]), mpz_class(ev[b] * en[a])) < 0;
+  };
+  std::size_t start = 0;
+  for (std::size_t j = 1; j < m; ++j)
+    if (less(j, start)) start = j;
+  // Around the hull: from vertex cur, the next is the candidate c with no
+  // edge on the negative side of the plane (e_cur, e_c), the farthest one
+  // when several lie on that plane (e_c then lies between e_cur and e_j:
+  // (e_cur x e_c).(e_c x e_j) > 0).  The directions from a hull vertex span
+  // less than a half-turn, so one pass finds it.
+  std::vector<z3> facets;
+  std::size_t cur = start;
+  for (std::size_t step = 0; step < m; ++step) {
+    std::size_t c = m;
+    z3 h;
+    for (std::size_t j = 0; j < m; ++j) {
+      if (c == m) {  // the first candidate: any edge along another direction
+        if (!same_direction(e[cur], e[j])) {
+          c = j;
+          h = cross3(e[cur], e[c]);
+        }
+        continue;
+      }
+      // (An edge along e_cur has o = 0 and is not beyond e_c.)
+      const int o = sgn(dot3(h, e[j]));
+      if (o < 0 || (o == 0 && sgn(dot3(h, cross3(e[c], e[j]))) > 0)) {
+        c = j;
+        h = cross3(e[cur], e[c]);
+      }
+    }
+    if (c == m) return {};  // every edge along one direction: not solid (concur::grasp refuses it)
+    facets.push_back(h);
+    if (same_direction(e[c], e[start])) return facets;
+    cur = c;
+  }
+  return {};  // not closed within m facets: not a solid pointed cone (concur::grasp refuses it)
+}
 
 void pyramid_sector(const std::vector<std::array<mpq_class, 3>>& edges, const z3& k, const mpz_class& kk, const z3& u,
                     const z3& v, long iso, sector_exact& se) {

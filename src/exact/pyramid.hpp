@@ -30,4 +30,16 @@ void pyramid_sector(const std::vector<std::array<mpq_class, 3>>& edges, const st
                     const mpz_class& kk, const std::array<mpz_class, 3>& u, const std::array<mpz_class, 3>& v,
                     long iso, sector_exact& se);
 
+/// The facets of the pyramid cone(edges), as integer normals h pointing
+/// inwards (h.e >= 0 for every edge, 0 for the facet's own), one per facet,
+/// in order around the cone; `normal` is the contact's (every e.normal > 0,
+/// and the edges not coplanar: concur::grasp checks both).  A vector lies
+/// strictly inside the pyramid exactly when h.x > 0 for every facet.  Empty
+/// when the edges do not span a solid pointed cone around `normal`.
+/// Gift wrapping on the edges' central projection onto x.normal = 1, whose
+/// orientation is sign det(e_a, e_b, e_c): O(m f) integer operations for f
+/// facets (at most m^2), not the O(m^3) of testing every pair of edges.
+std::vector<std::array<mpz_class, 3>> pyramid_facets(const std::vector<std::array<mpq_class, 3>>& edges,
+                                                     const std::array<mpq_class, 3>& normal);
+
 }  // namespace concur::detail
