@@ -83,6 +83,12 @@ std::optional<double> faithful_between(const mpfr_t lo, const mpfr_t hi) {
 /// the precision otherwise).
 template <class Bound>
 certified_angle faithful_by_mpfr(const Bound& bound) {
+  // mpfr_atan and mpfr_const_pi keep per-thread caches (pi, a pool of
+  // integers); freed here, since a thread that ends leaks them (the stream's
+  // workers, a caller's threads).  The stage is rare; pi at 128 bits is cheap.
+  struct free_caches {
+    ~free_caches() { mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE); }
+  } on_return;
   for (long prec = 128;; prec *= 2) {
     mpfr_t lo, hi;
     mpfr_inits2(prec, lo, hi, (mpfr_ptr) nullptr);

@@ -42,6 +42,9 @@ struct atan_constants {
       table[static_cast<std::size_t>(k)] = k == 0 ? dw_ball{} : ball_of(x);
     }
     mpfr_clears(pi, x, (mpfr_ptr) nullptr);
+    // Their per-thread caches (pi, a pool of integers): the first use may be
+    // in a thread that ends, which would leak them.
+    mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
   }
 };
 const atan_constants& constants() {
