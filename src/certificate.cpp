@@ -14,6 +14,7 @@
 
 #include "exact/field.hpp"
 #include "exact/predicates.hpp"
+#include "exact/pyramid.hpp"
 
 namespace concur {
 namespace {
@@ -82,14 +83,18 @@ std::array<vector_3, 3> velocities(const grasp& g, const vector_3& v, const vect
 }
 
 /// Weights w_j > 0 with f = sum_j w_j e_j, for f strictly inside the pyramid
-/// spanned by e (which spans R^3): f - t sum_j e_j lies in the pyramid for
-/// small t > 0, and is then a non-negative combination of three edges
-/// (Caratheodory); adding t to every weight gives the answer.  t is halved
-/// until that works, at most 64 times.  Doubles propose the three edges (the
-/// triple whose smallest coefficient is largest), exact rationals decide;
-/// one exact search of all triples is the last resort.
-std::optional<std::vector<rational>> positive_weights(const std::vector<vector_3>& e, const vector_3& f) {
+/// spanned by e (solid and pointed around the normal n): f - t sum_j e_j
+/// lies in the pyramid for small t > 0 (t halved from |f| / |c| / 2 until it
+/// does, at most 64 times), and then in one triangle (e_0, e_k, e_k+1) of
+/// the fan from the first corner of the pyramid's hull (pyramid_hull), so
+/// it is a non-negative combination of those three edges (Cramer's rule);
+/// adding t to every weight gives the answer.  Exact throughout: at most
+/// 3 (f - 2) determinants an attempt for f facets.
+std::optional<std::vector<rational>> positive_weights(const std::vector<vector_3>& e, const vector_3& n,
+                                                      const vector_3& f) {
   const std::size_t m = e.size();
+  const std::vector<std::size_t> hull = detail::pyramid_hull(e, n);
+  if (hull.size() < 3) return std::nullopt;
   vector_3 c = {0, 0, 0};
   for (const vector_3& x : e) c = add(c, x);
   rational big_f = 0, big_c = 0;
@@ -112,45 +117,18 @@ std::optional<std::vector<rational>> positive_weights(const std::vector<vector_3
     w[q] += xq;
     return w;
   };
-  // Doubles of the edges, scaled to about 1 each (a positive scale changes no coefficient's sign).
-  std::vector<std::array<double, 3>> ed(m);
-  for (std::size_t j = 0; j < m; ++j) {
-    rational big = 0;
-    for (const rational& x : e[j]) big = std::max(big, rational(abs(x)));
-    for (int d = 0; d < 3; ++d) ed[j][d] = mpq_class(e[j][d] / big).get_d();
-  }
-  auto det_d = [](const std::array<double, 3>& a, const std::array<double, 3>& b, const std::array<double, 3>& x) {
-    return a[0] * (b[1] * x[2] - b[2] * x[1]) + a[1] * (b[2] * x[0] - b[0] * x[2]) + a[2] * (b[0] * x[1] - b[1] * x[0]);
-  };
   rational t = big_f / big_c / 2;
   for (int attempt = 0; attempt < 64; ++attempt, t /= 2) {
     const vector_3 h = sub(f, times(t, c));
-    rational big_h = 0;
-    for (const rational& x : h) big_h = std::max(big_h, rational(abs(x)));
-    if (sgn(big_h) == 0) continue;
-    std::array<double, 3> hd;
-    for (int d = 0; d < 3; ++d) hd[d] = mpq_class(h[d] / big_h).get_d();
-    double best = 0;
-    std::array<std::size_t, 3> at{};
-    for (std::size_t a = 0; a < m; ++a)
-      for (std::size_t b = a + 1; b < m; ++b)
-        for (std::size_t q = b + 1; q < m; ++q) {
-          const double d = det_d(ed[a], ed[b], ed[q]);
-          if (!(std::fabs(d) > 1e-12)) continue;  // a proposal only: near-flat triples are left to the exact search
-          const double low = std::min({det_d(hd, ed[b], ed[q]) / d, det_d(ed[a], hd, ed[q]) / d, det_d(ed[a], ed[b], hd) / d});
-          if (low > best) {
-            best = low;
-            at = {a, b, q};
-          }
-        }
-    if (best > 0)
-      if (auto w = weights(h, t, at[0], at[1], at[2])) return w;
+    // The hull's corners run so that (e_k x e_k+1).x >= 0 inside: a point of
+    // the triangle (e_0, e_k, e_k+1) is on that side of each of its sides.
+    const vector_3& e0 = e[hull[0]];
+    for (std::size_t k = 1; k + 1 < hull.size(); ++k) {
+      const vector_3 &a = e[hull[k]], &b = e[hull[k + 1]];
+      if (sgn(det(e0, a, h)) < 0 || sgn(det(a, b, h)) < 0 || sgn(det(b, e0, h)) < 0) continue;
+      if (auto w = weights(h, t, hull[0], hull[k], hull[k + 1])) return w;
+    }
   }
-  const vector_3 h = sub(f, times(t, c));
-  for (std::size_t a = 0; a < m; ++a)
-    for (std::size_t b = a + 1; b < m; ++b)
-      for (std::size_t q = b + 1; q < m; ++q)
-        if (auto w = weights(h, t, a, b, q)) return w;
   return std::nullopt;
 }
 
@@ -285,7 +263,7 @@ std::optional<force_closure_certificate> primal(const grasp& g, const vector_3& 
   for (int i = 0; i < 3; ++i) {
     const cone k = cone_of(g, i);
     if (!k.pyramid()) continue;
-    auto w = positive_weights(*k.edges, c.forces[i]);
+    auto w = positive_weights(*k.edges, k.n, c.forces[i]);
     if (!w) return std::nullopt;
     c.edge_weights[i] = std::move(*w);
   }

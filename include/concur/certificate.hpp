@@ -72,8 +72,9 @@ struct force_closure_certificate {
 /// 8192 bits, and checked exactly with check_certificate before it is
 /// returned.
 /// @throws std::logic_error if the second method contradicts the verdict.
-/// Cost: a few hundred exact operations; pyramid contacts add O(m^3) exact
-/// 3x3 determinants per attempt at positive weights (m edges).
+/// Cost: a few hundred exact operations; pyramid contacts add the pyramid's
+/// hull (O(m f) integer operations, m edges, f facets) and O(f) exact 3x3
+/// determinants per attempt at positive weights.
 /// Thread-safety: as judge().
 force_closure_certificate certify_force_closure(const grasp& g, const judge_result& judged);
 /// As above, judging g first.

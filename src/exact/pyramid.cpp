@@ -42,11 +42,12 @@ bool same_direction(const z3& a, const z3& b) {  // parallel (in a pointed cone:
 
 }  // namespace
 
-std::vector<z3> pyramid_facets(const std::vector<std::array<mpq_class, 3>>& edges,
-                               const std::array<mpq_class, 3>& normal) {
-  const std::size_t m = edges.size();
-  std::vector<z3> e(m);
-  for (std::size_t j = 0; j < m; ++j) e[j] = cleared(edges[j]);
+namespace {
+
+/// pyramid_hull on the edges' integer multiples e (positive multiples: the
+/// same cone).
+std::vector<std::size_t> hull_of(const std::vector<z3>& e, const std::array<mpq_class, 3>& normal) {
+  const std::size_t m = e.size();
   // Affine coordinates on the plane x.n = 1: x.u / x.n and x.v / x.n with
   // u, v and n independent (u = n x axis, v = n x u).
   const z3 n = cleared(normal);
@@ -74,7 +75,7 @@ std::vector<z3> pyramid_facets(const std::vector<std::array<mpq_class, 3>>& edge
   // when several lie on that plane (e_c then lies between e_cur and e_j:
   // (e_cur x e_c).(e_c x e_j) > 0).  The directions from a hull vertex span
   // less than a half-turn, so one pass finds it.
-  std::vector<z3> facets;
+  std::vector<std::size_t> hull{start};
   std::size_t cur = start;
   for (std::size_t step = 0; step < m; ++step) {
     std::size_t c = m;
@@ -95,11 +96,30 @@ std::vector<z3> pyramid_facets(const std::vector<std::array<mpq_class, 3>>& edge
       }
     }
     if (c == m) return {};  // every edge along one direction: not solid (concur::grasp refuses it)
-    facets.push_back(h);
-    if (same_direction(e[c], e[start])) return facets;
+    if (same_direction(e[c], e[start])) return hull.size() >= 3 ? hull : std::vector<std::size_t>{};
+    hull.push_back(c);
     cur = c;
   }
   return {};  // not closed within m facets: not a solid pointed cone (concur::grasp refuses it)
+}
+
+}  // namespace
+
+std::vector<std::size_t> pyramid_hull(const std::vector<std::array<mpq_class, 3>>& edges,
+                                      const std::array<mpq_class, 3>& normal) {
+  std::vector<z3> e(edges.size());
+  for (std::size_t j = 0; j < edges.size(); ++j) e[j] = cleared(edges[j]);
+  return hull_of(e, normal);
+}
+
+std::vector<z3> pyramid_facets(const std::vector<std::array<mpq_class, 3>>& edges,
+                               const std::array<mpq_class, 3>& normal) {
+  std::vector<z3> e(edges.size());
+  for (std::size_t j = 0; j < edges.size(); ++j) e[j] = cleared(edges[j]);
+  const std::vector<std::size_t> hull = hull_of(e, normal);
+  std::vector<z3> facets;
+  for (std::size_t k = 0; k < hull.size(); ++k) facets.push_back(cross3(e[hull[k]], e[hull[(k + 1) % hull.size()]]));
+  return facets;
 }
 
 void pyramid_sector(const std::vector<std::array<mpq_class, 3>>& edges, const z3& k, const mpz_class& kk, const z3& u,

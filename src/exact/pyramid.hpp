@@ -39,6 +39,13 @@ void pyramid_sector(const std::vector<std::array<mpq_class, 3>>& edges, const st
 /// Gift wrapping on the edges' central projection onto x.normal = 1, whose
 /// orientation is sign det(e_a, e_b, e_c): O(m f) integer operations for f
 /// facets (at most m^2), not the O(m^3) of testing every pair of edges.
+/// The edges that span the pyramid's facets, one per facet corner, in order
+/// around the cone: facet k lies on e[hull[k]] and e[hull[k + 1]] (cyclic),
+/// with (e[hull[k]] x e[hull[k + 1]]).x >= 0 inside.  Edges inside the
+/// cone or on a facet between two corners are left out.  Empty when the
+/// edges do not span a solid pointed cone around `normal`.
+std::vector<std::size_t> pyramid_hull(const std::vector<std::array<mpq_class, 3>>& edges,
+                                      const std::array<mpq_class, 3>& normal);
 std::vector<std::array<mpz_class, 3>> pyramid_facets(const std::vector<std::array<mpq_class, 3>>& edges,
                                                      const std::array<mpq_class, 3>& normal);
 

@@ -124,6 +124,33 @@ def test_rotations_and_huge_and_tiny_scales_keep_verdict_and_certificate():
         assert verify.verify_lines(lines, out) == ["ok"] * len(lines)
 
 
+def with_redundant_edges(line):
+    """Each pyramid contact with more edges spanning the same cone: twice its
+    first edge (a repeated direction), the sum of its first two (on a facet
+    when they are neighbours, inside otherwise) and the sum of all (inside)."""
+    g = json.loads(line)
+    for c in g["contacts"]:
+        e = [[Q(str(x)) for x in v] for v in c.get("edges") or []]
+        if not e:
+            continue
+        extra = [[2 * x for x in e[0]], add(e[0], e[1]), [sum(v[d] for v in e) for d in range(3)]]
+        c["edges"] = [[str(x) for x in v] for v in e + extra]
+    return json.dumps(g)
+
+
+def test_redundant_pyramid_edges_change_neither_verdict_nor_certificate_validity():
+    # The same cones with repeated, on-facet and interior edges: the witness
+    # check's facets and the certificate's weights (the hull's fan) must
+    # leave them out and still find a strictly positive combination.
+    base = generate("random", 40, 11, "--pyramid", "4") + generate("near", 30, 12, "--pyramid", "7")
+    base += generate("degenerate", 30, 13, "--pyramid", "3")
+    lines = [with_redundant_edges(l) for l in base]
+    before, after = judged(base), judged(lines)
+    assert [json.loads(l)["force_closure"] for l in after] == [json.loads(l)["force_closure"] for l in before]
+    assert verify.verify_lines(lines, after) == ["ok"] * len(lines)
+    assert sum(json.loads(l)["force_closure"] for l in after) > 30
+
+
 # ------------------------------------------------------------ tampering
 
 def rejected(line, judged_line):
