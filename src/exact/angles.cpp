@@ -120,15 +120,9 @@ certified_angle angle_of_tan2(const mpz_class& n, const mpz_class& d) {
   if (sgn(d) == 0) return {90, ""};
   mpz_class tmp;
   const scaled_ball bn = ball_of(n, tmp), bd = ball_of(d, tmp);
-  if (const std::optional<double> c = by_balls({bn.b / bd.b, bn.e - bd.e})) return {*c, ""};
+  if (const std::optional<double> c = by_balls(bn / bd)) return {*c, ""};
   return faithful_by_mpfr([&](mpfr_t out, mpfr_rnd_t rnd) { bound_of_tan2(out, n, d, rnd); });
 }
-
-using bvec3 = std::array<dw_ball, 3>;
-[[gnu::always_inline]] inline bvec3 cross3(const bvec3& a, const bvec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-[[gnu::always_inline]] inline dw_ball dot3(const bvec3& a, const bvec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 /// The ball stage's angles, each empty when the balls do not settle it.
 struct double_angles {
@@ -176,23 +170,17 @@ double_angles angles_from_integer_balls(const planar_data& data) {
   return out;
 }
 
-/// sqrt of b 2^e (b > 0): the exponent made even first (doubling is exact).
-scaled_ball root(const scaled_ball& x) {
-  if (x.e % 2 == 0) return {sqrt(x.b), x.e / 2};
-  return {sqrt(x.b * dw_exact(2)), (x.e - 1) / 2};
-}
-
 /// The wedge's half-angle (bound_of_half_wedge's forms) in balls of the
 /// integers x, y, z, if they settle it.
 std::optional<double> half_wedge_by_balls(const mpz_class& x, const mpz_class& y, const mpz_class& z) {
   mpz_class tmp;
-  const scaled_ball sx = root(ball_of(x, tmp)), sy = root(ball_of(y, tmp)), bz = ball_of(z, tmp);
+  const scaled_ball sx = sqrt(ball_of(x, tmp)), sy = sqrt(ball_of(y, tmp)), bz = ball_of(z, tmp);
   const long dz = bz.e - sy.e;  // z at sqrt(y)'s scale
   if (dz > 2000 || dz < -2000) return std::nullopt;
   const dw_ball zb = dw_times_power_of_two(bz.b, dz);
   const scaled_ball t = sgn(z) >= 0 ? scaled_ball{sx.b / (sy.b + zb), sx.e - sy.e}
                                     : scaled_ball{(sy.b - zb) / sx.b, sy.e - sx.e};
-  return by_balls({t.b * t.b, 2 * t.e});
+  return by_balls(t * t);
 }
 
 /// Half the opening angle of the wedge between the integer directions a and

@@ -34,6 +34,7 @@
 /// test_dw_ball.cpp checks it against rationals, the caller in every
 /// rounding mode); overflow gives a non-finite ball, which decides nothing.
 
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
@@ -198,6 +199,23 @@ struct scaled_ball {
   dw_ball b;
   long e = 0;
 };
+
+inline scaled_ball operator*(const scaled_ball& x, const scaled_ball& y) { return {x.b * y.b, x.e + y.e}; }
+inline scaled_ball operator/(const scaled_ball& x, const scaled_ball& y) { return {x.b / y.b, x.e - y.e}; }
+/// sqrt of b 2^e (b clearly positive): the exponent made even first
+/// (doubling is exact).
+inline scaled_ball sqrt(const scaled_ball& x) {
+  if (x.e % 2 == 0) return {sqrt(x.b), x.e / 2};
+  return {sqrt(x.b * dw_exact(2)), (x.e - 1) / 2};
+}
+
+/// Vectors of balls in space.
+using bvec3 = std::array<dw_ball, 3>;
+[[gnu::always_inline]] inline bvec3 sub3(const bvec3& a, const bvec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+[[gnu::always_inline]] inline bvec3 cross3(const bvec3& a, const bvec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+[[gnu::always_inline]] inline dw_ball dot3(const bvec3& a, const bvec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 /// The constants of the ball type, for frame.hpp's generic code.
 inline dw_ball zero_like(const dw_ball&) { return {}; }

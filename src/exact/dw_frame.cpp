@@ -13,14 +13,6 @@ namespace concur::detail {
 
 namespace {
 
-using bvec3 = std::array<dw_ball, 3>;
-
-[[gnu::always_inline]] inline bvec3 sub3(const bvec3& a, const bvec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-[[gnu::always_inline]] inline bvec3 cross3(const bvec3& a, const bvec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-[[gnu::always_inline]] inline dw_ball dot3(const bvec3& a, const bvec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
 /// x 2^e, or `ok` cleared when |e| is beyond the balls' powers of two.
 dw_ball scaled(const dw_ball& x, long e, bool& ok) {
   if (e > 2000 || e < -2000) {
@@ -78,13 +70,6 @@ CONCUR_DW_HOT dw_setup from_doubles(const planar_data& data) {
   out.area_scale = scaled(dw_exact(1) / (uu * sqrt(kk)), 2 * a_r - iso_r - 1, ok);
   out.ok = ok;
   return out;
-}
-
-scaled_ball operator*(const scaled_ball& x, const scaled_ball& y) { return {x.b * y.b, x.e + y.e}; }
-scaled_ball operator/(const scaled_ball& x, const scaled_ball& y) { return {x.b / y.b, x.e - y.e}; }
-scaled_ball sqrt(const scaled_ball& x) {
-  if (x.e % 2 == 0) return {sqrt(x.b), x.e / 2};
-  return {sqrt(x.b * dw_exact(2)), (x.e - 1) / 2};
 }
 
 }  // namespace

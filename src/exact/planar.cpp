@@ -152,11 +152,11 @@ void angle_balls(setup_scratch& sc, const mpz_class& q, bool psi, sector_exact& 
   const nearest_rounding nearest;  // the balls' algorithms need it
   se.angle_balls = true;
   const scaled_ball c = ball_of(sc.c, sc.tmp), perp = ball_of(sc.perp, sc.tmp);
-  se.tan2_delta = {c.b * c.b / perp.b, 2 * c.e - perp.e};
+  se.tan2_delta = c * c / perp;
   if (!psi) return;
   const scaled_ball num = ball_of(sc.num, sc.tmp), qb = ball_of(q, sc.tmp), nn = ball_of(sc.nn, sc.tmp),
                     kk = ball_of(sc.kk, sc.tmp);
-  se.tan2_psi = {num.b / (qb.b * qb.b * nn.b * kk.b), num.e - 2 * qb.e - nn.e - kk.e};
+  se.tan2_psi = num / (qb * qb * nn * kk);
 }
 
 }  // namespace
