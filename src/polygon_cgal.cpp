@@ -33,12 +33,10 @@ using vec = kernel::Vector_2;
 using polygon = CGAL::Polygon_2<kernel>;
 using polygon_with_holes = CGAL::Polygon_with_holes_2<kernel>;
 
-/// z * 2^e, exactly.
+/// z * 2^e, exactly: a CORE BigFloat with no error (a dyadic rational as a
+/// BigRat made every approximation CORE takes of it a long division).
 ft scaled(const mpz_class& z, long e) {
-  mpq_class q(z);
-  if (e >= 0) mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(e));
-  else mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-e));
-  return ft(CORE::Expr(CORE::BigRat(q.get_mpq_t())));
+  return ft(CORE::Expr(CORE::BigFloat(CORE::BigInt(z.get_mpz_t()), e)));
 }
 
 /// The sectors as CGAL cones: apex and the two boundary directions, in the
