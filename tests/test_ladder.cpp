@@ -12,6 +12,7 @@
 #include <cfenv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <random>
 #include <string>
@@ -20,6 +21,7 @@
 #include <concur/generate.hpp>
 #include <concur/io.hpp>
 
+#include "exact/dw_frame.hpp"
 #include "exact/ladder.hpp"
 #include "internals.hpp"
 #include "support.hpp"
@@ -632,6 +634,47 @@ TEST(dw_ball, exact_zeros_stay_exact) {
   dw_sign(x - x, known);
   EXPECT_FALSE(known);
   EXPECT_FALSE(faithful_double(x - x));
+}
+
+TEST(dw_ball, integers_read_from_their_limbs_give_the_gmp_ball) {
+  // Integers of every length up to 1,100 bits, random and structured: runs
+  // of zeros or ones after the top 53 bits (the rest's bits below the
+  // limbs read), powers of two and their neighbours, limb boundaries.
+  std::mt19937_64 rng(31);
+  gmp_randclass gr(gmp_randinit_default);
+  gr.seed(31);
+  std::uniform_int_distribution<int> len(0, 1100), gap(0, 300), pick(0, 7);
+  std::vector<mpz_class> cases;
+  for (int b : {0, 1, 52, 53, 54, 63, 64, 65, 106, 107, 127, 128, 129, 191, 192, 193, 255, 256, 257, 320}) {
+    mpz_class p2;
+    mpz_ui_pow_ui(p2.get_mpz_t(), 2, static_cast<unsigned long>(b));
+    cases.insert(cases.end(), {p2, p2 - 1, p2 + 1, -p2, 1 - p2});
+  }
+  for (int t = 0; t < 20000; ++t) {
+    const int bits = len(rng);
+    mpz_class z = bits == 0 ? mpz_class(0) : mpz_class(gr.get_z_bits(static_cast<mp_bitcnt_t>(bits)));
+    const int kind = pick(rng);
+    if (kind == 1 || kind == 2) {  // 53 bits, a gap of zeros (or ones), then random bits
+      const int g = gap(rng), tail = len(rng) % 200;
+      mpz_class head = gr.get_z_bits(53) | (mpz_class(1) << 52), low = gr.get_z_bits(static_cast<mp_bitcnt_t>(tail));
+      z = (head << static_cast<mp_bitcnt_t>(g + tail)) + low;
+      if (kind == 2) z += ((mpz_class(1) << static_cast<mp_bitcnt_t>(g)) - 1) << static_cast<mp_bitcnt_t>(tail);
+    }
+    if (pick(rng) < 4) z = -z;
+    cases.push_back(z);
+  }
+  mpz_class tmp;
+  for (const mpz_class& z : cases) {
+    const scaled_ball a = ball_of(z, tmp), b = ball_of_by_gmp(z, tmp);
+    ASSERT_EQ(a.e, b.e) << z;
+    ASSERT_EQ(std::memcmp(&a.b, &b.b, sizeof a.b), 0) << z << ": " << a.b.hi << " " << a.b.lo << " " << a.b.r;
+    // The ball holds z 2^-e, its top word is z's top 53 bits, and the
+    // radius is about 2^-104 of it.
+    const mpq_class x = mpq_class(z) / pow2(static_cast<int>(a.e));
+    EXPECT_TRUE(encloses(a.b, x)) << z;
+    if (a.e > 0) EXPECT_LT(abs(x - mpq_class(a.b.hi)), 1) << z;
+    EXPECT_LE(a.b.r, 0x1p-103 * std::fabs(a.b.hi) + 0x1p-1059) << z;
+  }
 }
 
 TEST(dw_ball, faithful_roundings_are_faithful_for_every_real_in_the_ball) {

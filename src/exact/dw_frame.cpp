@@ -4,6 +4,7 @@
 
 #include <gmpxx.h>
 
+#include <cstdint>
 #include <cstdlib>
 
 #include "exact/planar.hpp"
@@ -74,9 +75,7 @@ CONCUR_DW_HOT dw_setup from_doubles(const planar_data& data) {
 
 }  // namespace
 
-/// z as a ball: its top 53 bits h (exact), then the rest's top 53 bits l
-/// (truncated: within 2^-52 |l|); h + l normalised by Fast2Sum, exact.
-scaled_ball ball_of(const mpz_class& z, mpz_class& tmp) {
+scaled_ball ball_of_by_gmp(const mpz_class& z, mpz_class& tmp) {
   const long bits = sgn(z) == 0 ? 0 : static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2));
   if (bits <= 53) return {dw_exact(mpz_get_d(z.get_mpz_t())), 0};
   const long e = bits - 53;
@@ -92,6 +91,58 @@ scaled_ball ball_of(const mpz_class& z, mpz_class& tmp) {
   out.b.r = std::fabs(l) * 0x1p-52 + 0x1p-1060;
   out.e = e;
   return out;
+}
+
+/// z as a ball: its top 53 bits h (exact), then the rest's top 53 bits l
+/// (truncated: within 2^-52 |l|); h + l normalised by Fast2Sum, exact.
+/// The bits come from z's top limbs: the window w2 w1 w0 holds the top 192
+/// bits of |z| (GMP's limbs are 64 bits here), h is its first 53, and l
+/// the first 53 bits of the rest when they lie inside the window (or the
+/// window holds every bit of z); otherwise, and for other limb layouts,
+/// GMP's calls (ball_of_by_gmp), which give the same ball.
+scaled_ball ball_of(const mpz_class& z, mpz_class& tmp) {
+  if constexpr (sizeof(mp_limb_t) != 8 || GMP_NAIL_BITS != 0) {
+    return ball_of_by_gmp(z, tmp);
+  } else {
+    const mpz_srcptr p = z.get_mpz_t();
+    const long n = std::labs(static_cast<long>(p->_mp_size));
+    if (n == 0) return {};
+    const mp_limb_t* d = p->_mp_d;
+    const int lead = __builtin_clzll(d[n - 1]);
+    const long bits = 64 * n - lead;
+    if (bits <= 53) return {dw_exact(mpz_get_d(p)), 0};
+    auto limb = [&](long i) -> std::uint64_t { return i >= 0 ? d[i] : 0; };
+    auto shifted = [&](long i) -> std::uint64_t {  // limb i moved up by `lead`, the next one's top below
+      return lead == 0 ? limb(i) : (limb(i) << lead) | (limb(i - 1) >> (64 - lead));
+    };
+    const std::uint64_t w2 = shifted(n - 1), w1 = shifted(n - 2), w0 = shifted(n - 3);
+    const bool complete = bits <= 192;  // no bit of z below the window
+    const std::uint64_t h_bits = w2 >> 11;
+    // The rest: window bits 138..0, r_hi its bits 138..64.
+    using u128 = unsigned __int128;
+    const u128 r_hi = (static_cast<u128>(w2 & 0x7ff) << 64) | w1;
+    const std::uint64_t r_top = static_cast<std::uint64_t>(r_hi >> 64), r_mid = static_cast<std::uint64_t>(r_hi);
+    const int top = r_top != 0   ? 128 + 63 - __builtin_clzll(r_top)
+                    : r_mid != 0 ? 64 + 63 - __builtin_clzll(r_mid)
+                    : w0 != 0    ? 63 - __builtin_clzll(w0)
+                                 : -1;  // the rest's leading bit in the window
+    if (!complete && top < 52) return ball_of_by_gmp(z, tmp);  // the rest's 53 bits reach below the window
+    const double sign = p->_mp_size < 0 ? -1.0 : 1.0;
+    double l = 0;  // +0 for a rest of 0, as mpz_get_d_2exp gives
+    if (top >= 0) {
+      const int shift = top >= 52 ? top - 52 : 0;  // window bit of l's last bit
+      const std::uint64_t l_bits =
+          shift >= 64 ? static_cast<std::uint64_t>(r_hi >> (shift - 64))
+                      : static_cast<std::uint64_t>((((r_hi << 64) | w0) >> shift)) & ((std::uint64_t{1} << 53) - 1);
+      // Window bit 139 is h's last bit, worth 2^e: l is the rest over 2^e.
+      l = sign * std::ldexp(static_cast<double>(l_bits), shift - 139);
+    }
+    scaled_ball out;
+    double_word_detail::fast_two_sum(sign * static_cast<double>(h_bits), l, out.b.hi, out.b.lo);
+    out.b.r = std::fabs(l) * 0x1p-52 + 0x1p-1060;
+    out.e = bits - 53;
+    return out;
+  }
 }
 
 namespace {

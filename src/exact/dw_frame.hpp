@@ -33,7 +33,11 @@ struct dw_setup {
 
 /// z as a ball at its own scale (tmp: scratch): its top 53 bits, then the
 /// top 53 bits of the rest, within 2^-104 of z relatively.
+/// Read from z's limbs; equal to ball_of_by_gmp's.
 scaled_ball ball_of(const mpz_class& z, mpz_class& tmp);
+/// The same ball by GMP's integer calls (shifts, a subtraction,
+/// mpz_get_d_2exp): ball_of's fallback, and its reference in the tests.
+scaled_ball ball_of_by_gmp(const mpz_class& z, mpz_class& tmp);
 
 /// The frame and map of `data` (whose inputs are `in`).  Rounding: sets
 /// its own (to nearest).
