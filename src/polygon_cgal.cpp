@@ -33,10 +33,31 @@ using vec = kernel::Vector_2;
 using polygon = CGAL::Polygon_2<kernel>;
 using polygon_with_holes = CGAL::Polygon_with_holes_2<kernel>;
 
-/// z * 2^e, exactly: a CORE BigFloat with no error (a dyadic rational as a
-/// BigRat made every approximation CORE takes of it a long division).
+/// The lazy number z 2^e: its interval from concur's enclosure (field.hpp),
+/// its CORE value, an error-free BigFloat, built only when an exact
+/// evaluation asks for it (most grasps never do).  The rep follows CGAL
+/// 5.5's own constants (Lazy_exact_Cst in CGAL/Lazy_exact_nt.h).
+struct dyadic_constant final : public CGAL::Lazy_exact_nt_rep<CORE::Expr> {
+  dyadic_constant(const mpz_class& z, long e, const CGAL::Interval_nt<false>& i)
+      : CGAL::Lazy_exact_nt_rep<CORE::Expr>(i), z_(z), e_(e) {}
+  void update_exact() const override {
+    auto* pet = new Indirect(CORE::Expr(CORE::BigFloat(CORE::BigInt(z_.get_mpz_t()), e_)));
+    this->keep_at(pet);
+    this->set_ptr(pet);
+  }
+
+ private:
+  mpz_class z_;
+  long e_;
+};
+
+/// z * 2^e, exactly.
 ft scaled(const mpz_class& z, long e) {
-  return ft(CORE::Expr(CORE::BigFloat(CORE::BigInt(z.get_mpz_t()), e)));
+  const std::pair<double, double> i = [&] {
+    const CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // enclose's rounding
+    return enclose(z, e);
+  }();
+  return ft(new dyadic_constant(z, e, CGAL::Interval_nt<false>(i.first, i.second)));
 }
 
 /// The sectors as CGAL cones: apex and the two boundary directions, in the
@@ -47,14 +68,35 @@ struct cone {
   vec minus, plus;
 };
 
-std::array<cone, 3> cones(const prepared& pr) {
+/// Where the cones are moved to: (11/16, 13/16) 2^t, 2^t at least the
+/// apexes' largest coordinate.  The frame puts apex 1 at the origin and
+/// apex 2 on the x axis, so that many of the sweep's points had a
+/// coordinate exactly 0 or next to it, whose interval CORE can only give
+/// after proving its sign (root bounds): translated, the Boolean
+/// intersection is the same set moved, and such coordinates are rare.
+std::array<long, 2> offset_of(const prepared& pr, long& t) {
+  t = 0;
+  for (int i = 0; i < 3; ++i)
+    for (const mpz_class& z : pr.data().apex(i))
+      if (sgn(z) != 0) t = std::max(t, static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2)));
+  t -= pr.apex_exponent() + 4;  // the offset's numerators 11 and 13 are over 2^4
+  return {11, 13};
+}
+
+std::array<cone, 3> cones(const prepared& pr, std::array<double, 2>* moved = nullptr) {
+  long t = 0;
+  const std::array<long, 2> off = offset_of(pr, t);
+  const long a = pr.apex_exponent();
+  const std::array<ft, 2> shift = {scaled(mpz_class(off[0]), t), scaled(mpz_class(off[1]), t)};
+  if (moved) *moved = {std::ldexp(static_cast<double>(off[0]), static_cast<int>(t)), std::ldexp(static_cast<double>(off[1]), static_cast<int>(t))};
   std::array<cone, 3> c;
   for (int i = 0; i < 3; ++i) {
     const sector_exact& s = pr.data().exact_sector(i);  // with its integer data
-    const long g = pr.data().direction_exponent(i), h = pr.data().radicand_exponent(i), a = pr.apex_exponent();
+    const long g = pr.data().direction_exponent(i), h = pr.data().radicand_exponent(i);
     const ft root = CGAL::sqrt(scaled(s.d, -2 * h));
     const vec sv(scaled(s.s[0], -g), scaled(s.s[1], -g)), wv(scaled(s.w[0], h - g), scaled(s.w[1], h - g));
-    c[i] = {point(scaled(pr.data().apex(i)[0], -a), scaled(pr.data().apex(i)[1], -a)), sv - root * wv, sv + root * wv};
+    c[i] = {point(scaled(pr.data().apex(i)[0], -a) + shift[0], scaled(pr.data().apex(i)[1], -a) + shift[1]),
+            sv - root * wv, sv + root * wv};
   }
   return c;
 }
@@ -102,7 +144,8 @@ bool cgal_frame_fits(const prepared& pr) {
 }
 
 cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& lambda, bool with_triangle) {
-  const auto c = cones(pr);
+  std::array<double, 2> moved;
+  const auto c = cones(pr, &moved);
   // One sweep over all the clipped sectors (Polygon_set_2's multi-way
   // intersection): far cheaper than pairwise intersections, whose results
   // would feed constructed points into the next sweep.
@@ -123,7 +166,7 @@ cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& l
   const polygon& boundary = result.front().outer_boundary();
   out.nonempty = true;
   for (auto v = boundary.vertices_begin(); v != boundary.vertices_end(); ++v)
-    out.vertices.push_back({CGAL::to_double(v->x()), CGAL::to_double(v->y())});
+    out.vertices.push_back({CGAL::to_double(v->x()) - moved[0], CGAL::to_double(v->y()) - moved[1]});
   return out;
 }
 
