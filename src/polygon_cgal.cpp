@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <climits>
 #include <iterator>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "cgal_reference.hpp"
@@ -33,40 +35,39 @@ using vec = kernel::Vector_2;
 using polygon = CGAL::Polygon_2<kernel>;
 using polygon_with_holes = CGAL::Polygon_with_holes_2<kernel>;
 
-/// The lazy number z 2^e: its interval from concur's enclosure (field.hpp),
-/// its CORE value, an error-free BigFloat, built only when an exact
-/// evaluation asks for it (most grasps never do).  The rep follows CGAL
-/// 5.5's own constants (Lazy_exact_Cst in CGAL/Lazy_exact_nt.h).
-struct dyadic_constant final : public CGAL::Lazy_exact_nt_rep<CORE::Expr> {
-  dyadic_constant(const mpz_class& z, long e, const CGAL::Interval_nt<false>& i)
-      : CGAL::Lazy_exact_nt_rep<CORE::Expr>(i), z_(z), e_(e) {}
+/// z 2^e.
+struct dyadic {
+  mpz_class z;
+  long e = 0;
+};
+
+CORE::Expr core_of(const dyadic& x) { return CORE::Expr(CORE::BigFloat(CORE::BigInt(x.z.get_mpz_t()), x.e)); }
+
+CGAL::Interval_nt<false> interval_of(const dyadic& x) {
+  const CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // enclose's rounding
+  const std::pair<double, double> i = enclose(x.z, x.e);
+  return {i.first, i.second};
+}
+
+/// A lazy constant z 2^e: its interval from concur's enclosure (field.hpp,
+/// as tight as CORE's), its CORE value, an error-free BigFloat, built only
+/// when an exact evaluation asks for it (most grasps never do).  The reps
+/// here follow CGAL 5.5's own constants (Lazy_exact_Cst in
+/// CGAL/Lazy_exact_nt.h).
+struct dyadic_number final : public CGAL::Lazy_exact_nt_rep<CORE::Expr> {
+  explicit dyadic_number(dyadic a) : Lazy_exact_nt_rep(interval_of(a)), a_(std::move(a)) {}
   void update_exact() const override {
-    auto* pet = new Indirect(CORE::Expr(CORE::BigFloat(CORE::BigInt(z_.get_mpz_t()), e_)));
+    auto* pet = new Indirect(core_of(a_));
     this->keep_at(pet);
     this->set_ptr(pet);
   }
 
  private:
-  mpz_class z_;
-  long e_;
+  dyadic a_;
 };
 
 /// z * 2^e, exactly.
-ft scaled(const mpz_class& z, long e) {
-  const std::pair<double, double> i = [&] {
-    const CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // enclose's rounding
-    return enclose(z, e);
-  }();
-  return ft(new dyadic_constant(z, e, CGAL::Interval_nt<false>(i.first, i.second)));
-}
-
-/// The sectors as CGAL cones: apex and the two boundary directions, in the
-/// interval frame's power-of-two scaling (so that every approximation the lazy
-/// kernel keeps is finite).
-struct cone {
-  point apex;
-  vec minus, plus;
-};
+ft scaled(const mpz_class& z, long e) { return ft(new dyadic_number(dyadic{z, e})); }
 
 /// Where the cones are moved to: (11/16, 13/16) 2^t, 2^t at least the
 /// apexes' largest coordinate.  The frame puts apex 1 at the origin and
@@ -74,38 +75,123 @@ struct cone {
 /// coordinate exactly 0 or next to it, whose interval CORE can only give
 /// after proving its sign (root bounds): translated, the Boolean
 /// intersection is the same set moved, and such coordinates are rare.
-std::array<long, 2> offset_of(const prepared& pr, long& t) {
-  t = 0;
+struct frame_offset {
+  std::array<long, 2> numerator = {11, 13};
+  long t = 0;  // the offset is numerator 2^t
+  std::array<double, 2> approx() const {
+    return {std::ldexp(static_cast<double>(numerator[0]), static_cast<int>(t)),
+            std::ldexp(static_cast<double>(numerator[1]), static_cast<int>(t))};
+  }
+};
+
+frame_offset offset_of(const prepared& pr) {
+  frame_offset o;
   for (int i = 0; i < 3; ++i)
     for (const mpz_class& z : pr.data().apex(i))
-      if (sgn(z) != 0) t = std::max(t, static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2)));
-  t -= pr.apex_exponent() + 4;  // the offset's numerators 11 and 13 are over 2^4
-  return {11, 13};
+      if (sgn(z) != 0) o.t = std::max(o.t, static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2)));
+  o.t -= pr.apex_exponent() + 4;  // the numerators 11 and 13 are below 2^4
+  return o;
 }
 
-std::array<cone, 3> cones(const prepared& pr, std::array<double, 2>* moved = nullptr) {
-  long t = 0;
-  const std::array<long, 2> off = offset_of(pr, t);
-  const long a = pr.apex_exponent();
-  const std::array<ft, 2> shift = {scaled(mpz_class(off[0]), t), scaled(mpz_class(off[1]), t)};
-  if (moved) *moved = {std::ldexp(static_cast<double>(off[0]), static_cast<int>(t)), std::ldexp(static_cast<double>(off[1]), static_cast<int>(t))};
+/// Contact i's apex moved by the offset, coordinate c, as one dyadic.
+dyadic moved_apex(const prepared& pr, const frame_offset& o, int i, int c) {
+  const long ea = -pr.apex_exponent(), e = std::min(ea, o.t);
+  mpz_class z = pr.data().apex(i)[static_cast<std::size_t>(c)], add = o.numerator[static_cast<std::size_t>(c)];
+  mpz_mul_2exp(z.get_mpz_t(), z.get_mpz_t(), static_cast<mp_bitcnt_t>(ea - e));
+  mpz_mul_2exp(add.get_mpz_t(), add.get_mpz_t(), static_cast<mp_bitcnt_t>(o.t - e));
+  return {z + add, e};
+}
+
+/// The sectors as CGAL cones: apex and the two boundary directions, in the
+/// interval frame's power-of-two scaling (so that every approximation the lazy
+/// kernel keeps is finite), moved by the offset.
+struct cone {
+  point apex;
+  vec minus, plus;
+};
+
+std::array<cone, 3> cones(const prepared& pr) {
+  const frame_offset o = offset_of(pr);
   std::array<cone, 3> c;
   for (int i = 0; i < 3; ++i) {
     const sector_exact& s = pr.data().exact_sector(i);  // with its integer data
     const long g = pr.data().direction_exponent(i), h = pr.data().radicand_exponent(i);
     const ft root = CGAL::sqrt(scaled(s.d, -2 * h));
     const vec sv(scaled(s.s[0], -g), scaled(s.s[1], -g)), wv(scaled(s.w[0], h - g), scaled(s.w[1], h - g));
-    c[i] = {point(scaled(pr.data().apex(i)[0], -a) + shift[0], scaled(pr.data().apex(i)[1], -a) + shift[1]),
+    c[i] = {point(ft(new dyadic_number(moved_apex(pr, o, i, 0))), ft(new dyadic_number(moved_apex(pr, o, i, 1)))),
             sv - root * wv, sv + root * wv};
   }
   return c;
 }
 
-polygon clip_triangle(const cone& c, const ft& lambda) {
+/// One sector's numbers for its clipping triangle, shared by the lazy
+/// numbers of its vertices: the moved apex a, S, W and D (dyadics), and
+/// their enclosures (sqrt(D) W for W).
+struct clip_inputs {
+  std::array<dyadic, 2> a, s, w;
+  dyadic d;
+  std::array<CGAL::Interval_nt<false>, 2> a_i, s_i, root_w_i;
+};
+
+/// A clipping vertex's coordinate c, a + lambda (s + side sqrt(d) w), as one
+/// lazy number: where CGAL's DAG of the expression had a node per
+/// operation, each of which costs a std::call_once and a conversion of its
+/// CORE value back to an interval when an exact evaluation reaches it.  Its
+/// interval is kept then (an enclosure still).
+struct clip_coordinate final : public CGAL::Lazy_exact_nt_rep<CORE::Expr> {
+  clip_coordinate(std::shared_ptr<const clip_inputs> in, int c, int side, double lambda,
+                  const CGAL::Interval_nt<false>& i)
+      : Lazy_exact_nt_rep(i), in_(std::move(in)), c_(static_cast<std::size_t>(c)), side_(side), lambda_(lambda) {}
+  void update_exact() const override {
+    const clip_inputs& in = *in_;
+    const CORE::Expr root = CORE::sqrt(core_of(in.d)) * core_of(in.w[c_]), s = core_of(in.s[c_]);
+    auto* pet = new Indirect(core_of(in.a[c_]) + CORE::Expr(lambda_) * (side_ > 0 ? s + root : s - root));
+    this->keep_at(pet);
+    this->set_ptr(pet);
+  }
+
+ private:
+  std::shared_ptr<const clip_inputs> in_;
+  std::size_t c_;
+  int side_;
+  double lambda_;
+};
+
+/// Sector i clipped to the triangle (r_i, r_i + lambda d-, r_i + lambda d+).
+polygon clip_triangle(const prepared& pr, const frame_offset& o, int i, double lambda) {
+  const sector_exact& se = pr.data().exact_sector(i);
+  const long g = pr.data().direction_exponent(i), h = pr.data().radicand_exponent(i);
+  auto in = std::make_shared<clip_inputs>();
+  in->d = {se.d, -2 * h};
+  const CGAL::Interval_nt<false> d_i = interval_of(in->d);
+  for (std::size_t c = 0; c < 2; ++c) {
+    in->a[c] = moved_apex(pr, o, i, static_cast<int>(c));
+    in->s[c] = {se.s[c], -g};
+    in->w[c] = {se.w[c], h - g};
+    in->a_i[c] = interval_of(in->a[c]);
+    in->s_i[c] = interval_of(in->s[c]);
+    in->root_w_i[c] = interval_of(in->w[c]);
+  }
+  std::array<std::array<CGAL::Interval_nt<false>, 2>, 2> ends;  // [side][c]: a + lambda (s -+ sqrt(d) w)
+  {
+    // Interval_nt<false> needs the rounding mode upward (its sqrt leaves it
+    // so): set here and restored.
+    const CGAL::Protect_FPU_rounding<true> upward;
+    const CGAL::Interval_nt<false> root = CGAL::sqrt(d_i);
+    for (std::size_t c = 0; c < 2; ++c) {
+      in->root_w_i[c] = root * in->root_w_i[c];
+      ends[0][c] = in->a_i[c] + lambda * (in->s_i[c] - in->root_w_i[c]);
+      ends[1][c] = in->a_i[c] + lambda * (in->s_i[c] + in->root_w_i[c]);
+    }
+  }
+  std::shared_ptr<const clip_inputs> shared = std::move(in);
+  auto coordinate = [&](std::size_t c, int side) {
+    if (side == 0) return ft(new dyadic_number(shared->a[c]));
+    return ft(new clip_coordinate(shared, static_cast<int>(c), side, lambda, ends[side > 0 ? 1 : 0][c]));
+  };
   polygon p;
-  p.push_back(c.apex);
-  p.push_back(c.apex + lambda * c.minus);
-  p.push_back(c.apex + lambda * c.plus);  // counter-clockwise: cross(d-, d+) > 0
+  for (const int side : {0, -1, +1})  // counter-clockwise: cross(d-, d+) > 0
+    p.push_back(point(coordinate(0, side), coordinate(1, side)));
   return p;
 }
 
@@ -144,17 +230,19 @@ bool cgal_frame_fits(const prepared& pr) {
 }
 
 cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& lambda, bool with_triangle) {
-  std::array<double, 2> moved;
-  const auto c = cones(pr, &moved);
+  const frame_offset o = offset_of(pr);
+  const std::array<double, 2> moved = o.approx();
   // One sweep over all the clipped sectors (Polygon_set_2's multi-way
   // intersection): far cheaper than pairwise intersections, whose results
   // would feed constructed points into the next sweep.
   CGAL::Polygon_set_2<kernel> set;
-  set.insert(clip_triangle(c[0], ft(lambda[0])));
-  std::vector<polygon> rest = {clip_triangle(c[1], ft(lambda[1])), clip_triangle(c[2], ft(lambda[2]))};
+  std::array<polygon, 3> clipped;
+  for (int i = 0; i < 3; ++i) clipped[static_cast<std::size_t>(i)] = clip_triangle(pr, o, i, lambda[static_cast<std::size_t>(i)]);
+  set.insert(clipped[0]);
+  std::vector<polygon> rest = {clipped[1], clipped[2]};
   if (with_triangle) {
     polygon contact;
-    for (int i = 0; i < 3; ++i) contact.push_back(c[i].apex);  // counter-clockwise by the choice of K
+    for (int i = 0; i < 3; ++i) contact.push_back(clipped[static_cast<std::size_t>(i)][0]);  // the apexes, counter-clockwise by the choice of K
     rest.push_back(contact);
   }
   set.intersection(rest.begin(), rest.end());
