@@ -6,6 +6,7 @@
 #include <mpfr.h>
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
@@ -100,16 +101,19 @@ CONCUR_DW_HOT std::optional<double> by_double_words(const prepared& pr, const re
   const nearest_rounding nearest;
   const std::size_t n = order.size();
   if (n < 3) return std::nullopt;
-  std::vector<vec2<dw_ball>> p;
-  p.reserve(n);
-  for (std::size_t i : order) p.push_back(pr.dw_point(r.vertices[i]));
+  // The points stay in dw_point's cache (a polygon of at most nine lines
+  // has at most nine vertices): pointers to them, without an allocation.
+  constexpr std::size_t most = 9;
+  if (n > most) return std::nullopt;  // (not reached: T ∩ triangle has nine lines)
+  std::array<const vec2<dw_ball>*, most> p;
+  for (std::size_t k = 0; k < n; ++k) p[k] = &pr.dw_point(r.vertices[order[k]]);
   bool known = false;
   for (std::size_t k = 0; k < n && !turns_proved; ++k) {
-    const dw_ball turn = cross(p[(k + 1) % n] - p[k], p[(k + 2) % n] - p[(k + 1) % n]);
+    const dw_ball turn = cross(*p[(k + 1) % n] - *p[k], *p[(k + 2) % n] - *p[(k + 1) % n]);
     if (dw_sign(turn, known) <= 0 || !known) return std::nullopt;
   }
   dw_ball twice;
-  for (std::size_t k = 1; k + 1 < n; ++k) twice = twice + cross(p[k] - p[0], p[k + 1] - p[0]);
+  for (std::size_t k = 1; k + 1 < n; ++k) twice = twice + cross(*p[k] - *p[0], *p[k + 1] - *p[0]);
   return faithful_double(twice * s->area_scale);
 }
 
@@ -315,19 +319,12 @@ interval_map map_of(const prepared& pr) {
 std::optional<std::array<double, 3>> vertex_by_doubles(const interval_map& m, const std::optional<vec2<interval>>& at) {
   if (!at) return std::nullopt;
   const interval &x = at->x, &y = at->y;
-  std::array<interval, 3> c;
-  double bound = 0;
-  for (int d = 0; d < 3; ++d) {
-    c[d] = m.origin[d] + x * m.u[d] + y * m.v[d];
-    bound = std::max({bound, std::fabs(c[d].inf()), std::fabs(c[d].sup()), std::fabs(m.origin[d].inf()),
-                      std::fabs(m.origin[d].sup())});
-  }
-  if (!std::isfinite(bound)) return std::nullopt;
   std::array<double, 3> out;
   for (int d = 0; d < 3; ++d) {
-    const std::optional<double> x = faithful_in(c[d].inf(), c[d].sup());
-    if (!x) return std::nullopt;
-    out[d] = *x;
+    const interval c = m.origin[d] + x * m.u[d] + y * m.v[d];
+    const std::optional<double> rounded = faithful_in(c.inf(), c.sup());  // nothing for an infinite or NaN end
+    if (!rounded) return std::nullopt;
+    out[d] = *rounded;
   }
   return out;
 }
