@@ -70,8 +70,8 @@ struct dyadic_number final : public CGAL::Lazy_exact_nt_rep<CORE::Expr> {
 ft scaled(const mpz_class& z, long e) { return ft(new dyadic_number(dyadic{z, e})); }
 
 /// Where the cones are moved to: (11/16, 13/16) 2^t, 2^t at least the
-/// apexes' largest coordinate.  The frame puts apex 1 at the origin and
-/// apex 2 on the x axis, so that many of the sweep's points had a
+/// apexes' largest coordinate.  The frame puts C1 at the origin and C2 on
+/// the x axis, so that many of the sweep's points had a
 /// coordinate exactly 0 or next to it, whose interval CORE can only give
 /// after proving its sign (root bounds): translated, the Boolean
 /// intersection is the same set moved, and such coordinates are rare.
@@ -104,7 +104,8 @@ dyadic moved_apex(const prepared& pr, const frame_offset& o, int i, int c) {
 
 /// The sectors as CGAL cones: apex and the two boundary directions, in the
 /// interval frame's power-of-two scaling (so that every approximation the lazy
-/// kernel keeps is finite), moved by the offset.
+/// kernel keeps is finite), moved by the offset: cgal_criterion_counts' (the
+/// Boolean polygon builds its clipping triangles itself, below).
 struct cone {
   point apex;
   vec minus, plus;
