@@ -50,7 +50,7 @@ struct integer_map : integer_axes {
 
 integer_map integer_map_of(const prepared& pr) {
   integer_map m;
-  static_cast<integer_axes&>(m) = integer_axes_of(input_of(pr.source()));  // GMP integers, no rational temporaries
+  static_cast<integer_axes&>(m) = pr.data().axes();  // GMP integers, kept by the integer setup
   m.iso = pr.data().iso();
   return m;
 }

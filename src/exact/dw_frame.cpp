@@ -176,7 +176,7 @@ CONCUR_DW_HOT dw_setup from_integers(const planar_data& data, const planar_input
   }
   // r_1 + x 2^a u / (|u|^2 L 2^iso) + y 2^a v / (|v|^2 L) (area.cpp's
   // integer map), the area 2^(2a - 1 - iso) / (L^2 |u|^2 |K|).
-  const integer_axes ax = integer_axes_of(in);
+  const integer_axes& ax = data.axes();
   const long iso = data.iso();
   const scaled_ball l = ball(ax.l), uu = ball(ax.uu), vv = ball(ax.vv), kk = ball(ax.kk);
   for (int d = 0; d < 3; ++d) {

@@ -196,7 +196,22 @@ integer_axes integer_axes_of(const planar_input& in) {
   return a;
 }
 
+const integer_axes& planar_data::axes() const {
+  if (!axes_) axes_ = integer_axes_of(input_);
+  return *axes_;
+}
+
 void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
+  // The axes as integer_axes_of computes them, from the scratch's values.
+  auto self_axes = [this](const setup_scratch& sc) {
+    integer_axes& a = axes_.emplace();
+    a.l = sc.scale;
+    a.u = sc.u;
+    a.v = sc.v;
+    a.kk = sc.kk;
+    a.uu = sc.uu;
+    a.vv = sc.vv;
+  };
   const bool full = emb != nullptr;
   setup_scratch& sc = scratch();
   integer_positions(g, sc);
@@ -208,6 +223,7 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
   dot_into(sc.kk, k, k);
   dot_into(sc.uu, u, u);
   dot_into(sc.vv, v, v);
+  if (!axes_) self_axes(sc);
   // |v| = |K| |u|: scale the first axis by 2^iso ~ |K| so that both coordinates
   // have the same magnitude (a positive diagonal map: no sign changes), or the
   // intervals of the second would swamp the first.

@@ -24,6 +24,7 @@
 #include <gmpxx.h>
 
 #include <array>
+#include <optional>
 #include <memory>
 #include <vector>
 
@@ -149,6 +150,9 @@ class planar_data {
     std::array<long, 3> g_r{};
   };
   const double_inputs& doubles() const { return *doubles_; }
+  /// The integer setup's axes of this grasp (integer_axes_of), kept when the
+  /// integer setup ran, else computed on first use.
+  const integer_axes& axes() const;
 
  private:
   // Two setups.  Inputs that are all doubles of moderate exponent: the
@@ -174,6 +178,7 @@ class planar_data {
   mutable std::array<sector_exact, 3> sectors_;
   mutable std::array<std::array<mpz_class, 2>, 3> apex_;
   mutable bool rational_ = false;
+  mutable std::optional<integer_axes> axes_;  ///< axes()'
   /// Sector i's tie level waits for the integers (the double setup could not
   /// settle its exponents).
   mutable std::array<bool, 3> tie_pending_{};
