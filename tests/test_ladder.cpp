@@ -674,6 +674,20 @@ TEST(dw_ball, integers_read_from_their_limbs_give_the_gmp_ball) {
     EXPECT_TRUE(encloses(a.b, x)) << z;
     if (a.e > 0) EXPECT_LT(abs(x - mpq_class(a.b.hi)), 1) << z;
     EXPECT_LE(a.b.r, 0x1p-103 * std::fabs(a.b.hi) + 0x1p-1059) << z;
+    // enclose (field.hpp, also read from the limbs): z 2^shift between its
+    // ends, which are one double or two neighbours.
+    for (const long shift : {0L, -40L, 25L}) {
+      if (sgn(z) != 0 && static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2)) + shift > 1000) continue;  // beyond binary64
+      const std::pair<double, double> i = [&] {
+        const nearest_rounding nearest;
+        return enclose(z, shift);
+      }();
+      const mpq_class v = mpq_class(z) * pow2(static_cast<int>(shift));
+      ASSERT_LE(mpq_class(i.first), v) << z << " " << shift;
+      ASSERT_GE(mpq_class(i.second), v) << z << " " << shift;
+      EXPECT_TRUE(i.first == i.second ? mpq_class(i.first) == v : std::nextafter(i.first, HUGE_VAL) == i.second)
+          << z << " " << shift;
+    }
   }
 }
 

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <limits>
 
 #include <cassert>
@@ -89,9 +91,27 @@ std::pair<double, double> enclose(const mpz_class& z, long shift) {
   const int s = sgn(z);
   if (s == 0) return {0.0, 0.0};
   long e = 0;
-  const double t = std::fabs(mpz_get_d_2exp(&e, z.get_mpz_t()));
-  const long bits = static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2));
-  const bool exact = bits <= 53 || static_cast<long>(mpz_scan1(z.get_mpz_t(), 0)) >= bits - 53;
+  double t = 0;
+  bool exact = false;
+  if constexpr (sizeof(mp_limb_t) == 8 && GMP_NAIL_BITS == 0) {
+    // From the limbs: the top 64 bits w of |z|, t its first 53, and whether
+    // any bit below them is set (the rest of w, of the next limb, of the others).
+    const mpz_srcptr p = z.get_mpz_t();
+    const long n = std::labs(static_cast<long>(p->_mp_size));
+    const mp_limb_t* d = p->_mp_d;
+    const int lead = __builtin_clzll(d[n - 1]);
+    const std::uint64_t below = n >= 2 ? d[n - 2] : 0;
+    const std::uint64_t w = lead == 0 ? d[n - 1] : (d[n - 1] << lead) | (below >> (64 - lead));
+    bool sticky = (w & 0x7ff) != 0 || (lead == 0 ? below != 0 : (below << lead) != 0);
+    for (long i = 0; i + 2 < n && !sticky; ++i) sticky = d[i] != 0;
+    e = 64 * n - lead;
+    t = static_cast<double>(w >> 11) * 0x1p-53;  // exact: 53 bits
+    exact = !sticky;
+  } else {
+    t = std::fabs(mpz_get_d_2exp(&e, z.get_mpz_t()));
+    const long bits = static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2));
+    exact = bits <= 53 || static_cast<long>(mpz_scan1(z.get_mpz_t(), 0)) >= bits - 53;
+  }
   double lo = t, hi = exact ? t : std::nextafter(t, 2.0);  // magnitudes
   const long k = e + shift;
   constexpr long max_k = 1024, min_normal_k = -1021;  // t 2^k with t in [1/2, 1)
