@@ -10,6 +10,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -30,16 +31,24 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 /// True when the filter shows K = (r2 - r1) x (r3 - r2) non-zero (the same
 /// contact_plane_normal the exact test evaluates in rationals); false means
-/// "not shown" (the exact test decides).  mpq_get_d
-/// truncates, so |x - x~| < 2^-52 |x~| for x~ of normal size: the filter's
-/// input condition with m = |x~| (docs/math.md section 3).
+/// "not shown" (the exact test decides).  x~ is the quotient of the
+/// numerator's and the denominator's doubles (each truncated, within 2^-52
+/// relatively; the division rounds within 2^-52 in any mode), or mpq_get_d
+/// (truncated) for integers beyond 960 bits: |x - x~| < 2^-49 |x~| for x~ of
+/// normal size, the filter's input condition with m = |x~| (docs/math.md
+/// section 3).
 bool surely_not_collinear(const std::array<contact, 3>& cs) {
   using detail::filtered;
   std::array<std::array<filtered, 3>, 3> r;
+  auto approx = [](const rational& x) {
+    const mpz_srcptr n = x.get_num_mpz_t(), d = x.get_den_mpz_t();
+    if (std::abs(n->_mp_size) > 15 || std::abs(d->_mp_size) > 15) return mpq_get_d(x.get_mpq_t());
+    return mpz_get_d(n) / mpz_get_d(d);
+  };
   for (int i = 0; i < 3; ++i)
     for (int d = 0; d < 3; ++d) {
       const rational& x = cs[static_cast<std::size_t>(i)].position[static_cast<std::size_t>(d)];
-      const double v = mpq_get_d(x.get_mpq_t()), m = std::fabs(v);
+      const double v = approx(x), m = std::fabs(v);
       if (sgn(x) == 0) r[i][d] = filtered(0, 0, 0);
       else if (m >= 0x1p-60 && m <= 0x1p60) r[i][d] = filtered(v, m, 64);
       else return false;
@@ -104,20 +113,18 @@ void grasp::validate(bool canonical) {
   if (sgn(mu_) < 0) fail("mu", "friction coefficient must be >= 0, got " + to_string(mu_));
   for (int i = 0; i < 3; ++i) {
     contact& c = contacts_[static_cast<std::size_t>(i)];
-    const std::string at = "contacts[" + std::to_string(i) + "]";
+    const auto at = [i] { return "contacts[" + std::to_string(i) + "]"; };  // built only for a message
     for (int d = 0; d < 3; ++d) {
-      lowest(c.position[static_cast<std::size_t>(d)], [&] { return at + ".position[" + std::to_string(d) + "]"; });
-      lowest(c.inward_normal[static_cast<std::size_t>(d)], [&] { return at + ".normal[" + std::to_string(d) + "]"; });
+      lowest(c.position[static_cast<std::size_t>(d)], [&] { return at() + ".position[" + std::to_string(d) + "]"; });
+      lowest(c.inward_normal[static_cast<std::size_t>(d)], [&] { return at() + ".normal[" + std::to_string(d) + "]"; });
     }
-    if (is_zero(c.inward_normal))
-      fail("contacts[" + std::to_string(i) + "].normal", "inward normal must be non-zero, got " + show(c.inward_normal));
+    if (is_zero(c.inward_normal)) fail(at() + ".normal", "inward normal must be non-zero, got " + show(c.inward_normal));
     if (c.friction_coefficient) {
-      lowest(*c.friction_coefficient, [&] { return at + ".mu"; });
+      lowest(*c.friction_coefficient, [&] { return at() + ".mu"; });
       if (sgn(*c.friction_coefficient) < 0)
-        fail("contacts[" + std::to_string(i) + "].mu",
-             "friction coefficient must be >= 0, got " + to_string(*c.friction_coefficient));
+        fail(at() + ".mu", "friction coefficient must be >= 0, got " + to_string(*c.friction_coefficient));
     }
-    if (!c.edges.empty()) check_pyramid(c, at, lowest);
+    if (!c.edges.empty()) check_pyramid(c, at(), lowest);
   }
   if (!surely_not_collinear(contacts_)) check_not_collinear();
 }

@@ -24,8 +24,8 @@
 #include <gmpxx.h>
 
 #include <array>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "concur/tie_level.hpp"
