@@ -126,12 +126,10 @@ std::array<cone, 3> cones(const prepared& pr) {
 }
 
 /// One sector's numbers for its clipping triangle, shared by the lazy
-/// numbers of its vertices: the moved apex a, S, W and D (dyadics), and
-/// their enclosures (sqrt(D) W for W).
+/// numbers of its vertices: the moved apex a, S, W and D.
 struct clip_inputs {
   std::array<dyadic, 2> a, s, w;
   dyadic d;
-  std::array<CGAL::Interval_nt<false>, 2> a_i, s_i, root_w_i;
 };
 
 /// A clipping vertex's coordinate c, a + lambda (s + side sqrt(d) w), as one
@@ -165,13 +163,14 @@ polygon clip_triangle(const prepared& pr, const frame_offset& o, int i, double l
   auto in = std::make_shared<clip_inputs>();
   in->d = {se.d, -2 * h};
   const CGAL::Interval_nt<false> d_i = interval_of(in->d);
+  std::array<CGAL::Interval_nt<false>, 2> a_i, s_i, w_i;
   for (std::size_t c = 0; c < 2; ++c) {
     in->a[c] = moved_apex(pr, o, i, static_cast<int>(c));
     in->s[c] = {se.s[c], -g};
     in->w[c] = {se.w[c], h - g};
-    in->a_i[c] = interval_of(in->a[c]);
-    in->s_i[c] = interval_of(in->s[c]);
-    in->root_w_i[c] = interval_of(in->w[c]);
+    a_i[c] = interval_of(in->a[c]);
+    s_i[c] = interval_of(in->s[c]);
+    w_i[c] = interval_of(in->w[c]);
   }
   std::array<std::array<CGAL::Interval_nt<false>, 2>, 2> ends;  // [side][c]: a + lambda (s -+ sqrt(d) w)
   {
@@ -180,9 +179,9 @@ polygon clip_triangle(const prepared& pr, const frame_offset& o, int i, double l
     const CGAL::Protect_FPU_rounding<true> upward;
     const CGAL::Interval_nt<false> root = CGAL::sqrt(d_i);
     for (std::size_t c = 0; c < 2; ++c) {
-      in->root_w_i[c] = root * in->root_w_i[c];
-      ends[0][c] = in->a_i[c] + lambda * (in->s_i[c] - in->root_w_i[c]);
-      ends[1][c] = in->a_i[c] + lambda * (in->s_i[c] + in->root_w_i[c]);
+      const CGAL::Interval_nt<false> root_w = root * w_i[c];
+      ends[0][c] = a_i[c] + lambda * (s_i[c] - root_w);
+      ends[1][c] = a_i[c] + lambda * (s_i[c] + root_w);
     }
   }
   std::shared_ptr<const clip_inputs> shared = std::move(in);

@@ -183,17 +183,32 @@ std::array<angle_integers, 3> angle_integers_of(const planar_input& g) {
   return out;
 }
 
-integer_axes integer_axes_of(const planar_input& in) {
-  setup_scratch& sc = scratch();
-  integer_positions(in, sc);
+namespace {
+/// v = K x u and |K|^2, |u|^2, |v|^2 into the scratch (after integer_positions).
+void axes_into(setup_scratch& sc) {
+  cross_into(sc.v, sc.k, sc.u);
+  dot_into(sc.kk, sc.k, sc.k);
+  dot_into(sc.uu, sc.u, sc.u);
+  dot_into(sc.vv, sc.v, sc.v);
+}
+/// The axes the scratch holds after axes_into.
+integer_axes axes_in(const setup_scratch& sc) {
   integer_axes a;
   a.l = sc.scale;
   a.u = sc.u;
-  cross_into(a.v, sc.k, sc.u);
-  dot_into(a.kk, sc.k, sc.k);
-  dot_into(a.uu, a.u, a.u);
-  dot_into(a.vv, a.v, a.v);
+  a.v = sc.v;
+  a.kk = sc.kk;
+  a.uu = sc.uu;
+  a.vv = sc.vv;
   return a;
+}
+}  // namespace
+
+integer_axes integer_axes_of(const planar_input& in) {
+  setup_scratch& sc = scratch();
+  integer_positions(in, sc);
+  axes_into(sc);
+  return axes_in(sc);
 }
 
 const integer_axes& planar_data::axes() const {
@@ -202,28 +217,15 @@ const integer_axes& planar_data::axes() const {
 }
 
 void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
-  // The axes as integer_axes_of computes them, from the scratch's values.
-  auto self_axes = [this](const setup_scratch& sc) {
-    integer_axes& a = axes_.emplace();
-    a.l = sc.scale;
-    a.u = sc.u;
-    a.v = sc.v;
-    a.kk = sc.kk;
-    a.uu = sc.uu;
-    a.vv = sc.vv;
-  };
   const bool full = emb != nullptr;
   setup_scratch& sc = scratch();
   integer_positions(g, sc);
+  axes_into(sc);
+  if (!axes_) axes_ = axes_in(sc);  // kept for axes()
   const mpz_class& scale = sc.scale;
   std::array<z3, 3>& r = sc.r;
   const z3 &u = sc.u, &k = sc.k, &v = sc.v;
-  cross_into(sc.v, k, u);
   const mpz_class &kk = sc.kk, &uu = sc.uu, &vv = sc.vv;
-  dot_into(sc.kk, k, k);
-  dot_into(sc.uu, u, u);
-  dot_into(sc.vv, v, v);
-  if (!axes_) self_axes(sc);
   // |v| = |K| |u|: scale the first axis by 2^iso ~ |K| so that both coordinates
   // have the same magnitude (a positive diagonal map: no sign changes), or the
   // intervals of the second would swamp the first.

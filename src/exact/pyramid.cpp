@@ -44,6 +44,13 @@ bool same_direction(const z3& a, const z3& b) {  // parallel (in a pointed cone:
 
 namespace {
 
+/// Each edge's integer multiple (cleared of denominators).
+std::vector<z3> cleared_edges(const std::vector<std::array<mpq_class, 3>>& edges) {
+  std::vector<z3> e(edges.size());
+  for (std::size_t j = 0; j < edges.size(); ++j) e[j] = cleared(edges[j]);
+  return e;
+}
+
 /// pyramid_hull on the edges' integer multiples e (positive multiples: the
 /// same cone).
 std::vector<std::size_t> hull_of(const std::vector<z3>& e, const std::array<mpq_class, 3>& normal) {
@@ -107,15 +114,12 @@ std::vector<std::size_t> hull_of(const std::vector<z3>& e, const std::array<mpq_
 
 std::vector<std::size_t> pyramid_hull(const std::vector<std::array<mpq_class, 3>>& edges,
                                       const std::array<mpq_class, 3>& normal) {
-  std::vector<z3> e(edges.size());
-  for (std::size_t j = 0; j < edges.size(); ++j) e[j] = cleared(edges[j]);
-  return hull_of(e, normal);
+  return hull_of(cleared_edges(edges), normal);
 }
 
 std::vector<z3> pyramid_facets(const std::vector<std::array<mpq_class, 3>>& edges,
                                const std::array<mpq_class, 3>& normal) {
-  std::vector<z3> e(edges.size());
-  for (std::size_t j = 0; j < edges.size(); ++j) e[j] = cleared(edges[j]);
+  const std::vector<z3> e = cleared_edges(edges);
   const std::vector<std::size_t> hull = hull_of(e, normal);
   std::vector<z3> facets;
   for (std::size_t k = 0; k < hull.size(); ++k) facets.push_back(cross3(e[hull[k]], e[hull[(k + 1) % hull.size()]]));
@@ -126,14 +130,13 @@ void pyramid_sector(const std::vector<std::array<mpq_class, 3>>& edges, const z3
                     const z3& v, long iso, sector_exact& se) {
   const std::size_t m = edges.size();
   se.pyramid_edges = m;
-  std::vector<z3> e(m);
+  const std::vector<z3> e = cleared_edges(edges);
   std::vector<mpz_class> c(m);  // e_j . K
   bool positive = false, negative = false, zero = false;
   // A near tie: every edge on one side is within 2^-50 of the plane
   // (relative to |e| |K|), where double evaluation could not tell its side.
   bool positive_far = false, negative_far = false;
   for (std::size_t j = 0; j < m; ++j) {
-    e[j] = cleared(edges[j]);
     c[j] = dot3(e[j], k);
     const int s = sgn(c[j]);
     const bool far = 2 * bits(c[j]) + 100 >= bits(dot3(e[j], e[j])) + bits(kk);
