@@ -36,6 +36,14 @@ std::array<double, 2> approximate(const prepared& pr, const vertex& v, const hom
   }
   if (tight) return r;
   CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // MPFR below, maybe inside an upward_scope
+  // The double-word balls (prepared::dw_point, shared with the area and the
+  // printed vertices): when each quotient's ball shows its nearest double,
+  // that is the quotient correctly rounded, as below.
+  if (pr.dw()) {
+    const vec2<dw_ball>& b = pr.dw_point(v);
+    const std::optional<double> x = round_to_nearest(b.x), y = round_to_nearest(b.y);
+    if (x && y) return {*x, *y};
+  }
   if (pr.signs().ladder_pays()) {
     // The ladder's MPFR frame (the interval frame's scale, shared with the
     // signs): when both ends of a quotient round to one double, that double

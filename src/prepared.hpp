@@ -33,7 +33,16 @@ class prepared {
   /// three false, every sign exact).  `g` must outlive it.
   explicit prepared(const grasp& g, bool from_doubles = true, bool filter = true, bool ladder = true,
                     bool interval_stage = true)
-      : grasp_(g), data_(input_of(g), from_doubles, embedding_), oracle_(data_, filter, ladder, interval_stage) {}
+      : grasp_(g), data_(input_of(g), from_doubles, embedding_), oracle_(data_, filter, ladder, interval_stage) {
+    // The double-word stage of the signs reads dw()'s balls (this outlives
+    // oracle_, its member).
+    oracle_.set_ball_frame_source(
+        [](const void* self) {
+          const dw_setup* s = static_cast<const prepared*>(self)->dw();
+          return s ? &s->f : nullptr;
+        },
+        this);
+  }
   /// Not from a temporary: the lazy setup reads the grasp's numbers after
   /// construction.
   explicit prepared(const grasp&&, bool = true, bool = true, bool = true, bool = true) = delete;

@@ -294,42 +294,71 @@ std::vector<concur::grasp> ladder_grasps() {
 }  // namespace
 
 TEST(ladder, frames_enclose_the_exact_frame) {
-  // Every entry of the MPFR frame encloses the exact frame's entry scaled as
-  // the interval frame, and every double-word entry meets its input bound
-  // (|x - (h + l)| <= 2^-96 m, |x| <= m), checked in exact Q(sqrt D).
-  int entries = 0;
+  // Every entry of the MPFR frame and of the frame of double-word balls
+  // (dw_frame.hpp) encloses the exact frame's entry scaled as the interval
+  // frame, and every double-word entry made from either meets its input
+  // bound (|x - (h + l)| <= 2^-96 m, |x| <= m), checked in exact Q(sqrt D).
+  int entries = 0, from_balls = 0, integer_setup = 0, tight = 0, near_zero = 0;
   for (const auto& g : ladder_grasps()) {
     const prepared p(g);
     if (!p.all_sectors_exist()) continue;
     const planar_data& data = p.data();
     const frame<mp_interval>& mf = p.mp_frame();
-    frame<double_word> dw;
+    frame<double_word> dw, dwb;
     ASSERT_TRUE(make_double_word_frame(mf, dw));
-    auto check = [&](const mpz_class& s, const mpz_class& b, const mpz_class& d, long shift, const mp_interval& v,
-                     const double_word& w) {
-      EXPECT_GE(compare(s, b, d, shift, exact_value(v.lo())), 0);      // lo <= x
-      EXPECT_LE(compare(s, b, d, shift, exact_value(v.hi())), 0);      // x <= hi
+    const dw_setup* balls = p.dw();
+    const bool have_balls = balls && make_double_word_frame(balls->f, dwb);
+    auto input_bound = [&](const mpz_class& s, const mpz_class& b, const mpz_class& d, long shift,
+                           const double_word& w) {
       const mpq_class c = mpq_class(w.hi) + mpq_class(w.lo), err = pow2(-96) * mpq_class(w.m);
       EXPECT_GE(compare(s, b, d, shift, c - err), 0);
       EXPECT_LE(compare(s, b, d, shift, c + err), 0);
       EXPECT_GE(compare(s, b, d, shift, -mpq_class(w.m)), 0);
       EXPECT_LE(compare(s, b, d, shift, mpq_class(w.m)), 0);
       EXPECT_TRUE(w.m == 0 || w.m >= 0x1p-60);
+    };
+    auto check = [&](const mpz_class& s, const mpz_class& b, const mpz_class& d, long shift, const mp_interval& v,
+                     const double_word& w, const dw_ball* ball, const double_word* wb) {
+      EXPECT_GE(compare(s, b, d, shift, exact_value(v.lo())), 0);      // lo <= x
+      EXPECT_LE(compare(s, b, d, shift, exact_value(v.hi())), 0);      // x <= hi
+      input_bound(s, b, d, shift, w);
       ++entries;
+      if (!ball) return;
+      const mpq_class c = mpq_class(ball->hi) + mpq_class(ball->lo), r(ball->r);
+      EXPECT_GE(compare(s, b, d, shift, c - r), 0);  // the ball holds x
+      EXPECT_LE(compare(s, b, d, shift, c + r), 0);
+      input_bound(s, b, d, shift, *wb);
+      ++from_balls;
+      // In the integer setup the conjugate form keeps a direction's ball
+      // within 2^-97 however close to 0 it is.
+      if (data.from_doubles()) return;  // (the doubles' formulas: within 2^-96)
+      ++integer_setup;
+      if (ball->exact_zero() || ball->r * 0x1p97 <= std::fabs(ball->hi)) ++tight;
+      const mpq_class terms = abs(mpq_class(s)) * pow2(static_cast<int>(-shift));
+      if (!ball->exact_zero() && abs(c) < terms * pow2(-30)) ++near_zero;
     };
     for (int i = 0; i < 3; ++i) {
       const auto& a = data.apex(i);
-      check(a[0], 0, 0, data.apex_exponent(), mf.apex[i].x, dw.apex[i].x);
-      check(a[1], 0, 0, data.apex_exponent(), mf.apex[i].y, dw.apex[i].y);
+      auto ball = [&](const dw_ball& x) { return have_balls ? &x : nullptr; };
+      check(a[0], 0, 0, data.apex_exponent(), mf.apex[i].x, dw.apex[i].x, ball(balls->f.apex[i].x), &dwb.apex[i].x);
+      check(a[1], 0, 0, data.apex_exponent(), mf.apex[i].y, dw.apex[i].y, ball(balls->f.apex[i].y), &dwb.apex[i].y);
       const sector_exact& se = data.exact_sector(i);
       for (int sd = 0; sd < 2; ++sd) {
         const mpz_class bx = sd == plus ? se.w[0] : mpz_class(-se.w[0]), by = sd == plus ? se.w[1] : mpz_class(-se.w[1]);
-        check(se.s[0], bx, se.d, data.direction_exponent(i), mf.dir[i][sd].x, dw.dir[i][sd].x);
-        check(se.s[1], by, se.d, data.direction_exponent(i), mf.dir[i][sd].y, dw.dir[i][sd].y);
+        check(se.s[0], bx, se.d, data.direction_exponent(i), mf.dir[i][sd].x, dw.dir[i][sd].x,
+              ball(balls->f.dir[i][sd].x), &dwb.dir[i][sd].x);
+        check(se.s[1], by, se.d, data.direction_exponent(i), mf.dir[i][sd].y, dw.dir[i][sd].y,
+              ball(balls->f.dir[i][sd].y), &dwb.dir[i][sd].y);
       }
     }
   }
   EXPECT_GT(entries, 2500);
+  EXPECT_GT(from_balls, entries * 9 / 10);
+  // Near grasps have direction coordinates 1e-14 of their terms: their
+  // balls stay within 2^-97 all the same.
+  EXPECT_GT(near_zero, 100);
+  EXPECT_GT(integer_setup, from_balls / 2);
+  EXPECT_EQ(tight, integer_setup);
 }
 
 namespace {
@@ -719,6 +748,49 @@ TEST(dw_ball, faithful_roundings_are_faithful_for_every_real_in_the_ball) {
     }
   }
   EXPECT_GT(given, trials / 2);  // radii below 2^-56 of the value: most are decided
+}
+
+TEST(dw_ball, nearest_roundings_are_every_real_of_the_ball_rounded_to_nearest) {
+  // round_to_nearest(b) = c claims that every real of the ball rounds to c;
+  // checked by rounding its centre and both ends (rationals) to 53 bits.
+  std::mt19937_64 rng(37);
+  std::uniform_int_distribution<int> expo(-1000, 1000), rad(56, 120), pick(0, 4);
+  std::uniform_real_distribution<double> mant(0.5, 1);
+  auto rounded = [](const mpq_class& x) {
+    mpfr_t t;
+    mpfr_init2(t, 53);
+    mpfr_set_q(t, x.get_mpq_t(), MPFR_RNDN);
+    const double d = mpfr_get_d(t, MPFR_RNDN);  // exact: 53 bits, in range
+    mpfr_clear(t);
+    return d;
+  };
+  int given = 0, trials = 0, ties_refused = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    // Powers of two among the centres: their gap below is half the one above.
+    const double h = (pick(rng) == 0 ? std::ldexp(1.0, expo(rng)) : std::ldexp(mant(rng), expo(rng))) *
+                     (pick(rng) < 2 ? -1 : 1);
+    const double u = std::ldexp(1.0, std::ilogb(h) - 52);  // ulp(h), the gap above |h|
+    dw_ball b{h, 0, 0};
+    const int kind = pick(rng);
+    switch (kind) {  // low words up to half an ulp: the rounding ties themselves included
+      case 0: b.lo = 0.5 * u; break;
+      case 1: b.lo = -0.25 * u; break;  // a tie below a power of two
+      case 2: b.lo = 0.4999 * u; break;
+      default: b.lo = std::ldexp(mant(rng), std::ilogb(u) - 1 - pick(rng) * 10) * (pick(rng) < 2 ? -1 : 1); break;
+    }
+    b.r = kind < 2 && pick(rng) < 2 ? 0 : std::ldexp(std::fabs(h), -rad(rng));
+    ++trials;
+    const std::optional<double> c = round_to_nearest(b);
+    const mpq_class v = centre(b), r(b.r);
+    if (!c) {
+      if (b.r == 0 && rounded(v) != h) ++ties_refused;  // a tie that rounds away from h
+      continue;
+    }
+    ++given;
+    for (const mpq_class& x : {mpq_class(v - r), v, mpq_class(v + r)}) EXPECT_EQ(rounded(x), *c) << trial;
+  }
+  EXPECT_GT(given, trials / 3);
+  EXPECT_GT(ties_refused, 100);
 }
 
 // The balls' arctangent (dw_atan.hpp): the printed angles' second stage.

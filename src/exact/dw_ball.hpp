@@ -194,6 +194,24 @@ inline std::optional<double> faithful_double(const dw_ball& a) {
   return std::nullopt;
 }
 
+/// The real's nearest double, when the ball shows it: c = hi, when the
+/// whole ball lies strictly inside c's rounding interval (the reals within
+/// half the nearer neighbour's distance of c), so that every real of the
+/// ball rounds to c in rounding to nearest.  Exact zeros give 0.  Nothing
+/// outside [2^-1021, DBL_MAX / 2] in magnitude.
+inline std::optional<double> round_to_nearest(const dw_ball& a) {
+  if (!a.finite()) return std::nullopt;
+  if (a.exact_zero()) return 0.0;
+  const double c = a.hi, m = std::fabs(c);
+  if (!(m >= 0x1p-1021 && m <= DBL_MAX / 2)) return std::nullopt;
+  // Half the gap h = g / 2 is exact (g is a power of two above 2^-1073); the
+  // real lies within |lo| + r of c, inside (c - h, c + h) when r < h - |lo|
+  // (h - |lo| rounded at most 2^-53 up, which the factor takes back).
+  const double h = 0.5 * dw_ball_detail::gap_to_neighbours(c);
+  if (a.r < (h - std::fabs(a.lo)) * (1 - 0x1p-52)) return c;
+  return std::nullopt;
+}
+
 /// b 2^e: a ball at its own scale (an integer's, or a ratio of them).
 struct scaled_ball {
   dw_ball b;

@@ -149,6 +149,27 @@ namespace {
 
 dw_ball at(const scaled_ball& x, long extra, bool& ok) { return scaled(x.b, x.e + extra, ok); }
 
+/// Whether a direction coordinate's ball lost bits to cancellation: its
+/// radius above 2^-97 of its value (the double-word stage's inputs then
+/// lose precision, ladder.hpp).
+bool cancelled(const dw_ball& b) { return !b.exact_zero() && !(b.r * 0x1p97 <= std::fabs(b.hi)); }
+
+/// A direction coordinate x = (S - sqrt(D) W) 2^-g (or with +, `bad`) from
+/// its conjugate y = (S + sqrt(D) W) 2^-g (`good`, not cancelled) as
+/// x = (S^2 - D W^2) 2^-2g / y: the numerator exact in integers, so the
+/// ball keeps its ~2^-100 relative radius however close x is to 0.  `bad`
+/// is kept when the conjugate is no better (out of range, or y not clearly
+/// away from 0).
+void conjugate(dw_ball& bad, const dw_ball& good, const sector_exact& se, std::size_t k, long g, mpz_class& tmp) {
+  mpz_class n = se.w[k] * se.w[k];
+  if (se.d != 1) n *= se.d;
+  n = se.s[k] * se.s[k] - n;
+  const scaled_ball num = ball_of(n, tmp);
+  bool ok = true;
+  const dw_ball x = scaled(num.b / good, num.e - 2 * g, ok);
+  if (ok && x.finite() && !(x.r > bad.r)) bad = x;
+}
+
 /// From the integer data (either setup; planar.hpp says how the interval
 /// frame scales them).
 CONCUR_DW_HOT dw_setup from_integers(const planar_data& data, const planar_input& in) {
@@ -173,6 +194,12 @@ CONCUR_DW_HOT dw_setup from_integers(const planar_data& data, const planar_input
     const vec2<dw_ball> w{at(ball(se.w[0]), h - g, ok), at(ball(se.w[1]), h - g, ok)};
     const vec2<dw_ball> rw{root * w.x, root * w.y};
     out.f.dir[i] = {s - rw, s + rw};
+    for (std::size_t k = 0; k < 2; ++k) {
+      dw_ball& m = k == 0 ? out.f.dir[i][minus].x : out.f.dir[i][minus].y;
+      dw_ball& p = k == 0 ? out.f.dir[i][plus].x : out.f.dir[i][plus].y;
+      if (cancelled(m)) conjugate(m, p, se, k, g, tmp);
+      else if (cancelled(p)) conjugate(p, m, se, k, g, tmp);
+    }
   }
   // r_1 + x 2^a u / (|u|^2 L 2^iso) + y 2^a v / (|v|^2 L) (area.cpp's
   // integer map), the area 2^(2a - 1 - iso) / (L^2 |u|^2 |K|).

@@ -45,9 +45,27 @@ double_word to_input(const mp_interval& v, bool& ok) {
   return {h, l, std::nextafter(m, HUGE_VAL), 64};
 }
 
-}  // namespace
+/// The double-word input of a real x known to lie in the ball b (|x - (hi +
+/// lo)| <= r): h = hi, l = lo when |hi| >= 2^-800 (else h = l = 0, and |x| <
+/// 2^-799 + r), and m = max(|h| (1 + 2^-52), 2^97 r, 2^-60) rounded up, so
+/// |x - (h + l)| <= 2^-96 m (r <= 2^-97 m, and 2^-799 <= 2^-97 m when r is
+/// smaller), |h + l| <= |h| (1 + 2^-53) <= m and |x| <= m, as to_input's.
+/// An exact-zero ball is the exact zero it stands for (dw_ball.hpp).
+/// Rounding to nearest.
+double_word to_input(const dw_ball& b, bool& ok) {
+  if (b.exact_zero()) return {};
+  if (!b.finite() || !(std::fabs(b.hi) < 0x1p800) || !(b.r < 0x1p700)) {
+    ok = false;
+    return {};
+  }
+  double h = b.hi, l = b.lo;
+  if (!(std::fabs(h) >= 0x1p-800)) h = l = 0;
+  const double m = std::max({std::fabs(h) * (1 + 0x1p-52), b.r * 0x1p97, 0x1p-60});
+  return {h, l, std::nextafter(m, HUGE_VAL), 64};
+}
 
-bool make_double_word_frame(const frame<mp_interval>& from, frame<double_word>& out) {
+template <class T>
+bool double_word_frame_of(const frame<T>& from, frame<double_word>& out) {
   bool ok = true;
   const nearest_rounding nearest;  // the magnitudes' products
   for (int i = 0; i < 3; ++i) {
@@ -55,6 +73,16 @@ bool make_double_word_frame(const frame<mp_interval>& from, frame<double_word>& 
     for (int sd = 0; sd < 2; ++sd) out.dir[i][sd] = {to_input(from.dir[i][sd].x, ok), to_input(from.dir[i][sd].y, ok)};
   }
   return ok;
+}
+
+}  // namespace
+
+bool make_double_word_frame(const frame<dw_ball>& from, frame<double_word>& out) {
+  return double_word_frame_of(from, out);
+}
+
+bool make_double_word_frame(const frame<mp_interval>& from, frame<double_word>& out) {
+  return double_word_frame_of(from, out);
 }
 
 void make_mp_frame(const planar_data& data, frame<mp_interval>& out) {

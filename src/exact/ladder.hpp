@@ -8,6 +8,7 @@
 /// Exactness: every entry's bound is rigorous (double_word.hpp states the
 /// double-word inputs'; the MPFR intervals round outwards).
 
+#include "exact/dw_ball.hpp"
 #include "exact/frame.hpp"
 #include "exact/mp_interval.hpp"
 
@@ -30,6 +31,13 @@ void make_mp_frame(const planar_data& data, frame<mp_interval>& out);
 /// bound of double_word.hpp.  False when an entry is out of the stage's range
 /// (the stage is then skipped).
 bool make_double_word_frame(const frame<mp_interval>& from, frame<double_word>& out);
+/// The same inputs from the frame of double-word balls (dw_frame.hpp: the
+/// printed approximations' frame, the same numbers), which the grasp builds
+/// anyway and costs a fraction of the MPFR frame: a ball's centre hi + lo
+/// with m = max(|hi| (1 + 2^-52), 2^97 r, 2^-60) rounded up.  False when an
+/// entry is out of the stage's range (the caller then converts the MPFR
+/// frame).
+bool make_double_word_frame(const frame<dw_ball>& from, frame<double_word>& out);
 
 /// The sign an MPFR interval proves: +1 or -1 when it excludes zero, 0 when
 /// it is exactly {0}, else none.

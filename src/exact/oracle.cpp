@@ -40,7 +40,11 @@ const frame<double_word>* sign_oracle::double_word_frame() const {
   if (!double_word_tried_) {
     double_word_tried_ = true;
     auto f = std::make_unique<frame<double_word>>();
-    if (make_double_word_frame(*mp_frame(), *f)) double_word_ = std::move(f);
+    // From the balls when they are in range (the MPFR frame is then built
+    // only for the signs the double words leave, if any).
+    const frame<dw_ball>* balls = ball_source_ ? ball_source_(ball_context_) : nullptr;
+    if ((balls && make_double_word_frame(*balls, *f)) || make_double_word_frame(*mp_frame(), *f))
+      double_word_ = std::move(f);
   }
   return double_word_.get();
 }

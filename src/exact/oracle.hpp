@@ -35,6 +35,18 @@ class sign_oracle {
   sign_oracle(const sign_oracle&) = delete;
   sign_oracle& operator=(const sign_oracle&) = delete;
 
+  /// Where the double-word stage's inputs come from first: `source(context)`
+  /// gives the grasp's frame of double-word balls (dw_frame.hpp, the printed
+  /// approximations' frame of the same numbers, which the grasp builds
+  /// anyway), or null.  Without a source, or when its frame is null or out
+  /// of the stage's range, the inputs come from mp_frame()
+  /// (make_double_word_frame).  Set before the first sign.
+  using ball_frame_source = const frame<dw_ball>* (*)(const void* context);
+  void set_ball_frame_source(ball_frame_source source, const void* context) {
+    ball_source_ = source;
+    ball_context_ = context;
+  }
+
   /// The exact sign of pred(frame<F>); requires all sectors to exist.
   template <class Pred>
   [[gnu::always_inline]] certified_sign sign(const Pred& pred) const {
@@ -209,6 +221,8 @@ class sign_oracle {
   mutable std::unique_ptr<exact_state> exact_;
   mutable std::unique_ptr<frame<exact_int>> rational_frame_;
   mutable std::unique_ptr<frame<double_word>> double_word_;
+  ball_frame_source ball_source_ = nullptr;
+  const void* ball_context_ = nullptr;
   mutable bool double_word_tried_ = false;
   mutable signed char ladder_pays_ = -1;  ///< unknown until first asked
   mutable std::unique_ptr<frame<mp_interval>> mp_;
