@@ -160,11 +160,14 @@ bool cancelled(const dw_ball& b) { return !b.exact_zero() && !(b.r * 0x1p97 <= s
 /// ball keeps its ~2^-100 relative radius however close x is to 0.  `bad`
 /// is kept when the conjugate is no better (out of range, or y not clearly
 /// away from 0).
-void conjugate(dw_ball& bad, const dw_ball& good, const sector_exact& se, std::size_t k, long g, mpz_class& tmp) {
-  mpz_class n = se.w[k] * se.w[k];
-  if (se.d != 1) n *= se.d;
-  n = se.s[k] * se.s[k] - n;
-  const scaled_ball num = ball_of(n, tmp);
+void conjugate(dw_ball& bad, const dw_ball& good, const sector_exact& se, std::size_t k, long g,
+               std::array<mpz_class, 2>& scratch) {
+  mpz_ptr n = scratch[0].get_mpz_t(), t = scratch[1].get_mpz_t();
+  mpz_mul(t, se.w[k].get_mpz_t(), se.w[k].get_mpz_t());
+  if (se.d != 1) mpz_mul(t, t, se.d.get_mpz_t());
+  mpz_mul(n, se.s[k].get_mpz_t(), se.s[k].get_mpz_t());
+  mpz_sub(n, n, t);  // S^2 - D W^2
+  const scaled_ball num = ball_of(scratch[0], scratch[1]);
   bool ok = true;
   const dw_ball x = scaled(num.b / good, num.e - 2 * g, ok);
   if (ok && x.finite() && !(x.r > bad.r)) bad = x;
@@ -176,6 +179,7 @@ CONCUR_DW_HOT dw_setup from_integers(const planar_data& data, const planar_input
   dw_setup out;
   bool ok = true;
   mpz_class tmp;
+  std::array<mpz_class, 2> scratch;  // conjugate's
   auto ball = [&](const mpz_class& z) { return ball_of(z, tmp); };
   const long a = data.apex_exponent();
   for (int i = 0; i < 3; ++i) {
@@ -197,8 +201,8 @@ CONCUR_DW_HOT dw_setup from_integers(const planar_data& data, const planar_input
     for (std::size_t k = 0; k < 2; ++k) {
       dw_ball& m = k == 0 ? out.f.dir[i][minus].x : out.f.dir[i][minus].y;
       dw_ball& p = k == 0 ? out.f.dir[i][plus].x : out.f.dir[i][plus].y;
-      if (cancelled(m)) conjugate(m, p, se, k, g, tmp);
-      else if (cancelled(p)) conjugate(p, m, se, k, g, tmp);
+      if (cancelled(m)) conjugate(m, p, se, k, g, scratch);
+      else if (cancelled(p)) conjugate(p, m, se, k, g, scratch);
     }
   }
   // r_1 + x 2^a u / (|u|^2 L 2^iso) + y 2^a v / (|v|^2 L) (area.cpp's
