@@ -6,6 +6,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -173,11 +174,24 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
         kept.push_back(std::move(v_cache));
       }
     }
+  // Pairs of lines known to cross at a point already judged: bit j of
+  // same_point[i] (i < j) set when a third line through the crossing of i
+  // and j showed up as an exact zero for another pair's crossing.  Their
+  // crossing is that point (the same half-planes, so the same verdict, and a
+  // kept point is kept once), and the zero already made the tie level exact,
+  // the worst: skipping them changes nothing but the exact signs of lines
+  // concurrent at one point (exactly degenerate grasps).
+  std::array<std::uint16_t, most> same_point{};
+  auto mark = [&](std::size_t i, std::size_t j) {
+    if (i > j) std::swap(i, j);
+    same_point[i] = static_cast<std::uint16_t>(same_point[i] | (1u << j));
+  };
   // Every vertex of the (line-free) intersection is the crossing of two
   // non-parallel boundary lines lying in every half-plane; conversely such a
   // crossing is a vertex.  A non-empty line-free convex set has a vertex.
   for (std::size_t ia = 0; ia < n; ++ia)
     for (std::size_t ib = ia + 1; ib < n; ++ib) {
+      if (same_point[ia] & (1u << ib)) continue;
       const hp_line &a = lines[ia], &b = lines[ib];
       // Two non-edge lines cross at a vertex of `inner` or nowhere useful: a
       // point of the inner set on two of its non-parallel lines is its vertex.
@@ -206,7 +220,12 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       for (std::size_t ih = 0; ih < n && feasible; ++ih) {
         const hp_line& h = lines[ih];
         if (ih == ia || ih == ib || (c.apex >= 0 && passes_through(h, c.apex))) continue;  // on its line
-        feasible = sign_w * tie(against(ih, cp, fp)) >= 0;
+        const int side = tie(against(ih, cp, fp));
+        if (side == 0) {  // h through c too: (a, h) and (b, h) cross at c
+          mark(ia, ih);
+          mark(ib, ih);
+        }
+        feasible = sign_w * side >= 0;
       }
       if (apex >= 0) apex_state[static_cast<std::size_t>(apex)] = feasible ? 1 : -1;
       if (!feasible) continue;

@@ -207,6 +207,74 @@ TEST(polygon_property, boolean_polygon_agrees_with_exact_vertex_enumeration) {
   EXPECT_GT(lower, 50);
 }
 
+namespace {
+/// A crossing of two lines in any frame (point_against_line's Point).
+struct crossing_at {
+  concur::detail::vertex v;
+  template <class F>
+  concur::detail::homogeneous_point<F> of(const concur::detail::frame<F>& f) const {
+    return concur::detail::point_of(f, v);
+  }
+};
+}  // namespace
+
+TEST(polygon_property, lines_through_one_point_give_the_vertices_of_every_pair) {
+  // intersect() judges a crossing once when a third line passes through it
+  // (the pairs through it are skipped): its vertices are those of the plain
+  // enumeration over every pair of lines in exact arithmetic, nothing skipped
+  // and no cascade.
+  using namespace concur::detail;
+  int concurrent = 0, vertices = 0;
+  for (const concur::grasp& g : concur::generate(concur::generate_kind::degenerate, 150, 17)) {
+    const prepared p(g);
+    if (!p.all_sectors_exist()) continue;
+    const frame<element>& f = p.exact_frame();
+    const region t = intersect(p, sector_lines(), true);
+    for (const std::vector<hp_line>* lines : {&sector_lines(), &sector_and_edge_lines()}) {
+      for (const region* inner : {static_cast<const region*>(nullptr), &t}) {
+        if (inner && lines == &sector_lines()) continue;
+        const region r = intersect(p, *lines, lines == &sector_lines(), inner);
+        // Every pair's crossing that lies in every half-plane, once each,
+        // with the number of pairs through it.
+        std::vector<std::pair<crossing_at, int>> want;
+        for (std::size_t ia = 0; ia < lines->size(); ++ia)
+          for (std::size_t ib = ia + 1; ib < lines->size(); ++ib) {
+            const hp_line &a = (*lines)[ia], &b = (*lines)[ib];
+            const int sw = sign(lines_orientation{a, b}(f));
+            if (sw == 0) continue;
+            const crossing_at c{vertex{a, b, shared_apex(a, b), {0, 0}}};
+            const int sign_w = c.v.apex >= 0 ? 1 : sw;
+            bool feasible = true;
+            for (const hp_line& h : *lines) feasible = feasible && sign_w * sign(point_against_line<crossing_at>{h, &c}(f)) >= 0;
+            if (!feasible) continue;
+            bool seen = false;
+            for (auto& w : want)
+              if (sign(points_differ<crossing_at>{false, &c, &w.first}(f)) == 0 &&
+                  sign(points_differ<crossing_at>{true, &c, &w.first}(f)) == 0) {
+                ++w.second;
+                seen = true;
+              }
+            if (!seen) want.push_back({c, 1});
+          }
+        ASSERT_EQ(r.vertices.size(), want.size());
+        for (const auto& w : want) {
+          concurrent += w.second > 1;
+          bool found = false;
+          for (const vertex& v : r.vertices) {
+            const crossing_at got{v};
+            found = found || (sign(points_differ<crossing_at>{false, &got, &w.first}(f)) == 0 &&
+                              sign(points_differ<crossing_at>{true, &got, &w.first}(f)) == 0);
+          }
+          EXPECT_TRUE(found);
+          ++vertices;
+        }
+      }
+    }
+  }
+  EXPECT_GT(vertices, 300);
+  EXPECT_GT(concurrent, 100);  // vertices where three or more lines meet
+}
+
 TEST(polygon_property, cgal_predicates_classify_the_criterion_points_alike) {
   concur::test::random_grasps gen(11);
   int compared = 0, with_boundary = 0;
