@@ -3,6 +3,7 @@
 #include "concur/forces.hpp"
 
 #include <algorithm>
+#include <bitset>
 #include <climits>
 #include <cmath>
 #include <memory>
@@ -347,6 +348,15 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   std::vector<ray_of_cone> kept;
   kept.reserve(15);
   tie_record candidates;
+  // Each sign is det(g_p, g_m, g_n), one determinant for three of the pairs:
+  // one found exactly 0 is 0 for the other two (with the exact tie level any
+  // evaluation of a zero has), not evaluated again.  Bit a * 36 + b * 6 + c
+  // for the rows a < b < c.
+  std::bitset<216> zero_det;
+  auto triple = [](int p, int m, int n) {  // m < n
+    const int a = std::min(p, m), c = std::max(p, n), b = p + m + n - a - c;
+    return static_cast<std::size_t>(a * 36 + b * 6 + c);
+  };
   for (int m = 0; m < 6; ++m)
     for (int n = m + 1; n < 6; ++n) {
       const row3<filtered> c = filter ? cross3(gr[m], gr[n]) : row3<filtered>{};
@@ -354,7 +364,10 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
       for (int p = 0; p < 6 && (nonneg || nonpos); ++p) {
         if (p == m || p == n) continue;
         using pred = row_against_ray<rows_cache>;
-        const int s = candidates(pr.sign(pred{p, m, n, &rows}, pred::eval(gr[p], c)));
+        const std::size_t t = triple(p, m, n);
+        const int s = candidates(zero_det[t] ? certified_sign::proved(0, true)
+                                             : pr.sign(pred{p, m, n, &rows}, pred::eval(gr[p], c)));
+        if (s == 0) zero_det[t] = true;
         nonneg = nonneg && s >= 0;
         nonpos = nonpos && s <= 0;
         nonzero = nonzero || s != 0;
