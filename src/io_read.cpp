@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <istream>
 #include <stdexcept>
@@ -112,10 +113,12 @@ struct reader {
 /// A reader for the usual shape of a line, with no DOM: one object with
 /// "id" (a string without escapes), "mu" and "contacts" (three objects with
 /// "position", "normal" and optionally "mu"), numbers as JSON numbers or
-/// strings without escapes, printable ASCII.  Anything else (unknown or
-/// repeated keys, escapes, other bytes, any invalid value) makes it give up,
-/// and the full reader, which names the field in its messages, reads the line
-/// instead: what this one accepts, the full reader reads to the same grasp.
+/// strings without escapes, printable ASCII, and other root members (such as
+/// the "certified" of `concur generate`) of any JSON value that skip_value
+/// takes.  Anything else (unknown keys in a contact, repeated keys, escapes,
+/// other bytes, any invalid value) makes it give up, and the full reader,
+/// which names the field in its messages, reads the line instead: what this
+/// one accepts, the full reader reads to the same grasp.
 class plain_reader {
  public:
   plain_reader(std::string_view line, const read_options& opt) : s_(line), opt_(opt) {}
@@ -128,11 +131,16 @@ class plain_reader {
       std::array<contact, 3>& contacts = detail::grasp_access::contacts(g);
       std::string_view id;
       bool has_id = false;
+      std::array<std::string_view, 8> others;  // the other root keys, each once
+      std::size_t n_others = 0;
       if (!object([&](std::string_view k) {
-            if (k == "id" && !has_id) return has_id = plain_string(id);
-            if (k == "mu" && !mu_seen_) return mu_seen_ = number(detail::grasp_access::mu(g));
-            if (k == "contacts" && !contacts_seen_) return contacts_seen_ = read_contacts(contacts);
-            return false;
+            if (k == "id") return !has_id && (has_id = plain_string(id));
+            if (k == "mu") return !mu_seen_ && (mu_seen_ = number(detail::grasp_access::mu(g)));
+            if (k == "contacts") return !contacts_seen_ && (contacts_seen_ = read_contacts(contacts));
+            if (n_others == others.size() || std::find(others.begin(), others.begin() + n_others, k) != others.begin() + n_others)
+              return false;
+            others[n_others++] = k;
+            return skip_value();
           }))
         return false;
       skip_space();
@@ -177,6 +185,74 @@ class plain_reader {
       if (!plain_string(k) || !eat(':') || !member(k)) return false;
     } while (eat(','));
     return eat('}');
+  }
+  /// One JSON value (RFC 8259) of at most `deepest` nested arrays and
+  /// objects, its strings printable ASCII without escapes, no key repeated
+  /// in any of its objects (the full reader refuses repeated keys at any
+  /// depth): read past, without recursion.  False for anything else, valid
+  /// or not (the full reader then reads the line and names what is wrong).
+  bool skip_value() {
+    constexpr std::size_t deepest = 16, most_keys = 16;
+    struct level {
+      bool object;
+      std::size_t keys;
+      std::array<std::string_view, most_keys> key;
+    };
+    std::array<level, deepest> open;
+    std::size_t depth = 0;
+    // An object's next key and its colon, unrepeated in that object.
+    auto key = [&](level& l) {
+      std::string_view k;
+      if (l.keys == most_keys || !plain_string(k) || !eat(':')) return false;
+      if (std::find(l.key.begin(), l.key.begin() + l.keys, k) != l.key.begin() + l.keys) return false;
+      l.key[l.keys++] = k;
+      return true;
+    };
+    for (;;) {
+      // A value starts here.
+      skip_space();
+      if (p_ >= s_.size()) return false;
+      const char c = s_[p_];
+      bool done = true;  // a whole value read (else a container opened)
+      if (c == '{' || c == '[') {
+        if (depth == deepest) return false;
+        ++p_;
+        level& l = open[depth++];
+        l.object = c == '{';
+        l.keys = 0;
+        if (eat(l.object ? '}' : ']')) --depth;  // empty
+        else if (l.object && !key(l)) return false;
+        else done = false;
+      } else if (c == '"') {
+        std::string_view t;
+        if (!plain_string(t)) return false;
+      } else if (c == '-' || (c >= '0' && c <= '9')) {
+        const std::size_t len = detail::json_number_length(s_, p_);
+        if (len == 0) return false;
+        p_ += len;
+      } else {
+        bool literal = false;
+        for (const std::string_view w : {"true", "false", "null"})
+          if (s_.substr(p_, w.size()) == w) {
+            p_ += w.size();
+            literal = true;
+            break;
+          }
+        if (!literal) return false;
+      }
+      if (!done) continue;
+      // After a value: close what ends here, or go on to the next value.
+      for (;;) {
+        if (depth == 0) return true;
+        level& l = open[depth - 1];
+        if (eat(',')) {
+          if (l.object && !key(l)) return false;
+          break;
+        }
+        if (!eat(l.object ? '}' : ']')) return false;
+        --depth;
+      }
+    }
   }
   bool number(rational& q) {
     skip_space();

@@ -205,8 +205,9 @@ TEST(io, a_100_megabyte_line_is_one_clear_error_and_the_batch_goes_on) {
 
 // The usual line shape is read without a DOM; any other shape goes to the
 // full reader.  The same grasp written both ways must read and judge alike:
-// the variants below carry an unknown key or an escaped id, which only the
-// full reader takes.
+// the variants below carry other root members (which the plain reader skips
+// when their values are plain JSON: `concur generate`'s "certified" among
+// them) or an escaped id, which only the full reader takes.
 TEST(io, the_same_grasp_reads_the_same_whichever_reader_takes_it) {
   std::vector<std::string> lines = {
       good,
@@ -217,12 +218,16 @@ TEST(io, the_same_grasp_reads_the_same_whichever_reader_takes_it) {
       with(R"("normal": [0,-1,0]})", R"("normal": [0,-1,0], "mu": 0.5})"),
       with(R"("position": [0,0,0])", "\"position\"\t:\t[ 0 , 0 ,0 ]"),
   };
+  std::vector<std::string> certified;  // generate's lines as written, "certified" kept
   for (const concur::grasp& g : concur::generate(concur::generate_kind::near, 20, 5)) {
     auto rec = nlohmann::json::parse(concur::certified_record("near", g));
+    certified.push_back(rec.dump());
     rec.erase("certified");
     lines.push_back(rec.dump());
   }
-  for (std::string& line : lines) {
+  const std::size_t first_generated = lines.size() - certified.size();
+  for (std::size_t li = 0; li < lines.size(); ++li) {
+    std::string& line = lines[li];
     // A string id (the plain reader's kind); escaping its first letter sends
     // the line to the full reader.
     const std::string numeric = "\"id\": 7";
@@ -231,9 +236,15 @@ TEST(io, the_same_grasp_reads_the_same_whichever_reader_takes_it) {
     ASSERT_NE(line.find(id_key), std::string::npos) << line;
     std::string noted = line;
     noted.insert(1, R"("note": null, )");
+    // Nested values of every JSON kind, keys repeated only in different objects.
+    std::string nested = line;
+    nested.insert(nested.size() - 1,
+                  R"(, "a": {"a": [1, -0.5e+3, true, false, null, "x y", [], {}], "b": {"a": {"a": 0}}}, "b": [[[[[]]]]])");
     std::string escaped = line;
     escaped.replace(line.find(id_key), id_key.size(), R"("id":"\u006eear")");
-    for (const std::string& other : {noted, escaped}) {
+    std::vector<std::string> others{noted, nested, escaped};
+    if (li >= first_generated) others.push_back(certified[li - first_generated]);
+    for (const std::string& other : others) {
       const concur::grasp a = concur::parse_grasp(line), b = concur::parse_grasp(other);
       for (int i = 0; i < 3; ++i) {
         EXPECT_EQ(a[i].position, b[i].position) << line;
@@ -250,6 +261,31 @@ TEST(io, the_same_grasp_reads_the_same_whichever_reader_takes_it) {
   }
   // Repeated keys and bad values stay errors that name them, whatever the shape.
   EXPECT_NE(error_of(with(R"("mu": 1)", R"("mu": 1, "mu": 2)")).find("duplicate key \"mu\""), std::string::npos);
+  // Other members are JSON all the same: a repeated key at any depth, or any
+  // invalid value, makes the line an error (a string id: the lines the plain
+  // reader would take).
+  const auto noted = [](const std::string& member) {
+    const std::string l = with(R"("mu": 1)", R"("mu": 1, )" + member);
+    return R"({"id": "g")" + l.substr(l.find(','));
+  };
+  {
+    bool failed = true;
+    ASSERT_EQ(nlohmann::json::parse(concur::judge_line(noted(R"("note": [0])"), concur::read_options{}, failed))["id"], "g");
+    EXPECT_FALSE(failed);
+  }
+  for (const char* bad : {R"("note": 1, "note": 2)", R"("note": {"a": 1, "a": 2})", R"("note": [{"b": [{"c": 1, "c": 1}]}])",
+                          R"("id": "h", "note": 1)"})
+    EXPECT_NE(error_of(noted(bad)).find("duplicate key"), std::string::npos) << bad;
+  for (const char* bad : {R"("note": [1,])", R"("note": 01)", R"("note": tru)", R"("note": {"a" 1})", R"("note": [1 2])",
+                          R"("note": {"a": 1,})", R"("note": -)", R"("note": "x)", R"("note": nullx)", R"("note": [}])",
+                          R"("note": 1.)", R"("note": {1: 2})", R"("note": [1]])"})
+    EXPECT_NE(error_of(noted(bad)).find("invalid JSON"), std::string::npos) << bad;
+  {  // deeper than the plain reader goes, within the full reader's limit: judged
+    bool failed = true;
+    const std::string deep = noted(R"("note": )" + std::string(40, '[') + std::string(40, ']'));
+    EXPECT_EQ(nlohmann::json::parse(concur::judge_line(deep, concur::read_options{}, failed)).count("error"), 0u);
+    EXPECT_FALSE(failed);
+  }
   EXPECT_NE(error_of(with(R"("normal": [1,1,0])", R"("normal": [1,1,0], "normal": [1,1,0])")).find("duplicate key"),
             std::string::npos);
   EXPECT_NE(error_of(with(R"("normal": [1,1,0])", R"("normal": [0,0,0])")).find("contacts[0].normal: inward normal"),
