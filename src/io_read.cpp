@@ -193,10 +193,11 @@ class plain_reader {
   /// or not (the full reader then reads the line and names what is wrong).
   bool skip_value() {
     constexpr std::size_t deepest = 16, most_keys = 16;
-    struct level {
+    struct level {  // plain data: the stack is not initialised
       bool object;
       std::size_t keys;
-      std::array<std::string_view, most_keys> key;
+      const char* key[most_keys];  // each key's text, key_size[k] long
+      std::size_t key_size[most_keys];
     };
     std::array<level, deepest> open;
     std::size_t depth = 0;
@@ -204,8 +205,10 @@ class plain_reader {
     auto key = [&](level& l) {
       std::string_view k;
       if (l.keys == most_keys || !plain_string(k) || !eat(':')) return false;
-      if (std::find(l.key.begin(), l.key.begin() + l.keys, k) != l.key.begin() + l.keys) return false;
-      l.key[l.keys++] = k;
+      for (std::size_t j = 0; j < l.keys; ++j)
+        if (std::string_view(l.key[j], l.key_size[j]) == k) return false;
+      l.key[l.keys] = k.data();
+      l.key_size[l.keys++] = k.size();
       return true;
     };
     for (;;) {

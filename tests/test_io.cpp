@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <random>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -293,6 +295,49 @@ TEST(io, the_same_grasp_reads_the_same_whichever_reader_takes_it) {
   EXPECT_NE(error_of(with(R"("mu": 1)", R"("mu": "1/0")")).find("mu: not a number"), std::string::npos);
   EXPECT_NE(error_of(with(R"("position": [4,0,0])", R"("position": [4,0])")).find("contacts[1].position: expected"),
             std::string::npos);
+}
+
+// Generated lines damaged at random inside their "certified" member (which
+// the plain reader skips): each judges exactly as the same line with its id
+// escaped, which only the full reader takes -- the same verdict or the same
+// error message.
+TEST(io, damaged_other_members_read_as_the_full_reader_reads_them) {
+  std::mt19937_64 rng(41);
+  const std::string alphabet = "{}[],:\"0123456789.-+eEtrufalsn x";
+  std::uniform_int_distribution<std::size_t> pick_char(0, alphabet.size() - 1), action(0, 2);
+  int judged = 0, refused = 0;
+  for (const auto kind : {concur::generate_kind::near, concur::generate_kind::degenerate, concur::generate_kind::tangent,
+                          concur::generate_kind::fc_tie})
+    for (const concur::grasp& g : concur::generate(kind, 40, 9)) {
+      const std::string line = concur::certified_record("g", g);
+      const std::size_t from = line.find("\"certified\"");
+      ASSERT_NE(from, std::string::npos);
+      for (int variant = 0; variant < 3; ++variant) {
+        std::string damaged = line;
+        const int edits = 1 + variant;
+        for (int e = 0; e < edits; ++e) {
+          std::uniform_int_distribution<std::size_t> where(from + 12, damaged.size() - 2);
+          const std::size_t at = where(rng);
+          switch (action(rng)) {
+            case 0: damaged.erase(at, 1); break;
+            case 1: damaged.insert(at, 1, alphabet[pick_char(rng)]); break;
+            default: damaged[at] = alphabet[pick_char(rng)]; break;
+          }
+        }
+        std::string escaped = damaged;
+        escaped.replace(escaped.find(R"("id":"g")"), 8, R"("id":"\u0067")");
+        bool fa = false, fb = false;
+        // (The escape moves the columns of an error message by five.)
+        const std::regex column("column [0-9]+");
+        const std::string a = std::regex_replace(concur::judge_line(damaged, concur::read_options{}, fa), column, "column");
+        const std::string b = std::regex_replace(concur::judge_line(escaped, concur::read_options{}, fb), column, "column");
+        EXPECT_EQ(a, b) << damaged;
+        EXPECT_EQ(fa, fb);
+        (fa ? refused : judged) += 1;
+      }
+    }
+  EXPECT_GT(judged, 20);   // damage that leaves valid JSON (a digit for a digit, a space)
+  EXPECT_GT(refused, 200);
 }
 
 // The lines are written without a JSON tree; their text must be exactly what
