@@ -177,40 +177,37 @@ inline double gap_to_neighbours(double c) {
 }
 }  // namespace dw_ball_detail
 
+namespace dw_ball_detail {
+/// c = hi when every real of the ball lies strictly within `reach` times the
+/// nearer neighbour's distance g of c (reach 1 or 1/2: reach g is then
+/// exact, g being a power of two above 2^-1073): the real lies within
+/// |lo| + r of c, so r < reach g - |lo| suffices (that difference rounded at
+/// most 2^-53 up, which the factor takes back).  Exact zeros give 0;
+/// nothing outside [2^-1021, DBL_MAX / 2] in magnitude.
+inline std::optional<double> hi_if_within(const dw_ball& a, double reach) {
+  if (!a.finite()) return std::nullopt;
+  if (a.exact_zero()) return 0.0;
+  const double c = a.hi, m = std::fabs(c);
+  if (!(m >= 0x1p-1021 && m <= DBL_MAX / 2)) return std::nullopt;
+  const double g = reach * gap_to_neighbours(c);
+  if (a.r < (g - std::fabs(a.lo)) * (1 - 0x1p-52)) return c;
+  return std::nullopt;
+}
+}  // namespace dw_ball_detail
+
 /// A faithful rounding of the ball's real, when the ball shows one: the
 /// double c = hi, when the real lies strictly between c's neighbours (so c
 /// is one of the two doubles around it: within one ulp).  Exact zeros give
 /// 0.  Nothing outside [2^-1021, DBL_MAX / 2] in magnitude (the caller's
 /// next stage handles the range's ends).
-inline std::optional<double> faithful_double(const dw_ball& a) {
-  if (!a.finite()) return std::nullopt;
-  if (a.exact_zero()) return 0.0;
-  const double c = a.hi, m = std::fabs(c);
-  if (!(m >= 0x1p-1021 && m <= DBL_MAX / 2)) return std::nullopt;
-  // c's neighbours are at g1 = c - below and g2 = above - c (exact: Sterbenz);
-  // the real lies in (below, above) when r < min(g1, g2) - |lo|.
-  const double g = dw_ball_detail::gap_to_neighbours(c);
-  if (a.r < (g - std::fabs(a.lo)) * (1 - 0x1p-52)) return c;
-  return std::nullopt;
-}
+inline std::optional<double> faithful_double(const dw_ball& a) { return dw_ball_detail::hi_if_within(a, 1); }
 
 /// The real's nearest double, when the ball shows it: c = hi, when the
 /// whole ball lies strictly inside c's rounding interval (the reals within
 /// half the nearer neighbour's distance of c), so that every real of the
 /// ball rounds to c in rounding to nearest.  Exact zeros give 0.  Nothing
 /// outside [2^-1021, DBL_MAX / 2] in magnitude.
-inline std::optional<double> round_to_nearest(const dw_ball& a) {
-  if (!a.finite()) return std::nullopt;
-  if (a.exact_zero()) return 0.0;
-  const double c = a.hi, m = std::fabs(c);
-  if (!(m >= 0x1p-1021 && m <= DBL_MAX / 2)) return std::nullopt;
-  // Half the gap h = g / 2 is exact (g is a power of two above 2^-1073); the
-  // real lies within |lo| + r of c, inside (c - h, c + h) when r < h - |lo|
-  // (h - |lo| rounded at most 2^-53 up, which the factor takes back).
-  const double h = 0.5 * dw_ball_detail::gap_to_neighbours(c);
-  if (a.r < (h - std::fabs(a.lo)) * (1 - 0x1p-52)) return c;
-  return std::nullopt;
-}
+inline std::optional<double> round_to_nearest(const dw_ball& a) { return dw_ball_detail::hi_if_within(a, 0.5); }
 
 /// b 2^e: a ball at its own scale (an integer's, or a ratio of them).
 struct scaled_ball {
