@@ -79,12 +79,93 @@ bool unit_row_on_grid(const std::array<interval, 3>& row, int bits, std::array<d
 /// are too (docs/cli.md).
 ///
 /// Each unit row comes from the interval frame when its enclosure fixes
-/// every coordinate's grid point; otherwise from MPFR enclosures of the
+/// every coordinate's grid point; otherwise from the double-word balls'
+/// frame (prepared::dw(), about 2^-97 relatively: near ties whose rows
+/// cancel leave it), then from MPFR enclosures of the
 /// exact rows (ladder precision), which fix it unless a coordinate lies
 /// within about 2^-300 of a grid cell's edge; a row neither fixes (a zero
 /// row, whose enclosures hold 0) is the MPFR row's midpoint normalised in
 /// doubles, as the witness was before it was rounded to the grid.
 }  // namespace
+
+/// The point of the grid 2^-bits Z (bits <= 52) nearest every real of the
+/// ball b (floor(x 2^bits + 1/2)), when they share one.  With y = hi 2^bits,
+/// l = lo 2^bits and s = r 2^bits (exact: scaling up by a power of two, |y|
+/// <= 2^53, |l| <= ulp(y) / 2 <= 1) and k an integer nearest y (exact
+/// operations, as above), t = y - k is exact (|t| <= 1/2: Sterbenz when
+/// |y| >= 1, and k in {-1, 0, 1} otherwise).  t is a multiple of ulp(y), as
+/// 1/2 is when ulp(y) <= 1/2, so l (below half an ulp) moves y + l into
+/// another cell only from t = -1/2 (k rounds half up): then k - 1 and
+/// t = 1/2 when l < 0 (with ulp(y) >= 1, t = 0).  The reals of the ball,
+/// scaled, are k + t + l +- s; they all have k when both distances to the
+/// cell's edges, d1 = (1/2 + t) + l and d2 = (1/2 - t) - l, exceed s.  Each
+/// is computed with two roundings (of a sum below 1, then one below 2 in
+/// magnitude), so within 2^-53 + 2^-52 < 2^-51 of its value; and
+/// RN(RN(s (1 + 2^-50)) + 2^-48) >= s + 2^-48 - 2^-52 for s <= 2 (a larger
+/// s never passes: d1, d2 <= 2 + 2^-51), so d~ above it proves d > s.
+/// Rounding to nearest.
+std::optional<double> grid_point(const dw_ball& b, int bits) {
+  if (!b.finite()) return std::nullopt;
+  if (b.exact_zero()) return 0.0;
+  if (!(std::fabs(b.hi) <= 2)) return std::nullopt;
+  const double y = std::ldexp(b.hi, bits), l = std::ldexp(b.lo, bits), s = std::ldexp(b.r, bits);
+  const double f = std::floor(y);
+  double k = y - f >= 0.5 ? f + 1 : f, t = y - k;  // t in [-1/2, 1/2)
+  if (t == -0.5 && l < 0) {  // hi on an edge, the real below it
+    k -= 1;
+    t = 0.5;
+  }
+  const double d1 = (0.5 + t) + l, d2 = (0.5 - t) - l;
+  const double need = s * (1 + 0x1p-50) + 0x1p-48;
+  if (!(d1 > need && d2 > need)) return std::nullopt;
+  return std::ldexp(k, -bits);
+}
+
+unit_rows unit_rows_by_balls(const frame<dw_ball>& f, int bits, const std::array<bool, 6>& skip) {
+  const nearest_rounding nearest;
+  const six_rows<dw_ball> rows = internal_force_rows(f);
+  unit_rows out;
+  for (std::size_t p = 0; p < 6; ++p) {
+    if (skip[p]) continue;
+    const dw_ball n = sqrt(rows[p][0] * rows[p][0] + rows[p][1] * rows[p][1] + rows[p][2] * rows[p][2]);
+    std::array<double, 3> u;
+    bool ok = true;
+    for (std::size_t t = 0; t < 3 && ok; ++t) {
+      const std::optional<double> x = grid_point(rows[p][t] / n, bits);
+      ok = x.has_value();
+      if (x) u[t] = *x;
+    }
+    if (ok) out[p] = u;
+  }
+  return out;
+}
+
+unit_rows unit_rows_by_mpfr(const six_rows<mp_interval>& rows, int bits, const std::array<bool, 6>& skip) {
+  unit_rows out;
+  for (std::size_t p = 0; p < 6; ++p) {
+    if (skip[p]) continue;
+    std::array<double, 3> u;
+    {  // the 320-bit row enclosed in doubles (one rounding outward each), normalised in intervals
+      CGAL::Protect_FPU_rounding<true> guard;
+      std::array<interval, 3> row;
+      for (std::size_t t = 0; t < 3; ++t)
+        row[t] = interval(mpfr_get_d(rows[p][t].lo(), MPFR_RNDD), mpfr_get_d(rows[p][t].hi(), MPFR_RNDU));
+      if (unit_row_on_grid(row, bits, u)) {
+        out[p] = u;
+        continue;
+      }
+    }
+    const mp_interval n = (rows[p][0] * rows[p][0] + rows[p][1] * rows[p][1] + rows[p][2] * rows[p][2]).sqrt();
+    bool ok = mpfr_sgn(n.lo()) > 0;
+    for (std::size_t t = 0; t < 3 && ok; ++t) {
+      const std::optional<double> x = grid_point(rows[p][t] / n, bits);
+      ok = x.has_value();
+      if (x) u[t] = *x;
+    }
+    if (ok) out[p] = u;
+  }
+  return out;
+}
 
 std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ray_of_cone>& kept, int bits) {
   std::array<std::array<double, 3>, 6> g;
@@ -98,25 +179,28 @@ std::array<double, 3> canonical_witness(const prepared& pr, const std::vector<ra
       all = all && fixed[p];
     }
   }
+  if (!all) {  // the double-word balls' frame (the interval frame's numbers), when it is there
+    if (const dw_setup* dw = pr.dw()) {
+      const unit_rows rows = unit_rows_by_balls(dw->f, bits, fixed);
+      all = true;
+      for (std::size_t p = 0; p < 6; ++p) {
+        if (rows[p]) {
+          g[p] = *rows[p];
+          fixed[p] = true;
+        }
+        all = all && fixed[p];
+      }
+    }
+  }
   if (!all) {  // MPFR enclosures of the exact rows, at the interval frame's scale
     const six_rows<mp_interval> rows = internal_force_rows(pr.mp_frame());
+    const unit_rows units = unit_rows_by_mpfr(rows, bits, fixed);
     for (std::size_t p = 0; p < 6; ++p) {
       if (fixed[p]) continue;
-      {  // the 320-bit row enclosed in doubles (one rounding outward each), normalised in intervals
-        CGAL::Protect_FPU_rounding<true> guard;
-        std::array<interval, 3> row;
-        for (std::size_t t = 0; t < 3; ++t)
-          row[t] = interval(mpfr_get_d(rows[p][t].lo(), MPFR_RNDD), mpfr_get_d(rows[p][t].hi(), MPFR_RNDU));
-        if (unit_row_on_grid(row, bits, g[p])) continue;
+      if (units[p]) {
+        g[p] = *units[p];
+        continue;
       }
-      const mp_interval n = (rows[p][0] * rows[p][0] + rows[p][1] * rows[p][1] + rows[p][2] * rows[p][2]).sqrt();
-      bool ok = mpfr_sgn(n.lo()) > 0;
-      for (std::size_t t = 0; t < 3 && ok; ++t) {
-        const std::optional<double> x = grid_point(rows[p][t] / n, bits);
-        ok = x.has_value();
-        if (x) g[p][t] = *x;
-      }
-      if (ok) continue;
       for (std::size_t t = 0; t < 3; ++t)
         g[p][t] = 0.5 * mpfr_get_d(rows[p][t].lo(), MPFR_RNDN) + 0.5 * mpfr_get_d(rows[p][t].hi(), MPFR_RNDN);
       const double len = std::hypot(g[p][0], g[p][1], g[p][2]);

@@ -9,6 +9,7 @@
 // private header they need, json_line.hpp, which depends on nlohmann/json
 // only.)
 
+#include "canonical_witness.hpp"
 #include "cgal_core_report.hpp"
 #include "cgal_reference.hpp"
 #include "exact/dw_atan.hpp"

@@ -892,3 +892,148 @@ TEST(dw_atan, angles_that_are_doubles_round_to_themselves) {
   // A ball that straddles 0 decides nothing.
   EXPECT_FALSE(dw_atan_sqrt_degrees(dw_ball{1e-20, 0, 1e-19}, 0).finite());
 }
+
+// MPFR intervals of integers and sums written in place (the ladder's frame):
+// against exact rationals.
+TEST(mp_interval, integers_and_sums_enclose_their_exact_values) {
+  std::mt19937_64 rng(43);
+  std::uniform_int_distribution<int> bits(1, 200), sign(0, 1);
+  int exact = 0, rounded = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    mpz_class z[2];
+    for (mpz_class& x : z) {  // a random integer below 2^n
+      const int n = bits(rng);
+      x = 0;
+      for (int w = 0; w < n; w += 64) x = (x << 64) + mpz_class(std::to_string(rng()));
+      x >>= (n + 63) / 64 * 64 - n;
+      if (sign(rng)) x = -x;
+    }
+    const mp_interval a = mp_interval::of(z[0], 64), b = mp_interval::of(z[1], 64);
+    // of(z): [RD(z), RU(z)], a point exactly when z fits in 64 bits.
+    const mpq_class lo = exact_value(a.lo()), hi = exact_value(a.hi());
+    EXPECT_LE(lo, mpq_class(z[0])) << z[0];
+    EXPECT_GE(hi, mpq_class(z[0])) << z[0];
+    if (lo == hi) {
+      EXPECT_EQ(lo, mpq_class(z[0]));
+      ++exact;
+    } else {
+      mpfr_t next;
+      mpfr_init2(next, 64);
+      mpfr_set(next, a.lo(), MPFR_RNDN);
+      mpfr_nextabove(next);
+      EXPECT_EQ(mpfr_cmp(next, a.hi()), 0) << z[0];  // the tightest enclosure
+      mpfr_clear(next);
+      ++rounded;
+    }
+    // assign_sum: a + b and a - b enclosed, into an interval of another precision.
+    for (const int s : {1, -1}) {
+      mp_interval c(128);
+      c.assign_sum(a, b, s);
+      EXPECT_EQ(c.precision(), 64);
+      const mpq_class want = s > 0 ? mpq_class(z[0] + z[1]) : mpq_class(z[0] - z[1]);
+      EXPECT_LE(exact_value(c.lo()), want) << z[0] << " " << s << " " << z[1];
+      EXPECT_GE(exact_value(c.hi()), want) << z[0] << " " << s << " " << z[1];
+      // and no wider than the sum of the inputs' hulls, rounded outward once.
+      const mpq_class hull_lo = exact_value(a.lo()) + (s > 0 ? exact_value(b.lo()) : mpq_class(-exact_value(b.hi())));
+      const mpq_class hull_hi = exact_value(a.hi()) + (s > 0 ? exact_value(b.hi()) : mpq_class(-exact_value(b.lo())));
+      EXPECT_GE(exact_value(c.lo()), hull_lo - abs(hull_lo) * pow2(-62));
+      EXPECT_LE(exact_value(c.hi()), hull_hi + abs(hull_hi) * pow2(-62));
+    }
+  }
+  EXPECT_GT(exact, 300);
+  EXPECT_GT(rounded, 300);
+}
+
+// The canonical witness's unit rows from double-word balls
+// (canonical_witness.hpp): each grid point claimed is that of every real of
+// the ball, and on the generated corpora the balls' rows are the MPFR
+// enclosures' rows wherever both fix them.
+TEST(canonical_witness, ball_grid_points_are_those_of_every_real_of_the_ball) {
+  std::mt19937_64 rng(47);
+  std::uniform_int_distribution<int> pick(0, 5), rad(60, 200), off(40, 110), bits_of(20, 52);
+  std::uniform_real_distribution<double> uni(-2, 2);
+  auto grid_of = [](const mpq_class& x, int bits) {  // floor(x 2^bits + 1/2), exactly
+    mpq_class y = x * pow2(bits) + mpq_class(1, 2);
+    mpz_class f;
+    mpz_fdiv_q(f.get_mpz_t(), y.get_num_mpz_t(), y.get_den_mpz_t());
+    return f;
+  };
+  int given = 0, near_edge = 0, must = 0, trials = 0;
+  for (int trial = 0; trial < 40000; ++trial) {
+    const int bits = pick(rng) == 0 ? 52 : bits_of(rng);
+    double h;
+    const int kind = pick(rng);
+    if (kind <= 2) {  // beside a cell's edge (k + 1/2) 2^-bits, by 2^-off of a cell, or on it
+      const double k = std::floor(std::ldexp(uni(rng), bits));
+      const double edge = std::ldexp(k + 0.5, -bits);
+      h = kind == 0 ? edge : edge + std::ldexp(uni(rng), -bits - off(rng) + 50);
+      if (!(std::fabs(h) <= 2)) continue;
+      ++near_edge;
+    } else if (kind == 3) {
+      h = pick(rng) < 3 ? 1.0 : -1.0;  // unit coordinates: y = 2^bits, the largest
+    } else {
+      h = uni(rng);
+    }
+    const double u = h == 0 ? 0x1p-1074 : std::ldexp(1.0, std::ilogb(h) - 52);
+    dw_ball b{h, 0, 0};
+    switch (pick(rng)) {
+      case 0: b.lo = 0.5 * u; break;
+      case 1: b.lo = -0.5 * u; break;
+      case 2: b.lo = 0; break;
+      default: b.lo = std::ldexp(uni(rng), std::ilogb(u) - 2); break;
+    }
+    b.r = pick(rng) == 0 ? 0 : std::ldexp(1.0, -rad(rng));
+    ++trials;
+    const mpq_class v = centre(b), r(b.r);
+    const mpz_class k_lo = grid_of(v - r, bits), k_hi = grid_of(v + r, bits);
+    // Every real of the ball has one grid point, more than 2^-46 of a cell
+    // from the edges: the stage must see it (its margin is 2^-48 of a cell),
+    // hi on an edge included (the low word decides the cell).
+    const mpq_class cell = pow2(-bits), margin = cell * pow2(-46);
+    const bool clear = k_lo == k_hi && grid_of(v - r - margin, bits) == k_lo && grid_of(v + r + margin, bits) == k_lo;
+    const std::optional<double> c = grid_point(b, bits);
+    if (clear) {
+      ++must;
+      EXPECT_TRUE(c.has_value()) << trial << " h " << b.hi << " lo " << b.lo << " r " << b.r << " bits " << bits;
+    }
+    if (!c) continue;
+    ++given;
+    EXPECT_EQ(k_lo, k_hi) << trial << " bits " << bits;
+    EXPECT_EQ(mpq_class(*c), mpq_class(k_lo) * pow2(-bits)) << trial << " bits " << bits;
+  }
+  EXPECT_GT(near_edge, 15000);
+  EXPECT_GT(must, trials / 3);
+  EXPECT_LT(given, trials);  // some balls straddle an edge
+}
+
+TEST(canonical_witness, ball_rows_are_the_mpfr_rows) {
+  const std::array<bool, 6> none{};
+  int compared = 0, balls_only = 0, mpfr_only = 0, near_rows = 0;
+  for (const auto kind : {concur::generate_kind::random, concur::generate_kind::degenerate, concur::generate_kind::near})
+    for (const concur::grasp& g : concur::generate(kind, 150, 19)) {
+      const prepared p(g);
+      if (!p.all_sectors_exist()) continue;
+      const dw_setup* d = p.dw();
+      if (!d) continue;
+      const six_rows<mp_interval> mrows = internal_force_rows(p.mp_frame());
+      for (const int bits : {32, 52}) {
+        const unit_rows from_balls = unit_rows_by_balls(d->f, bits, none);
+        const unit_rows from_mpfr = unit_rows_by_mpfr(mrows, bits, none);
+        for (std::size_t r = 0; r < 6; ++r) {
+          if (from_balls[r] && from_mpfr[r]) {
+            for (std::size_t t = 0; t < 3; ++t) EXPECT_EQ((*from_balls[r])[t], (*from_mpfr[r])[t]) << r;
+            ++compared;
+            if (kind == concur::generate_kind::near) ++near_rows;
+          } else if (from_balls[r]) {
+            ++balls_only;
+          } else if (from_mpfr[r]) {
+            ++mpfr_only;
+          }
+        }
+      }
+    }
+  EXPECT_GT(compared, 2500);
+  EXPECT_GT(near_rows, 1000);
+  EXPECT_EQ(balls_only, 0);          // MPFR's 320 bits fix whatever the balls' 106 do
+  EXPECT_LE(mpfr_only, compared / 100);  // and the balls nearly all of them (none, when written)
+}

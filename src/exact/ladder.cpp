@@ -91,7 +91,11 @@ void make_mp_frame(const planar_data& data, frame<mp_interval>& out) {
   const long ab = data.apex_exponent();
   for (int i = 0; i < 3; ++i) {
     const std::array<mpz_class, 2>& a = data.apex(i);
-    out.apex[i] = {mp_interval::of(a[0], p).times_power_of_two(-ab), mp_interval::of(a[1], p).times_power_of_two(-ab)};
+    for (std::size_t k = 0; k < 2; ++k) {
+      mp_interval& c = k == 0 ? out.apex[i].x : out.apex[i].y;
+      c = mp_interval::of(a[k], p);
+      c.scale_by_power_of_two(-ab);
+    }
   }
   for (int i = 0; i < 3; ++i) {
     const sector_exact& se = data.exact_sector(i);
@@ -105,8 +109,12 @@ void make_mp_frame(const planar_data& data, frame<mp_interval>& out) {
     for (std::size_t k = 0; k < 2; ++k) {
       const mp_interval rw = root * mp_interval::of(se.w[k], p);
       const mp_interval s = mp_interval::of(se.s[k], p);
-      (k == 0 ? out.dir[i][minus].x : out.dir[i][minus].y) = (s - rw).times_power_of_two(-g);
-      (k == 0 ? out.dir[i][plus].x : out.dir[i][plus].y) = (s + rw).times_power_of_two(-g);
+      mp_interval& m = k == 0 ? out.dir[i][minus].x : out.dir[i][minus].y;
+      mp_interval& q = k == 0 ? out.dir[i][plus].x : out.dir[i][plus].y;
+      m.assign_sum(s, rw, -1);
+      q.assign_sum(s, rw, 1);
+      m.scale_by_power_of_two(-g);
+      q.scale_by_power_of_two(-g);
     }
   }
 }

@@ -59,11 +59,35 @@ class mp_interval {
     return *this;
   }
   ~mp_interval() { release(); }
+  /// [RD(z), RU(z)]: one conversion, RU(z) being RD(z)'s successor when
+  /// RD(z) != z.
   static mp_interval of(const mpz_class& z, long prec) {
     mp_interval r(prec);
-    mpfr_set_z(r.lo_, z.get_mpz_t(), MPFR_RNDD);
-    mpfr_set_z(r.hi_, z.get_mpz_t(), MPFR_RNDU);
+    const int t = mpfr_set_z(r.lo_, z.get_mpz_t(), MPFR_RNDD);
+    mpfr_set(r.hi_, r.lo_, MPFR_RNDU);  // exact: the same precision
+    if (t != 0) mpfr_nextabove(r.hi_);
     return r;
+  }
+  /// a + b (sign > 0) or a - b (sign < 0) into this interval, at a's
+  /// precision, each end rounded outward: no temporary.
+  void assign_sum(const mp_interval& a, const mp_interval& b, int sign) {
+    const long prec = mpfr_get_prec(a.lo_);
+    if (mpfr_get_prec(lo_) != prec) {
+      release();
+      init(prec);
+    }
+    if (sign > 0) {
+      mpfr_add(lo_, a.lo_, b.lo_, MPFR_RNDD);
+      mpfr_add(hi_, a.hi_, b.hi_, MPFR_RNDU);
+    } else {
+      mpfr_sub(lo_, a.lo_, b.hi_, MPFR_RNDD);
+      mpfr_sub(hi_, a.hi_, b.lo_, MPFR_RNDU);
+    }
+  }
+  /// Times 2^e in place (exact but for MPFR's own exponent range).
+  void scale_by_power_of_two(long e) {
+    mpfr_mul_2si(lo_, lo_, e, MPFR_RNDD);
+    mpfr_mul_2si(hi_, hi_, e, MPFR_RNDU);
   }
   static mp_interval between(const mpq_class& a, const mpq_class& b, long prec) {
     mp_interval r(prec);
