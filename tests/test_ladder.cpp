@@ -34,7 +34,7 @@ namespace {
 using concur::test::rounding_modes;
 
 /// An input of the double-word stage and the reals it stands for: the word
-/// h + l itself and the two ends of its allowed error, h + l -+ 2^-96 m
+/// h + l itself and the two ends of its allowed error, h + l -+ e 2^-102 m
 /// (clipped to |x| <= m).
 struct input {
   double_word w;
@@ -78,8 +78,10 @@ input random_input(std::mt19937_64& rng) {
   }
   const double l = std::ldexp(frac(rng), std::ilogb(h) - 53);  // |l| <= ulp(h) / 2
   const double m = std::nextafter(std::fmax(std::fabs(h) * (1 + 0x1p-52), 0x1p-60), HUGE_VAL);
-  in.w = {h, l, m, 64};
-  const mpq_class c = mpq_class(h) + mpq_class(l), err = pow2(-96) * mpq_class(m), mq(m);
+  // Error counts of every size an input takes: 64 (2^-96 m), or 1 to 8.
+  const int e = kind <= 5 ? 64 : 1 + static_cast<int>(rng() % 8);
+  in.w = {h, l, m, e, 1};
+  const mpq_class c = mpq_class(h) + mpq_class(l), err = mpq_class(e) * pow2(-102) * mpq_class(m), mq(m);
   mpq_class lo = c - err, hi = c + err;
   if (lo < -mq) lo = -mq;
   if (hi > mq) hi = mq;
@@ -122,6 +124,28 @@ TEST(double_word, claimed_signs_are_exact_for_every_real_within_the_bound) {
       in[3].w = double_word_exact(b, ok);
       in[3].w.lo = tweak;
       in[3].reals = {mpq_class(b) + mpq_class(tweak), mpq_class(b) + mpq_class(tweak), mpq_class(b) + mpq_class(tweak)};
+    }
+    // Ties at the bound itself: x0 x1 - x2 x3 with x2 = 8 x0 and x3 = x1 / 8
+    // moved by 2^-96 to 2^-103 of itself, x3 known only within
+    // e3 2^-102 m3 (e3 = 1 to 8), its reals at the ends of that error: a
+    // threshold four times below the count's claims wrong signs here (m, the
+    // sum of both terms' magnitudes, is twice the error's scale).
+    if (trial % 3 == 1) {
+      bool ok = true;
+      for (int k = 0; k < 2; ++k) {
+        const double d = std::ldexp(0.5 + 0.5 * std::generate_canonical<double, 53>(rng), static_cast<int>(rng() % 40) - 20);
+        in[static_cast<std::size_t>(k)].w = double_word_exact(d, ok);
+        in[static_cast<std::size_t>(k)].reals = {mpq_class(d), mpq_class(d), mpq_class(d)};
+      }
+      const double a = std::ldexp(in[0].w.hi, 3), b = std::ldexp(in[1].w.hi, -3);
+      in[2].w = double_word_exact(a, ok);
+      in[2].reals = {mpq_class(a), mpq_class(a), mpq_class(a)};
+      const int e3 = 1 + static_cast<int>(rng() % 8);
+      const double tweak = std::ldexp(b, -96 - static_cast<int>(rng() % 8)) * (coin(rng) ? 1 : -1);
+      const double m3 = std::nextafter(std::fabs(b) * (1 + 0x1p-52), HUGE_VAL);
+      in[3].w = {b, tweak, m3, e3, 1};
+      const mpq_class c = mpq_class(b) + mpq_class(tweak), err = mpq_class(e3) * pow2(-102) * mpq_class(m3);
+      in[3].reals = {c, c - err, c + err};
     }
     std::vector<double_word> w;
     for (const input& x : in) w.push_back(x.w);
@@ -220,22 +244,64 @@ TEST(mp_interval, products_are_the_hull_of_the_end_products) {
     for (int c : row) EXPECT_GT(c, 50);  // every pair of sign cases met
 }
 
-TEST(double_word, error_count_bounds_the_degree) {
+TEST(double_word, degree_and_error_count_bound_what_is_claimed) {
   bool ok = true;
   input one;
-  one.w = {1, 0, 1, 64};  // an input with its error count
+  one.w = {1, 0, 1, 64, 1};  // an input known within 2^-96
   double_word p = one.w;
   for (int n = 2; n <= 15; ++n) p = p * one.w;
   EXPECT_EQ(p.e, 15 * 64 + 14);
+  EXPECT_EQ(p.d, 15);
   EXPECT_EQ(proved(double_word_sign(p)), 1);
-  p = p * one.w;
-  EXPECT_EQ(proved(double_word_sign(p)), std::nullopt);  // past degree 15 the bound no longer holds
+  EXPECT_EQ(proved(double_word_sign(p * one.w)), std::nullopt);  // e beyond 1000
+  // Exact inputs count no error, but degree 16 is past the bound's
+  // reach (a product of magnitudes 2^-60 may underflow) all the same.
+  const double_word x = double_word_exact(1, ok);
+  EXPECT_EQ(x.e, 0);
+  double_word q = x;
+  for (int n = 2; n <= 15; ++n) q = q * x;
+  EXPECT_EQ(q.d, 15);
+  EXPECT_EQ(proved(double_word_sign(q)), 1);
+  EXPECT_EQ(proved(double_word_sign(q * x)), std::nullopt);
   const double_word c = double_word_exact(3, ok);
   EXPECT_EQ(proved(double_word_sign(c * c - c * c)), std::nullopt);  // 9 - 9 exactly, but m = 18 claims no zero
   EXPECT_EQ(proved(double_word_sign(double_word{} * c)), 0);         // m = 0: exactly zero
-  const double_word huge{0x1p899, 0, 0x1p899, 64};
+  const double_word huge{0x1p899, 0, 0x1p899, 64, 1};
   EXPECT_EQ(proved(double_word_sign(huge * huge)), std::nullopt);  // m beyond 2^900: nothing is claimed
   EXPECT_FALSE((double_word_exact(HUGE_VAL, ok), ok));
+  // The threshold follows the count: a value 2^-95 of its magnitude is
+  // claimed with inputs known within 2^-101, not with inputs within 2^-96.
+  const double_word a{1, 0, 1, 2, 1}, b{1, 0x1p-95, 1 + 0x1p-52, 2, 1};
+  EXPECT_EQ(proved(double_word_sign(b - a)), 1);  // e = 3: 3 2^-102 (2 + 2^-52) < 2^-95
+  const double_word a64{1, 0, 1, 64, 1}, b64{1, 0x1p-95, 1 + 0x1p-52, 64, 1};
+  EXPECT_EQ(proved(double_word_sign(b64 - a64)), std::nullopt);  // e = 65: 65 2^-102 2 > 2^-95
+}
+
+TEST(double_word, inputs_meet_their_error_count) {
+  // double_word_input(h, l, err): |x - (h + l)| <= err must give
+  // e 2^-102 m >= err, |h + l| <= m and m >= 2^-60, for errors of every size.
+  std::mt19937_64 rng(53);
+  std::uniform_real_distribution<double> mant(0.5, 1), frac(-0.5, 0.5);
+  std::uniform_int_distribution<int> expo(-90, 60), rel(80, 130);
+  int small = 0, large = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double h = std::ldexp(mant(rng), expo(rng)) * (rng() % 2 ? -1 : 1);
+    const double l = std::ldexp(frac(rng), std::ilogb(h) - 52);
+    const double err = trial % 7 == 0 ? 0 : std::ldexp(mant(rng), std::ilogb(h) - rel(rng));
+    bool ok = true;
+    const double_word w = double_word_input(h, l, err, ok);
+    ASSERT_TRUE(ok);
+    const mpq_class m(w.m), bound = mpq_class(w.e) * pow2(-102) * m;
+    EXPECT_GE(bound, mpq_class(err)) << trial;
+    EXPECT_LE(abs(mpq_class(h) + mpq_class(l)) + mpq_class(err), m) << trial;  // every real within err: |x| <= m
+    EXPECT_GE(w.m, 0x1p-60);
+    EXPECT_EQ(w.d, 1);
+    EXPECT_LE(w.e, 64);
+    if (err == 0) EXPECT_EQ(w.e, 0);
+    (w.e < 64 ? small : large) += 1;
+  }
+  EXPECT_GT(small, 5000);
+  EXPECT_GT(large, 2000);
 }
 
 namespace {
@@ -298,7 +364,7 @@ TEST(ladder, frames_enclose_the_exact_frame) {
   // (dw_frame.hpp) encloses the exact frame's entry scaled as the interval
   // frame, and every double-word entry made from either meets its input
   // bound (|x - (h + l)| <= 2^-96 m, |x| <= m), checked in exact Q(sqrt D).
-  int entries = 0, from_balls = 0, integer_setup = 0, tight = 0, near_zero = 0;
+  int entries = 0, from_balls = 0, integer_setup = 0, tight = 0, near_zero = 0, small_counts = 0;
   for (const auto& g : ladder_grasps()) {
     const prepared p(g);
     if (!p.all_sectors_exist()) continue;
@@ -310,12 +376,16 @@ TEST(ladder, frames_enclose_the_exact_frame) {
     const bool have_balls = balls && make_double_word_frame(balls->f, dwb);
     auto input_bound = [&](const mpz_class& s, const mpz_class& b, const mpz_class& d, long shift,
                            const double_word& w) {
-      const mpq_class c = mpq_class(w.hi) + mpq_class(w.lo), err = pow2(-96) * mpq_class(w.m);
+      // The input's own count: |x - (h + l)| <= e 2^-102 m (double_word.hpp).
+      const mpq_class c = mpq_class(w.hi) + mpq_class(w.lo), err = mpq_class(w.e) * pow2(-102) * mpq_class(w.m);
       EXPECT_GE(compare(s, b, d, shift, c - err), 0);
       EXPECT_LE(compare(s, b, d, shift, c + err), 0);
       EXPECT_GE(compare(s, b, d, shift, -mpq_class(w.m)), 0);
       EXPECT_LE(compare(s, b, d, shift, mpq_class(w.m)), 0);
+      EXPECT_LE(abs(c), mpq_class(w.m));
       EXPECT_TRUE(w.m == 0 || w.m >= 0x1p-60);
+      EXPECT_TRUE(w.e >= 0 && w.e <= 64 && w.d == (w.m == 0 ? 0 : 1)) << w.e << " " << w.d;
+      small_counts += w.m != 0 && w.e < 16;
     };
     auto check = [&](const mpz_class& s, const mpz_class& b, const mpz_class& d, long shift, const mp_interval& v,
                      const double_word& w, const dw_ball* ball, const double_word* wb) {
@@ -359,6 +429,7 @@ TEST(ladder, frames_enclose_the_exact_frame) {
   EXPECT_GT(near_zero, 100);
   EXPECT_GT(integer_setup, from_balls / 2);
   EXPECT_EQ(tight, integer_setup);
+  EXPECT_GT(small_counts, entries);  // most inputs (of both frames) known far better than 2^-96
 }
 
 namespace {

@@ -81,7 +81,7 @@ inline exact_int zero_like(const exact_int&) { return exact_int(0); }
 /// The constant 1 in the number type of x (intervals or exact elements).
 inline interval one_like(const interval&) { return interval(1); }
 inline filtered one_like(const filtered&) { return {1, 1, 0}; }
-inline double_word one_like(const double_word&) { return {1, 0, 1, 0}; }
+inline double_word one_like(const double_word&) { return {1, 0, 1, 0, 0}; }
 inline mp_interval one_like(const mp_interval& x) { return mp_interval::of(mpz_class(1), x.precision()); }
 inline element one_like(const element& x) { return element(x.r, exact_int(1)); }
 inline exact_int one_like(const exact_int&) { return exact_int(1); }

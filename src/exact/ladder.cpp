@@ -15,53 +15,47 @@ namespace concur::detail {
 namespace {
 
 /// The double-word input of a real x known to lie in the MPFR interval v
-/// (double_word.hpp's conditions): h = RN(lo), l = RN(lo - h), so
-/// |x - (h + l)| <= w + 2^-105 |h| with w >= hi - lo, and
-/// m = max(|h| (1 + 2^-52), 2^97 w, 2^-60), rounded up, gives
-/// |x - (h + l)| <= 2^-96 m and |x| <= m (1 - 2^-53 + 2^-97) <= m.
-/// Rounding to nearest.
+/// (double_word.hpp's conditions): h = RN(lo), l = RN(lo - h) (exact: lo -
+/// h fits in lo's bits), so |x - (h + l)| <= w + 2^-105 |h| with w >=
+/// hi - lo: double_word_input with that error, rounded up.  Rounding to
+/// nearest.
 double_word to_input(const mp_interval& v, bool& ok) {
-  if (mpfr_zero_p(v.lo()) && mpfr_zero_p(v.hi())) return {};  // exactly zero
+  if (mpfr_zero_p(v.lo()) && mpfr_zero_p(v.hi())) return {0, 0, 0, 0, 0};  // exactly zero
   if (!mpfr_number_p(v.lo()) || !mpfr_number_p(v.hi())) {
     ok = false;
     return {};
   }
   // From the lower end c = lo (no allocation: the scratch interval's ends
-  // live inside it): |x - (h + l)| <= w + 2^-105 |h|, so m takes 2^97 w.
+  // live inside it).
   mp_interval scratch(v.precision());
   mpfr_sub(scratch.lo_mut(), v.hi(), v.lo(), MPFR_RNDU);
   const double width = mpfr_get_d(scratch.lo_mut(), MPFR_RNDU);
   double h = mpfr_get_d(v.lo(), MPFR_RNDN), l = 0;
-  if (!(std::fabs(h) >= 0x1p-800)) h = 0;  // |x| < 2^-799 + w <= 2^-96 m
-  else {
+  double err = width;
+  if (!(std::fabs(h) >= 0x1p-800)) {
+    h = 0;  // |x| < 2^-799 + w
+    err = (width + 0x1p-799) * (1 + 0x1p-52);
+  } else {
     mpfr_sub_d(scratch.lo_mut(), v.lo(), h, MPFR_RNDN);  // exact: lo - h fits in lo's bits
     l = mpfr_get_d(scratch.lo_mut(), MPFR_RNDN);
+    err = (width + std::fabs(h) * 0x1p-105) * (1 + 0x1p-52);
   }
-  if (!(std::fabs(h) < 0x1p800) || !(width < 0x1p700)) {
-    ok = false;
-    return {};
-  }
-  const double m = std::max({std::fabs(h) * (1 + 0x1p-52), width * 0x1p97, 0x1p-60});
-  return {h, l, std::nextafter(m, HUGE_VAL), 64};
+  return double_word_input(h, l, err, ok);
 }
 
 /// The double-word input of a real x known to lie in the ball b (|x - (hi +
-/// lo)| <= r): h = hi, l = lo when |hi| >= 2^-800 (else h = l = 0, and |x| <
-/// 2^-799 + r), and m = max(|h| (1 + 2^-52), 2^97 r, 2^-60) rounded up, so
-/// |x - (h + l)| <= 2^-96 m (r <= 2^-97 m, and 2^-799 <= 2^-97 m when r is
-/// smaller), |h + l| <= |h| (1 + 2^-53) <= m and |x| <= m, as to_input's.
-/// An exact-zero ball is the exact zero it stands for (dw_ball.hpp).
+/// lo)| <= r): h = hi, l = lo when |hi| >= 2^-800 (else h = l = 0, and
+/// |x| < 2^-799 + r), double_word_input with error r (or 2^-799 + r rounded
+/// up).  An exact-zero ball is the exact zero it stands for (dw_ball.hpp).
 /// Rounding to nearest.
 double_word to_input(const dw_ball& b, bool& ok) {
-  if (b.exact_zero()) return {};
-  if (!b.finite() || !(std::fabs(b.hi) < 0x1p800) || !(b.r < 0x1p700)) {
+  if (b.exact_zero()) return {0, 0, 0, 0, 0};
+  if (!b.finite()) {
     ok = false;
     return {};
   }
-  double h = b.hi, l = b.lo;
-  if (!(std::fabs(h) >= 0x1p-800)) h = l = 0;
-  const double m = std::max({std::fabs(h) * (1 + 0x1p-52), b.r * 0x1p97, 0x1p-60});
-  return {h, l, std::nextafter(m, HUGE_VAL), 64};
+  if (!(std::fabs(b.hi) >= 0x1p-800)) return double_word_input(0, 0, (b.r + 0x1p-799) * (1 + 0x1p-52), ok);
+  return double_word_input(b.hi, b.lo, b.r, ok);
 }
 
 template <class T>
