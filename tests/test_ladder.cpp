@@ -296,7 +296,7 @@ TEST(double_word, inputs_meet_their_error_count) {
     EXPECT_LE(abs(mpq_class(h) + mpq_class(l)) + mpq_class(err), m) << trial;  // every real within err: |x| <= m
     EXPECT_GE(w.m, 0x1p-60);
     EXPECT_EQ(w.d, 1);
-    EXPECT_LE(w.e, 64);
+    EXPECT_LE(w.e, 65);
     if (err == 0) EXPECT_EQ(w.e, 0);
     (w.e < 64 ? small : large) += 1;
   }
@@ -384,7 +384,7 @@ TEST(ladder, frames_enclose_the_exact_frame) {
       EXPECT_LE(compare(s, b, d, shift, mpq_class(w.m)), 0);
       EXPECT_LE(abs(c), mpq_class(w.m));
       EXPECT_TRUE(w.m == 0 || w.m >= 0x1p-60);
-      EXPECT_TRUE(w.e >= 0 && w.e <= 64 && w.d == (w.m == 0 ? 0 : 1)) << w.e << " " << w.d;
+      EXPECT_TRUE(w.e >= 0 && w.e <= 65 && w.d == (w.m == 0 ? 0 : 1)) << w.e << " " << w.d;
       small_counts += w.m != 0 && w.e < 16;
     };
     auto check = [&](const mpz_class& s, const mpz_class& b, const mpz_class& d, long shift, const mp_interval& v,

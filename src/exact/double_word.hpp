@@ -132,7 +132,7 @@ inline double_word double_word_exact(double d, bool& ok) {
 /// The input h + l of a real known within `err` of it (err >= 0, rounded
 /// up; |l| <= ulp(h) / 2): m = max(|h| (1 + 2^-52), 2^-60) rounded up and
 /// e = ceil(err 2^102 / m), the quotient rounded to nearest and enlarged by
-/// 2^-50 (so e 2^-102 m >= err), when err <= 2^-96 m; otherwise m also
+/// 2^-50 (so e 2^-102 m >= err; at most 65), when err <= 2^-96 m; otherwise m also
 /// takes 2^97 err and e = 64 (err <= 2^-97 m).  Either way |h + l| <= m and
 /// |x| <= |h| (1 + 2^-53) + err <= m.  `ok` is cleared beyond the stage's
 /// range.  Rounding to nearest.

@@ -9,6 +9,7 @@
 #include <gmpxx.h>
 #include <mpfr.h>
 
+#include <cassert>
 #include <cstddef>
 #include <string>
 
@@ -69,8 +70,10 @@ class mp_interval {
     return r;
   }
   /// a + b (sign > 0) or a - b (sign < 0) into this interval, at a's
-  /// precision, each end rounded outward: no temporary.
+  /// precision, each end rounded outward: no temporary (this interval is
+  /// neither a nor b: the upper end reads b after the lower one is written).
   void assign_sum(const mp_interval& a, const mp_interval& b, int sign) {
+    assert(this != &a && this != &b);
     const long prec = mpfr_get_prec(a.lo_);
     if (mpfr_get_prec(lo_) != prec) {
       release();
