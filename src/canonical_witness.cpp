@@ -121,6 +121,21 @@ std::optional<double> grid_point(const dw_ball& b, int bits) {
   return std::ldexp(k, -bits);
 }
 
+namespace {
+/// The grid points of row / n (n its length, in the row's number type),
+/// when every coordinate's enclosure fixes one.
+template <class F>
+std::optional<std::array<double, 3>> grid_row(const row3<F>& row, const F& n, int bits) {
+  std::array<double, 3> u;
+  for (std::size_t t = 0; t < 3; ++t) {
+    const std::optional<double> x = grid_point(row[t] / n, bits);
+    if (!x) return std::nullopt;
+    u[t] = *x;
+  }
+  return u;
+}
+}  // namespace
+
 unit_rows unit_rows_by_balls(const frame<dw_ball>& f, int bits, const std::array<bool, 6>& skip) {
   const nearest_rounding nearest;
   const six_rows<dw_ball> rows = internal_force_rows(f);
@@ -128,14 +143,7 @@ unit_rows unit_rows_by_balls(const frame<dw_ball>& f, int bits, const std::array
   for (std::size_t p = 0; p < 6; ++p) {
     if (skip[p]) continue;
     const dw_ball n = sqrt(rows[p][0] * rows[p][0] + rows[p][1] * rows[p][1] + rows[p][2] * rows[p][2]);
-    std::array<double, 3> u;
-    bool ok = true;
-    for (std::size_t t = 0; t < 3 && ok; ++t) {
-      const std::optional<double> x = grid_point(rows[p][t] / n, bits);
-      ok = x.has_value();
-      if (x) u[t] = *x;
-    }
-    if (ok) out[p] = u;
+    out[p] = grid_row(rows[p], n, bits);  // an exact-zero row's length decides nothing
   }
   return out;
 }
@@ -156,13 +164,7 @@ unit_rows unit_rows_by_mpfr(const six_rows<mp_interval>& rows, int bits, const s
       }
     }
     const mp_interval n = (rows[p][0] * rows[p][0] + rows[p][1] * rows[p][1] + rows[p][2] * rows[p][2]).sqrt();
-    bool ok = mpfr_sgn(n.lo()) > 0;
-    for (std::size_t t = 0; t < 3 && ok; ++t) {
-      const std::optional<double> x = grid_point(rows[p][t] / n, bits);
-      ok = x.has_value();
-      if (x) u[t] = *x;
-    }
-    if (ok) out[p] = u;
+    if (mpfr_sgn(n.lo()) > 0) out[p] = grid_row(rows[p], n, bits);
   }
   return out;
 }

@@ -107,19 +107,26 @@ TEST(double_word, claimed_signs_are_exact_for_every_real_within_the_bound) {
   for (int trial = 0; trial < 20000; ++trial) {
     std::vector<input> in;
     for (int i = 0; i < 12; ++i) in.push_back(random_input(rng));
-    // Near ties: x0 x1 - x2 x3 about 2^-80 of its terms, far beyond a
-    // double's resolution (x2 = x0 2^3 exactly, x3 = x1 2^-3 moved by a
-    // low word of 2^-80 relatively, half the time).
-    if (trial % 3 == 0) {
+    // x0, x1 random exact doubles and x2 = x0 2^3 exactly: x3 = x1 2^-3
+    // makes x0 x1 - x2 x3 an exact tie (returned: x1 2^-3).
+    auto tie_base = [&] {
       bool ok = true;
       for (int k = 0; k < 2; ++k) {
         const double d = std::ldexp(0.5 + 0.5 * std::generate_canonical<double, 53>(rng), static_cast<int>(rng() % 40) - 20);
         in[static_cast<std::size_t>(k)].w = double_word_exact(d, ok);
         in[static_cast<std::size_t>(k)].reals = {mpq_class(d), mpq_class(d), mpq_class(d)};
       }
-      const double a = std::ldexp(in[0].w.hi, 3), b = std::ldexp(in[1].w.hi, -3);
+      const double a = std::ldexp(in[0].w.hi, 3);
       in[2].w = double_word_exact(a, ok);
       in[2].reals = {mpq_class(a), mpq_class(a), mpq_class(a)};
+      return std::ldexp(in[1].w.hi, -3);
+    };
+    // Near ties: x0 x1 - x2 x3 about 2^-80 of its terms, far beyond a
+    // double's resolution (x3 = x1 2^-3 moved by a low word of 2^-80
+    // relatively, half the time).
+    if (trial % 3 == 0) {
+      bool ok = true;
+      const double b = tie_base();
       const double tweak = coin(rng) ? std::ldexp(b, -80) : 0;
       in[3].w = double_word_exact(b, ok);
       in[3].w.lo = tweak;
@@ -131,15 +138,7 @@ TEST(double_word, claimed_signs_are_exact_for_every_real_within_the_bound) {
     // threshold four times below the count's claims wrong signs here (m, the
     // sum of both terms' magnitudes, is twice the error's scale).
     if (trial % 3 == 1) {
-      bool ok = true;
-      for (int k = 0; k < 2; ++k) {
-        const double d = std::ldexp(0.5 + 0.5 * std::generate_canonical<double, 53>(rng), static_cast<int>(rng() % 40) - 20);
-        in[static_cast<std::size_t>(k)].w = double_word_exact(d, ok);
-        in[static_cast<std::size_t>(k)].reals = {mpq_class(d), mpq_class(d), mpq_class(d)};
-      }
-      const double a = std::ldexp(in[0].w.hi, 3), b = std::ldexp(in[1].w.hi, -3);
-      in[2].w = double_word_exact(a, ok);
-      in[2].reals = {mpq_class(a), mpq_class(a), mpq_class(a)};
+      const double b = tie_base();
       const int e3 = 1 + static_cast<int>(rng() % 8);
       const double tweak = std::ldexp(b, -96 - static_cast<int>(rng() % 8)) * (coin(rng) ? 1 : -1);
       const double m3 = std::nextafter(std::fabs(b) * (1 + 0x1p-52), HUGE_VAL);
