@@ -91,8 +91,9 @@ bool unit_row_on_grid(const std::array<interval, 3>& row, int bits, std::array<d
 /// The point of the grid 2^-bits Z (bits <= 52) nearest every real of the
 /// ball b (floor(x 2^bits + 1/2)), when they share one.  With y = hi 2^bits,
 /// l = lo 2^bits and s = r 2^bits (exact: scaling up by a power of two, |y|
-/// <= 2^53, |l| <= ulp(y) / 2 <= 1) and k an integer nearest y (exact
-/// operations, as above), t = y - k is exact (|t| <= 1/2: Sterbenz when
+/// <= 2^53, |l| <= ulp(y) / 2 <= 1) and k an integer nearest y (as above;
+/// for -1/2 < y < 0, y - floor(y) may round, never below 1/2, and k = 0
+/// all the same), t = y - k is exact (|t| <= 1/2: Sterbenz when
 /// |y| >= 1, and k in {-1, 0, 1} otherwise).  t is a multiple of ulp(y), as
 /// 1/2 is when ulp(y) <= 1/2, so l (below half an ulp) moves y + l into
 /// another cell only from t = -1/2 (k rounds half up): then k - 1 and
