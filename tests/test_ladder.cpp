@@ -301,6 +301,13 @@ TEST(double_word, inputs_meet_their_error_count) {
   }
   EXPECT_GT(small, 5000);
   EXPECT_GT(large, 2000);
+  // A tiny error beside a huge value (an integer ball's 2^-1060): the
+  // quotient underflows, and the count must still be at least 1.
+  bool ok = true;
+  const double_word w = double_word_input(0x1p700, 0, 0x1p-1060, ok);
+  ASSERT_TRUE(ok);
+  EXPECT_GE(w.e, 1);
+  EXPECT_GE(mpq_class(w.e) * pow2(-102) * mpq_class(w.m), pow2(-1060));
 }
 
 namespace {

@@ -132,7 +132,8 @@ inline double_word double_word_exact(double d, bool& ok) {
 /// The input h + l of a real known within `err` of it (err >= 0, rounded
 /// up; |l| <= ulp(h) / 2): m = max(|h| (1 + 2^-52), 2^-60) rounded up and
 /// e = ceil(err 2^102 / m), the quotient rounded to nearest and enlarged by
-/// 2^-50 (so e 2^-102 m >= err; at most 65), when err <= 2^-96 m; otherwise m also
+/// 2^-50 (so e 2^-102 m >= err; at most 65; at least 1 when err > 0, as
+/// the quotient may underflow), when err <= 2^-96 m; otherwise m also
 /// takes 2^97 err and e = 64 (err <= 2^-97 m).  Either way |h + l| <= m and
 /// |x| <= |h| (1 + 2^-53) + err <= m.  `ok` is cleared beyond the stage's
 /// range.  Rounding to nearest.
@@ -143,8 +144,9 @@ inline double_word double_word_input(double h, double l, double err, bool& ok) {
   }
   const double m0 = std::nextafter(std::fmax(std::fabs(h) * (1 + 0x1p-52), 0x1p-60), HUGE_VAL);
   if (err * 0x1p96 <= m0) {
-    const double q = err * 0x1p102 / m0;  // <= 64 (1 + 2^-52)
-    return {h, l, m0, static_cast<int>(std::ceil(q * (1 + 0x1p-50))), 1};
+    const double q = err * 0x1p102 / m0;  // <= 64 (1 + 2^-52); may underflow to 0
+    const int e = static_cast<int>(std::ceil(q * (1 + 0x1p-50)));
+    return {h, l, m0, err > 0 && e < 1 ? 1 : e, 1};
   }
   return {h, l, std::nextafter(std::fmax(m0, err * 0x1p97), HUGE_VAL), 64, 1};
 }
