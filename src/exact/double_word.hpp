@@ -135,12 +135,17 @@ inline double_word double_word_exact(double d, bool& ok) {
 /// 2^-50 (so e 2^-102 m >= err; at most 65; at least 1 when err > 0, as
 /// the quotient may underflow), when err <= 2^-96 m; otherwise m also
 /// takes 2^97 err and e = 64 (err <= 2^-97 m).  Either way |h + l| <= m and
-/// |x| <= |h| (1 + 2^-53) + err <= m.  `ok` is cleared beyond the stage's
-/// range.  Rounding to nearest.
+/// |x| <= |h| (1 + 2^-53) + err <= m.  A word below 2^-800 (|h + l| <
+/// 2^-799) is taken as h = l = 0 with the error err + 2^-799, rounded up.
+/// `ok` is cleared beyond the stage's range.  Rounding to nearest.
 inline double_word double_word_input(double h, double l, double err, bool& ok) {
   if (!(std::fabs(h) < 0x1p800) || !(err < 0x1p700) || !std::isfinite(l)) {
     ok = false;
     return {};
+  }
+  if (!(std::fabs(h) >= 0x1p-800)) {
+    h = l = 0;
+    err = (err + 0x1p-799) * (1 + 0x1p-52);
   }
   const double m0 = std::nextafter(std::fmax(std::fabs(h) * (1 + 0x1p-52), 0x1p-60), HUGE_VAL);
   if (err * 0x1p96 <= m0) {

@@ -30,31 +30,21 @@ double_word to_input(const mp_interval& v, bool& ok) {
   mp_interval scratch(v.precision());
   mpfr_sub(scratch.lo_mut(), v.hi(), v.lo(), MPFR_RNDU);
   const double width = mpfr_get_d(scratch.lo_mut(), MPFR_RNDU);
-  double h = mpfr_get_d(v.lo(), MPFR_RNDN), l = 0;
-  double err = width;
-  if (!(std::fabs(h) >= 0x1p-800)) {
-    h = 0;  // |x| < 2^-799 + w
-    err = (width + 0x1p-799) * (1 + 0x1p-52);
-  } else {
-    mpfr_sub_d(scratch.lo_mut(), v.lo(), h, MPFR_RNDN);  // exact: lo - h fits in lo's bits
-    l = mpfr_get_d(scratch.lo_mut(), MPFR_RNDN);
-    err = (width + std::fabs(h) * 0x1p-105) * (1 + 0x1p-52);
-  }
-  return double_word_input(h, l, err, ok);
+  const double h = mpfr_get_d(v.lo(), MPFR_RNDN);  // beyond 2^800, double_word_input refuses it
+  mpfr_sub_d(scratch.lo_mut(), v.lo(), h, MPFR_RNDN);  // exact: lo - h fits in lo's bits
+  const double l = mpfr_get_d(scratch.lo_mut(), MPFR_RNDN);
+  return double_word_input(h, l, (width + std::fabs(h) * 0x1p-105) * (1 + 0x1p-52), ok);
 }
 
 /// The double-word input of a real x known to lie in the ball b (|x - (hi +
-/// lo)| <= r): h = hi, l = lo when |hi| >= 2^-800 (else h = l = 0, and
-/// |x| < 2^-799 + r), double_word_input with error r (or 2^-799 + r rounded
-/// up).  An exact-zero ball is the exact zero it stands for (dw_ball.hpp).
-/// Rounding to nearest.
+/// lo)| <= r): double_word_input(hi, lo, r).  An exact-zero ball is the
+/// exact zero it stands for (dw_ball.hpp).  Rounding to nearest.
 double_word to_input(const dw_ball& b, bool& ok) {
   if (b.exact_zero()) return {0, 0, 0, 0, 0};
   if (!b.finite()) {
     ok = false;
     return {};
   }
-  if (!(std::fabs(b.hi) >= 0x1p-800)) return double_word_input(0, 0, (b.r + 0x1p-799) * (1 + 0x1p-52), ok);
   return double_word_input(b.hi, b.lo, b.r, ok);
 }
 

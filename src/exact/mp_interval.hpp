@@ -100,8 +100,7 @@ class mp_interval {
   }
   friend mp_interval operator+(const mp_interval& a, const mp_interval& b) {
     mp_interval r(mpfr_get_prec(a.lo_));
-    mpfr_add(r.lo_, a.lo_, b.lo_, MPFR_RNDD);
-    mpfr_add(r.hi_, a.hi_, b.hi_, MPFR_RNDU);
+    r.assign_sum(a, b, 1);
     return r;
   }
   friend mp_interval operator-(const mp_interval& a) {
@@ -110,7 +109,11 @@ class mp_interval {
     mpfr_neg(r.hi_, a.lo_, MPFR_RNDU);
     return r;
   }
-  friend mp_interval operator-(const mp_interval& a, const mp_interval& b) { return a + (-b); }
+  friend mp_interval operator-(const mp_interval& a, const mp_interval& b) {
+    mp_interval r(mpfr_get_prec(a.lo_));
+    r.assign_sum(a, b, -1);  // [lo_a - hi_b, hi_a - lo_b]: a + (-b) without the negation
+    return r;
+  }
   friend mp_interval operator*(const mp_interval& a, const mp_interval& b) {
     const long prec = mpfr_get_prec(a.lo_);
     mp_interval r(prec);
