@@ -19,6 +19,8 @@
 
 #include "cgal_reference.hpp"
 #include "concur/criterion.hpp"
+#include "exact/dw_frame.hpp"
+#include "exact/rounding.hpp"
 #include "polygon_cgal.hpp"
 
 namespace concur::detail {
@@ -28,12 +30,197 @@ namespace {
 // construction carries an interval approximation and predicates are filtered,
 // so CORE's exact evaluation only runs when an interval cannot decide.
 using exact_kernel = CGAL::Exact_predicates_exact_constructions_kernel_with_sqrt;
-using kernel = CGAL::Lazy_kernel<exact_kernel>;
+using approximate_kernel = CGAL::Simple_cartesian<CGAL::Interval_nt_advanced>;
+using e2a = CGAL::Cartesian_converter<exact_kernel, approximate_kernel>;
+struct kernel;
+using lazy_base = CGAL::Lazy_kernel_base<exact_kernel, approximate_kernel, e2a, kernel>;
+struct sweep_balls;
+
+/// CGAL's lazy sqrt kernel (CGAL::Lazy_kernel<exact_kernel>, the same three
+/// parts) with one functor replaced: a line through two points keeps its
+/// interval approximation when it is evaluated exactly.  The segment traits
+/// build one line per input edge from its two ends and intersect the lines;
+/// an intersection point's exact evaluation evaluated its two lines, and
+/// each then refreshed its approximation from CORE (To_interval of the three
+/// coefficients: CORE's sign and 53-bit approximation of each, about a
+/// third of the near corpus's time after the clipping vertices kept theirs).
+/// The kept interval is the one the line was built with from its points'
+/// intervals, an enclosure still; every later construction from the line
+/// sees the approximation it would have seen had the line never been
+/// evaluated, so the sweep's filters decide as often as before the line
+/// was first evaluated.
+struct kernel : public CGAL::Type_equality_wrapper<lazy_base, kernel> {
+  class line_through final : public CGAL::Lazy_rep<approximate_kernel::Line_2, exact_kernel::Line_2, e2a> {
+   public:
+    line_through(const approximate_kernel::Line_2& approx, const Point_2& p, const Point_2& q)
+        : Lazy_rep(approx), p_(p), q_(q) {
+      this->set_depth(static_cast<int>(std::max(CGAL::depth(p), CGAL::depth(q))) + 1);
+    }
+    void update_exact() const override {
+      auto* pet = new Indirect(exact_kernel::Construct_line_2()(CGAL::exact(p_), CGAL::exact(q_)));
+      this->keep_at(pet);
+      this->set_ptr(pet);
+      if (CGAL::is_currently_single_threaded()) p_ = q_ = Point_2();  // the DAG pruned, as CGAL's nodes do
+    }
+
+   private:
+    mutable Point_2 p_, q_;
+  };
+  struct Construct_line_2 : public lazy_base::Construct_line_2 {
+    using lazy_base::Construct_line_2::operator();
+    Line_2 operator()(const Point_2& p, const Point_2& q) const;
+    Line_2 through(const Point_2& p, const Point_2& q) const {
+      {
+        const CGAL::Protect_FPU_rounding<true> upward;  // as the lazy construction computes it
+        try {
+          return Line_2(lazy_base::Line_2(
+              new line_through(approximate_kernel::Construct_line_2()(CGAL::approx(p), CGAL::approx(q)), p, q)));
+        } catch (CGAL::Uncertain_conversion_exception&) {
+          // The intervals cannot tell whether the line is horizontal or
+          // vertical (CGAL's line_from_pointsC2 treats those apart): CGAL's
+          // own construction, which then builds the line exactly.
+        }
+      }
+      return lazy_base::Construct_line_2::operator()(p, q);
+    }
+  };
+  Construct_line_2 construct_line_2_object() const { return {}; }
+  /// Two lines' meeting point with its interval from the double-word balls
+  /// of the four clipping vertices the lines pass through (sweep_balls):
+  /// a few ulps wide where the intervals of CGAL's construction from the
+  /// lines' intervals are as wide as the lines are ill-conditioned.  On
+  /// near ties the sweep compares meeting points 2^-47 apart, which those
+  /// intervals could not separate, and each such comparison evaluated both
+  /// points in CORE.  Both intervals enclose the point: the approximation
+  /// is their intersection.
+  struct Intersect_2 : public lazy_base::Intersect_2 {
+    using lazy_base::Intersect_2::operator();
+    boost::optional<boost::variant<Point_2, Line_2>> operator()(const Line_2& a, const Line_2& b) const;
+  };
+  Intersect_2 intersect_2_object() const { return {}; }
+};
 using ft = kernel::FT;  // Lazy_exact_nt<CORE::Expr>
 using point = kernel::Point_2;
 using vec = kernel::Vector_2;
 using polygon = CGAL::Polygon_2<kernel>;
 using polygon_with_holes = CGAL::Polygon_with_holes_2<kernel>;
+
+/// One sweep's double-word balls (one thread's, set by cgal_intersection):
+/// each clipping vertex's coordinates, and the two points of each line
+/// built through two clipping vertices.  The entries hold their handles, so
+/// no rep they name is freed, and no address reused, while the sweep runs.
+struct sweep_balls {
+  std::vector<std::pair<point, vec2<dw_ball>>> vertices;
+  std::vector<std::pair<kernel::Line_2, std::array<vec2<dw_ball>, 2>>> lines;
+  const vec2<dw_ball>* vertex(const point& p) const {
+    for (const auto& v : vertices)
+      if (v.first.identical(p)) return &v.second;
+    return nullptr;
+  }
+  const std::array<vec2<dw_ball>, 2>* line(const kernel::Line_2& l) const {
+    for (const auto& e : lines)
+      if (e.first.identical(l)) return &e.second;
+    return nullptr;
+  }
+};
+thread_local sweep_balls* current_sweep = nullptr;
+
+/// Sets current_sweep for one sweep.
+class sweep_scope {
+ public:
+  explicit sweep_scope(sweep_balls& b) : old_(current_sweep) { current_sweep = &b; }
+  ~sweep_scope() { current_sweep = old_; }
+  sweep_scope(const sweep_scope&) = delete;
+  sweep_scope& operator=(const sweep_scope&) = delete;
+
+ private:
+  sweep_balls* old_;
+};
+
+kernel::Line_2 kernel::Construct_line_2::operator()(const Point_2& p, const Point_2& q) const {
+  Line_2 l = through(p, q);
+  if (current_sweep) {
+    const vec2<dw_ball>*bp = current_sweep->vertex(p), *bq = current_sweep->vertex(q);
+    if (bp && bq) current_sweep->lines.push_back({l, {*bp, *bq}});
+  }
+  return l;
+}
+
+/// The meeting point of two lines as a lazy point whose approximation is
+/// kept when it is evaluated exactly (CORE's intersection of the exact
+/// lines); the approximation is a few ulps wide already.
+class line_meet final : public CGAL::Lazy_rep<approximate_kernel::Point_2, exact_kernel::Point_2, e2a> {
+ public:
+  line_meet(const approximate_kernel::Point_2& approx, const kernel::Line_2& a, const kernel::Line_2& b)
+      : Lazy_rep(approx), a_(a), b_(b) {
+    this->set_depth(static_cast<int>(std::max(CGAL::depth(a), CGAL::depth(b))) + 1);
+  }
+  void update_exact() const override {
+    const auto r = CGAL::intersection(CGAL::exact(a_), CGAL::exact(b_));
+    const exact_kernel::Point_2* m = r ? boost::get<exact_kernel::Point_2>(&*r) : nullptr;
+    // The intervals showed the lines' determinant away from 0, so the exact
+    // lines meet in one point.
+    if (!m) throw cgal_core_failure("concur: lines whose determinant's interval excludes 0 do not meet in a point");
+    auto* pet = new Indirect(*m);
+    this->keep_at(pet);
+    this->set_ptr(pet);
+    if (CGAL::is_currently_single_threaded()) a_ = b_ = kernel::Line_2();
+  }
+
+ private:
+  mutable kernel::Line_2 a_, b_;
+};
+
+/// The meeting point of the lines P0 P1 and Q0 Q1, in balls: P0 + t (P1 - P0)
+/// with t = cross(Q0 - P0, Q1 - Q0) / cross(P1 - P0, Q1 - Q0).  Rounding:
+/// to nearest (dw_ball.hpp's).
+vec2<dw_ball> meet(const std::array<vec2<dw_ball>, 2>& p, const std::array<vec2<dw_ball>, 2>& q) {
+  const dw_ball dpx = p[1].x - p[0].x, dpy = p[1].y - p[0].y, dqx = q[1].x - q[0].x, dqy = q[1].y - q[0].y;
+  const dw_ball ex = q[0].x - p[0].x, ey = q[0].y - p[0].y;
+  const dw_ball t = (ex * dqy - ey * dqx) / (dpx * dqy - dpy * dqx);
+  return {p[0].x + t * dpx, p[0].y + t * dpy};
+}
+
+/// i narrowed to the ball b (both enclose the same real): false when the
+/// ball is not finite or the two do not overlap (neither is then trusted
+/// beyond the other; the caller keeps CGAL's construction).  Rounding:
+/// upward (Interval_nt<false>'s).
+bool narrow(CGAL::Interval_nt<false>& i, const dw_ball& b) {
+  if (!b.finite()) return false;
+  const CGAL::Interval_nt<false> in_ball =
+      CGAL::Interval_nt<false>(b.hi) + CGAL::Interval_nt<false>(b.lo) + CGAL::Interval_nt<false>(-b.r, b.r);
+  const double lo = std::max(i.inf(), in_ball.inf()), hi = std::min(i.sup(), in_ball.sup());
+  if (!(lo <= hi)) return false;
+  i = CGAL::Interval_nt<false>(lo, hi);
+  return true;
+}
+
+boost::optional<boost::variant<kernel::Point_2, kernel::Line_2>> kernel::Intersect_2::operator()(
+    const Line_2& a, const Line_2& b) const {
+  const auto* la = current_sweep ? current_sweep->line(a) : nullptr;
+  const auto* lb = current_sweep ? current_sweep->line(b) : nullptr;
+  if (la && lb) {
+    vec2<dw_ball> m;
+    {
+      const nearest_rounding nearest;
+      m = meet(*la, *lb);
+    }
+    const CGAL::Protect_FPU_rounding<true> upward;  // as the lazy construction computes it
+    try {
+      const auto r = CGAL::intersection(CGAL::approx(a), CGAL::approx(b));
+      const approximate_kernel::Point_2* ap = r ? boost::get<approximate_kernel::Point_2>(&*r) : nullptr;
+      if (ap) {
+        CGAL::Interval_nt<false> x = ap->x(), y = ap->y();
+        if (narrow(x, m.x) && narrow(y, m.y))
+          return boost::variant<Point_2, Line_2>(
+              Point_2(lazy_base::Point_2(new line_meet(approximate_kernel::Point_2(x, y), a, b))));
+      }
+    } catch (CGAL::Uncertain_conversion_exception&) {
+      // the intervals cannot tell whether the lines meet in one point
+    }
+  }
+  return lazy_base::Intersect_2::operator()(a, b);
+}
 
 /// z 2^e.
 struct dyadic {
@@ -132,26 +319,36 @@ struct clip_inputs {
   dyadic d;
 };
 
-/// A clipping vertex's coordinate c, a + lambda (s + side sqrt(d) w), as one
-/// lazy number: where CGAL's DAG of the expression had a node per
-/// operation, each of which costs a std::call_once and a conversion of its
-/// CORE value back to an interval when an exact evaluation reaches it.  Its
-/// interval is kept then (an enclosure still).
-struct clip_coordinate final : public CGAL::Lazy_exact_nt_rep<CORE::Expr> {
-  clip_coordinate(std::shared_ptr<const clip_inputs> in, int c, int side, double lambda,
-                  const CGAL::Interval_nt<false>& i)
-      : Lazy_exact_nt_rep(i), in_(std::move(in)), c_(static_cast<std::size_t>(c)), side_(side), lambda_(lambda) {}
+/// A clipping vertex a + lambda (s + side sqrt(d) w) (side 0: the apex a) as
+/// one lazy point: its interval approximation concur's own, kept when an
+/// exact evaluation reaches it.  Built with Construct_point_2 from two lazy
+/// numbers, the point refreshed its approximation from CORE (To_interval,
+/// 53 bits of each coordinate, about a fifth of the near corpus's time in
+/// the sweep) every time a line through it was evaluated exactly; the
+/// interval it had is an enclosure already, a few ulps wide.
+struct clip_vertex final : public CGAL::Lazy_rep<approximate_kernel::Point_2, exact_kernel::Point_2, e2a> {
+  clip_vertex(std::shared_ptr<const clip_inputs> in, int side, double lambda,
+              const approximate_kernel::Point_2& approx)
+      : Lazy_rep(approx), in_(std::move(in)), side_(side), lambda_(lambda) {
+    this->set_depth(0);
+  }
   void update_exact() const override {
     const clip_inputs& in = *in_;
-    const CORE::Expr root = CORE::sqrt(core_of(in.d)) * core_of(in.w[c_]), s = core_of(in.s[c_]);
-    auto* pet = new Indirect(core_of(in.a[c_]) + CORE::Expr(lambda_) * (side_ > 0 ? s + root : s - root));
+    std::array<CORE::Expr, 2> xy = {core_of(in.a[0]), core_of(in.a[1])};
+    if (side_ != 0) {
+      const CORE::Expr root = CORE::sqrt(core_of(in.d)), lambda(lambda_);
+      for (std::size_t c = 0; c < 2; ++c) {
+        const CORE::Expr rw = root * core_of(in.w[c]), s = core_of(in.s[c]);
+        xy[c] = xy[c] + lambda * (side_ > 0 ? s + rw : s - rw);
+      }
+    }
+    auto* pet = new Indirect(exact_kernel::Point_2(xy[0], xy[1]));
     this->keep_at(pet);
     this->set_ptr(pet);
   }
 
  private:
   std::shared_ptr<const clip_inputs> in_;
-  std::size_t c_;
   int side_;
   double lambda_;
 };
@@ -185,13 +382,30 @@ polygon clip_triangle(const prepared& pr, const frame_offset& o, int i, double l
     }
   }
   std::shared_ptr<const clip_inputs> shared = std::move(in);
-  auto coordinate = [&](std::size_t c, int side) {
-    if (side == 0) return ft(new dyadic_number(shared->a[c]));
-    return ft(new clip_coordinate(shared, static_cast<int>(c), side, lambda, ends[side > 0 ? 1 : 0][c]));
-  };
   polygon p;
-  for (const int side : {0, -1, +1})  // counter-clockwise: cross(d-, d+) > 0
-    p.push_back(point(coordinate(0, side), coordinate(1, side)));
+  for (const int side : {0, -1, +1}) {  // counter-clockwise: cross(d-, d+) > 0
+    const approximate_kernel::Point_2 approx =
+        side == 0 ? approximate_kernel::Point_2(a_i[0], a_i[1])
+                  : approximate_kernel::Point_2(ends[side > 0 ? 1 : 0][0], ends[side > 0 ? 1 : 0][1]);
+    p.push_back(point(kernel::Point_2::Rep(new clip_vertex(shared, side, lambda, approx))));
+  }
+  // The vertices' balls for the sweep's meeting points: the apex moved by
+  // the offset (exact doubles), then lambda (a power of two) times d-+.
+  const dw_setup* dw = pr.dw();
+  if (current_sweep && dw && dw->ok) {
+    const nearest_rounding nearest;
+    const std::array<double, 2> moved = o.approx();
+    const vec2<dw_ball>& r = dw->f.apex[i];
+    const vec2<dw_ball> apex{r.x + dw_exact(moved[0]), r.y + dw_exact(moved[1])};
+    for (int k = 0; k < 3; ++k) {
+      vec2<dw_ball> b = apex;
+      if (k > 0) {
+        const vec2<dw_ball>& d = dw->f.dir[i][k == 1 ? minus : plus];
+        b = {apex.x + dw_exact(lambda) * d.x, apex.y + dw_exact(lambda) * d.y};
+      }
+      current_sweep->vertices.push_back({p[k], b});
+    }
+  }
   return p;
 }
 
@@ -235,6 +449,8 @@ cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& l
   // One sweep over all the clipped sectors (Polygon_set_2's multi-way
   // intersection): far cheaper than pairwise intersections, whose results
   // would feed constructed points into the next sweep.
+  sweep_balls balls;
+  const sweep_scope scope(balls);
   CGAL::Polygon_set_2<kernel> set;
   std::array<polygon, 3> clipped;
   for (int i = 0; i < 3; ++i) clipped[static_cast<std::size_t>(i)] = clip_triangle(pr, o, i, lambda[static_cast<std::size_t>(i)]);
