@@ -11,7 +11,9 @@
 #include <CGAL/Polygon_with_holes_2.h>
 
 #include <algorithm>
+#include <cfenv>
 #include <climits>
+#include <cmath>
 #include <iterator>
 #include <memory>
 #include <utility>
@@ -471,6 +473,58 @@ cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& l
   out.nonempty = true;
   for (auto v = boundary.vertices_begin(); v != boundary.vertices_end(); ++v)
     out.vertices.push_back({CGAL::to_double(v->x()) - moved[0], CGAL::to_double(v->y()) - moved[1]});
+  return out;
+}
+
+meeting_point_check check_meeting_points(const prepared& pr, const std::array<double, 3>& lambda, int rounding) {
+  using interval = CGAL::Interval_nt<false>;
+  struct record {
+    interval x, y, cx, cy;
+    kernel::Point_2 p;
+  };
+  std::vector<record> records;
+  {
+    const int old = std::fegetround();
+    std::fesetround(rounding);
+    const frame_offset o = offset_of(pr);
+    sweep_balls balls;
+    const sweep_scope scope(balls);
+    const kernel k;
+    std::vector<kernel::Line_2> lines;
+    for (int i = 0; i < 3; ++i) {
+      const polygon t = clip_triangle(pr, o, i, lambda[static_cast<std::size_t>(i)]);
+      for (std::size_t e = 0; e < 3; ++e) lines.push_back(k.construct_line_2_object()(t[e], t[(e + 1) % 3]));
+    }
+    for (std::size_t a = 0; a < lines.size(); ++a)
+      for (std::size_t b = a + 1; b < lines.size(); ++b) {
+        const auto r = k.intersect_2_object()(lines[a], lines[b]);
+        const auto c = lazy_base::Intersect_2()(lines[a], lines[b]);
+        const point* p = r ? boost::get<point>(&*r) : nullptr;
+        const point* q = c ? boost::get<point>(&*c) : nullptr;
+        if (p && q) records.push_back({p->approx().x(), p->approx().y(), q->approx().x(), q->approx().y(), *p});
+      }
+    std::fesetround(old);
+  }
+  const CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);  // CORE's filters assume it
+  auto holds = [](const interval& i, const CORE::Expr& x) { return CORE::Expr(i.inf()) <= x && x <= CORE::Expr(i.sup()); };
+  auto tight = [](const interval& i) {
+    double t = i.inf();
+    for (int k = 0; k < 4; ++k) t = std::nextafter(t, HUGE_VAL);
+    return i.sup() <= t;
+  };
+  auto inside = [](const interval& i, const interval& j) { return j.inf() <= i.inf() && i.sup() <= j.sup(); };
+  auto strictly = [](const interval& i, const interval& j) { return j.inf() < i.inf() || i.sup() < j.sup(); };
+  meeting_point_check out;
+  for (const record& r : records) {
+    const exact_kernel::Point_2& e = CGAL::exact(r.p);
+    ++out.pairs;
+    out.enclosing += holds(r.x, e.x()) && holds(r.y, e.y());
+    out.cgal_enclosing += holds(r.cx, e.x()) && holds(r.cy, e.y());
+    out.tight += tight(r.x) && tight(r.y);
+    out.cgal_tight += tight(r.cx) && tight(r.cy);
+    out.narrower += strictly(r.x, r.cx) || strictly(r.y, r.cy);
+    out.wider += !(inside(r.x, r.cx) && inside(r.y, r.cy));
+  }
   return out;
 }
 

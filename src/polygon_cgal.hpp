@@ -30,4 +30,19 @@ cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& l
 /// (fuzz_shapes, UBSan): the caller then takes the exact vertices.
 bool cgal_frame_fits(const prepared& pr);
 
+/// For the tests: the meeting points of the nine clipping-triangle edges'
+/// lines (sector i clipped at lambda[i], as cgal_intersection clips it),
+/// every pair that meets in one point, built by the sweep's kernel with the
+/// rounding mode `rounding` (FE_*) set, then checked exactly in CORE.
+struct meeting_point_check {
+  int pairs = 0;           ///< pairs of lines meeting in one point
+  int enclosing = 0;       ///< whose kernel interval holds the exact point (both coordinates)
+  int cgal_enclosing = 0;  ///< whose interval from CGAL's own construction holds it
+  int tight = 0;           ///< whose kernel interval is at most 4 ulps wide (both coordinates)
+  int cgal_tight = 0;      ///< likewise for CGAL's own construction
+  int narrower = 0;        ///< whose kernel interval is strictly inside CGAL's in some coordinate
+  int wider = 0;           ///< whose kernel interval is not inside CGAL's (never expected)
+};
+meeting_point_check check_meeting_points(const prepared& pr, const std::array<double, 3>& lambda, int rounding);
+
 }  // namespace concur::detail

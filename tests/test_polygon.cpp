@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cfenv>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -626,4 +627,39 @@ TEST(polygon, printed_numbers_are_the_same_in_every_rounding_mode) {
       }
   EXPECT_GT(polygons, 300);
   EXPECT_GT(points, 100);
+}
+
+TEST(polygon_property, the_sweeps_meeting_points_are_enclosed_and_tight) {
+  // The Boolean polygon's kernel gives the meeting point of two clipping-
+  // triangle edges an interval from the clipping vertices' double-word balls
+  // (src/polygon_cgal.cpp, kernel::Intersect_2), narrowing CGAL's own.  Every
+  // such interval must hold the exact meeting point (CORE's exact
+  // comparisons), in every rounding mode, and be at most 4 ulps wide where
+  // CGAL's are often wider (near ties are ill-conditioned).
+  const int modes[] = {FE_TONEAREST, FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO};
+  int pairs = 0, tight = 0, cgal_tight = 0, narrower = 0;
+  int grasps = 0;
+  for (const auto kind : {concur::generate_kind::near, concur::generate_kind::degenerate, concur::generate_kind::random}) {
+    int m = 0, n = 0;
+    for (const concur::grasp& g : concur::generate(kind, 60, 29)) {
+      const std::string id = std::to_string(static_cast<int>(kind)) + "/" + std::to_string(n++);
+      const concur::detail::prepared p(g);
+      if (!p.all_sectors_exist() || !concur::detail::cgal_frame_fits(p)) continue;
+      ++grasps;
+      const int mode = modes[m++ % 4];
+      const auto c = concur::detail::check_meeting_points(p, {1024, 2048, 1024}, mode);
+      EXPECT_EQ(c.enclosing, c.pairs) << id << " mode " << mode;
+      EXPECT_EQ(c.cgal_enclosing, c.pairs) << id;
+      EXPECT_EQ(c.wider, 0) << id;
+      pairs += c.pairs;
+      tight += c.tight;
+      cgal_tight += c.cgal_tight;
+      narrower += c.narrower;
+    }
+  }
+  EXPECT_GT(grasps, 150);
+  EXPECT_GT(pairs, 150 * 20);
+  EXPECT_GE(tight, pairs * 95 / 100) << "tight " << tight << " of " << pairs;
+  EXPECT_LT(cgal_tight, tight) << "CGAL's own intervals: " << cgal_tight << " of " << pairs << " tight";
+  EXPECT_GT(narrower, pairs / 4);
 }
