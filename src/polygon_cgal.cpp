@@ -16,6 +16,7 @@
 #include <cmath>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -100,6 +101,15 @@ struct kernel : public CGAL::Type_equality_wrapper<lazy_base, kernel> {
     boost::optional<boost::variant<Point_2, Line_2>> operator()(const Line_2& a, const Line_2& b) const;
   };
   Intersect_2 intersect_2_object() const { return {}; }
+  /// A point against itself is EQUAL without evaluating it: the sweep meets
+  /// the same two lines again after splitting their curves, and gets the
+  /// same point back (sweep_balls::meetings), which CGAL's interval filter
+  /// cannot tell equal.
+  struct Compare_xy_2 : public lazy_base::Compare_xy_2 {
+    using lazy_base::Compare_xy_2::operator();
+    CGAL::Comparison_result operator()(const Point_2& p, const Point_2& q) const;
+  };
+  Compare_xy_2 compare_xy_2_object() const { return {}; }
 };
 using ft = kernel::FT;  // Lazy_exact_nt<CORE::Expr>
 using point = kernel::Point_2;
@@ -112,10 +122,12 @@ using polygon_with_holes = CGAL::Polygon_with_holes_2<kernel>;
 /// built through two clipping vertices.  The entries hold their handles, so
 /// no rep they name is freed, and no address reused, while the sweep runs.
 struct sweep_balls {
-  std::vector<std::pair<point, vec2<dw_ball>>> vertices;
+  std::vector<std::pair<point, vec2<dw_ball>>> points;
   std::vector<std::pair<kernel::Line_2, std::array<vec2<dw_ball>, 2>>> lines;
-  const vec2<dw_ball>* vertex(const point& p) const {
-    for (const auto& v : vertices)
+  /// The meeting points given so far, by their pair of lines.
+  std::vector<std::pair<std::array<kernel::Line_2, 2>, point>> meetings;
+  const vec2<dw_ball>* ball(const point& p) const {
+    for (const auto& v : points)
       if (v.first.identical(p)) return &v.second;
     return nullptr;
   }
@@ -142,7 +154,7 @@ class sweep_scope {
 kernel::Line_2 kernel::Construct_line_2::operator()(const Point_2& p, const Point_2& q) const {
   Line_2 l = through(p, q);
   if (current_sweep) {
-    const vec2<dw_ball>*bp = current_sweep->vertex(p), *bq = current_sweep->vertex(q);
+    const vec2<dw_ball>*bp = current_sweep->ball(p), *bq = current_sweep->ball(q);
     if (bp && bq) current_sweep->lines.push_back({l, {*bp, *bq}});
   }
   return l;
@@ -197,11 +209,48 @@ bool narrow(CGAL::Interval_nt<false>& i, const dw_ball& b) {
   return true;
 }
 
+/// The sign of a - b where the balls show it, as a comparison.
+std::optional<CGAL::Comparison_result> compare_balls(const dw_ball& a, const dw_ball& b) {
+  bool known = false;
+  const int s = dw_sign(a - b, known);
+  if (!known) return std::nullopt;
+  return s < 0 ? CGAL::SMALLER : s > 0 ? CGAL::LARGER : CGAL::EQUAL;
+}
+
+CGAL::Comparison_result kernel::Compare_xy_2::operator()(const Point_2& p, const Point_2& q) const {
+  if (p.identical(q)) return CGAL::EQUAL;
+  {
+    const CGAL::Protect_FPU_rounding<true> upward;  // the lazy kernel's filter, first
+    const CGAL::Uncertain<CGAL::Comparison_result> c =
+        approximate_kernel::Compare_xy_2()(CGAL::approx(p), CGAL::approx(q));
+    if (CGAL::is_certain(c)) return CGAL::get_certain(c);
+  }
+  // Then the balls, when both points have them: about 100 bits where the
+  // intervals have 53 (two meeting points of a near tie share their x
+  // interval).
+  if (current_sweep) {
+    const vec2<dw_ball>*bp = current_sweep->ball(p), *bq = current_sweep->ball(q);
+    if (bp && bq) {
+      const nearest_rounding nearest;
+      const std::optional<CGAL::Comparison_result> x = compare_balls(bp->x, bq->x);
+      if (x && *x != CGAL::EQUAL) return *x;
+      if (x) {
+        const std::optional<CGAL::Comparison_result> y = compare_balls(bp->y, bq->y);
+        if (y) return *y;
+      }
+    }
+  }
+  return lazy_base::Compare_xy_2::operator()(p, q);
+}
+
 boost::optional<boost::variant<kernel::Point_2, kernel::Line_2>> kernel::Intersect_2::operator()(
     const Line_2& a, const Line_2& b) const {
   const auto* la = current_sweep ? current_sweep->line(a) : nullptr;
   const auto* lb = current_sweep ? current_sweep->line(b) : nullptr;
   if (la && lb) {
+    for (const auto& [ab, p] : current_sweep->meetings)
+      if ((ab[0].identical(a) && ab[1].identical(b)) || (ab[0].identical(b) && ab[1].identical(a)))
+        return boost::variant<Point_2, Line_2>(p);
     vec2<dw_ball> m;
     {
       const nearest_rounding nearest;
@@ -213,9 +262,12 @@ boost::optional<boost::variant<kernel::Point_2, kernel::Line_2>> kernel::Interse
       const approximate_kernel::Point_2* ap = r ? boost::get<approximate_kernel::Point_2>(&*r) : nullptr;
       if (ap) {
         CGAL::Interval_nt<false> x = ap->x(), y = ap->y();
-        if (narrow(x, m.x) && narrow(y, m.y))
-          return boost::variant<Point_2, Line_2>(
-              Point_2(lazy_base::Point_2(new line_meet(approximate_kernel::Point_2(x, y), a, b))));
+        if (narrow(x, m.x) && narrow(y, m.y)) {
+          const Point_2 p(lazy_base::Point_2(new line_meet(approximate_kernel::Point_2(x, y), a, b)));
+          current_sweep->meetings.push_back({{a, b}, p});
+          current_sweep->points.push_back({p, m});
+          return boost::variant<Point_2, Line_2>(p);
+        }
       }
     } catch (CGAL::Uncertain_conversion_exception&) {
       // the intervals cannot tell whether the lines meet in one point
@@ -405,7 +457,7 @@ polygon clip_triangle(const prepared& pr, const frame_offset& o, int i, double l
         const vec2<dw_ball>& d = dw->f.dir[i][k == 1 ? minus : plus];
         b = {apex.x + dw_exact(lambda) * d.x, apex.y + dw_exact(lambda) * d.y};
       }
-      current_sweep->vertices.push_back({p[k], b});
+      current_sweep->points.push_back({p[k], b});
     }
   }
   return p;
