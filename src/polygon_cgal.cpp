@@ -110,6 +110,13 @@ struct kernel : public CGAL::Type_equality_wrapper<lazy_base, kernel> {
     CGAL::Comparison_result operator()(const Point_2& p, const Point_2& q) const;
   };
   Compare_xy_2 compare_xy_2_object() const { return {}; }
+  /// Likewise the orientation of three points: the filter, then the balls,
+  /// then CORE.
+  struct Orientation_2 : public lazy_base::Orientation_2 {
+    using lazy_base::Orientation_2::operator();
+    CGAL::Orientation operator()(const Point_2& p, const Point_2& q, const Point_2& r) const;
+  };
+  Orientation_2 orientation_2_object() const { return {}; }
 };
 using ft = kernel::FT;  // Lazy_exact_nt<CORE::Expr>
 using point = kernel::Point_2;
@@ -241,6 +248,25 @@ CGAL::Comparison_result kernel::Compare_xy_2::operator()(const Point_2& p, const
     }
   }
   return lazy_base::Compare_xy_2::operator()(p, q);
+}
+
+CGAL::Orientation kernel::Orientation_2::operator()(const Point_2& p, const Point_2& q, const Point_2& r) const {
+  {
+    const CGAL::Protect_FPU_rounding<true> upward;  // the lazy kernel's filter, first
+    const CGAL::Uncertain<CGAL::Orientation> o =
+        approximate_kernel::Orientation_2()(CGAL::approx(p), CGAL::approx(q), CGAL::approx(r));
+    if (CGAL::is_certain(o)) return CGAL::get_certain(o);
+  }
+  if (current_sweep) {
+    const vec2<dw_ball>*bp = current_sweep->ball(p), *bq = current_sweep->ball(q), *br = current_sweep->ball(r);
+    if (bp && bq && br) {
+      const nearest_rounding nearest;
+      const std::optional<CGAL::Comparison_result> c =
+          compare_balls((bq->x - bp->x) * (br->y - bp->y), (bq->y - bp->y) * (br->x - bp->x));
+      if (c) return *c == CGAL::LARGER ? CGAL::LEFT_TURN : *c == CGAL::SMALLER ? CGAL::RIGHT_TURN : CGAL::COLLINEAR;
+    }
+  }
+  return lazy_base::Orientation_2::operator()(p, q, r);
 }
 
 boost::optional<boost::variant<kernel::Point_2, kernel::Line_2>> kernel::Intersect_2::operator()(
