@@ -561,6 +561,19 @@ meeting_point_check check_meeting_points(const prepared& pr, const std::array<do
     kernel::Point_2 p;
   };
   std::vector<record> records;
+  struct comparison {
+    point p, q;
+    CGAL::Comparison_result got;
+  };
+  struct orientation {
+    point p, q, r;
+    CGAL::Orientation got;
+  };
+  std::vector<comparison> compared;
+  std::vector<orientation> oriented;
+  int out_compared = 0, out_by_balls = 0, out_oriented = 0, out_oriented_by_balls = 0;
+  std::vector<std::pair<point, vec2<dw_ball>>> points;
+  std::vector<std::array<point, 2>> line_points;  // each line's two clipping vertices
   {
     const int old = std::fegetround();
     std::fesetround(rounding);
@@ -571,7 +584,10 @@ meeting_point_check check_meeting_points(const prepared& pr, const std::array<do
     std::vector<kernel::Line_2> lines;
     for (int i = 0; i < 3; ++i) {
       const polygon t = clip_triangle(pr, o, i, lambda[static_cast<std::size_t>(i)]);
-      for (std::size_t e = 0; e < 3; ++e) lines.push_back(k.construct_line_2_object()(t[e], t[(e + 1) % 3]));
+      for (std::size_t e = 0; e < 3; ++e) {
+        lines.push_back(k.construct_line_2_object()(t[e], t[(e + 1) % 3]));
+        line_points.push_back({t[e], t[(e + 1) % 3]});
+      }
     }
     for (std::size_t a = 0; a < lines.size(); ++a)
       for (std::size_t b = a + 1; b < lines.size(); ++b) {
@@ -580,6 +596,46 @@ meeting_point_check check_meeting_points(const prepared& pr, const std::array<do
         const point* p = r ? boost::get<point>(&*r) : nullptr;
         const point* q = c ? boost::get<point>(&*c) : nullptr;
         if (p && q) records.push_back({p->approx().x(), p->approx().y(), q->approx().x(), q->approx().y(), *p});
+      }
+    points = balls.points;
+    // The predicates, in the rounding mode under test and with the balls
+    // in scope, as the sweep calls them.
+    for (std::size_t a = 0; a < points.size(); ++a)
+      for (std::size_t b = a + 1; b < points.size(); ++b) {
+        const point &p = points[a].first, &q = points[b].first;
+        bool filtered;
+        {
+          const CGAL::Protect_FPU_rounding<true> upward;
+          filtered = CGAL::is_certain(approximate_kernel::Compare_xy_2()(CGAL::approx(p), CGAL::approx(q)));
+        }
+        const CGAL::Comparison_result got = k.compare_xy_2_object()(p, q);
+        ++out_compared;
+        if (!filtered) {
+          const nearest_rounding nearest;
+          const auto x = compare_balls(points[a].second.x, points[b].second.x);
+          out_by_balls += x && (*x != CGAL::EQUAL || compare_balls(points[a].second.y, points[b].second.y));
+        }
+        compared.push_back({p, q, got});
+      }
+    for (const auto& [p, q] : line_points)
+      for (const auto& [r, rb] : points) {
+        if (r.identical(p) || r.identical(q)) continue;
+        bool filtered;
+        {
+          const CGAL::Protect_FPU_rounding<true> upward;
+          filtered =
+              CGAL::is_certain(approximate_kernel::Orientation_2()(CGAL::approx(p), CGAL::approx(q), CGAL::approx(r)));
+        }
+        const CGAL::Orientation got = k.orientation_2_object()(p, q, r);
+        ++out_oriented;
+        if (!filtered) {
+          const vec2<dw_ball>*bp = balls.ball(p), *bq = balls.ball(q);
+          const nearest_rounding nearest;
+          out_oriented_by_balls += bp && bq &&
+                                   compare_balls((bq->x - bp->x) * (rb.y - bp->y), (bq->y - bp->y) * (rb.x - bp->x))
+                                       .has_value();
+        }
+        oriented.push_back({p, q, r, got});
       }
     std::fesetround(old);
   }
@@ -593,6 +649,14 @@ meeting_point_check check_meeting_points(const prepared& pr, const std::array<do
   auto inside = [](const interval& i, const interval& j) { return j.inf() <= i.inf() && i.sup() <= j.sup(); };
   auto strictly = [](const interval& i, const interval& j) { return j.inf() < i.inf() || i.sup() < j.sup(); };
   meeting_point_check out;
+  out.compared = out_compared;
+  out.compared_by_balls = out_by_balls;
+  out.oriented = out_oriented;
+  out.oriented_by_balls = out_oriented_by_balls;
+  for (const auto& c : compared)
+    out.compared_right += exact_kernel::Compare_xy_2()(CGAL::exact(c.p), CGAL::exact(c.q)) == c.got;
+  for (const auto& o : oriented)
+    out.oriented_right += exact_kernel::Orientation_2()(CGAL::exact(o.p), CGAL::exact(o.q), CGAL::exact(o.r)) == o.got;
   for (const record& r : records) {
     const exact_kernel::Point_2& e = CGAL::exact(r.p);
     ++out.pairs;

@@ -42,6 +42,11 @@ struct meeting_point_check {
   int cgal_tight = 0;      ///< likewise for CGAL's own construction
   int narrower = 0;        ///< whose kernel interval is strictly inside CGAL's in some coordinate
   int wider = 0;           ///< whose kernel interval is not inside CGAL's (never expected)
+  /// The kernel's Compare_xy_2 on every pair of those points and of the
+  /// clipping vertices, and its Orientation_2 of every such point against
+  /// each line's two clipping vertices, against CORE's exact predicates.
+  int compared = 0, compared_by_balls = 0, compared_right = 0;
+  int oriented = 0, oriented_by_balls = 0, oriented_right = 0;
 };
 meeting_point_check check_meeting_points(const prepared& pr, const std::array<double, 3>& lambda, int rounding);
 

@@ -635,10 +635,12 @@ TEST(polygon_property, the_sweeps_meeting_points_are_enclosed_and_tight) {
   // (src/polygon_cgal.cpp, kernel::Intersect_2), narrowing CGAL's own.  Every
   // such interval must hold the exact meeting point (CORE's exact
   // comparisons), in every rounding mode, and be at most 4 ulps wide where
-  // CGAL's are often wider (near ties are ill-conditioned).
+  // CGAL's are often wider (near ties are ill-conditioned).  The kernel's
+  // Compare_xy_2 and Orientation_2, which try those balls when the intervals
+  // cannot decide, must give CORE's exact answers.
   const int modes[] = {FE_TONEAREST, FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO};
   int pairs = 0, tight = 0, cgal_tight = 0, narrower = 0;
-  int grasps = 0;
+  int grasps = 0, compared = 0, by_balls = 0;
   for (const auto kind : {concur::generate_kind::near, concur::generate_kind::degenerate, concur::generate_kind::random}) {
     int m = 0, n = 0;
     for (const concur::grasp& g : concur::generate(kind, 60, 29)) {
@@ -651,6 +653,10 @@ TEST(polygon_property, the_sweeps_meeting_points_are_enclosed_and_tight) {
       EXPECT_EQ(c.enclosing, c.pairs) << id << " mode " << mode;
       EXPECT_EQ(c.cgal_enclosing, c.pairs) << id;
       EXPECT_EQ(c.wider, 0) << id;
+      EXPECT_EQ(c.compared_right, c.compared) << id << " mode " << mode;
+      EXPECT_EQ(c.oriented_right, c.oriented) << id << " mode " << mode;
+      compared += c.compared;
+      by_balls += c.compared_by_balls + c.oriented_by_balls;
       pairs += c.pairs;
       tight += c.tight;
       cgal_tight += c.cgal_tight;
@@ -662,4 +668,8 @@ TEST(polygon_property, the_sweeps_meeting_points_are_enclosed_and_tight) {
   EXPECT_GE(tight, pairs * 95 / 100) << "tight " << tight << " of " << pairs;
   EXPECT_LT(cgal_tight, tight) << "CGAL's own intervals: " << cgal_tight << " of " << pairs << " tight";
   EXPECT_GT(narrower, pairs / 4);
+  // The balls decide what the intervals cannot: near ties' meeting points
+  // share their x interval, or lie within ulps of a line.
+  EXPECT_GT(compared, 100000);
+  EXPECT_GT(by_balls, 400);
 }
