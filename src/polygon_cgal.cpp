@@ -471,8 +471,8 @@ polygon clip_triangle(const prepared& pr, const frame_offset& o, int i, double l
   }
   // The vertices' balls for the sweep's meeting points: the apex moved by
   // the offset (exact doubles), then lambda (a power of two) times d-+.
-  const dw_setup* dw = pr.dw();
-  if (current_sweep && dw && dw->ok) {
+  const dw_setup* dw = pr.dw_frame();  // the frame's balls; the map to the object frame is not needed
+  if (current_sweep && dw) {
     const nearest_rounding nearest;
     const std::array<double, 2> moved = o.approx();
     const vec2<dw_ball>& r = dw->f.apex[i];
@@ -554,7 +554,8 @@ cgal_region cgal_intersection(const prepared& pr, const std::array<double, 3>& l
   return out;
 }
 
-meeting_point_check check_meeting_points(const prepared& pr, const std::array<double, 3>& lambda, int rounding) {
+meeting_point_check check_meeting_points(const prepared& pr, const std::array<double, 3>& lambda, int rounding,
+                                         bool predicates) {
   using interval = CGAL::Interval_nt<false>;
   struct record {
     interval x, y, cx, cy;
@@ -597,7 +598,7 @@ meeting_point_check check_meeting_points(const prepared& pr, const std::array<do
         const point* q = c ? boost::get<point>(&*c) : nullptr;
         if (p && q) records.push_back({p->approx().x(), p->approx().y(), q->approx().x(), q->approx().y(), *p});
       }
-    points = balls.points;
+    if (predicates) points = balls.points;
     // The predicates, in the rounding mode under test and with the balls
     // in scope, as the sweep calls them.
     for (std::size_t a = 0; a < points.size(); ++a)
@@ -617,6 +618,7 @@ meeting_point_check check_meeting_points(const prepared& pr, const std::array<do
         }
         compared.push_back({p, q, got});
       }
+    if (!predicates) line_points.clear();
     for (const auto& [p, q] : line_points)
       for (const auto& [r, rb] : points) {
         if (r.identical(p) || r.identical(q)) continue;

@@ -48,6 +48,8 @@ struct meeting_point_check {
   int compared = 0, compared_by_balls = 0, compared_right = 0;
   int oriented = 0, oriented_by_balls = 0, oriented_right = 0;
 };
-meeting_point_check check_meeting_points(const prepared& pr, const std::array<double, 3>& lambda, int rounding);
+/// `predicates` false: the meeting points only (no comparisons, no orientations).
+meeting_point_check check_meeting_points(const prepared& pr, const std::array<double, 3>& lambda, int rounding,
+                                         bool predicates = true);
 
 }  // namespace concur::detail

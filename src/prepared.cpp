@@ -58,8 +58,13 @@ CONCUR_DW_HOT const vec2<dw_ball>& prepared::dw_point(const vertex& v) const {
 }
 
 const dw_setup* prepared::dw() const {
+  const dw_setup* s = dw_frame();
+  return s && s->ok ? s : nullptr;
+}
+
+const dw_setup* prepared::dw_frame() const {
   if (!dw_) dw_ = std::make_unique<dw_setup>(make_dw_setup(data_, input_of(grasp_)));
-  return dw_->ok ? dw_.get() : nullptr;
+  return dw_->frame_ok ? dw_.get() : nullptr;
 }
 
 }  // namespace concur::detail

@@ -96,6 +96,10 @@ class prepared {
   /// (dw_frame.hpp), built on first use; null when a number fell out of the
   /// balls' range.
   const dw_setup* dw() const;
+  /// The same setup when its frame's balls (`f`) are in range, though its
+  /// map to the object frame may not be (dw() is then null): the Boolean
+  /// polygon's sweep reads only the frame.
+  const dw_setup* dw_frame() const;
   /// Vertex v's point P / W in dw()'s frame (dw() must be non-null), once
   /// per vertex of the grasp (the area and the printed vertices read it).
   const vec2<dw_ball>& dw_point(const vertex& v) const;

@@ -673,3 +673,35 @@ TEST(polygon_property, the_sweeps_meeting_points_are_enclosed_and_tight) {
   EXPECT_GT(compared, 100000);
   EXPECT_GT(by_balls, 400);
 }
+
+TEST(polygon_property, the_sweeps_meeting_points_hold_at_every_scale_and_clipping) {
+  // As above (the meeting points; the comparisons are the test above's), on
+  // degenerate, near and force-closure-tie grasps, positions scaled by
+  // 10^+-200 (other integers in the frame), and clipping triangles from
+  // 2^-20 to 2^200 (the largest cgal_intersection uses).  The frame's balls
+  // exist at every such scale: a zero (C1's apex) scaled by 2^-2681 is
+  // still 0 (dw_frame.cpp), which once made the positions near 10^200
+  // lose all of them.
+  mpz_class ten200;
+  mpz_ui_pow_ui(ten200.get_mpz_t(), 10, 200);
+  int grasps = 0, pairs = 0, tight = 0;
+  for (const auto kind : {concur::generate_kind::degenerate, concur::generate_kind::fc_tie, concur::generate_kind::near})
+    for (const concur::grasp& base : concur::generate(kind, 16, 31))
+      for (const rational& s : std::vector<rational>{rational(1), rational(ten200), rational(1) / rational(ten200)})
+        for (const double lambda : {0x1p-20, 0x1p10, 0x1p200}) {
+          const concur::grasp g = concur::test::scaled(base, s);
+          const concur::detail::prepared p(g);
+          if (!p.all_sectors_exist() || !concur::detail::cgal_frame_fits(p)) continue;
+          ++grasps;
+          EXPECT_NE(p.dw_frame(), nullptr);
+          const auto c = concur::detail::check_meeting_points(p, {lambda, 2 * lambda, lambda}, FE_TONEAREST, false);
+          EXPECT_EQ(c.enclosing, c.pairs);
+          EXPECT_EQ(c.wider, 0);
+          if (lambda < 0x1p100) {
+            pairs += c.pairs;
+            tight += c.tight;
+          }
+        }
+  EXPECT_GT(grasps, 200);
+  EXPECT_GE(tight, pairs * 9 / 10) << tight << " of " << pairs;
+}

@@ -16,6 +16,7 @@ namespace {
 
 /// x 2^e, or `ok` cleared when |e| is beyond the balls' powers of two.
 dw_ball scaled(const dw_ball& x, long e, bool& ok) {
+  if (x.exact_zero()) return {};  // 0 at any scale (C1's apex is always 0: the frame's scale does not matter)
   if (e > 2000 || e < -2000) {
     ok = false;
     return {};
@@ -60,6 +61,7 @@ CONCUR_DW_HOT dw_setup from_doubles(const planar_data& data) {
     const long g = in.g_r[static_cast<std::size_t>(i)];
     out.f.dir[i] = {scaled(sv - rw, -g, ok), scaled(sv + rw, -g, ok)};
   }
+  out.frame_ok = ok;
   // The map: r_1 + x u / |u|^2 2^(a_r - iso_r) + y v / |v|^2 2^a_r (the
   // embedding's enclosures times the frame's scale), and the area's
   // 2^(2 a_r - iso_r - 1) / (|u|^2 |K|).
@@ -205,6 +207,7 @@ CONCUR_DW_HOT dw_setup from_integers(const planar_data& data, const planar_input
       else if (cancelled(p)) conjugate(p, m, se, k, g, scratch);
     }
   }
+  out.frame_ok = ok;
   // r_1 + x 2^a u / (|u|^2 L 2^iso) + y 2^a v / (|v|^2 L) (area.cpp's
   // integer map), the area 2^(2a - 1 - iso) / (L^2 |u|^2 |K|).
   const integer_axes& ax = data.axes();
@@ -221,13 +224,19 @@ CONCUR_DW_HOT dw_setup from_integers(const planar_data& data, const planar_input
   return out;
 }
 
-bool finite_frame(const dw_setup& s) {
+bool finite_f(const dw_setup& s) {
   auto fine = [](const dw_ball& x) { return x.finite(); };
   for (int i = 0; i < 3; ++i) {
     if (!fine(s.f.apex[i].x) || !fine(s.f.apex[i].y)) return false;
     for (int sd = 0; sd < 2; ++sd)
       if (!fine(s.f.dir[i][sd].x) || !fine(s.f.dir[i][sd].y)) return false;
   }
+  return true;
+}
+
+bool finite_frame(const dw_setup& s) {
+  auto fine = [](const dw_ball& x) { return x.finite(); };
+  if (!finite_f(s)) return false;
   for (int d = 0; d < 3; ++d)
     if (!fine(s.origin[d]) || !fine(s.u[d]) || !fine(s.v[d])) return false;
   return fine(s.area_scale);
@@ -238,7 +247,8 @@ bool finite_frame(const dw_setup& s) {
 dw_setup make_dw_setup(const planar_data& data, const planar_input& in) {
   const nearest_rounding nearest;
   dw_setup out = data.from_doubles() ? from_doubles(data) : from_integers(data, in);
-  out.ok = out.ok && finite_frame(out);
+  out.frame_ok = out.frame_ok && finite_f(out);
+  out.ok = out.ok && out.frame_ok && finite_frame(out);
   return out;
 }
 
