@@ -40,8 +40,12 @@ using lazy_base = CGAL::Lazy_kernel_base<exact_kernel, approximate_kernel, e2a, 
 struct sweep_balls;
 
 /// CGAL's lazy sqrt kernel (CGAL::Lazy_kernel<exact_kernel>, the same three
-/// parts) with one functor replaced: a line through two points keeps its
-/// interval approximation when it is evaluated exactly.  The segment traits
+/// parts) with four functors replaced (docs/polygon.md, "The sweep's
+/// kernel"; the clipping vertices, below, are the fifth change): lines,
+/// meeting points, Compare_xy_2 and Orientation_2.
+///
+/// A line through two points keeps its interval approximation when it is
+/// evaluated exactly.  The segment traits
 /// build one line per input edge from its two ends and intersect the lines;
 /// an intersection point's exact evaluation evaluated its two lines, and
 /// each then refreshed its approximation from CORE (To_interval of the three
@@ -104,7 +108,8 @@ struct kernel : public CGAL::Type_equality_wrapper<lazy_base, kernel> {
   /// A point against itself is EQUAL without evaluating it: the sweep meets
   /// the same two lines again after splitting their curves, and gets the
   /// same point back (sweep_balls::meetings), which CGAL's interval filter
-  /// cannot tell equal.
+  /// cannot tell equal.  Otherwise CGAL's filter, then the two points'
+  /// balls (when both have one), then CORE.
   struct Compare_xy_2 : public lazy_base::Compare_xy_2 {
     using lazy_base::Compare_xy_2::operator();
     CGAL::Comparison_result operator()(const Point_2& p, const Point_2& q) const;
@@ -125,9 +130,14 @@ using polygon = CGAL::Polygon_2<kernel>;
 using polygon_with_holes = CGAL::Polygon_with_holes_2<kernel>;
 
 /// One sweep's double-word balls (one thread's, set by cgal_intersection):
-/// each clipping vertex's coordinates, and the two points of each line
-/// built through two clipping vertices.  The entries hold their handles, so
-/// no rep they name is freed, and no address reused, while the sweep runs.
+/// the coordinates of each clipping vertex and of each meeting point given
+/// an interval from them, and the two points of each line built through two
+/// points with balls.  The entries hold their handles, so no rep they name
+/// is freed, and no address reused, while the sweep runs.  The segment
+/// traits build one line per input edge (at most 12: three clipping
+/// triangles and the contact triangle) and keep it when they split a
+/// curve, so a sweep has at most 66 meetings: the linear lookups are
+/// bounded by a constant.
 struct sweep_balls {
   std::vector<std::pair<point, vec2<dw_ball>>> points;
   std::vector<std::pair<kernel::Line_2, std::array<vec2<dw_ball>, 2>>> lines;
