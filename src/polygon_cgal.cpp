@@ -139,15 +139,18 @@ using polygon_with_holes = CGAL::Polygon_with_holes_2<kernel>;
 /// curve, so a sweep has at most 66 meetings: the linear lookups are
 /// bounded by a constant.
 struct sweep_balls {
-  std::vector<std::pair<point, vec2<dw_ball>>> points;
+  /// A point's ball, or, for a meeting point whose interval was narrow
+  /// enough already, its two lines' points to compute it from when asked.
+  struct entry {
+    point p;
+    mutable std::optional<vec2<dw_ball>> b;
+    std::array<std::array<vec2<dw_ball>, 2>, 2> lines{};
+  };
+  std::vector<entry> points;
   std::vector<std::pair<kernel::Line_2, std::array<vec2<dw_ball>, 2>>> lines;
   /// The meeting points given so far, by their pair of lines.
   std::vector<std::pair<std::array<kernel::Line_2, 2>, point>> meetings;
-  const vec2<dw_ball>* ball(const point& p) const {
-    for (const auto& v : points)
-      if (v.first.identical(p)) return &v.second;
-    return nullptr;
-  }
+  const vec2<dw_ball>* ball(const point& p) const;
   const std::array<vec2<dw_ball>, 2>* line(const kernel::Line_2& l) const {
     for (const auto& e : lines)
       if (e.first.identical(l)) return &e.second;
@@ -212,6 +215,18 @@ vec2<dw_ball> meet(const std::array<vec2<dw_ball>, 2>& p, const std::array<vec2<
   return {p[0].x + t * dpx, p[0].y + t * dpy};
 }
 
+const vec2<dw_ball>* sweep_balls::ball(const point& p) const {
+  for (const entry& v : points)
+    if (v.p.identical(p)) {
+      if (!v.b) {
+        const nearest_rounding nearest;
+        v.b = meet(v.lines[0], v.lines[1]);
+      }
+      return &*v.b;
+    }
+  return nullptr;
+}
+
 /// i narrowed to the ball b (both enclose the same real): false when the
 /// ball is not finite or the two do not overlap (neither is then trusted
 /// beyond the other; the caller keeps CGAL's construction).  Rounding:
@@ -224,6 +239,13 @@ bool narrow(CGAL::Interval_nt<false>& i, const dw_ball& b) {
   if (!(lo <= hi)) return false;
   i = CGAL::Interval_nt<false>(lo, hi);
   return true;
+}
+
+/// Whether an interval is wider than 2^-40 of its magnitude: a meeting
+/// point's balls are computed at once for such (its interval narrowed),
+/// for others when a predicate asks (docs/polygon.md).  Rounding: upward.
+bool wide(const CGAL::Interval_nt<false>& i) {
+  return !(i.sup() - i.inf() <= 0x1p-40 * std::max(std::fabs(i.inf()), std::fabs(i.sup())));
 }
 
 /// The sign of a - b where the balls show it, as a comparison.
@@ -287,23 +309,24 @@ boost::optional<boost::variant<kernel::Point_2, kernel::Line_2>> kernel::Interse
     for (const auto& [ab, p] : current_sweep->meetings)
       if ((ab[0].identical(a) && ab[1].identical(b)) || (ab[0].identical(b) && ab[1].identical(a)))
         return boost::variant<Point_2, Line_2>(p);
-    vec2<dw_ball> m;
-    {
-      const nearest_rounding nearest;
-      m = meet(*la, *lb);
-    }
     const CGAL::Protect_FPU_rounding<true> upward;  // as the lazy construction computes it
     try {
       const auto r = CGAL::intersection(CGAL::approx(a), CGAL::approx(b));
       const approximate_kernel::Point_2* ap = r ? boost::get<approximate_kernel::Point_2>(&*r) : nullptr;
       if (ap) {
         CGAL::Interval_nt<false> x = ap->x(), y = ap->y();
-        if (narrow(x, m.x) && narrow(y, m.y)) {
-          const Point_2 p(lazy_base::Point_2(new line_meet(approximate_kernel::Point_2(x, y), a, b)));
-          current_sweep->meetings.push_back({{a, b}, p});
-          current_sweep->points.push_back({p, m});
-          return boost::variant<Point_2, Line_2>(p);
+        sweep_balls::entry e{point(), std::nullopt, {*la, *lb}};
+        if (wide(x) || wide(y)) {
+          {
+            const nearest_rounding nearest;
+            e.b = meet(*la, *lb);
+          }
+          if (!narrow(x, e.b->x) || !narrow(y, e.b->y)) return lazy_base::Intersect_2::operator()(a, b);
         }
+        e.p = Point_2(lazy_base::Point_2(new line_meet(approximate_kernel::Point_2(x, y), a, b)));
+        current_sweep->meetings.push_back({{a, b}, e.p});
+        current_sweep->points.push_back(std::move(e));
+        return boost::variant<Point_2, Line_2>(current_sweep->points.back().p);
       }
     } catch (CGAL::Uncertain_conversion_exception&) {
       // the intervals cannot tell whether the lines meet in one point
@@ -493,7 +516,7 @@ polygon clip_triangle(const prepared& pr, const frame_offset& o, int i, double l
         const vec2<dw_ball>& d = dw->f.dir[i][k == 1 ? minus : plus];
         b = {apex.x + dw_exact(lambda) * d.x, apex.y + dw_exact(lambda) * d.y};
       }
-      current_sweep->points.push_back({p[k], b});
+      current_sweep->points.push_back({p[k], b, {}});
     }
   }
   return p;
@@ -608,7 +631,8 @@ meeting_point_check check_meeting_points(const prepared& pr, const std::array<do
         const point* q = c ? boost::get<point>(&*c) : nullptr;
         if (p && q) records.push_back({p->approx().x(), p->approx().y(), q->approx().x(), q->approx().y(), *p});
       }
-    if (predicates) points = balls.points;
+    if (predicates)
+      for (const sweep_balls::entry& e : balls.points) points.push_back({e.p, *balls.ball(e.p)});
     // The predicates, in the rounding mode under test and with the balls
     // in scope, as the sweep calls them.
     for (std::size_t a = 0; a < points.size(); ++a)
@@ -677,6 +701,10 @@ meeting_point_check check_meeting_points(const prepared& pr, const std::array<do
     out.tight += tight(r.x) && tight(r.y);
     out.cgal_tight += tight(r.cx) && tight(r.cy);
     out.narrower += strictly(r.x, r.cx) || strictly(r.y, r.cy);
+    if (wide(r.cx) || wide(r.cy)) {
+      ++out.wide;
+      out.wide_tight += tight(r.x) && tight(r.y);
+    }
     out.wider += !(inside(r.x, r.cx) && inside(r.y, r.cy));
   }
   return out;

@@ -41,6 +41,8 @@ struct meeting_point_check {
   int tight = 0;           ///< whose kernel interval is at most 4 ulps wide (both coordinates)
   int cgal_tight = 0;      ///< likewise for CGAL's own construction
   int narrower = 0;        ///< whose kernel interval is strictly inside CGAL's in some coordinate
+  int wide = 0;            ///< whose CGAL interval is wider than 2^-40 of its magnitude (some coordinate)
+  int wide_tight = 0;      ///< of those, whose kernel interval is at most 4 ulps wide
   int wider = 0;           ///< whose kernel interval is not inside CGAL's (never expected)
   /// The kernel's Compare_xy_2 on every pair of those points and of the
   /// clipping vertices, and its Orientation_2 of every such point against

@@ -635,11 +635,13 @@ TEST(polygon_property, the_sweeps_meeting_points_are_enclosed_and_tight) {
   // (src/polygon_cgal.cpp, kernel::Intersect_2), narrowing CGAL's own.  Every
   // such interval must hold the exact meeting point (CORE's exact
   // comparisons), in every rounding mode, and be at most 4 ulps wide where
-  // CGAL's are often wider (near ties are ill-conditioned).  The kernel's
+  // CGAL's are often wider (near ties are ill-conditioned), wherever CGAL's
+  // is wider than 2^-40 of its magnitude (a narrower one is kept, its ball
+  // computed only when a predicate asks).  The kernel's
   // Compare_xy_2 and Orientation_2, which try those balls when the intervals
   // cannot decide, must give CORE's exact answers.
   const int modes[] = {FE_TONEAREST, FE_UPWARD, FE_DOWNWARD, FE_TOWARDZERO};
-  int pairs = 0, tight = 0, cgal_tight = 0, narrower = 0;
+  int pairs = 0, tight = 0, cgal_tight = 0, narrower = 0, wide = 0;
   int grasps = 0, compared = 0, by_balls = 0;
   for (const auto kind : {concur::generate_kind::near, concur::generate_kind::degenerate, concur::generate_kind::random}) {
     int m = 0, n = 0;
@@ -658,16 +660,18 @@ TEST(polygon_property, the_sweeps_meeting_points_are_enclosed_and_tight) {
       compared += c.compared;
       by_balls += c.compared_by_balls + c.oriented_by_balls;
       pairs += c.pairs;
-      tight += c.tight;
+      tight += c.wide_tight;
+      wide += c.wide;
       cgal_tight += c.cgal_tight;
       narrower += c.narrower;
     }
   }
   EXPECT_GT(grasps, 150);
   EXPECT_GT(pairs, 150 * 20);
-  EXPECT_GE(tight, pairs * 95 / 100) << "tight " << tight << " of " << pairs;
+  EXPECT_GT(wide, pairs / 5);
+  EXPECT_GE(tight, wide * 90 / 100) << "tight " << tight << " of " << wide;
   EXPECT_LT(cgal_tight, tight) << "CGAL's own intervals: " << cgal_tight << " of " << pairs << " tight";
-  EXPECT_GT(narrower, pairs / 4);
+  EXPECT_GE(narrower, wide * 95 / 100);
   // The balls decide what the intervals cannot: near ties' meeting points
   // share their x interval, or lie within ulps of a line.
   EXPECT_GT(compared, 100000);
@@ -698,8 +702,8 @@ TEST(polygon_property, the_sweeps_meeting_points_hold_at_every_scale_and_clippin
           EXPECT_EQ(c.enclosing, c.pairs);
           EXPECT_EQ(c.wider, 0);
           if (lambda < 0x1p100) {
-            pairs += c.pairs;
-            tight += c.tight;
+            pairs += c.wide;
+            tight += c.wide_tight;
           }
         }
   EXPECT_GT(grasps, 200);
