@@ -632,7 +632,7 @@ TEST(polygon, printed_numbers_are_the_same_in_every_rounding_mode) {
 TEST(polygon_property, the_sweeps_meeting_points_are_enclosed_and_tight) {
   // The Boolean polygon's kernel gives the meeting point of two clipping-
   // triangle edges an interval from the clipping vertices' double-word balls
-  // (src/polygon_cgal.cpp, kernel::Intersect_2), narrowing CGAL's own.  Every
+  // (src/sweep_kernel.hpp, kernel::Intersect_2), narrowing CGAL's own.  Every
   // such interval must hold the exact meeting point (CORE's exact
   // comparisons), in every rounding mode, and be at most 4 ulps wide where
   // CGAL's are often wider (near ties are ill-conditioned), wherever CGAL's
