@@ -29,6 +29,11 @@
 #include "exact/rounding.hpp"
 
 namespace concur::detail::sweep {
+// Internal linkage, as when these lived in src/polygon_cgal.cpp's unnamed
+// namespace: this header has that one includer, and the compiler then
+// inlines the functors into the sweep and reaches current_sweep without
+// a TLS wrapper (external linkage cost the sweep 3-5%).
+namespace {
 
 // The sqrt kernel (Simple_cartesian<CORE::Expr> in CGAL 5.5) made lazy: every
 // construction carries an interval approximation and predicates are filtered,
@@ -162,7 +167,7 @@ struct sweep_balls {
     return nullptr;
   }
 };
-inline thread_local sweep_balls* current_sweep = nullptr;
+thread_local sweep_balls* current_sweep = nullptr;
 
 /// Sets current_sweep for one sweep.
 class sweep_scope {
@@ -176,7 +181,7 @@ class sweep_scope {
   sweep_balls* old_;
 };
 
-inline kernel::Line_2 kernel::Construct_line_2::operator()(const Point_2& p, const Point_2& q) const {
+kernel::Line_2 kernel::Construct_line_2::operator()(const Point_2& p, const Point_2& q) const {
   Line_2 l = through(p, q);
   if (current_sweep) {
     const vec2<dw_ball>*bp = current_sweep->ball(p), *bq = current_sweep->ball(q);
@@ -213,14 +218,14 @@ class line_meet final : public CGAL::Lazy_rep<approximate_kernel::Point_2, exact
 /// The meeting point of the lines P0 P1 and Q0 Q1, in balls: P0 + t (P1 - P0)
 /// with t = cross(Q0 - P0, Q1 - Q0) / cross(P1 - P0, Q1 - Q0).  Rounding:
 /// to nearest (dw_ball.hpp's).
-inline vec2<dw_ball> meet(const std::array<vec2<dw_ball>, 2>& p, const std::array<vec2<dw_ball>, 2>& q) {
+vec2<dw_ball> meet(const std::array<vec2<dw_ball>, 2>& p, const std::array<vec2<dw_ball>, 2>& q) {
   const dw_ball dpx = p[1].x - p[0].x, dpy = p[1].y - p[0].y, dqx = q[1].x - q[0].x, dqy = q[1].y - q[0].y;
   const dw_ball ex = q[0].x - p[0].x, ey = q[0].y - p[0].y;
   const dw_ball t = (ex * dqy - ey * dqx) / (dpx * dqy - dpy * dqx);
   return {p[0].x + t * dpx, p[0].y + t * dpy};
 }
 
-inline const vec2<dw_ball>* sweep_balls::ball(const point& p) const {
+const vec2<dw_ball>* sweep_balls::ball(const point& p) const {
   for (const entry& v : points)
     if (v.p.identical(p)) {
       if (!v.b) {
@@ -236,7 +241,7 @@ inline const vec2<dw_ball>* sweep_balls::ball(const point& p) const {
 /// ball is not finite or the two do not overlap (neither is then trusted
 /// beyond the other; the caller keeps CGAL's construction).  Rounding:
 /// upward (Interval_nt<false>'s).
-inline bool narrow(CGAL::Interval_nt<false>& i, const dw_ball& b) {
+bool narrow(CGAL::Interval_nt<false>& i, const dw_ball& b) {
   if (!b.finite()) return false;
   const CGAL::Interval_nt<false> in_ball =
       CGAL::Interval_nt<false>(b.hi) + CGAL::Interval_nt<false>(b.lo) + CGAL::Interval_nt<false>(-b.r, b.r);
@@ -249,12 +254,12 @@ inline bool narrow(CGAL::Interval_nt<false>& i, const dw_ball& b) {
 /// Whether an interval is wider than 2^-40 of its magnitude: a meeting
 /// point's balls are computed at once for such (its interval narrowed),
 /// for others when a predicate asks (docs/polygon.md).  Rounding: upward.
-inline bool wide(const CGAL::Interval_nt<false>& i) {
+bool wide(const CGAL::Interval_nt<false>& i) {
   return !(i.sup() - i.inf() <= 0x1p-40 * std::max(std::fabs(i.inf()), std::fabs(i.sup())));
 }
 
 /// The sign of a - b where the balls show it, as a comparison.
-inline std::optional<CGAL::Comparison_result> compare_balls(const dw_ball& a, const dw_ball& b) {
+std::optional<CGAL::Comparison_result> compare_balls(const dw_ball& a, const dw_ball& b) {
   bool known = false;
   const int s = dw_sign(a - b, known);
   if (!known) return std::nullopt;
@@ -283,7 +288,7 @@ Result decide(const Approximate& approximate, const ByBalls& by_balls, const Exa
   return exact(p...);
 }
 
-inline CGAL::Comparison_result kernel::Compare_xy_2::operator()(const Point_2& p, const Point_2& q) const {
+CGAL::Comparison_result kernel::Compare_xy_2::operator()(const Point_2& p, const Point_2& q) const {
   if (p.identical(q)) return CGAL::EQUAL;
   // The balls carry about 100 bits where the intervals have 53 (two
   // meeting points of a near tie share their x interval).
@@ -299,7 +304,7 @@ inline CGAL::Comparison_result kernel::Compare_xy_2::operator()(const Point_2& p
                                          p, q);
 }
 
-inline CGAL::Orientation kernel::Orientation_2::operator()(const Point_2& p, const Point_2& q,
+CGAL::Orientation kernel::Orientation_2::operator()(const Point_2& p, const Point_2& q,
                                                            const Point_2& r) const {
   auto by_balls = [](const vec2<dw_ball>& a, const vec2<dw_ball>& b,
                      const vec2<dw_ball>& c) -> std::optional<CGAL::Orientation> {
@@ -315,7 +320,7 @@ inline CGAL::Orientation kernel::Orientation_2::operator()(const Point_2& p, con
                                    p, q, r);
 }
 
-inline std::optional<kernel::Point_2> kernel::Intersect_2::from_balls(const Line_2& a, const Line_2& b) {
+std::optional<kernel::Point_2> kernel::Intersect_2::from_balls(const Line_2& a, const Line_2& b) {
   const auto* la = current_sweep ? current_sweep->line(a) : nullptr;
   const auto* lb = current_sweep ? current_sweep->line(b) : nullptr;
   if (!la || !lb) return std::nullopt;
@@ -344,10 +349,11 @@ inline std::optional<kernel::Point_2> kernel::Intersect_2::from_balls(const Line
   }
 }
 
-inline boost::optional<boost::variant<kernel::Point_2, kernel::Line_2>> kernel::Intersect_2::operator()(
+boost::optional<boost::variant<kernel::Point_2, kernel::Line_2>> kernel::Intersect_2::operator()(
     const Line_2& a, const Line_2& b) const {
   if (const std::optional<Point_2> p = from_balls(a, b)) return boost::variant<Point_2, Line_2>(*p);
   return lazy_base::Intersect_2::operator()(a, b);
 }
 
+}  // namespace
 }  // namespace concur::detail::sweep
