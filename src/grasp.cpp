@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -228,7 +229,24 @@ void detail::read_rational(std::string_view text, std::string_view field, ration
     const std::size_t den_begin = ++p;
     while (p < n && is_digit(text[p])) ++p;
     if (p != n || p == den_begin) return bad("expected digits after '/'");
-    mpz_class num(std::string(int_digits), 10), den(std::string(text.substr(den_begin)), 10);
+    const std::string_view den_digits = text.substr(den_begin);
+    if (int_digits.size() <= 19 && den_digits.size() <= 19 && sizeof(unsigned long) >= sizeof(std::uint64_t)) {
+      // Up to 19 digits each fit in 64 bits: read there and reduced by
+      // their gcd, in place (no string, no GMP conversion).
+      const auto value = [](std::string_view d) {
+        std::uint64_t v = 0;
+        for (const char c : d) v = v * 10 + static_cast<std::uint64_t>(c - '0');
+        return v;
+      };
+      const std::uint64_t a = value(int_digits), b = value(den_digits);
+      if (b == 0) return bad("zero denominator");
+      const std::uint64_t g = std::gcd(a, b);  // b when a = 0: 0/1
+      mpz_set_ui(out.get_num_mpz_t(), a / g);
+      mpz_set_ui(out.get_den_mpz_t(), b / g);
+      if (negative) mpq_neg(out.get_mpq_t(), out.get_mpq_t());
+      return;
+    }
+    mpz_class num(std::string(int_digits), 10), den(std::string(den_digits), 10);
     if (sgn(den) == 0) return bad("zero denominator");
     out = rational(num, den);
     out.canonicalize();

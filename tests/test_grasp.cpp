@@ -156,6 +156,52 @@ TEST(parse_rational, lowest_terms_at_the_64_bit_boundary_and_beyond) {
   }
 }
 
+// p/q with up to 19 digits on each side is read in 64 bits and reduced by
+// their gcd; beyond, GMP's general path.  Either way the result equals GMP's
+// canonical p/q, in lowest terms with a positive denominator.
+TEST(parse_rational, fractions_in_lowest_terms_at_the_64_bit_boundary_and_beyond) {
+  const std::pair<const char*, rational> hand[] = {
+      {"9999999999999999999/3", rational(mpz_class("3333333333333333333"))},  // 19 digits
+      {"-9999999999999999998/9999999999999999999", -rational(mpz_class("9999999999999999998"),
+                                                             mpz_class("9999999999999999999"))},
+      {"18446744073709551616/2", rational(mpz_class("9223372036854775808"))},  // 2^64: 20 digits
+      {"0000000000000000006/0000000000000000004", q(3, 2)},  // 19 digits, leading zeros
+      {"-0/7", q(0)},
+      {"0/0000000000000000001", q(0)},
+      {"1/18446744073709551615", rational(mpz_class(1), mpz_class("18446744073709551615"))},
+  };
+  for (const auto& [text, expected] : hand) {
+    const rational got = concur::parse_rational(text, "f");
+    EXPECT_EQ(got, expected) << text;
+    EXPECT_EQ(got.get_den() > 0, true) << text;
+  }
+  EXPECT_NE(error_of([] { concur::parse_rational("7/0000000000000000000", "mu"); }).find("zero denominator"),
+            std::string::npos);
+  std::mt19937_64 rng(5);
+  for (int n = 0; n < 20000; ++n) {
+    auto digits = [&](int len) {
+      std::string d;
+      for (int k = 0; k < len; ++k) d += static_cast<char>('0' + (rng() % 4 == 0 ? 0 : rng() % 10));
+      return d;
+    };
+    // Lengths around 19, and shared factors: both sides times the same small number.
+    const std::uint64_t f = 1 + rng() % 1000;
+    const std::string a = digits(1 + static_cast<int>(rng() % 22)), b0 = digits(1 + static_cast<int>(rng() % 22));
+    const std::string b = b0.find_first_not_of('0') == std::string::npos ? b0 + "1" : b0;
+    const mpz_class num = mpz_class(a, 10) * (n % 2 ? f : 1), den = mpz_class(b, 10) * (n % 2 ? f : 1);
+    const std::string text = (rng() % 2 ? "-" : "") + num.get_str() + "/" + den.get_str();
+    rational expected(num, den);
+    expected.canonicalize();
+    if (text[0] == '-') expected = -expected;
+    const rational got = concur::parse_rational(text, "f");
+    ASSERT_EQ(got, expected) << text;
+    ASSERT_GT(sgn(got.get_den()), 0) << text;
+    mpz_class g;
+    mpz_gcd(g.get_mpz_t(), got.get_num_mpz_t(), got.get_den_mpz_t());
+    ASSERT_EQ(g, 1) << text;
+  }
+}
+
 // Collinearity is first asked of a double filter; exactly collinear decimals
 // (whose doubles are not collinear) must still be rejected, and nearly
 // collinear ones accepted, at every magnitude.
