@@ -625,6 +625,47 @@ TEST(io, outward_normals_are_read_as_their_exact_negation) {
   for (int i = 0; i < 3; ++i) EXPECT_EQ(c[i].inward_normal, a[i].inward_normal);
 }
 
+TEST(io, the_boolean_polygon_path_is_the_same_on_any_thread_count) {
+  // The default path runs CGAL's sweep, whose kernel keeps one table of
+  // double-word balls per thread (src/sweep_kernel.hpp) and falls back to
+  // CORE where the balls cannot decide: lines of every kind, near ties above
+  // all (where the table and CORE decide most), judged by 1, 2 and 3 threads
+  // give what each line gives alone, and (under TSan, scripts/sanitize.sh)
+  // no race.
+  std::vector<std::string> lines;
+  int n = 0;
+  for (const auto kind : {concur::generate_kind::near, concur::generate_kind::degenerate,
+                          concur::generate_kind::random, concur::generate_kind::tangent, concur::generate_kind::near})
+    for (const concur::grasp& g : concur::generate(kind, 12, 11 + n)) {
+      auto rec = nlohmann::json::parse(concur::certified_record("b" + std::to_string(n++), g));
+      rec.erase("certified");
+      lines.push_back(rec.dump());
+    }
+  concur::judge_options o;
+  ASSERT_TRUE(o.settings.boolean_polygon);
+  o.unique_ids = false;  // the lines repeat, below
+  std::vector<std::string> judged;
+  for (const std::string& l : lines) {
+    bool failed = true;
+    judged.push_back(concur::judge_line(l, o, failed) + "\n");
+    EXPECT_FALSE(failed) << l;
+  }
+  // A thread takes blocks of 32 KiB: eight blocks' worth, so that every
+  // thread has lines to judge at once.
+  std::string input, expected;
+  for (std::size_t k = 0; input.size() < (256u << 10); k = (k + 1) % lines.size()) {
+    input += lines[k] + "\n";
+    expected += judged[k];
+  }
+  for (const unsigned threads : {1u, 2u, 3u}) {
+    o.threads = threads;
+    std::istringstream in(input);
+    std::ostringstream out;
+    EXPECT_EQ(concur::judge_stream(in, out, o), 0u) << threads;
+    EXPECT_EQ(out.str(), expected) << threads;
+  }
+}
+
 TEST(io, critical_mu_and_profile_lines_are_the_same_on_any_thread_count) {
   // The algebraic kernel (CORE numbers) on several threads at once: the same
   // lines as one thread gives, and (under TSan, scripts/sanitize.sh) no race.
