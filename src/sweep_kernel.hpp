@@ -47,8 +47,8 @@ struct sweep_balls;
 
 /// CGAL's lazy sqrt kernel (CGAL::Lazy_kernel<exact_kernel>, the same three
 /// parts) with four functors replaced (docs/polygon.md, "The sweep's
-/// kernel"; the clipping vertices, below, are the fifth change): lines,
-/// meeting points, Compare_xy_2 and Orientation_2.
+/// kernel"; the clipping vertices, src/polygon_cgal.cpp's clip_vertex, are
+/// the fifth change): lines, meeting points, Compare_xy_2 and Orientation_2.
 ///
 /// A line through two points keeps its interval approximation when it is
 /// evaluated exactly.  The segment traits
@@ -139,7 +139,8 @@ using vec = kernel::Vector_2;
 using polygon = CGAL::Polygon_2<kernel>;
 using polygon_with_holes = CGAL::Polygon_with_holes_2<kernel>;
 
-/// One sweep's double-word balls (one thread's, set by cgal_intersection):
+/// One sweep's double-word balls (one thread's, set by polygon_cgal.cpp's
+/// cgal_intersection, filled by its clip_triangle and by Intersect_2):
 /// the coordinates of each clipping vertex and of each meeting point given
 /// an interval from them, and the two points of each line built through two
 /// points with balls.  The entries hold their handles, so no rep they name
