@@ -270,11 +270,15 @@ std::optional<CGAL::Comparison_result> compare_balls(const dw_ball& a, const dw_
 /// A predicate decided as the lazy kernel decides it, with one more stage:
 /// CGAL's interval filter on the points' approximations (`approximate`),
 /// then `by_balls` on their balls when every point has one (none:
-/// undecided), then CGAL's exact predicate (`exact`, CORE).
-template <class Result, class Approximate, class ByBalls, class Exact, class... Points>
+/// undecided), then CGAL's exact predicate (`exact`, CORE).  `Upward`:
+/// whether the filter computes (and needs rounding upward, which it sets
+/// and restores); a filter that only compares the intervals' ends
+/// (Compare_xy_2) decides the same in any rounding mode.
+template <class Result, bool Upward, class Approximate, class ByBalls, class Exact, class... Points>
 Result decide(const Approximate& approximate, const ByBalls& by_balls, const Exact& exact, const Points&... p) {
   {
-    const CGAL::Protect_FPU_rounding<true> upward;  // the lazy kernel's filter, first
+    std::optional<CGAL::Protect_FPU_rounding<true>> upward;  // the lazy kernel's filter, first
+    if constexpr (Upward) upward.emplace();
     const CGAL::Uncertain<Result> r = approximate(CGAL::approx(p)...);
     if (CGAL::is_certain(r)) return CGAL::get_certain(r);
   }
@@ -298,7 +302,10 @@ CGAL::Comparison_result kernel::Compare_xy_2::operator()(const Point_2& p, const
     if (x && *x == CGAL::EQUAL) return compare_balls(a.y, b.y);
     return x;
   };
-  return decide<CGAL::Comparison_result>(approximate_kernel::Compare_xy_2(), by_balls,
+  // The filter compares the coordinates' intervals end to end
+  // (compare_lexicographically_xyC2 on Interval_nt: no arithmetic), so it
+  // needs no rounding mode, whose switch and restore cost more than it.
+  return decide<CGAL::Comparison_result, false>(approximate_kernel::Compare_xy_2(), by_balls,
                                          [this](const Point_2& a, const Point_2& b) {
                                            return lazy_base::Compare_xy_2::operator()(a, b);
                                          },
@@ -314,7 +321,7 @@ CGAL::Orientation kernel::Orientation_2::operator()(const Point_2& p, const Poin
     if (!s) return std::nullopt;
     return *s == CGAL::LARGER ? CGAL::LEFT_TURN : *s == CGAL::SMALLER ? CGAL::RIGHT_TURN : CGAL::COLLINEAR;
   };
-  return decide<CGAL::Orientation>(approximate_kernel::Orientation_2(), by_balls,
+  return decide<CGAL::Orientation, true>(approximate_kernel::Orientation_2(), by_balls,
                                    [this](const Point_2& a, const Point_2& b, const Point_2& c) {
                                      return lazy_base::Orientation_2::operator()(a, b, c);
                                    },
