@@ -23,6 +23,19 @@ std::string error_of(const std::function<void()>& f) {
   return "";
 }
 
+/// Whether parse_rational(text) is `magnitude` in lowest terms, negated when
+/// the text starts with '-', with a positive denominator (the gcd of the
+/// parsed numerator and denominator is 1).
+::testing::AssertionResult reads_as(const std::string& text, rational magnitude) {
+  magnitude.canonicalize();
+  const rational expected = text[0] == '-' ? rational(-magnitude) : magnitude;
+  const rational got = concur::parse_rational(text, "f");
+  mpz_class g;
+  mpz_gcd(g.get_mpz_t(), got.get_num_mpz_t(), got.get_den_mpz_t());
+  if (got == expected && sgn(got.get_den()) > 0 && g == 1) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << text << " read as " << got.get_str() << ", expected " << expected.get_str();
+}
+
 }  // namespace
 
 TEST(parse_rational, exact_decimals_integers_and_fractions) {
@@ -144,15 +157,7 @@ TEST(parse_rational, lowest_terms_at_the_64_bit_boundary_and_beyond) {
     const long k = len - point - exponent;
     mpz_class num(digits, 10), p10;
     mpz_ui_pow_ui(p10.get_mpz_t(), 10, static_cast<unsigned long>(k < 0 ? -k : k));
-    rational expected = k >= 0 ? rational(num, p10) : rational(num * p10);
-    expected.canonicalize();
-    if (text[0] == '-') expected = -expected;
-    const rational got = concur::parse_rational(text, "f");
-    ASSERT_EQ(got, expected) << text;
-    ASSERT_GT(sgn(got.get_den()), 0) << text;
-    mpz_class g;
-    mpz_gcd(g.get_mpz_t(), got.get_num_mpz_t(), got.get_den_mpz_t());
-    ASSERT_EQ(g, 1) << text;
+    ASSERT_TRUE(reads_as(text, k >= 0 ? rational(num, p10) : rational(num * p10)));
   }
 }
 
@@ -190,15 +195,7 @@ TEST(parse_rational, fractions_in_lowest_terms_at_the_64_bit_boundary_and_beyond
     const std::string b = b0.find_first_not_of('0') == std::string::npos ? b0 + "1" : b0;
     const mpz_class num = mpz_class(a, 10) * (n % 2 ? f : 1), den = mpz_class(b, 10) * (n % 2 ? f : 1);
     const std::string text = (rng() % 2 ? "-" : "") + num.get_str() + "/" + den.get_str();
-    rational expected(num, den);
-    expected.canonicalize();
-    if (text[0] == '-') expected = -expected;
-    const rational got = concur::parse_rational(text, "f");
-    ASSERT_EQ(got, expected) << text;
-    ASSERT_GT(sgn(got.get_den()), 0) << text;
-    mpz_class g;
-    mpz_gcd(g.get_mpz_t(), got.get_num_mpz_t(), got.get_den_mpz_t());
-    ASSERT_EQ(g, 1) << text;
+    ASSERT_TRUE(reads_as(text, rational(num, den)));
   }
 }
 
