@@ -224,7 +224,8 @@ CONCUR_DW_HOT dw_setup from_integers(const planar_data& data, const planar_input
   return out;
 }
 
-bool finite_f(const dw_setup& s) {
+/// Whether the frame's balls (f) are finite.
+bool frame_finite(const dw_setup& s) {
   auto fine = [](const dw_ball& x) { return x.finite(); };
   for (int i = 0; i < 3; ++i) {
     if (!fine(s.f.apex[i].x) || !fine(s.f.apex[i].y)) return false;
@@ -234,9 +235,9 @@ bool finite_f(const dw_setup& s) {
   return true;
 }
 
-bool finite_frame(const dw_setup& s) {
+/// Whether the map's balls (origin, u, v, area_scale) are finite.
+bool map_finite(const dw_setup& s) {
   auto fine = [](const dw_ball& x) { return x.finite(); };
-  if (!finite_f(s)) return false;
   for (int d = 0; d < 3; ++d)
     if (!fine(s.origin[d]) || !fine(s.u[d]) || !fine(s.v[d])) return false;
   return fine(s.area_scale);
@@ -247,8 +248,8 @@ bool finite_frame(const dw_setup& s) {
 dw_setup make_dw_setup(const planar_data& data, const planar_input& in) {
   const nearest_rounding nearest;
   dw_setup out = data.from_doubles() ? from_doubles(data) : from_integers(data, in);
-  out.frame_ok = out.frame_ok && finite_f(out);
-  out.ok = out.ok && out.frame_ok && finite_frame(out);
+  out.frame_ok = out.frame_ok && frame_finite(out);
+  out.ok = out.ok && out.frame_ok && map_finite(out);
   return out;
 }
 
