@@ -28,7 +28,6 @@ namespace concur::detail {
 namespace {
 
 using sweep::approximate_kernel;
-using sweep::compare_balls;
 using sweep::e2a;
 using sweep::current_sweep;
 using sweep::exact_kernel;
@@ -355,8 +354,7 @@ meeting_point_check check_meeting_points(const prepared& pr, const std::array<do
         ++out_compared;
         if (!filtered) {
           const nearest_rounding nearest;
-          const auto x = compare_balls(points[a].second.x, points[b].second.x);
-          out_by_balls += x && (*x != CGAL::EQUAL || compare_balls(points[a].second.y, points[b].second.y));
+          out_by_balls += sweep::compare_xy_by_balls(points[a].second, points[b].second).has_value();
         }
         compared.push_back({p, q, got});
       }
@@ -375,9 +373,7 @@ meeting_point_check check_meeting_points(const prepared& pr, const std::array<do
         if (!filtered) {
           const vec2<dw_ball>*bp = balls.ball(p), *bq = balls.ball(q);
           const nearest_rounding nearest;
-          out_oriented_by_balls += bp && bq &&
-                                   compare_balls((bq->x - bp->x) * (rb.y - bp->y), (bq->y - bp->y) * (rb.x - bp->x))
-                                       .has_value();
+          out_oriented_by_balls += bp && bq && sweep::orientation_by_balls(*bp, *bq, rb).has_value();
         }
         oriented.push_back({p, q, r, got});
       }

@@ -267,6 +267,30 @@ std::optional<CGAL::Comparison_result> compare_balls(const dw_ball& a, const dw_
   return s < 0 ? CGAL::SMALLER : s > 0 ? CGAL::LARGER : CGAL::EQUAL;
 }
 
+/// Compare_xy_2 of two points by their balls, where the balls show it.  The
+/// balls carry about 100 bits where the intervals have 53 (two meeting
+/// points of a near tie share their x interval).  Rounding: to nearest.
+/// Inlined into the functor, as its lambda was: called from two places
+/// (the functor and the test hook), GCC left it out of line and the sweep
+/// ran about 2% slower.
+[[gnu::always_inline]] inline std::optional<CGAL::Comparison_result> compare_xy_by_balls(const vec2<dw_ball>& a,
+                                                                                          const vec2<dw_ball>& b) {
+  const std::optional<CGAL::Comparison_result> x = compare_balls(a.x, b.x);
+  if (x && *x == CGAL::EQUAL) return compare_balls(a.y, b.y);
+  return x;
+}
+
+/// Orientation_2 of three points by their balls (the sign of (b - a) x
+/// (c - a)), where the balls show it.  Rounding: to nearest.  Inlined, as
+/// above.
+[[gnu::always_inline]] inline std::optional<CGAL::Orientation> orientation_by_balls(const vec2<dw_ball>& a,
+                                                                                    const vec2<dw_ball>& b,
+                                                                                    const vec2<dw_ball>& c) {
+  const std::optional<CGAL::Comparison_result> s = compare_balls((b.x - a.x) * (c.y - a.y), (b.y - a.y) * (c.x - a.x));
+  if (!s) return std::nullopt;
+  return *s == CGAL::LARGER ? CGAL::LEFT_TURN : *s == CGAL::SMALLER ? CGAL::RIGHT_TURN : CGAL::COLLINEAR;
+}
+
 /// A predicate decided as the lazy kernel decides it, with one more stage:
 /// CGAL's interval filter on the points' approximations (`approximate`),
 /// then `by_balls` on their balls when every point has one (none:
@@ -295,17 +319,10 @@ Result decide(const Approximate& approximate, const ByBalls& by_balls, const Exa
 
 CGAL::Comparison_result kernel::Compare_xy_2::operator()(const Point_2& p, const Point_2& q) const {
   if (p.identical(q)) return CGAL::EQUAL;
-  // The balls carry about 100 bits where the intervals have 53 (two
-  // meeting points of a near tie share their x interval).
-  auto by_balls = [](const vec2<dw_ball>& a, const vec2<dw_ball>& b) -> std::optional<CGAL::Comparison_result> {
-    const std::optional<CGAL::Comparison_result> x = compare_balls(a.x, b.x);
-    if (x && *x == CGAL::EQUAL) return compare_balls(a.y, b.y);
-    return x;
-  };
   // The filter compares the coordinates' intervals end to end
   // (compare_lexicographically_xyC2 on Interval_nt: no arithmetic), so it
   // needs no rounding mode, whose switch and restore cost more than it.
-  return decide<CGAL::Comparison_result, false>(approximate_kernel::Compare_xy_2(), by_balls,
+  return decide<CGAL::Comparison_result, false>(approximate_kernel::Compare_xy_2(), compare_xy_by_balls,
                                          [this](const Point_2& a, const Point_2& b) {
                                            return lazy_base::Compare_xy_2::operator()(a, b);
                                          },
@@ -314,14 +331,7 @@ CGAL::Comparison_result kernel::Compare_xy_2::operator()(const Point_2& p, const
 
 CGAL::Orientation kernel::Orientation_2::operator()(const Point_2& p, const Point_2& q,
                                                            const Point_2& r) const {
-  auto by_balls = [](const vec2<dw_ball>& a, const vec2<dw_ball>& b,
-                     const vec2<dw_ball>& c) -> std::optional<CGAL::Orientation> {
-    const std::optional<CGAL::Comparison_result> s =
-        compare_balls((b.x - a.x) * (c.y - a.y), (b.y - a.y) * (c.x - a.x));
-    if (!s) return std::nullopt;
-    return *s == CGAL::LARGER ? CGAL::LEFT_TURN : *s == CGAL::SMALLER ? CGAL::RIGHT_TURN : CGAL::COLLINEAR;
-  };
-  return decide<CGAL::Orientation, true>(approximate_kernel::Orientation_2(), by_balls,
+  return decide<CGAL::Orientation, true>(approximate_kernel::Orientation_2(), orientation_by_balls,
                                    [this](const Point_2& a, const Point_2& b, const Point_2& c) {
                                      return lazy_base::Orientation_2::operator()(a, b, c);
                                    },
