@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
+#include <cmath>
 #include <istream>
 #include <stdexcept>
 #include <string>
@@ -22,6 +24,21 @@ using json = nlohmann::json;
 
 using document = detail::json_line;
 document parse_json(std::string_view line) { return detail::parse_json_line(line, detail::grasp_members); }
+
+/// `--as-double`'s value of a number's text without its exact rational:
+/// std::from_chars rounds a decimal to the nearest double, ties to even, as
+/// nearest_double does (MPFR, RNDN, subnormals included).  Only for a JSON
+/// number of at most 64 characters whose nearest double is finite and not
+/// zero, so that what the exact reading refuses (an exponent beyond
+/// +-100000, overflow) still reaches it and its message; false otherwise.
+bool nearest_double_of(std::string_view text, double& out) {
+  if (text.size() > 64 || detail::json_number_length(text, 0) != text.size()) return false;
+  double d = 0;
+  const std::from_chars_result r = std::from_chars(text.data(), text.data() + text.size(), d);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(d) || d == 0) return false;
+  out = d;
+  return true;
+}
 
 /// Reads the values of a document.
 struct reader {
@@ -50,10 +67,11 @@ struct reader {
   }
 
   rational number(const json& v, const std::string& field) const {
-    rational q;
-    if (v.is_number()) q = parse_rational(text_of(v), field);
-    else if (v.is_string()) q = parse_rational(v.get_ref<const std::string&>(), field);
-    else fail(field, "expected a number or a string holding one, got " + render(v));
+    if (!v.is_number() && !v.is_string()) fail(field, "expected a number or a string holding one, got " + render(v));
+    const std::string_view text = v.is_number() ? text_of(v) : std::string_view(v.get_ref<const std::string&>());
+    double d = 0;
+    if (opt.as_double && nearest_double_of(text, d)) return rational(d);
+    rational q = parse_rational(text, field);
     if (opt.as_double) q = rational(nearest_double(q, field));
     return q;
   }
@@ -267,6 +285,11 @@ class plain_reader {
       if (len == 0) return false;
       text = s_.substr(p_, len);
       p_ += len;
+    }
+    double d = 0;
+    if (opt_.as_double && nearest_double_of(text, d)) {
+      mpq_set_d(q.get_mpq_t(), d);  // exact
+      return true;
     }
     detail::read_rational(text, "", q);  // throws on what it cannot read
     if (opt_.as_double) mpq_set_d(q.get_mpq_t(), nearest_double(q, ""));  // exact

@@ -5,6 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -295,6 +300,110 @@ TEST(io, the_same_grasp_reads_the_same_whichever_reader_takes_it) {
   EXPECT_NE(error_of(with(R"("mu": 1)", R"("mu": "1/0")")).find("mu: not a number"), std::string::npos);
   EXPECT_NE(error_of(with(R"("position": [4,0,0])", R"("position": [4,0])")).find("contacts[1].position: expected"),
             std::string::npos);
+}
+
+// --as-double reads a decimal without its exact rational when it can
+// (std::from_chars, io_read.cpp): every reader must give the double that
+// nearest_double gives the exact value (MPFR), on halfway cases and a hair
+// either side of them, subnormals, the ends of the range and random texts,
+// and fail where that fails.
+TEST(io, as_double_rounds_every_decimal_as_the_exact_value_rounds) {
+  const concur::read_options as_double{true};
+  // The number under test is contact 0's z (any finite value keeps the grasp
+  // valid), as a JSON number and as a string, in the plain reader's kind of
+  // line and in one only the full reader takes (an escaped id).
+  auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    for (const std::string& value : {text, "\"" + text + "\""})
+      for (const char* id : {R"("id":"z")", R"("id":"\u007a")"})
+        out.push_back(std::string("{") + id + R"(,"mu":"1/2","contacts":[{"position":[0,0,)" + value +
+                      R"(],"normal":[1,0,0]},{"position":[1,0,0],"normal":[0,1,0]},{"position":[0,1,0],"normal":[-1,-1,0]}]})");
+    return out;
+  };
+  int fast = 0;  // texts the from_chars path may take: a JSON number of <= 64 characters
+  auto check = [&](const std::string& text, const double* expected_by_hand) {
+    std::optional<double> expected;
+    try {
+      expected = concur::nearest_double(concur::parse_rational(text, "z"), "z");
+    } catch (const std::invalid_argument&) {
+    }
+    if (expected_by_hand) {
+      ASSERT_TRUE(expected.has_value()) << text;
+      ASSERT_EQ(*expected, *expected_by_hand) << text;
+    }
+    if (text.size() <= 64) ++fast;
+    for (const std::string& line : lines(text)) {
+      if (!expected) {
+        EXPECT_THROW(concur::parse_grasp(line, as_double), std::invalid_argument) << line;
+        continue;
+      }
+      const concur::grasp g = concur::parse_grasp(line, as_double);
+      EXPECT_EQ(g[0].position[2], rational(*expected)) << line;
+      if (*expected != 0) EXPECT_EQ(g[0].position[2].get_d(), *expected) << line;
+    }
+  };
+  const double min_sub = std::numeric_limits<double>::denorm_min(), max = std::numeric_limits<double>::max();
+  const double one_up = std::nextafter(1.0, 2.0);
+  const std::vector<std::pair<std::string, double>> by_hand = {
+      {"0.1", 0.1},
+      {"-2.5", -2.5},
+      {"9007199254740993", 9007199254740992.0},  // 2^53 + 1: a tie, to even
+      {"9007199254740995", 9007199254740996.0},  // 2^53 + 3: a tie, to even (upwards)
+      {"1.00000000000000011102230246251565404236316680908203125", 1.0},  // 1 + 2^-53: a tie, to even
+      {"1.00000000000000011102230246251565404236316680908203126", one_up},
+      {"4.9406564584124654e-324", min_sub},
+      {"2.4703282292062328e-324", min_sub},  // just above half the smallest subnormal
+      {"2.4703282292062327e-324", 0.0},      // just below: zero
+      {"1e-400", 0.0},
+      {"1.7976931348623157e308", max},
+      {"1.7976931348623158e308", max},  // below max + half an ulp
+      {"-0", 0.0},
+      {"0e99999", 0.0},
+      {"2.2250738585072011e-308", 2.225073858507201e-308},  // the subnormal below DBL_MIN
+      {"2.2250738585072012e-308", std::numeric_limits<double>::min()},
+  };
+  for (const auto& [text, value] : by_hand) check(text, &value);
+  // Refused exactly as before: overflow, an exponent beyond +-100000.
+  for (const char* text : {"1.7976931348623159e308", "1e309", "-1e400", "1e100001", "0e100001", "1e-100001"}) {
+    EXPECT_THROW(concur::nearest_double(concur::parse_rational(text, "z"), "z"), std::invalid_argument) << text;
+    check(text, nullptr);
+  }
+  // Halfway between a double d in [1, 2) and the next, and 10^-60 either
+  // side: N / 10^60 for N = M - 1, M, M + 1 (62 characters), M the midpoint's.
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> unit(1.0, 2.0);
+  mpz_class ten60;
+  mpz_ui_pow_ui(ten60.get_mpz_t(), 10, 60);
+  for (int k = 0; k < 300; ++k) {
+    const double d = unit(rng), up = std::nextafter(d, 2.0);
+    const rational mid = (rational(d) + rational(up)) / 2;
+    const mpz_class m = mid.get_num() * (ten60 / mid.get_den());  // exact: 2^54 divides 10^60
+    const bool d_even = (static_cast<std::uint64_t>(std::ldexp(d, 52)) & 1) == 0;
+    const double below = d, at = d_even ? d : up, above = up;
+    const std::array<std::pair<mpz_class, double>, 3> cases = {{{m - 1, below}, {m, at}, {m + 1, above}}};
+    for (const auto& [n, value] : cases) {
+      std::string digits = n.get_str();  // 61 digits: one before the point
+      check(digits.substr(0, 1) + "." + digits.substr(1), &value);
+      const double negative = -value;
+      check("-" + digits.substr(0, 1) + "." + digits.substr(1), &negative);
+    }
+  }
+  // Random texts: 1 to 25 digits, exponents across the whole range and past it.
+  std::uniform_int_distribution<int> length(1, 25), digit(0, 9), exponent(-345, 330), form(0, 2);
+  for (int k = 0; k < 3000; ++k) {
+    std::string digits;
+    for (int i = length(rng); i > 0; --i) digits += static_cast<char>('0' + digit(rng));
+    digits[0] = static_cast<char>('1' + digit(rng) % 9);
+    std::string text;
+    switch (form(rng)) {
+      case 0: text = digits.substr(0, 1) + (digits.size() > 1 ? "." + digits.substr(1) : "") + "e" + std::to_string(exponent(rng)); break;
+      case 1: text = digits + "E+" + std::to_string(std::abs(exponent(rng))); break;
+      default: text = "0." + std::string(static_cast<std::size_t>(k % 30), '0') + digits; break;
+    }
+    if (k % 2 == 1) text = "-" + text;
+    check(text, nullptr);
+  }
+  EXPECT_GT(fast, 3000);
 }
 
 // Generated lines damaged at random inside their "certified" member (which
