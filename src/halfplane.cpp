@@ -4,6 +4,7 @@
 
 #include <mpfr.h>
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
@@ -175,16 +176,22 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       }
     }
   // Pairs of lines known to cross at a point already judged: bit j of
-  // same_point[i] (i < j) set when a third line through the crossing of i
-  // and j showed up as an exact zero for another pair's crossing.  Their
-  // crossing is that point (the same half-planes, so the same verdict, and a
-  // kept point is kept once), and the zero already made the tie level exact,
-  // the worst: skipping them changes nothing but the exact signs of lines
-  // concurrent at one point (exactly degenerate grasps).
+  // same_point[i] (i < j) set when both lines pass through the crossing of
+  // another pair (that pair's lines, and those whose sign against the
+  // crossing was an exact zero).  Their crossing is that point (the same
+  // half-planes, so the same verdict, and a kept point is kept once), and
+  // the zero already made the tie level exact, the worst: skipping them
+  // changes nothing but the exact signs of lines concurrent at one point
+  // (exactly degenerate grasps).  Every pair of the lines through it is
+  // marked, not only those with the first pair's lines: where four or more
+  // lines meet, (h, g) would otherwise repeat the zeros of (a, b).
   std::array<std::uint16_t, most> same_point{};
-  auto mark = [&](std::size_t i, std::size_t j) {
-    if (i > j) std::swap(i, j);
-    same_point[i] = static_cast<std::uint16_t>(same_point[i] | (1u << j));
+  auto mark_all = [&](const std::array<std::size_t, most>& through, std::size_t count) {
+    for (std::size_t s = 0; s < count; ++s)
+      for (std::size_t t = s + 1; t < count; ++t) {
+        const std::size_t i = std::min(through[s], through[t]), j = std::max(through[s], through[t]);
+        same_point[i] = static_cast<std::uint16_t>(same_point[i] | (1u << j));
+      }
   };
   // Every vertex of the (line-free) intersection is the crossing of two
   // non-parallel boundary lines lying in every half-plane; conversely such a
@@ -217,16 +224,16 @@ region intersect(const prepared& pr, const std::vector<hp_line>& lines, bool may
       point_cache c_cache;
       const vertex_point cp{&c, &c_cache};
       bool feasible = true;
+      std::array<std::size_t, most> through{ia, ib};  // the lines found through c
+      std::size_t n_through = 2;
       for (std::size_t ih = 0; ih < n && feasible; ++ih) {
         const hp_line& h = lines[ih];
         if (ih == ia || ih == ib || (c.apex >= 0 && passes_through(h, c.apex))) continue;  // on its line
         const int side = tie(against(ih, cp, fp));
-        if (side == 0) {  // h through c too: (a, h) and (b, h) cross at c
-          mark(ia, ih);
-          mark(ib, ih);
-        }
+        if (side == 0) through[n_through++] = ih;  // h through c too
         feasible = sign_w * side >= 0;
       }
+      if (n_through > 2) mark_all(through, n_through);
       if (apex >= 0) apex_state[static_cast<std::size_t>(apex)] = feasible ? 1 : -1;
       if (!feasible) continue;
       bool seen = false;
