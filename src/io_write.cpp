@@ -24,10 +24,21 @@ class json_text {
  public:
   explicit json_text(std::string& out) : out_(out) {}
   json_text& key(std::string_view k) {  // keys are this file's own ASCII names
-    comma();
-    out_ += '"';
-    out_ += k;
-    out_ += "\":";
+    // The comma, the quoted key and the colon in one append (keys are short).
+    std::array<char, 64> buf;
+    if (k.size() + 4 > buf.size()) {
+      comma();
+      out_.append(1, '"').append(k).append("\":");
+    } else {
+      std::size_t n = 0;
+      if (!fresh_) buf[n++] = ',';
+      buf[n++] = '"';
+      std::copy(k.begin(), k.end(), buf.begin() + static_cast<std::ptrdiff_t>(n));
+      n += k.size();
+      buf[n++] = '"';
+      buf[n++] = ':';
+      out_.append(buf.data(), n);
+    }
     fresh_ = true;
     return *this;
   }
@@ -49,9 +60,12 @@ class json_text {
   }
   void number(double x) {
     if (!std::isfinite(x)) return null();  // as dump(): NaN and infinities are null
-    std::array<char, 64> buf;
-    char* end = nlohmann::detail::to_chars(buf.data(), buf.data() + buf.size(), x);  // dump()'s own formatting
-    raw(std::string_view(buf.data(), static_cast<std::size_t>(end - buf.data())));
+    std::array<char, 65> buf;  // the comma, then the number: one append
+    const std::size_t n = fresh_ ? 0 : 1;
+    buf[0] = ',';
+    char* end = nlohmann::detail::to_chars(buf.data() + n, buf.data() + buf.size(), x);  // dump()'s own formatting
+    out_.append(buf.data(), static_cast<std::size_t>(end - buf.data()));
+    fresh_ = false;
   }
   void number(const std::optional<double>& x) { x ? number(*x) : null(); }
   void string(std::string_view s) {
@@ -66,9 +80,25 @@ class json_text {
     fresh_ = false;
   }
   void point(const std::array<double, 3>& p) {
-    open('[');
-    for (double x : p) number(x);
-    close(']');
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {  // nulls among them
+      open('[');
+      for (double x : p) number(x);
+      close(']');
+      return;
+    }
+    // `[x,y,z]` (after its comma) in one append; each number has 64 bytes
+    // of room (it needs at most 25).
+    std::array<char, 3 * 64 + 8> buf;
+    std::size_t n = 0;
+    if (!fresh_) buf[n++] = ',';
+    buf[n++] = '[';
+    for (std::size_t d = 0; d < 3; ++d) {
+      if (d > 0) buf[n++] = ',';
+      n = static_cast<std::size_t>(nlohmann::detail::to_chars(buf.data() + n, buf.data() + n + 64, p[d]) - buf.data());
+    }
+    buf[n++] = ']';
+    out_.append(buf.data(), n);
+    fresh_ = false;
   }
   /// A point whose coordinates beyond binary64 are given as decimals
   /// (empty strings: the double).
