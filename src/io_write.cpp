@@ -59,12 +59,10 @@ class json_text {
     raw(std::string_view(buf, static_cast<std::size_t>(end - buf)));
   }
   void number(double x) {
-    if (!std::isfinite(x)) return null();  // as dump(): NaN and infinities are null
     std::array<char, 65> buf;  // the comma, then the number: one append
-    const std::size_t n = fresh_ ? 0 : 1;
-    buf[0] = ',';
-    char* end = nlohmann::detail::to_chars(buf.data() + n, buf.data() + buf.size(), x);  // dump()'s own formatting
-    out_.append(buf.data(), static_cast<std::size_t>(end - buf.data()));
+    std::size_t n = 0;
+    if (!fresh_) buf[n++] = ',';
+    out_.append(buf.data(), static_cast<std::size_t>(put_number(buf.data() + n, x) - buf.data()));
     fresh_ = false;
   }
   void number(const std::optional<double>& x) { x ? number(*x) : null(); }
@@ -80,24 +78,17 @@ class json_text {
     fresh_ = false;
   }
   void point(const std::array<double, 3>& p) {
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {  // nulls among them
-      open('[');
-      for (double x : p) number(x);
-      close(']');
-      return;
-    }
-    // `[x,y,z]` (after its comma) in one append; each number has 64 bytes
-    // of room (it needs at most 25).
+    // `[x,y,z]` (after its comma) in one append.
     std::array<char, 3 * 64 + 8> buf;
-    std::size_t n = 0;
-    if (!fresh_) buf[n++] = ',';
-    buf[n++] = '[';
+    char* at = buf.data();
+    if (!fresh_) *at++ = ',';
+    *at++ = '[';
     for (std::size_t d = 0; d < 3; ++d) {
-      if (d > 0) buf[n++] = ',';
-      n = static_cast<std::size_t>(nlohmann::detail::to_chars(buf.data() + n, buf.data() + n + 64, p[d]) - buf.data());
+      if (d > 0) *at++ = ',';
+      at = put_number(at, p[d]);
     }
-    buf[n++] = ']';
-    out_.append(buf.data(), n);
+    *at++ = ']';
+    out_.append(buf.data(), static_cast<std::size_t>(at - buf.data()));
     fresh_ = false;
   }
   /// A point whose coordinates beyond binary64 are given as decimals
@@ -121,6 +112,12 @@ class json_text {
   void comma() {
     if (!fresh_) out_ += ',';
     fresh_ = false;
+  }
+  /// x as dump() writes it (NaN and infinities as null) at `at`, which has
+  /// 64 bytes of room (a double needs at most 25); returns its end.
+  static char* put_number(char* at, double x) {
+    if (!std::isfinite(x)) return std::copy_n("null", 4, at);
+    return nlohmann::detail::to_chars(at, at + 64, x);  // dump()'s own formatting
   }
   std::string& out_;
   bool fresh_ = true;  // nothing written yet at this level (or right after a key)

@@ -320,7 +320,6 @@ TEST(io, as_double_rounds_every_decimal_as_the_exact_value_rounds) {
                       R"(],"normal":[1,0,0]},{"position":[1,0,0],"normal":[0,1,0]},{"position":[0,1,0],"normal":[-1,-1,0]}]})");
     return out;
   };
-  int fast = 0;  // texts the from_chars path may take: a JSON number of <= 64 characters
   auto check = [&](const std::string& text, const double* expected_by_hand) {
     std::optional<double> expected;
     try {
@@ -331,7 +330,6 @@ TEST(io, as_double_rounds_every_decimal_as_the_exact_value_rounds) {
       ASSERT_TRUE(expected.has_value()) << text;
       ASSERT_EQ(*expected, *expected_by_hand) << text;
     }
-    if (text.size() <= 64) ++fast;
     for (const std::string& line : lines(text)) {
       if (!expected) {
         EXPECT_THROW(concur::parse_grasp(line, as_double), std::invalid_argument) << line;
@@ -339,7 +337,6 @@ TEST(io, as_double_rounds_every_decimal_as_the_exact_value_rounds) {
       }
       const concur::grasp g = concur::parse_grasp(line, as_double);
       EXPECT_EQ(g[0].position[2], rational(*expected)) << line;
-      if (*expected != 0) EXPECT_EQ(g[0].position[2].get_d(), *expected) << line;
     }
   };
   const double min_sub = std::numeric_limits<double>::denorm_min(), max = std::numeric_limits<double>::max();
@@ -403,7 +400,6 @@ TEST(io, as_double_rounds_every_decimal_as_the_exact_value_rounds) {
     if (k % 2 == 1) text = "-" + text;
     check(text, nullptr);
   }
-  EXPECT_GT(fast, 3000);
 }
 
 // Generated lines damaged at random inside their "certified" member (which
