@@ -18,6 +18,54 @@
 
 namespace concur {
 namespace detail {
+
+namespace {
+
+/// A filter input (exact/field.hpp) for x 2^-k, from x~, which is x exactly
+/// or within 2^-52 |x~| of it, and 0 only when x is: the scaled x~ when it
+/// is at least 2^-60 (normal, so the scaling was exact and the relative
+/// error is kept: <= 2^-44 |y|), else 0 with the magnitude 2^-15 (the
+/// rounding is monotone and 2^-60 a double, so |x 2^-k| <= 2^-60 (1 +
+/// 2^-52) <= 2^-44 2^-15).
+filtered filter_scaled(double x, int k) {
+  if (x == 0) return {0, 0, 0};
+  const double y = std::ldexp(x, -k);
+  if (std::fabs(y) >= 0x1p-60) return {y, std::fabs(y), 64};
+  return {0, 0x1p-15, 64};
+}
+
+/// The exponent that brings the largest |v_d| to [1/2, 1).
+int scale_of(const std::array<double, 3>& v) {
+  int e = 0;
+  std::frexp(std::max({std::fabs(v[0]), std::fabs(v[1]), std::fabs(v[2])}), &e);
+  return e;
+}
+
+}  // namespace
+
+int inside_circular_by_filter(const std::array<double, 3>& n, double mu, const std::array<double, 3>& f) {
+  // Both tests are homogeneous in f and in n (degrees 1 and 2): each
+  // vector is scaled by its own power of two to magnitudes below 1.
+  const int kf = scale_of(f), kn = scale_of(n);
+  std::array<filtered, 3> ff, nf;
+  for (std::size_t d = 0; d < 3; ++d) {
+    ff[d] = filter_scaled(f[d], kf);
+    nf[d] = filter_scaled(n[d], kn);
+  }
+  const filtered m = filter_scaled(mu, 0);
+  const filtered fn = ff[0] * nf[0] + ff[1] * nf[1] + ff[2] * nf[2];
+  const uncertain_sign s_fn = filtered_sign(fn);
+  if (!s_fn.is_certain()) return 0;
+  if (s_fn.value() <= 0) return -1;
+  // |f|^2 |n|^2 = (f.n)^2 + |f x n|^2: inside iff (1 + mu^2) (f.n)^2 > |f|^2 |n|^2.
+  const filtered f2 = ff[0] * ff[0] + ff[1] * ff[1] + ff[2] * ff[2];
+  const filtered n2 = nf[0] * nf[0] + nf[1] * nf[1] + nf[2] * nf[2];
+  const filtered gap = (filtered{1, 1, 0} + m * m) * (fn * fn) - f2 * n2;
+  const uncertain_sign s = filtered_sign(gap);
+  if (!s.is_certain()) return 0;
+  return s.value() > 0 ? 1 : -1;
+}
+
 namespace {
 
 /// x 2^k (k >= 0) in an exact frame's number type.
@@ -112,6 +160,27 @@ std::optional<interval> enclosure(const mpq_class& x) {
   return interval(std::nextafter(d, -HUGE_VAL), std::nextafter(d, HUGE_VAL));
 }
 
+/// Contact i's inward normal and coefficient as doubles for
+/// inside_circular_by_filter: the exact double inputs when the grasp has
+/// them, else each rational rounded toward zero (mpq_get_d), or nothing
+/// when a non-zero one lies beyond 2^+-1000.
+bool filter_cone_inputs(const prepared& pr, int i, std::array<double, 3>& n, double& mu) {
+  if (pr.data().from_doubles()) {
+    const planar_data::double_inputs& in = pr.data().doubles();
+    n = in.normal[static_cast<std::size_t>(i)];
+    mu = in.mu[static_cast<std::size_t>(i)];
+    return true;
+  }
+  auto in_range = [](const rational& x, double& d) {
+    d = sgn(x) == 0 ? 0.0 : x.get_d();
+    return d == 0 ? sgn(x) == 0 : std::fabs(d) >= 0x1p-1000 && std::fabs(d) <= 0x1p1000;
+  };
+  const contact& c = pr.source()[i];
+  for (int d = 0; d < 3; ++d)
+    if (!in_range(c.inward_normal[static_cast<std::size_t>(d)], n[static_cast<std::size_t>(d)])) return false;
+  return in_range(pr.source().friction_coefficient(i), mu);
+}
+
 /// The circular cone's test in interval arithmetic: +1 or -1 when the
 /// intervals decide it, 0 when the exact test must.
 int inside_by_intervals(const contact& c, const rational& mu, const std::array<double, 3>& f) {
@@ -140,12 +209,19 @@ int inside_by_intervals(const contact& c, const rational& mu, const std::array<d
 /// arithmetic when it can, exactly otherwise); a pyramid, strictly inside
 /// each of its facets (exactly; the facets by gift wrapping, pyramid.hpp,
 /// computed into `facets` on first need).
-bool strictly_inside(const contact& c, const rational& mu, const std::array<double, 3>& f,
+bool strictly_inside(const prepared& pr, int i, const std::array<double, 3>& f,
                      std::optional<std::vector<std::array<mpz_class, 3>>>& facets) {
+  const contact& c = pr.source()[i];
+  const rational& mu = pr.source().friction_coefficient(i);
   for (double x : f)
     if (!std::isfinite(x)) return false;  // (GMP cannot take it, and it is no witness)
-  if (c.edges.empty())
+  if (c.edges.empty()) {
+    std::array<double, 3> n_d;
+    double mu_d = 0;
+    if (filter_cone_inputs(pr, i, n_d, mu_d))
+      if (const int s = inside_circular_by_filter(n_d, mu_d, f); s != 0) return s > 0;
     if (const int s = inside_by_intervals(c, mu, f); s != 0) return s > 0;
+  }
   long shift = 0;
   const std::array<mpz_class, 3> z = dyadic(f, shift);  // f 2^shift, the same direction
   if (c.edges.empty()) {
@@ -408,7 +484,6 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   // its exact value rounded.  The lines of action are those of the witness
   // printed.
   internal_force_witness wit;
-  const grasp& g = pr.source();
   // The positions as doubles; beyond 2^+-1000 scaled first by one power of
   // two 2^-shift (exactly), which scales every force alike: the unit forces
   // are the same, the coefficients are scaled back.
@@ -418,7 +493,7 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   auto inside = [&](const std::array<std::array<double, 3>, 3>& x) {
     for (int i = 0; i < 3; ++i) {
       const auto ui = static_cast<std::size_t>(i);
-      if (!strictly_inside(g[i], g.friction_coefficient(i), x[ui], facets[ui])) return false;
+      if (!strictly_inside(pr, i, x[ui], facets[ui])) return false;
     }
     return true;
   };

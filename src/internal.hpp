@@ -15,4 +15,13 @@ criterion_result criterion_of(const prepared& p);
 /// {0} (no candidate extreme ray: not force closure).
 force_closure_result force_closure_of(const prepared& p, bool* cone_is_zero = nullptr);
 
+/// Strict membership of the exact value of the doubles f in a circular
+/// friction cone, f.n > 0 and |f x n|^2 < mu^2 (f.n)^2, in the double filter
+/// (exact/field.hpp: a bound proved in every rounding mode, so no mode
+/// switch): +1 when the filter proves it, -1 when it proves the opposite, 0
+/// when it cannot tell.  Each component of n and mu is the exact value or
+/// that value rounded toward zero from the normal range (2^-1000 to 2^1000),
+/// 0 only for an exact 0; mu > 0.
+int inside_circular_by_filter(const std::array<double, 3>& n, double mu, const std::array<double, 3>& f);
+
 }  // namespace concur::detail

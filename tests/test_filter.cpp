@@ -224,3 +224,128 @@ TEST(filter, judgments_are_the_same_without_it) {
   EXPECT_GE(judged, 700);
   EXPECT_GT(exact_ties, 100);
 }
+
+namespace {
+
+/// The exact test inside_circular_by_filter decides: f.n > 0 and
+/// |f|^2 |n|^2 < (1 + mu^2) (f.n)^2, in rationals.
+bool exactly_inside(const std::array<mpq_class, 3>& n, const mpq_class& mu, const std::array<double, 3>& f) {
+  const std::array<mpq_class, 3> q = {mpq_class(f[0]), mpq_class(f[1]), mpq_class(f[2])};
+  const mpq_class fn = q[0] * n[0] + q[1] * n[1] + q[2] * n[2];
+  const mpq_class ff = q[0] * q[0] + q[1] * q[1] + q[2] * q[2], nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  return sgn(fn) > 0 && ff * nn < (1 + mu * mu) * fn * fn;
+}
+
+}  // namespace
+
+TEST(filter, circular_cone_membership_is_the_exact_one_in_every_rounding_mode) {
+  // The witness check's first stage (forces.cpp).  Normals and coefficients
+  // come as exact doubles or as rationals rounded toward zero (its two
+  // callers); forces on and near the cone's boundary (unit axis n^, a unit
+  // t^ across it, f = n^ + tan(psi) (1 + eps) t^ in doubles), well inside
+  // and outside, zero, with subnormal or zero components, at scales 2^+-600.
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> unit(-1, 1), angle(0.05, 1.5);
+  std::uniform_int_distribution<int> pick(0, 9), expo(-600, 600), small_int(1, 1000);
+  int decided = 0, open = 0, near_open = 0, near_total = 0, insides = 0, random_open = 0;
+  for (int trial = 0; trial < 40000; ++trial) {
+    // The normal: doubles, or rationals p/q rounded toward zero.
+    std::array<mpq_class, 3> n_exact;
+    std::array<double, 3> n_d;
+    const bool rational_normal = trial % 2 == 1;
+    for (std::size_t d = 0; d < 3; ++d) {
+      if (pick(rng) == 0) {
+        n_exact[d] = 0;
+      } else if (rational_normal) {
+        n_exact[d] = mpq_class(small_int(rng) * (pick(rng) < 5 ? -1 : 1), small_int(rng));
+        n_exact[d].canonicalize();
+      } else {
+        n_exact[d] = mpq_class(std::ldexp(unit(rng), expo(rng) / 20));
+      }
+    }
+    if (sgn(n_exact[0]) == 0 && sgn(n_exact[1]) == 0 && sgn(n_exact[2]) == 0) n_exact[2] = 1;
+    for (std::size_t d = 0; d < 3; ++d) n_d[d] = n_exact[d].get_d();  // exact, or toward zero
+    // mu: an exact double from 2^-70 to 2^40, or a rational rounded toward zero.
+    mpq_class mu_exact = pick(rng) < 5 ? mpq_class(std::ldexp(std::fabs(unit(rng)) + 0x1p-30, expo(rng) / 11))
+                                       : mpq_class(small_int(rng), small_int(rng));
+    mu_exact.canonicalize();
+    const double mu_d = mu_exact.get_d();
+    // The force.
+    std::array<double, 3> f{};
+    const int kind = pick(rng);
+    const bool near = kind < 6;
+    if (near) {
+      const double nl = std::hypot(n_d[0], n_d[1], n_d[2]);
+      std::array<double, 3> a = {n_d[0] / nl, n_d[1] / nl, n_d[2] / nl};
+      std::array<double, 3> r = {unit(rng), unit(rng), unit(rng)};
+      const double along = r[0] * a[0] + r[1] * a[1] + r[2] * a[2];
+      std::array<double, 3> t = {r[0] - along * a[0], r[1] - along * a[1], r[2] - along * a[2]};
+      const double tl = std::hypot(t[0], t[1], t[2]);
+      const double eps = kind < 3 ? 0.0 : std::ldexp(unit(rng), -20 - pick(rng) * 3);
+      const double k = mu_d * (1 + eps);
+      for (std::size_t d = 0; d < 3; ++d) f[d] = a[d] + k * t[d] / tl;
+    } else if (kind < 8) {
+      for (double& x : f) x = unit(rng);
+    } else if (kind == 8) {
+      f = {0x1p-1074, 0, 0};
+      f[static_cast<std::size_t>(trial % 3)] = n_d[static_cast<std::size_t>(trial % 3)] >= 0 ? 1 : -1;
+    }  // kind 9: f = 0
+    if (pick(rng) == 0) {
+      const int e = expo(rng);
+      for (double& x : f) x = std::ldexp(x, e);
+    }
+    const bool truth = exactly_inside(n_exact, mu_exact, f);
+    insides += truth;
+    near_total += near;
+    for (const int mode : rounding_modes) {
+      std::fesetround(mode);
+      const int s = inside_circular_by_filter(n_d, mu_d, f);
+      std::fesetround(FE_TONEAREST);
+      if (s == 0) {
+        ++open;
+        random_open += kind == 6 || kind == 7;
+        near_open += near;
+        continue;
+      }
+      ++decided;
+      ASSERT_EQ(s > 0, truth) << "trial " << trial << " mode " << mode;
+    }
+  }
+  // Most are decided; forces within double resolution of the boundary are
+  // left to the next stage; both verdicts occur.
+  const int far_total = 4 * (40000 - near_total), far_open = open - near_open;
+  EXPECT_EQ(random_open, 0);  // random forces are all decided
+  EXPECT_LT(far_open, far_total / 50);  // (the open ones: a subnormal component carrying f.n)
+  EXPECT_GT(near_open, 1000);
+  EXPECT_GT(decided - (far_total - far_open), 10000);  // and many near it, 2^-20 to 2^-35 away
+  EXPECT_GT(insides, 8000);
+  EXPECT_LT(insides, 32000);
+  std::printf("decided %d, left open %d (near the boundary: %d of %d forces)\n", decided, open, near_open, 4 * near_total);
+}
+
+TEST(filter, circular_cone_membership_on_hand_derived_cases) {
+  // n = (0, 0, 1), mu = 3/4 (rounded toward zero: not exact) and 1/2 (exact).
+  const std::array<double, 3> n = {0, 0, 1};
+  const double three_quarters = mpq_class(3, 4).get_d();
+  EXPECT_EQ(inside_circular_by_filter(n, three_quarters, {0, 0, 1}), 1);
+  EXPECT_EQ(inside_circular_by_filter(n, three_quarters, {0, 0, -1}), -1);
+  EXPECT_EQ(inside_circular_by_filter(n, three_quarters, {1, 0, 0}), -1);     // f.n = 0
+  EXPECT_EQ(inside_circular_by_filter(n, three_quarters, {0, 0, 0}), -1);     // f = 0
+  EXPECT_EQ(inside_circular_by_filter(n, three_quarters, {0.7, 0, 1}), 1);    // tan 0.7 < 3/4
+  EXPECT_EQ(inside_circular_by_filter(n, three_quarters, {0.8, 0, 1}), -1);   // 0.8 > 3/4
+  // (3, 4, 10) has |f x n| = 5 = (1/2) (f.n): on the boundary, not strictly inside.
+  EXPECT_NE(inside_circular_by_filter(n, 0.5, {3, 4, 10}), 1);
+  // Just inside and just outside by one ulp of the axial component.
+  EXPECT_NE(inside_circular_by_filter(n, 0.5, {3, 4, std::nextafter(10.0, 0.0)}), 1);
+  EXPECT_NE(inside_circular_by_filter(n, 0.5, {3, 4, std::nextafter(10.0, 20.0)}), -1);
+  // Scales: the tests are homogeneous in f and in n.
+  EXPECT_EQ(inside_circular_by_filter({0, 0, 0x1p900}, three_quarters, {0x1p-1000, 0, 0x1p-990}), 1);
+  EXPECT_EQ(inside_circular_by_filter({0, 0, 0x1p-990}, three_quarters, {0x1p899, 0, 0x1p900}), 1);
+  // A subnormal component against a unit one, and a tiny mu (2^-70, below
+  // the filter's 2^-60 floor: its square cannot be told from 0).
+  EXPECT_EQ(inside_circular_by_filter(n, three_quarters, {0x1p-1074, 0, 1}), 1);
+  EXPECT_EQ(inside_circular_by_filter(n, 0x1p-70, {0x1p-10, 0, 1}), -1);
+  EXPECT_EQ(inside_circular_by_filter(n, 0x1p-70, {0, 0, 1}), 0);
+  // A huge mu: (1 + mu^2) overflows the filter's range, nothing is claimed.
+  EXPECT_EQ(inside_circular_by_filter(n, 0x1p600, {1, 0, 1}), 0);
+}
