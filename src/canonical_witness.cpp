@@ -58,7 +58,7 @@ std::optional<double> grid_point(const mp_interval& v, int bits) {
 /// 2^-bits Z into `out`, when the enclosure fixes every grid point (upward
 /// rounding).
 bool unit_row_on_grid(const std::array<interval, 3>& row, int bits, std::array<double, 3>& out) {
-  const interval n = CGAL::sqrt(row[0] * row[0] + row[1] * row[1] + row[2] * row[2]);
+  const interval n = sqrt_upward(row[0] * row[0] + row[1] * row[1] + row[2] * row[2]);
   if (!(n.inf() > 0)) return false;
   for (std::size_t t = 0; t < 3; ++t) {
     const interval u = row[t] / n;

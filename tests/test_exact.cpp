@@ -6,11 +6,13 @@
 #include <CGAL/gmpxx.h>
 
 #include <cfenv>
+#include <cfloat>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <concur/generate.hpp>
 
@@ -158,6 +160,42 @@ TEST(exact_layer, interval_frame_agrees_with_exact_frame_on_random_grasps) {
           }
   }
   EXPECT_GT(decided, 1000);
+}
+
+TEST(exact_layer, interval_square_roots_are_cgals_without_a_mode_switch) {
+  // sqrt_upward (field.hpp) against CGAL::sqrt, both in upward rounding:
+  // the same two doubles on exact squares (odd 26-bit integers squared, at
+  // every scale, and their neighbours), random doubles from subnormal to
+  // huge, intervals reaching below zero, zero, and infinity.
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<std::uint64_t> odd(1u << 24, (1u << 26) - 1);
+  std::uniform_int_distribution<int> expo(-1074, 1023), scale(-480, 480);
+  std::uniform_real_distribution<double> unit(0.5, 1);
+  std::vector<double> xs = {0, 0x1p-1074, 0x1p-1073, 3 * 0x1p-1074, 0x1p-1022, DBL_MAX, 1, 2, 4, 0.25};
+  for (int t = 0; t < 20000; ++t) {
+    const double k = std::ldexp(static_cast<double>(odd(rng) | 1), scale(rng));
+    const double sq = k * k;  // exact: 52 bits, the exponent within range
+    xs.push_back(sq);
+    xs.push_back(std::nextafter(sq, 0.0));
+    xs.push_back(std::nextafter(sq, HUGE_VAL));
+    xs.push_back(std::ldexp(unit(rng), expo(rng)));
+  }
+  int exact_roots = 0, inexact_roots = 0;
+  CGAL::Protect_FPU_rounding<true> upward;
+  for (std::size_t t = 0; t + 1 < xs.size(); ++t) {
+    const double a = std::min(xs[t], xs[t + 1]), b = std::max(xs[t], xs[t + 1]);
+    for (const interval x : {interval(a, b), interval(a, a), interval(-a, b), interval(b, HUGE_VAL)}) {
+      const interval mine = sqrt_upward(x), cgal = CGAL::sqrt(x);
+      ASSERT_EQ(mine.inf(), cgal.inf()) << x;
+      ASSERT_EQ(mine.sup(), cgal.sup()) << x;
+      ASSERT_EQ(std::signbit(mine.inf()), std::signbit(cgal.inf())) << x;
+    }
+    const interval p = sqrt_upward(interval(a, a));
+    (p.inf() == p.sup() ? exact_roots : inexact_roots) += a > 0;
+  }
+  // Both branches were taken many times.
+  EXPECT_GT(exact_roots, 5000);
+  EXPECT_GT(inexact_roots, 30000);
 }
 
 TEST(exact_layer, gmp_integers_convert_with_their_sign) {

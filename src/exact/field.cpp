@@ -30,7 +30,7 @@ radicands::radicands(const std::array<mpz_class, 3>& d) {
   CGAL::Protect_FPU_rounding<true> guard;
   for (int k = 0; k < 3; ++k) {
     auto [lo, hi] = e[static_cast<std::size_t>(k)];
-    root[static_cast<std::size_t>(k)] = CGAL::sqrt(interval(lo < 0 ? 0 : lo, hi));
+    root[static_cast<std::size_t>(k)] = sqrt_upward(interval(lo < 0 ? 0 : lo, hi));
   }
 }
 

@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "exact/rounding.hpp"
 #include "exact/sign.hpp"
@@ -152,6 +153,29 @@ filtered filter_input(const interval& x, bool& ok);
 
 /// The centre of an interval (an approximation of what it encloses).
 inline double midpoint(const interval& v) { return 0.5 * v.inf() + 0.5 * v.sup(); }
+
+/// CGAL::sqrt of an interval, the same two doubles, without CGAL's switch to
+/// rounding downward and back for the lower end (two mode switches, about
+/// 19 ns): call in upward rounding, as every interval operation.  The upper
+/// end is sqrt rounded upward, s; the lower end RD(sqrt(inf)) is s itself
+/// when s * s = inf exactly (fma(s, s, -inf) = 0: s^2 - inf >= 0, and a
+/// positive value never rounds upward to 0), else the double below s (the
+/// root is not a double, so RD and RU of it are neighbours); 0 when inf is
+/// not positive, as CGAL's.
+inline interval sqrt_upward(const interval& x) {
+  const double hi = CGAL::IA_sqrt_up(x.sup());
+  double lo = 0;
+  if (x.inf() > 0) {
+    lo = CGAL::IA_sqrt_up(x.inf());
+    if (lo < HUGE_VAL && std::fma(lo, lo, -x.inf()) != 0) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &lo, sizeof lo);
+      --bits;  // the next double toward 0 (lo > 0 and finite)
+      std::memcpy(&lo, &bits, sizeof lo);
+    }
+  }
+  return interval(lo, hi);
+}
 
 /// Sign of an interval if it is finite and excludes zero or is exactly {0};
 /// else none.

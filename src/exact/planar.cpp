@@ -278,7 +278,7 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
         k2 = k2 * interval(2);
         --e2;
       }
-      const interval x = interval(m1, std::nextafter(m1, HUGE_VAL)) * CGAL::sqrt(k2);
+      const interval x = interval(m1, std::nextafter(m1, HUGE_VAL)) * sqrt_upward(k2);
       emb->area_divisor_ = {x.inf(), x.sup(), e1 + e2 / 2};
     }
   }
@@ -386,7 +386,7 @@ void planar_data::integers(const planar_input& g, plane_embedding* emb) const {
       self.interval_frame_.dir[i] = {};
       continue;
     }
-    const interval root = CGAL::sqrt(interval(std::max(0.0, e[i][4].first), e[i][4].second));
+    const interval root = sqrt_upward(interval(std::max(0.0, e[i][4].first), e[i][4].second));
     const vec2<interval> s{make_interval(e[i][0]), make_interval(e[i][1])};
     const vec2<interval> rw{root * make_interval(e[i][2]), root * make_interval(e[i][3])};
     self.interval_frame_.dir[i][minus] = s - rw;

@@ -124,8 +124,8 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
   std::array<interval, 3> num_i, perp_i, c2_i, a2_i;
   std::array<std::array<vec2<interval>, 2>, 3> dir;
   std::array<vec2<interval>, 3> apex;
-  interval kk_i, uu_i, vv_i;
-  ivec3 u_i, v_i;
+  interval kk_i, uu_i, vv_i, area_divisor;
+  ivec3 u_i, v_i, u_enclosure, v_enclosure;
   long iso_r = 0, a_r = 0;
   std::array<long, 3> g_r{};
   std::array<tie_level, 3> tie{};
@@ -179,7 +179,7 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
       const interval nu = idot(n[i], u_i), nv = idot(n[i], v_i);
       const vec2<interval> mnv{iscale(nu, iso_r), nv}, mkn{-iscale(nv, iso_r), kk_i * nu};
       const interval& f = nk;
-      const interval root = CGAL::sqrt(num_i[i] * nn);
+      const interval root = sqrt_upward(num_i[i] * nn);
       const vec2<interval> sv{f * mnv.x, f * mnv.y}, rw{root * mkn.x, root * mkn.y};
       dir[i] = {sv - rw, sv + rw};
       double b = 0;
@@ -188,6 +188,13 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
       for (int sd = 0; sd < 2; ++sd)
         interval_frame_.dir[i][sd] = {iscale(dir[i][sd].x, -g_r[i]), iscale(dir[i][sd].y, -g_r[i])};
       direction_exponent_[i] = qm[i] + 3 * mn[i] + 7 * m + g_r[i];
+    }
+    // The embedding's enclosures (below), in this scope's upward rounding:
+    // L^2 |u|^2 2^iso |K| = 2^(8m + iso_r) |u_r|^2 |K_r| (L = 2^m), and the map.
+    area_divisor = uu_i * sqrt_upward(kk_i);
+    for (int d = 0; d < 3; ++d) {
+      u_enclosure[d] = u_i[d] / uu_i;
+      v_enclosure[d] = v_i[d] / vv_i;
     }
   }
   if (!ok) {  // the integer setup overwrites the interval frame and the exponents
@@ -214,16 +221,11 @@ bool planar_data::set_up_lazily(const planar_input& g, plane_embedding& emb) {
     emb.v_[d] = static_cast<long double>(midpoint(v_i[d])) / midpoint(vv_i) * p_m;
   }
   emb.area_factor_ = 1.0L / (static_cast<long double>(midpoint(uu_i)) * std::sqrt(k_mid)) * (p_m * p_m * p_iso);
-  {  // L^2 |u|^2 2^iso |K| = 2^(8m + iso_r) |u_r|^2 |K_r| (L = 2^m), enclosed
-    CGAL::Protect_FPU_rounding<true> guard;
-    const interval x = uu_i * CGAL::sqrt(kk_i);
-    emb.area_divisor_ = {x.inf(), x.sup(), 8 * m + iso_r};
-    for (int d = 0; d < 3; ++d) {  // the map above, enclosed
-      const interval ue = u_i[d] / uu_i, ve = v_i[d] / vv_i;
-      emb.u_enclosure_[d] = {ue.inf(), ue.sup(), -4 * m - iso_r};
-      emb.v_enclosure_[d] = {ve.inf(), ve.sup(), -4 * m};
-      emb.origin_enclosure_[d] = {in->position[0][d], in->position[0][d]};
-    }
+  emb.area_divisor_ = {area_divisor.inf(), area_divisor.sup(), 8 * m + iso_r};
+  for (int d = 0; d < 3; ++d) {  // the map above, enclosed
+    emb.u_enclosure_[d] = {u_enclosure[d].inf(), u_enclosure[d].sup(), -4 * m - iso_r};
+    emb.v_enclosure_[d] = {v_enclosure[d].inf(), v_enclosure[d].sup(), -4 * m};
+    emb.origin_enclosure_[d] = {in->position[0][d], in->position[0][d]};
   }
   emb.stretch_ = static_cast<double>(std::sqrt(k_mid) * p_iso);
   in->a_r = a_r;
