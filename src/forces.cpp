@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bitset>
+#include <cfloat>
 #include <climits>
 #include <cmath>
 #include <memory>
@@ -268,6 +269,113 @@ void unit_forces(const std::array<std::array<double, 3>, 3>& r, std::array<doubl
   }
 }
 
+}  // namespace
+
+bool nearest_unit_forces(const prepared& pr, const std::array<double, 3>& a, std::array<std::array<double, 3>, 3>& f,
+                         std::array<double, 3>& coefficients) {
+  const dw_setup* s = pr.dw_frame();  // the frame and the map (not the area's scale: positions near 10^200)
+  if (!s || !s->map_ok) return false;
+  for (double x : a)
+    if (!std::isfinite(x)) return false;
+  const nearest_rounding nearest;  // the balls' algorithms need it
+  const frame<dw_ball>& fr = s->f;
+  // E_ij = R_j - R_i = dx u + dy v, (dx, dy) the frame points' difference
+  // (the map R = origin + x u + y v, dw_frame.hpp), with u and v scaled by
+  // 2^-t to magnitudes about 1 (exactly, but for a subnormal part, which
+  // the balls' underflow term covers): so the squared lengths stay in range
+  // at any input scale; F / L does not see the factor, a / L is scaled back.
+  double big = 0;
+  for (std::size_t d = 0; d < 3; ++d) big = std::max({big, std::fabs(s->u[d].hi), std::fabs(s->v[d].hi)});
+  if (!(big > 0 && big < HUGE_VAL)) return false;
+  int t = 0;
+  std::frexp(big, &t);
+  std::array<dw_ball, 3> u, v;
+  for (std::size_t d = 0; d < 3; ++d) {
+    u[d] = dw_times_power_of_two(s->u[d], -t);
+    v[d] = dw_times_power_of_two(s->v[d], -t);
+  }
+  auto edge = [&](int i, int j) {
+    const dw_ball dx = fr.apex[j].x - fr.apex[i].x, dy = fr.apex[j].y - fr.apex[i].y;
+    std::array<dw_ball, 3> e;
+    for (std::size_t d = 0; d < 3; ++d) e[d] = dx * u[d] + dy * v[d];
+    return e;
+  };
+  const std::array<dw_ball, 3> e12 = edge(0, 1), e13 = edge(0, 2), e23 = edge(1, 2);
+  const dw_ball a0 = dw_exact(a[0]), a1 = dw_exact(a[1]), a2 = dw_exact(a[2]);
+  std::array<std::array<dw_ball, 3>, 3> force;
+  std::array<dw_ball, 3> length2;
+  for (std::size_t d = 0; d < 3; ++d) {
+    force[0][d] = a0 * e12[d] + a1 * e13[d];
+    force[1][d] = a2 * e23[d] - a0 * e12[d];
+    force[2][d] = -(a1 * e13[d] + a2 * e23[d]);
+  }
+  // A coordinate the three positions share (a planar grasp's z) is exactly
+  // 0 in every edge, so in every force: an exact zero, which the balls of
+  // the map need not show.
+  const grasp& g = pr.source();
+  for (std::size_t d = 0; d < 3; ++d)
+    if (g[0].position[d] == g[1].position[d] && g[1].position[d] == g[2].position[d])
+      for (std::size_t i = 0; i < 3; ++i) force[i][d] = dw_ball{};
+  for (std::size_t i = 0; i < 3; ++i)
+    length2[i] = force[i][0] * force[i][0] + force[i][1] * force[i][1] + force[i][2] * force[i][2];
+  // The largest squared length: the ball proved largest (each switch is to
+  // a real proved larger, so at most two), widened to cover each ball whose
+  // order against it the balls leave open (then max_i |F_i|^2 lies in the
+  // result whichever real is the largest: |x_j - c| <= |c_j - c| + r_j, and
+  // the difference's ball encloses c_j - c).
+  auto above = [&](std::size_t j, std::size_t k, bool& known) {  // sign of |F_j|^2 - |F_k|^2
+    return dw_sign(length2[j] - length2[k], known);
+  };
+  std::size_t top = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    bool moved = false;
+    for (std::size_t j = 0; j < 3 && !moved; ++j) {
+      bool known = false;
+      if (j != top && above(j, top, known) > 0 && known) {
+        top = j;
+        moved = true;
+      }
+    }
+    if (!moved) break;
+  }
+  dw_ball l2 = length2[top];
+  if (!l2.finite() || !(l2.hi > 0) || !(l2.r <= 0x1p-10 * l2.hi)) return false;
+  for (std::size_t j = 0; j < 3; ++j) {
+    if (j == top) continue;
+    bool known = false;
+    const int order = above(j, top, known);
+    if (known && order <= 0) continue;  // below it, or equal
+    if (known) return false;            // (never: top is proved largest)
+    const dw_ball gap = length2[j] - length2[top];
+    const double reach =
+        (std::fabs(gap.hi) + std::fabs(gap.lo) + gap.r + length2[j].r) * (1 + 0x1p-50) + dw_ball_detail::underflow;
+    l2.r = std::max(l2.r, reach);
+  }
+  const dw_ball length = sqrt(l2);
+  std::array<std::array<double, 3>, 3> out;
+  std::array<double, 3> coeff;
+  for (std::size_t i = 0; i < 3; ++i)
+    for (std::size_t d = 0; d < 3; ++d) {
+      const std::optional<double> x = round_to_nearest(force[i][d] / length);
+      if (!x) return false;
+      out[i][d] = *x;
+    }
+  const std::array<dw_ball, 3> ab = {a0, a1, a2};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::optional<double> x = round_to_nearest(ab[k] / length);
+    if (!x) return false;
+    // a / L = (a / L') 2^-t: exact, and still the nearest, in the normal range.
+    const double c = std::ldexp(*x, -t);
+    if (*x != 0 && !(std::fabs(c) >= DBL_MIN && std::fabs(c) <= DBL_MAX)) return false;
+    coeff[k] = c;
+  }
+  f = out;
+  coefficients = coeff;
+  return true;
+}
+
+namespace {
+
 /// The contact positions as doubles (prepared::approx_position), or, when
 /// some coordinate lies beyond 2^+-1000, all of them times one power of two
 /// 2^-shift that brings the largest to about 1 (exact scaling, then one
@@ -505,7 +613,8 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
   std::array<double, 3> a{};
   std::optional<fixed_witness_cache> fixed;
   row3<filtered> a_f{};
-  bool canonical = false;
+  bool canonical = false, nearest = false;
+  std::array<double, 3> nearest_coefficients{};
   for (const int bits : {32, 52}) {
     a = canonical_witness(pr, kept, bits);
     fixed.emplace(make_fixed_witness{a});
@@ -517,8 +626,12 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
                         .value > 0;
     }
     if (canonical) {
-      unit_forces(r, a, f);
-      canonical = inside(f);
+      // The forces and coefficients nearest to the exact ones of a (the same
+      // doubles at any input scale); the doubles' own arithmetic when the
+      // balls cannot show them or they miss a cone.
+      nearest = nearest_unit_forces(pr, a, f, nearest_coefficients) && inside(f);
+      if (!nearest) unit_forces(r, a, f);
+      canonical = nearest || inside(f);
     }
     if (canonical) break;
   }
@@ -528,6 +641,7 @@ force_closure_result force_closure_of(const prepared& pr, bool* cone_is_zero) {
     wit.forces = f;
     wit.coefficients = a;
     for (double& x : wit.coefficients) x = std::ldexp(x, static_cast<int>(-shift));
+    if (nearest) wit.coefficients = nearest_coefficients;  // on the input's scale already
     lines_of(pr, cache, quick, r, f, wit);
     out.witness = wit;
     return out;

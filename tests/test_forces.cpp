@@ -7,10 +7,14 @@
 #include <concur/generate.hpp>
 #include <concur/judge.hpp>
 #include <gtest/gtest.h>
+#include <cstdio>
+#include <random>
+#include <mpfr.h>
 
 #include <cmath>
 #include <vector>
 
+#include "internals.hpp"
 #include "support.hpp"
 
 using concur::rational;
@@ -418,9 +422,11 @@ TEST(forces, printed_witnesses_balance_to_within_their_rounding) {
 
 // The printed witness does not depend on the input's scale (docs/cli.md):
 // it is the sum of the kept extreme rays of the normalised rows, which
-// scaling the positions leaves unchanged, so positions x 2^+-300 and
-// x 10^+-200 print the same forces up to rounding.  (Before, the rows'
-// frame-dependent scales moved it by up to 0.35.)
+// scaling the positions leaves unchanged, and its forces are the doubles
+// nearest to the exact normalised forces, so positions x 2^+-300, x
+// 10^+-200, x 3 and x 10^-7 print the very same forces.  (Before, the
+// rows' frame-dependent scales moved it by up to 0.35; until the fifteenth
+// session the forces came from the positions' doubles, a few ulps apart.)
 TEST(forces, printed_witness_is_the_same_at_every_scale) {
   mpz_class two300, ten200;
   mpz_ui_pow_ui(two300.get_mpz_t(), 2, 300);
@@ -431,14 +437,129 @@ TEST(forces, printed_witness_is_the_same_at_every_scale) {
       const auto w0 = concur::judge(base).forces.witness;
       if (!w0 || !w0->forces_inside) continue;
       for (const rational& s : std::vector<rational>{rational(two300), rational(1) / rational(two300),
-                                                     rational(ten200), rational(1) / rational(ten200)}) {
+                                                     rational(ten200), rational(1) / rational(ten200), rational(3),
+                                                     rational(1, 10000000)}) {
         const auto w = concur::judge(scaled(base, s)).forces.witness;
         ASSERT_TRUE(w.has_value());
-        if (!w->forces_inside) continue;
+        ASSERT_TRUE(w->forces_inside);
         for (int i = 0; i < 3; ++i)
-          for (int d = 0; d < 3; ++d) EXPECT_NEAR(w->forces[i][d], w0->forces[i][d], 1e-12) << static_cast<int>(kind);
+          for (int d = 0; d < 3; ++d) EXPECT_EQ(w->forces[i][d], w0->forces[i][d]) << static_cast<int>(kind) << " x" << s;
         ++compared;
       }
     }
-  EXPECT_GT(compared, 600);
+  EXPECT_GT(compared, 900);
+}
+
+namespace {
+
+/// The double nearest to sign * sqrt(q) (q >= 0 rational), by MPFR at 400
+/// bits: the reference for nearest_unit_forces, which works in double-word
+/// balls (a wrong answer would need the root within 2^-340 of a tie).
+double nearest_signed_root(int sign, const mpq_class& q) {
+  mpfr_t x;
+  mpfr_init2(x, 400);
+  mpfr_set_q(x, q.get_mpq_t(), MPFR_RNDN);
+  mpfr_sqrt(x, x, MPFR_RNDN);
+  const double d = mpfr_get_d(x, MPFR_RNDN);
+  mpfr_clear(x);
+  return sign < 0 ? -d : d;
+}
+
+}  // namespace
+
+TEST(forces, printed_forces_are_the_nearest_doubles_of_the_exact_ones) {
+  // nearest_unit_forces against rationals: E_ij = R_j - R_i from the exact
+  // positions, F_1 = a0 E12 + a1 E13, F_2 = -a0 E12 + a2 E23, F_3 = -a1 E13
+  // - a2 E23, L^2 = max |F_i|^2 exactly, then each F_i,d / L and a_k / L as
+  // the nearest double of a signed square root.  Random doubles and
+  // generated rationals, at scales 1, 10^+-200 and 2^-300; random a; an
+  // equilateral triangle with a = (1, 1, 1), whose three forces have one
+  // length exactly; planar grasps (z shared: exact zeros).
+  std::vector<concur::grasp> grasps;
+  std::mt19937_64 rng(77);
+  concur::test::add_random_double_grasps(grasps, 150, rng, 20);
+  for (const auto kind : {concur::generate_kind::degenerate, concur::generate_kind::near})
+    for (const concur::grasp& g : concur::generate(kind, 100, 4)) grasps.push_back(g);
+  mpz_class ten200, two300;
+  mpz_ui_pow_ui(ten200.get_mpz_t(), 10, 200);
+  mpz_ui_pow_ui(two300.get_mpz_t(), 2, 300);
+  const std::size_t unscaled = grasps.size();
+  for (std::size_t t = 0; t < unscaled; t += 3) {
+    grasps.push_back(scaled(grasps[t], rational(ten200)));
+    grasps.push_back(scaled(grasps[t], rational(1) / rational(ten200)));
+    grasps.push_back(scaled(grasps[t], rational(1) / rational(two300)));
+  }
+  // An equilateral triangle in rationals: (0,0,0), (1,1,0), (1,0,1), edges
+  // of length sqrt 2, normals towards its centroid (2/3, 1/3, 1/3).
+  {
+    const std::array<std::array<int, 3>, 3> tri = {{{0, 0, 0}, {1, 1, 0}, {1, 0, 1}}};
+    const std::array<rational, 3> centroid = {rational(2, 3), rational(1, 3), rational(1, 3)};
+    std::array<concur::contact, 3> c;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t d = 0; d < 3; ++d) {
+        c[i].position[d] = tri[i][d];
+        c[i].inward_normal[d] = centroid[d] - tri[i][d];
+      }
+    grasps.push_back(concur::grasp(c, rational(1)));
+  }
+  // A planar grasp (every z = 1/3, shared): the forces' z must be exact zeros,
+  // which the map's balls need not show.
+  const std::size_t planar_index = grasps.size();
+  {
+    std::array<concur::contact, 3> c = {planar(0, 0, 3, 2), planar(4, 0, -3, 1), planar(1, 3, 0, -1)};
+    for (auto& x : c) x.position[2] = rational(1, 3);
+    grasps.push_back(concur::grasp(c, rational(1, 2)));
+  }
+  std::uniform_real_distribution<double> unit(-1, 1);
+  int shown = 0, tried = 0, ties = 0;
+  for (std::size_t t = 0; t < grasps.size(); ++t) {
+    const concur::grasp& g = grasps[t];
+    const concur::detail::prepared pr(g);
+    const bool equilateral = t + 2 == grasps.size(), flat = t == planar_index;
+    if (!pr.all_sectors_exist()) {
+      ASSERT_FALSE(equilateral || flat);
+      continue;
+    }
+    const std::array<double, 3> a = equilateral ? std::array<double, 3>{1, 1, 1}
+                                                : std::array<double, 3>{unit(rng), unit(rng), unit(rng)};
+    std::array<std::array<mpq_class, 3>, 3> e;  // e12, e13, e23
+    for (std::size_t d = 0; d < 3; ++d) {
+      e[0][d] = g[1].position[d] - g[0].position[d];
+      e[1][d] = g[2].position[d] - g[0].position[d];
+      e[2][d] = g[2].position[d] - g[1].position[d];
+    }
+    const mpq_class a0(a[0]), a1(a[1]), a2(a[2]);
+    std::array<std::array<mpq_class, 3>, 3> F;
+    std::array<mpq_class, 3> len2;
+    for (std::size_t d = 0; d < 3; ++d) {
+      F[0][d] = a0 * e[0][d] + a1 * e[1][d];
+      F[1][d] = a2 * e[2][d] - a0 * e[0][d];
+      F[2][d] = -a1 * e[1][d] - a2 * e[2][d];
+    }
+    for (std::size_t i = 0; i < 3; ++i) len2[i] = F[i][0] * F[i][0] + F[i][1] * F[i][1] + F[i][2] * F[i][2];
+    const mpq_class l2 = std::max({len2[0], len2[1], len2[2]});
+    if (equilateral) {
+      ASSERT_EQ(len2[0], len2[1]);
+      ASSERT_EQ(len2[1], len2[2]);
+    }
+    ties += len2[0] == len2[1] || len2[1] == len2[2] || len2[0] == len2[2];
+    std::array<std::array<double, 3>, 3> f;
+    std::array<double, 3> coefficients;
+    ++tried;
+    if (!concur::detail::nearest_unit_forces(pr, a, f, coefficients)) {
+      EXPECT_FALSE(equilateral || flat) << t;
+      continue;
+    }
+    ++shown;
+    for (std::size_t i = 0; i < 3; ++i)
+      for (std::size_t d = 0; d < 3; ++d)
+        ASSERT_EQ(f[i][d], nearest_signed_root(sgn(F[i][d]), F[i][d] * F[i][d] / l2)) << "grasp " << t << " force " << i;
+    const std::array<mpq_class, 3> am = {a0, a1, a2};
+    for (std::size_t k = 0; k < 3; ++k)
+      ASSERT_EQ(coefficients[k], nearest_signed_root(sgn(am[k]), am[k] * am[k] / l2)) << "grasp " << t;
+  }
+  // The balls show the nearest doubles almost everywhere.
+  EXPECT_GT(shown, tried * 95 / 100);
+  EXPECT_GE(ties, 1);
+  std::printf("nearest forces shown for %d of %d grasps (%d with two lengths equal)\n", shown, tried, ties);
 }

@@ -24,7 +24,9 @@ enum class lines_meet { point, parallel };
 struct internal_force_witness {
   /// f_1, f_2, f_3 in the object frame, scaled so the largest has length 1
   /// (at any input scale).  Exactness: double approximation of an exact
-  /// interior solution; each f_i, read as the exact value of its doubles, is
+  /// interior solution, as a rule each coordinate the double nearest to the
+  /// exact normalised force (the same doubles at any input scale; docs/cli.md
+  /// says when not); each f_i, read as the exact value of its doubles, is
   /// checked exactly to lie strictly inside contact i's friction cone
   /// (circular: |f|^2 |n|^2 < (1 + mu^2) (f.n)^2 and f.n > 0; pyramid:
   /// strictly inside every face plane) before it is given.
@@ -33,8 +35,10 @@ struct internal_force_witness {
   /// narrower than double resolution around the solution): `forces` is then
   /// not a witness and is not printed (docs/cli.md).  Exactness: exact.
   bool forces_inside = true;
-  /// The edge coefficients (a12, a13, a23) of the same solution, same scale.
-  /// Exactness: double approximation.
+  /// The edge coefficients (a12, a13, a23) of the same solution, same scale
+  /// (f_1 = a12 (r_2 - r_1) + a13 (r_3 - r_1), ...).  Exactness: double
+  /// approximation, as a rule the double nearest to the exact coefficient of
+  /// the forces above (docs/cli.md).
   std::array<double, 3> coefficients;
   /// Whether the three lines of action meet in a point or are parallel.
   /// Exactness: exact.

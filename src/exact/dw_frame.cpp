@@ -65,11 +65,14 @@ CONCUR_DW_HOT dw_setup from_doubles(const planar_data& data) {
   // The map: r_1 + x u / |u|^2 2^(a_r - iso_r) + y v / |v|^2 2^a_r (the
   // embedding's enclosures times the frame's scale), and the area's
   // 2^(2 a_r - iso_r - 1) / (|u|^2 |K|).
+  bool map_ok = ok;
   for (int d = 0; d < 3; ++d) {
     out.origin[d] = r[0][d];
-    out.u[d] = scaled(u[d] / uu, a_r - iso_r, ok);
-    out.v[d] = scaled(v[d] / vv, a_r, ok);
+    out.u[d] = scaled(u[d] / uu, a_r - iso_r, map_ok);
+    out.v[d] = scaled(v[d] / vv, a_r, map_ok);
   }
+  out.map_ok = map_ok;
+  ok = ok && map_ok;
   out.area_scale = scaled(dw_exact(1) / (uu * sqrt(kk)), 2 * a_r - iso_r - 1, ok);
   out.ok = ok;
   return out;
@@ -213,12 +216,15 @@ CONCUR_DW_HOT dw_setup from_integers(const planar_data& data, const planar_input
   const integer_axes& ax = data.axes();
   const long iso = data.iso();
   const scaled_ball l = ball(ax.l), uu = ball(ax.uu), vv = ball(ax.vv), kk = ball(ax.kk);
+  bool map_ok = ok;
   for (int d = 0; d < 3; ++d) {
     const mpq_class& o = (*in.position[0])[static_cast<std::size_t>(d)];
-    out.origin[d] = at(ball(o.get_num()) / ball(o.get_den()), 0, ok);
-    out.u[d] = at(ball(ax.u[d]) / (uu * l), a - iso, ok);
-    out.v[d] = at(ball(ax.v[d]) / (vv * l), a, ok);
+    out.origin[d] = at(ball(o.get_num()) / ball(o.get_den()), 0, map_ok);
+    out.u[d] = at(ball(ax.u[d]) / (uu * l), a - iso, map_ok);
+    out.v[d] = at(ball(ax.v[d]) / (vv * l), a, map_ok);
   }
+  out.map_ok = map_ok;
+  ok = ok && map_ok;
   out.area_scale = at(scaled_ball{dw_exact(1), 0} / (l * l * uu * sqrt(kk)), 2 * a - 1 - iso, ok);
   out.ok = ok;
   return out;
@@ -235,12 +241,12 @@ bool frame_finite(const dw_setup& s) {
   return true;
 }
 
-/// Whether the map's balls (origin, u, v, area_scale) are finite.
+/// Whether the map's balls (origin, u, v) are finite.
 bool map_finite(const dw_setup& s) {
   auto fine = [](const dw_ball& x) { return x.finite(); };
   for (int d = 0; d < 3; ++d)
     if (!fine(s.origin[d]) || !fine(s.u[d]) || !fine(s.v[d])) return false;
-  return fine(s.area_scale);
+  return true;
 }
 
 }  // namespace
@@ -249,7 +255,8 @@ dw_setup make_dw_setup(const planar_data& data, const planar_input& in) {
   const nearest_rounding nearest;
   dw_setup out = data.from_doubles() ? from_doubles(data) : from_integers(data, in);
   out.frame_ok = out.frame_ok && frame_finite(out);
-  out.ok = out.ok && out.frame_ok && map_finite(out);
+  out.map_ok = out.map_ok && out.frame_ok && map_finite(out);
+  out.ok = out.ok && out.map_ok && out.area_scale.finite();
   return out;
 }
 

@@ -25,6 +25,9 @@ struct planar_input;
 struct dw_setup {
   bool ok = false;        ///< every number below in range (implies frame_ok)
   bool frame_ok = false;  ///< f's numbers in range: the map's may not be (positions near 10^200)
+  /// origin, u and v in range (implies frame_ok); area_scale may not be
+  /// (an area beyond the doubles, positions near 10^200).
+  bool map_ok = false;
   frame<dw_ball> f;  ///< the interval frame's numbers (the exact frame times powers of two)
   /// The object point of the frame point (x, y) of f: origin + x u + y v.
   std::array<dw_ball, 3> origin, u, v;
