@@ -68,6 +68,7 @@ add_library(concur
   src/judge.cpp
   src/draw.cpp
   src/forces.cpp
+  src/printed_forces.cpp
   src/canonical_witness.cpp
   src/certificate.cpp
   src/polygon.cpp

@@ -23,6 +23,7 @@
 #include "judgment.hpp"
 #include "polygon_cgal.hpp"
 #include "prepared.hpp"
+#include "printed_forces.hpp"
 
 #include <optional>
 
