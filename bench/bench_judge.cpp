@@ -9,7 +9,8 @@
 // criterion written plainly on CGAL's sqrt kernel, and the critical friction
 // coefficient exactly (critical_mu) beside the float bisection a user would
 // otherwise write; and how many signs each stage of the cascade settles
-// (sign_stages).  Counters give per-grasp medians in microseconds.
+// (sign_stages), and judge --fast's median by the verdict's class
+// (judge_fast_classes).  Counters give per-grasp medians in microseconds.
 //
 //   ./build/bench/bench_judge --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
@@ -25,11 +26,13 @@
 #include "cgal_reference.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -160,6 +163,36 @@ void sign_stages(benchmark::State& state) {
   state.counters["exact"] = total.exact;
   state.SetLabel(set_name(static_cast<int>(state.range(0))));
 }
+/// judge --fast's per-grasp median by the verdict's class (no polygon; a
+/// polygon without force closure; with it; any other kind of polygon), with
+/// each class's share of the set: which class the set's median falls in.
+void judge_fast_classes(benchmark::State& state) {
+  const auto& in = inputs(static_cast<int>(state.range(0)));
+  std::array<std::vector<double>, 4> times;
+  for (auto _ : state) {
+    for (auto& t : times) t.clear();
+    for (const input& g : in) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const concur::judge_result r = concur::judge(g.exact, concur::judge_settings{false});
+      const auto t1 = std::chrono::steady_clock::now();
+      const std::size_t c = r.polygons.concurrent.kind == concur::polygon_kind::empty ? 0
+                            : !r.exists()                                             ? 3
+                            : r.forces.force_closure                                  ? 2
+                                                                                      : 1;
+      times[c].push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    }
+  }
+  static const char* const names[4] = {"empty", "polygon", "polygon_fc", "point_or_segment"};
+  for (std::size_t c = 0; c < 4; ++c) {
+    std::vector<double>& t = times[c];
+    const std::string n = names[c];
+    state.counters[n + "_share"] = static_cast<double>(t.size()) / static_cast<double>(in.size());
+    if (t.empty()) continue;
+    std::nth_element(t.begin(), t.begin() + static_cast<long>(t.size() / 2), t.end());
+    state.counters[n + "_us"] = t[t.size() / 2];
+  }
+  state.SetLabel(set_name(static_cast<int>(state.range(0))));
+}
 /// The "plain CGAL" peer: the criterion written straight on CGAL's sqrt kernel
 /// (Simple_cartesian<CORE::Expr>): Ray_2 intersections and orientation tests.
 void plain_cgal_criterion(benchmark::State& s) {
@@ -226,6 +259,7 @@ BENCHMARK(float_reference)->Arg(0)->Threads(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(judge_fast)->Arg(0)->Threads(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(plain_cgal_criterion)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(sign_stages)->DenseRange(0, 2)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(judge_fast_classes)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 // The Python comparison (bench/bench_python.py): the grasps of a raw
 // float64 file of N x 19 numbers (positions 3x3, normals 3x3, mu) named by
 // CONCUR_BENCH_ARRAYS, each made from its doubles and judged with the fast
