@@ -164,7 +164,7 @@ void sign_stages(benchmark::State& state) {
   state.SetLabel(set_name(static_cast<int>(state.range(0))));
 }
 /// judge --fast's per-grasp median by the verdict's class (no polygon; a
-/// polygon without force closure; with it; any other kind of polygon), with
+/// polygon without force closure; with it; a point or a segment), with
 /// each class's share of the set: which class the set's median falls in.
 void judge_fast_classes(benchmark::State& state) {
   const auto& in = inputs(static_cast<int>(state.range(0)));
