@@ -135,21 +135,12 @@ struct double_angles {
 /// balls and goes on to MPFR), num = mu^2 perp - c^2.
 CONCUR_DW_HOT double_angles angles_from_doubles(const planar_data& data) {
   const planar_data::double_inputs& in = data.doubles();
-  std::array<bvec3, 3> r;
-  for (int i = 0; i < 3; ++i)
-    for (int d = 0; d < 3; ++d) r[i][d] = dw_exact(in.position[i][d]);
-  bvec3 u, w;
-  for (int d = 0; d < 3; ++d) {
-    u[d] = r[1][d] - r[0][d];
-    w[d] = r[2][d] - r[1][d];
-  }
-  const bvec3 k3 = cross3(u, w);
-  const dw_ball kk = dot3(k3, k3);
+  const planar_data::double_balls& b = data.balls();  // K, |K|^2, n.K, N k, shared with the double-word frame
   double_angles out;
   for (int i = 0; i < 3; ++i) {
-    bvec3 n;
-    for (int d = 0; d < 3; ++d) n[d] = dw_exact(in.normal[i][d]);
-    const dw_ball c = dot3(n, k3), c2 = c * c, nk = dot3(n, n) * kk, perp = nk - c2;
+    const auto ui = static_cast<std::size_t>(i);
+    const dw_ball &c = b.c[ui], &nk = b.nk[ui];
+    const dw_ball c2 = c * c, perp = nk - c2;
     out.delta[i] = by_balls({c2 / perp, 0});
     if (!data.sector_exists(i)) continue;
     const dw_ball mu = dw_exact(in.mu[i]);

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 
 #include "exact/planar.hpp"
 #include "exact/rounding.hpp"
@@ -25,21 +26,40 @@ dw_ball scaled(const dw_ball& x, long e, bool& ok) {
 }
 vec2<dw_ball> scaled(const vec2<dw_ball>& x, long e, bool& ok) { return {scaled(x.x, e, ok), scaled(x.y, e, ok)}; }
 
-/// The lazy setup's formulas (planar.cpp, set_up_lazily) on the double inputs.
-CONCUR_DW_HOT dw_setup from_doubles(const planar_data& data) {
-  const planar_data::double_inputs& in = data.doubles();
-  dw_setup out;
-  bool ok = true;
-  std::array<bvec3, 3> r, n;
+/// planar_data::balls()' values from the double inputs.
+CONCUR_DW_HOT planar_data::double_balls make_double_balls(const planar_data::double_inputs& in) {
+  planar_data::double_balls b;
+  std::array<bvec3, 3> r;
   for (int i = 0; i < 3; ++i)
     for (int d = 0; d < 3; ++d) {
       r[i][d] = dw_exact(in.position[i][d]);
-      n[i][d] = dw_exact(in.normal[i][d]);
+      b.n[i][d] = dw_exact(in.normal[i][d]);
     }
-  const bvec3 u = sub3(r[1], r[0]);
-  const bvec3 k3 = cross3(u, sub3(r[2], r[1]));
+  b.u = sub3(r[1], r[0]);
+  b.k = cross3(b.u, sub3(r[2], r[1]));
+  b.kk = dot3(b.k, b.k);
+  for (int i = 0; i < 3; ++i) {
+    b.c[i] = dot3(b.n[i], b.k);
+    b.nn[i] = dot3(b.n[i], b.n[i]);
+    b.nk[i] = b.nn[i] * b.kk;
+  }
+  return b;
+}
+
+/// The lazy setup's formulas (planar.cpp, set_up_lazily) on the double inputs.
+CONCUR_DW_HOT dw_setup from_doubles(const planar_data& data) {
+  const planar_data::double_inputs& in = data.doubles();
+  const planar_data::double_balls& b = data.balls();
+  dw_setup out;
+  bool ok = true;
+  std::array<bvec3, 3> r;
+  for (int i = 0; i < 3; ++i)
+    for (int d = 0; d < 3; ++d) r[i][d] = dw_exact(in.position[i][d]);
+  const std::array<bvec3, 3>& n = b.n;
+  const bvec3& u = b.u;
+  const bvec3& k3 = b.k;
   const bvec3 v = cross3(k3, u);
-  const dw_ball kk = dot3(k3, k3), uu = dot3(u, u), vv = dot3(v, v);
+  const dw_ball kk = b.kk, uu = dot3(u, u), vv = dot3(v, v);
   const long a_r = in.a_r, iso_r = in.iso_r;
   const bvec3 w = sub3(r[2], r[0]);
   out.f.apex[0] = {dw_ball{}, dw_ball{}};
@@ -51,7 +71,8 @@ CONCUR_DW_HOT dw_setup from_doubles(const planar_data& data) {
       continue;
     }
     const dw_ball mu = dw_exact(in.mu[i]);
-    const dw_ball c = dot3(n[i], k3), nn = dot3(n[i], n[i]), nk = nn * kk;
+    const auto ui = static_cast<std::size_t>(i);
+    const dw_ball &c = b.c[ui], &nn = b.nn[ui], &nk = b.nk[ui];
     const bvec3 nxk = cross3(n[i], k3);
     const dw_ball num = mu * mu * dot3(nxk, nxk) - c * c;
     const dw_ball root = sqrt(num * nn);
@@ -79,6 +100,11 @@ CONCUR_DW_HOT dw_setup from_doubles(const planar_data& data) {
 }
 
 }  // namespace
+
+const planar_data::double_balls& planar_data::balls() const {
+  if (!balls_) balls_ = std::make_unique<double_balls>(make_double_balls(*doubles_));
+  return *balls_;
+}
 
 scaled_ball ball_of_by_gmp(const mpz_class& z, mpz_class& tmp) {
   const long bits = sgn(z) == 0 ? 0 : static_cast<long>(mpz_sizeinbase(z.get_mpz_t(), 2));

@@ -150,6 +150,19 @@ class planar_data {
     std::array<long, 3> g_r{};
   };
   const double_inputs& doubles() const { return *doubles_; }
+  /// What the faithful angles and the double-word frame both compute from
+  /// the double inputs, in double-word balls (dw_ball.hpp): u = r_2 - r_1,
+  /// K = u x (r_3 - r_2), |K|^2, and for each contact n.K, |n|^2 and
+  /// |n|^2 |K|^2.  Computed once, on first use, in rounding to nearest
+  /// (the balls' algorithms need it: the caller sets it).  Only when
+  /// from_doubles().
+  struct double_balls {
+    bvec3 u, k;
+    dw_ball kk;
+    std::array<bvec3, 3> n;
+    std::array<dw_ball, 3> c, nn, nk;
+  };
+  const double_balls& balls() const;
   /// The integer setup's axes of this grasp (integer_axes_of), kept when the
   /// integer setup ran, else computed on first use.
   const integer_axes& axes() const;
@@ -171,6 +184,7 @@ class planar_data {
   }
   void build_integers() const;
   std::unique_ptr<double_inputs> doubles_;  ///< the lazy setup's inputs as doubles
+  mutable std::unique_ptr<double_balls> balls_;  ///< balls()', on first use
   planar_input input_;                       ///< and as the rationals (viewed)
   mutable bool integers_ready_ = false;
   long iso_ = 0;  ///< the frame's first axis is scaled by 2^iso_ (integer data)
