@@ -102,7 +102,10 @@ CONCUR_DW_HOT dw_setup from_doubles(const planar_data& data) {
 }  // namespace
 
 const planar_data::double_balls& planar_data::balls() const {
-  if (!balls_) balls_ = std::make_unique<double_balls>(make_double_balls(*doubles_));
+  if (!balls_) {
+    const nearest_rounding nearest;  // the balls' algorithms need it (no switch when the caller's is)
+    balls_ = std::make_unique<double_balls>(make_double_balls(*doubles_));
+  }
   return *balls_;
 }
 

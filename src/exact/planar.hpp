@@ -153,9 +153,9 @@ class planar_data {
   /// What the faithful angles and the double-word frame both compute from
   /// the double inputs, in double-word balls (dw_ball.hpp): u = r_2 - r_1,
   /// K = u x (r_3 - r_2), |K|^2, and for each contact n.K, |n|^2 and
-  /// |n|^2 |K|^2.  Computed once, on first use, in rounding to nearest
-  /// (the balls' algorithms need it: the caller sets it).  Only when
-  /// from_doubles().
+  /// |n|^2 |K|^2.  Computed once, on first use (in rounding to nearest,
+  /// which the balls' algorithms need; set if the caller's mode is another).
+  /// Only when from_doubles().
   struct double_balls {
     bvec3 u, k;
     dw_ball kk;
