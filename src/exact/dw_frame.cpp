@@ -29,18 +29,18 @@ vec2<dw_ball> scaled(const vec2<dw_ball>& x, long e, bool& ok) { return {scaled(
 /// planar_data::balls()' values from the double inputs.
 CONCUR_DW_HOT planar_data::double_balls make_double_balls(const planar_data::double_inputs& in) {
   planar_data::double_balls b;
-  std::array<bvec3, 3> r;
+  std::array<bvec3, 3> r, n;
   for (int i = 0; i < 3; ++i)
     for (int d = 0; d < 3; ++d) {
       r[i][d] = dw_exact(in.position[i][d]);
-      b.n[i][d] = dw_exact(in.normal[i][d]);
+      n[i][d] = dw_exact(in.normal[i][d]);
     }
   b.u = sub3(r[1], r[0]);
   b.k = cross3(b.u, sub3(r[2], r[1]));
   b.kk = dot3(b.k, b.k);
-  for (int i = 0; i < 3; ++i) {
-    b.c[i] = dot3(b.n[i], b.k);
-    b.nn[i] = dot3(b.n[i], b.n[i]);
+  for (std::size_t i = 0; i < 3; ++i) {
+    b.c[i] = dot3(n[i], b.k);
+    b.nn[i] = dot3(n[i], n[i]);
     b.nk[i] = b.nn[i] * b.kk;
   }
   return b;
@@ -52,10 +52,12 @@ CONCUR_DW_HOT dw_setup from_doubles(const planar_data& data) {
   const planar_data::double_balls& b = data.balls();
   dw_setup out;
   bool ok = true;
-  std::array<bvec3, 3> r;
+  std::array<bvec3, 3> r, n;
   for (int i = 0; i < 3; ++i)
-    for (int d = 0; d < 3; ++d) r[i][d] = dw_exact(in.position[i][d]);
-  const std::array<bvec3, 3>& n = b.n;
+    for (int d = 0; d < 3; ++d) {
+      r[i][d] = dw_exact(in.position[i][d]);
+      n[i][d] = dw_exact(in.normal[i][d]);
+    }
   const bvec3& u = b.u;
   const bvec3& k3 = b.k;
   const bvec3 v = cross3(k3, u);

@@ -159,7 +159,6 @@ class planar_data {
   struct double_balls {
     bvec3 u, k;
     dw_ball kk;
-    std::array<bvec3, 3> n;
     std::array<dw_ball, 3> c, nn, nk;
   };
   const double_balls& balls() const;
